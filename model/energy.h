@@ -1,0 +1,36 @@
+/* energy.h - the energy of Eq. 1/7, one cell at a time.
+ *
+ * E_i = -J_i sum_{shared edges} l + K_i sum_{all edges} l^2 + lambda (a_i - a0)^2
+ *       + c s |r_a - r_b|^2          (last term only when the mesh has basal centres)
+ * Free edges (no cell across) carry the K term but not the -J term.  A junction shared by
+ * two cells appears in both cells' sums.
+ */
+#ifndef EPI_ENERGY_H
+#define EPI_ENERGY_H
+
+#include "mesh.h"
+#include "params.h"
+
+typedef struct {
+  double area, perim, cx, cy, energy;
+} epi_cell_eval;
+
+/* Geometry and energy of one cell from its unwrapped ring x,y (n vertices) and the
+ * neighbour slots nbr (EPI_FREE = free edge).  has_basal: include c s |dr|^2 with the
+ * basal centre (bx, by); the centroid is returned wrapped into the box. */
+void epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int n, double J,
+                       double K, const epi_params *p, const epi_box *box, int has_basal,
+                       double bx, double by, epi_cell_eval *out);
+
+/* Same, for cell c as it stands in the mesh. */
+void epi_mesh_cell_evaluate(const epi_mesh *m, const epi_params *p, size_t c, epi_cell_eval *out);
+
+/* E_T recomputed from scratch (long double accumulation), without touching the cache. */
+double epi_mesh_energy_total(const epi_mesh *m, const epi_params *p);
+/* Sum of the cached per-cell energies. */
+double epi_mesh_energy_cached(const epi_mesh *m);
+/* Rebuild the per-cell cache (area, perimeter, r_a, E_i) from scratch: after a parameter
+ * change or a basal-centre update. */
+void epi_mesh_cache_refresh(epi_mesh *m, const epi_params *p);
+
+#endif

@@ -1,0 +1,114 @@
+#include "geometry.h"
+
+#include <math.h>
+
+double epi_polygon_area(const double *x, const double *y, int n)
+{
+  double a = 0.0;
+  for (int i = 0, j = n - 1; i < n; j = i++) a += x[j] * y[i] - x[i] * y[j];
+  return 0.5 * a;
+}
+
+double epi_polygon_perimeter(const double *x, const double *y, int n)
+{
+  double p = 0.0;
+  for (int i = 0, j = n - 1; i < n; j = i++) p += hypot(x[i] - x[j], y[i] - y[j]);
+  return p;
+}
+
+double epi_polygon_centroid(const double *x, const double *y, int n, double *cx, double *cy)
+{
+  /* Shift to the first vertex so that large absolute coordinates do not cost precision. */
+  double a = 0.0, sx = 0.0, sy = 0.0;
+  const double x0 = x[0], y0 = y[0];
+  for (int i = 1; i + 1 < n; i++) {
+    double xi = x[i] - x0, yi = y[i] - y0, xj = x[i + 1] - x0, yj = y[i + 1] - y0;
+    double cr = xi * yj - xj * yi;
+    a += cr;
+    sx += (xi + xj) * cr;
+    sy += (yi + yj) * cr;
+  }
+  a *= 0.5;
+  if (a != 0.0) {
+    *cx = x0 + sx / (6.0 * a);
+    *cy = y0 + sy / (6.0 * a);
+  } else {
+    *cx = x0;
+    *cy = y0;
+  }
+  return a;
+}
+
+void epi_polygon_moments(const double *x, const double *y, int n, double *ixx, double *iyy,
+                         double *ixy)
+{
+  double cx, cy;
+  double a = epi_polygon_centroid(x, y, n, &cx, &cy);
+  double sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (int i = 0; i < n; i++) {
+    int j = (i + 1) % n;
+    double xi = x[i] - cx, yi = y[i] - cy, xj = x[j] - cx, yj = y[j] - cy;
+    double cr = xi * yj - xj * yi;
+    sxx += (xi * xi + xi * xj + xj * xj) * cr;
+    syy += (yi * yi + yi * yj + yj * yj) * cr;
+    sxy += (xi * yj + 2.0 * xi * yi + 2.0 * xj * yj + xj * yi) * cr;
+  }
+  if (a == 0.0) {
+    *ixx = *iyy = *ixy = 0.0;
+    return;
+  }
+  *ixx = sxx / (12.0 * a);
+  *iyy = syy / (12.0 * a);
+  *ixy = sxy / (24.0 * a);
+}
+
+double epi_polygon_long_axis(const double *x, const double *y, int n, double *aspect)
+{
+  double ixx, iyy, ixy;
+  epi_polygon_moments(x, y, n, &ixx, &iyy, &ixy);
+  double tr = 0.5 * (ixx + iyy), dif = 0.5 * (ixx - iyy);
+  double rad = sqrt(dif * dif + ixy * ixy);
+  double lmax = tr + rad, lmin = tr - rad;
+  if (aspect) *aspect = (lmin > 0.0) ? sqrt(lmax / lmin) : INFINITY;
+  return 0.5 * atan2(2.0 * ixy, ixx - iyy);
+}
+
+int epi_polygon_is_convex(const double *x, const double *y, int n)
+{
+  if (n < 3) return 0;
+  int up_crossings = 0;
+  for (int i = 0; i < n; i++) {
+    int j = (i + 1) % n, k = (i + 2) % n;
+    double ex = x[j] - x[i], ey = y[j] - y[i];
+    double fx = x[k] - x[j], fy = y[k] - y[j];
+    double cr = ex * fy - ey * fx;
+    if (cr < 0.0) return 0;
+    if (cr == 0.0 && ex * fx + ey * fy <= 0.0) return 0; /* spike or repeated vertex */
+    /* With every turn to the left and below pi, the edge direction crosses the +x axis
+     * upwards once per winding. */
+    if (ey < 0.0 && fy >= 0.0) up_crossings++;
+  }
+  return up_crossings == 1;
+}
+
+static inline double orient(double ax, double ay, double bx, double by, double cx, double cy)
+{
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+int epi_segments_cross(double ax, double ay, double bx, double by, double cx, double cy,
+                       double dx, double dy)
+{
+  double d1 = orient(cx, cy, dx, dy, ax, ay), d2 = orient(cx, cy, dx, dy, bx, by);
+  double d3 = orient(ax, ay, bx, by, cx, cy), d4 = orient(ax, ay, bx, by, dx, dy);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return 1;
+  return 0;
+}
+
+int epi_point_in_convex(const double *x, const double *y, int n, double px, double py)
+{
+  for (int i = 0, j = n - 1; i < n; j = i++)
+    if (orient(x[j], y[j], x[i], y[i], px, py) <= 0.0) return 0;
+  return 1;
+}

@@ -1,0 +1,72 @@
+/* mc.h - the Metropolis Monte Carlo of the apical layer (MODEL.md).
+ *
+ * One attempt: pick a vertex uniformly, then one of three moves with equal probability:
+ * displacement (uniform distance in [0, dr], uniform direction), junction formation (split
+ * a vertex of degree >= 4; new junction of length uniform in (0, dr]) and junction removal
+ * (collapse one of its edges to the midpoint).  Invalid meshes are refused; the rest are
+ * accepted with min(1, exp(-dE/chi)).  dE comes from the few cells the move touches.
+ * One cycle = as many attempts as there are vertices.
+ */
+#ifndef EPI_MC_H
+#define EPI_MC_H
+
+#include <gsl/gsl_rng.h>
+#include <stdint.h>
+
+#include "energy.h"
+#include "mesh.h"
+#include "params.h"
+
+typedef enum { EPI_MOVE_DISPLACE = 0, EPI_MOVE_SPLIT = 1, EPI_MOVE_COLLAPSE = 2, EPI_NMOVES = 3 } epi_move_kind;
+
+const char *epi_move_name(epi_move_kind k);
+
+typedef struct {
+  uint64_t attempted[EPI_NMOVES];
+  uint64_t invalid[EPI_NMOVES];  /* proposals refused as invalid meshes (or not applicable) */
+  uint64_t accepted[EPI_NMOVES];
+} epi_mc_stats;
+
+typedef struct {
+  double weight[EPI_NMOVES]; /* relative move probabilities; the model uses 1, 1, 1 */
+  int confined;              /* expanding island before release: vertices stay in the box */
+  double box_x0, box_y0, box_x1, box_y1;
+} epi_mc_opts;
+
+void epi_mc_opts_set_defaults(epi_mc_opts *o);
+
+/* Largest set of cells one proposal may touch. */
+#define EPI_PROP_MAXC (2 * EPI_MAX_VCELLS)
+
+/* A proposal, evaluated but not yet applied (see epi_mc_propose). */
+typedef struct {
+  epi_move_kind kind;
+  int32_t v, w;  /* displace: v; split: v becomes v1 and w = nv the new v2;
+                    collapse: v is kept (moved to the midpoint), w is removed */
+  double pv[2];  /* new position of v */
+  double pw[2];  /* split: position of the new vertex w */
+  int ncell;
+  int32_t cell[EPI_PROP_MAXC];
+  uint8_t n[EPI_PROP_MAXC];                   /* new ring lengths (topological moves) */
+  int32_t ring[EPI_PROP_MAXC][EPI_MAX_SIDES]; /* new rings (topological moves) */
+  int32_t nbr[EPI_PROP_MAXC][EPI_MAX_SIDES];
+  epi_cell_eval eval[EPI_PROP_MAXC];          /* new geometry and energy of each cell */
+  double dE;
+} epi_proposal;
+
+/* Draw a proposal of the given kind at vertex v and evaluate it.  Returns 0 when it is a
+ * valid mesh (prop->dE set), or EPI_EMESH / EPI_ECAP / EPI_EINVAL when it is refused
+ * (not applicable at v, invalid mesh, capacity). */
+int epi_mc_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                   epi_move_kind kind, int32_t v, gsl_rng *rng, epi_proposal *prop);
+/* Apply an evaluated, valid proposal (updates rings, vertex sets and the cache). */
+void epi_mc_apply(epi_mesh *m, const epi_proposal *prop);
+
+/* One attempt at a uniformly chosen vertex; returns 1 if a move was accepted. */
+int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                   epi_mc_stats *st);
+/* One MC cycle: nv attempts (nv read at the start of the cycle). */
+void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                  epi_mc_stats *st);
+
+#endif

@@ -1,0 +1,105 @@
+/* mesh.h - the structure of the apical layer: vertices and cells as ordered vertex rings.
+ *
+ * Vertices (dense, 0..nv-1) carry a position and the set of cells around them; a vertex may
+ * have any degree >= 2.  Cells (0..nc-1, never created or destroyed) are counter-clockwise
+ * rings of vertex ids; for every ring slot k the mesh also stores the cell across the edge
+ * (ring[k], ring[k+1]), or EPI_FREE when that edge is a free edge (island/stripe outline).
+ * The outline is not a cell: it is "the outside face", seen only through EPI_FREE slots.
+ *
+ * Positions are wrapped into the box in periodic directions; every geometric quantity is
+ * computed from minimum-image edge vectors (epi_mesh_cell_unwrap).
+ *
+ * Layout is struct-of-arrays with fixed-capacity rings so that one cell's ring and its
+ * neighbour slots are one cache line each (EPI_MAX_SIDES int32).
+ */
+#ifndef EPI_MESH_H
+#define EPI_MESH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "box.h"
+
+#define EPI_MAX_SIDES 16  /* ring capacity of a cell; moves that exceed it are refused */
+#define EPI_MAX_VCELLS 8  /* cells around one vertex; moves that exceed it are refused */
+#define EPI_FREE (-1)     /* "no cell across this edge" */
+
+typedef struct {
+  epi_box box;
+
+  /* vertices */
+  size_t nv, nv_cap;
+  double *vxy;       /* [2v], [2v+1]: position */
+  uint8_t *vncell;   /* number of cells around v */
+  int32_t *vcell;    /* [v*EPI_MAX_VCELLS + k]: those cells (unordered) */
+
+  /* cells */
+  size_t nc;
+  uint8_t *cn;       /* ring length */
+  int32_t *cring;    /* [c*EPI_MAX_SIDES + k]: vertex ids, CCW */
+  int32_t *cnbr;     /* [c*EPI_MAX_SIDES + k]: cell across edge k -> k+1, or EPI_FREE */
+  double *J, *K;     /* per-cell adhesion and contractility */
+
+  /* per-cell cache kept exact by every accepted move (epi_mesh_cache_refresh rebuilds it) */
+  double *area, *perim;
+  double *ax, *ay;   /* apical centre r_a: area-weighted centroid, wrapped */
+  double *energy;    /* E_i of Eq. 7 */
+
+  /* basal centre r_b, NULL unless the scene has a substrate layer (energy term c s |dr|^2) */
+  double *bx, *by;
+} epi_mesh;
+
+/* Allocate a mesh for nc cells and up to nv_cap vertices; rings empty, nv = 0. */
+epi_mesh *epi_mesh_alloc(size_t nc, size_t nv_cap, epi_box box);
+void epi_mesh_free(epi_mesh *m);
+/* Deep copy. */
+epi_mesh *epi_mesh_clone(const epi_mesh *m);
+/* Allocate r_b (set to r_a) so that the spring term enters the energy. */
+int epi_mesh_basal_alloc(epi_mesh *m);
+
+/* Construction: add a vertex (returns its id or -1 when full); append a ring to a cell.
+ * epi_mesh_link() then derives the per-vertex cell sets and the neighbour slots from the
+ * rings; it returns 0 or an error code when the rings are not a valid polygon mesh. */
+int32_t epi_mesh_vertex_add(epi_mesh *m, double x, double y);
+int epi_mesh_cell_set_ring(epi_mesh *m, size_t c, const int32_t *verts, int n);
+int epi_mesh_link(epi_mesh *m);
+
+/* Remove vertex v (which no ring may still reference) by moving the last vertex into its
+ * slot; returns the old id of the moved vertex (or v if it was last). */
+int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v);
+
+/* Slot of vertex v in cell c's ring, or -1. */
+int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v);
+
+/* Unwrapped coordinates of cell c's ring (relative to its first vertex, minimum-image edge
+ * by edge) into x[], y[]; returns the ring length. */
+int epi_mesh_cell_unwrap(const epi_mesh *m, size_t c, double *x, double *y);
+
+/* 1 if v lies on the outline (some edge at v is free). */
+int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v);
+/* The distinct neighbour vertices of v into nb[] (capacity EPI_MAX_VCELLS+1); returns the
+ * degree. */
+int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *nb);
+
+/* Cyclic (CCW) order of the faces around v: faces[k] is a cell or EPI_FREE (the outside),
+ * lying between the edges to nbr[k] and nbr[k+1].  Returns the degree d (= number of faces). */
+int epi_mesh_vertex_fan(const epi_mesh *m, int32_t v, int32_t *faces, int32_t *nbrs);
+
+/* Check every structural invariant (rings, slots, vertex sets, convexity, >= 3 sides, box
+ * area in periodic boxes, cache consistency).  Returns 0, or writes a message and returns
+ * an error code. */
+int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen);
+
+/* Sum of cell areas. */
+double epi_mesh_total_area(const epi_mesh *m);
+
+/* Error codes. */
+enum {
+  EPI_OK = 0,
+  EPI_ENOMEM = 1,
+  EPI_EINVAL = 2,
+  EPI_EMESH = 3, /* not a valid polygon mesh */
+  EPI_ECAP = 4   /* a capacity (EPI_MAX_SIDES, EPI_MAX_VCELLS, nv_cap) would be exceeded */
+};
+
+#endif

@@ -1,0 +1,19 @@
+#include "params.h"
+
+void epi_params_set_defaults(epi_params *p)
+{
+  p->J = 0.375;
+  p->K = 0.45;
+  p->lambda = 0.5;
+  p->a0 = 1.0;
+  p->chi = 0.005; /* calibrated, docs/calibration.md */
+  p->dr = 0.1;
+  p->c = 400.0;
+  p->s = 0.001;
+  p->gamma = 0.1; /* calibrated, docs/calibration.md */
+  p->rho = 0.05;  /* calibrated, docs/calibration.md */
+  p->h0 = 0.01;
+  p->A1 = 0.8;
+  p->dt = 1.0;
+  p->m = 50;
+}
