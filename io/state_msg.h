@@ -1,0 +1,24 @@
+/* state_msg.h - tissue state <-> epi_state_t message. */
+#ifndef EPI_STATE_MSG_H
+#define EPI_STATE_MSG_H
+
+#include "epi_state_t.h"
+#include "mesh.h"
+#include "params.h"
+#include "substrate.h"
+
+/* Fill msg from the mesh (and the substrate layer if sub != NULL; contours if
+ * with_contours).  Arrays are malloc'ed: release with epi_state_msg_release().
+ * run_id is borrowed (not copied). */
+int epi_state_msg_fill(epi_state_t *msg, const epi_mesh *m, const epi_substrate *sub,
+                       int with_contours, const char *run_id, int64_t seq, int64_t cycle,
+                       int32_t param_revision, double energy);
+void epi_state_msg_release(epi_state_t *msg);
+
+/* Rebuild a mesh from a state message (cells, rings, per-cell J, K, basal centres when
+ * present), linked and with its cache computed with p.  Returns NULL and a message when
+ * the state is not a valid mesh. */
+epi_mesh *epi_state_msg_to_mesh(const epi_state_t *msg, const epi_params *p, char *err,
+                                size_t errlen);
+
+#endif
