@@ -1,0 +1,205 @@
+#include "cil.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mesh.h" /* error codes */
+
+epi_cil *epi_cil_alloc(size_t nc, int m)
+{
+  if (m < 3) return NULL;
+  epi_cil *w = calloc(1, sizeof *w);
+  if (!w) return NULL;
+  w->m = m;
+  w->dphi = 2.0 * M_PI / m;
+  w->sin_dphi = sin(w->dphi);
+  w->cosj = malloc((size_t)(m + 1) * sizeof *w->cosj);
+  w->sinj = malloc((size_t)(m + 1) * sizeof *w->sinj);
+  w->nc_cap = nc ? nc : 1;
+  w->pmax = malloc(w->nc_cap * sizeof *w->pmax);
+  w->grid = epi_cell_grid_alloc(w->nc_cap);
+  if (!w->cosj || !w->sinj || !w->pmax || !w->grid) {
+    epi_cil_free(w);
+    return NULL;
+  }
+  for (int j = 0; j < m; j++) {
+    w->cosj[j] = cos(j * w->dphi);
+    w->sinj[j] = sin(j * w->dphi);
+  }
+  w->cosj[m] = w->cosj[0];
+  w->sinj[m] = w->sinj[0];
+  return w;
+}
+
+void epi_cil_free(epi_cil *w)
+{
+  if (!w) return;
+  free(w->cosj);
+  free(w->sinj);
+  free(w->pmax);
+  epi_cell_grid_free(w->grid);
+  free(w);
+}
+
+/* atan2 in [0, 2 pi) to ~1e-5 rad: only a first guess of the sector, corrected exactly by
+ * cross products in epi_cil_sector, so its error only has to be well below 2 pi / m. */
+static inline double fast_angle(double x, double y)
+{
+  double ax = fabs(x), ay = fabs(y);
+  double mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  if (mx == 0) return 0;
+  double a = mn / mx, s = a * a;
+  double r = ((-0.0464964749 * s + 0.15931422) * s - 0.327622764) * s * a + a;
+  if (ay > ax) r = M_PI_2 - r;
+  if (x < 0) r = M_PI - r;
+  if (y < 0) r = 2.0 * M_PI - r;
+  return r;
+}
+
+int epi_cil_sector(const epi_cil *w, double dx, double dy)
+{
+  const int m = w->m;
+  int k = (int)(fast_angle(dx, dy) * (m / (2.0 * M_PI)));
+  if (k >= m) k = m - 1;
+  if (k < 0) k = 0;
+  /* exact fix-up: at most a step or two, bounded for safety */
+  for (int it = 0; it < m; it++) {
+    if (w->cosj[k] * dy - w->sinj[k] * dx < 0) {
+      k = k == 0 ? m - 1 : k - 1;
+    } else if (w->cosj[k + 1] * dy - w->sinj[k + 1] * dx >= 0) {
+      k = k == m - 1 ? 0 : k + 1;
+    } else {
+      break;
+    }
+  }
+  return k;
+}
+
+/* Side of the outer edge tip_k -> tip_k+1 of sector k: > 0 strictly inside.  Written as
+ * cross(e, d) - cross(e, w_k) with cross(e, w_k) = -P_k P_k+1 sin(dphi). */
+static inline double edge_side(const epi_cil *w, const double *P, int k, double dx, double dy)
+{
+  int k1 = k + 1 == w->m ? 0 : k + 1;
+  double pk = P[k], pk1 = P[k1];
+  double ex = pk1 * w->cosj[k + 1] - pk * w->cosj[k];
+  double ey = pk1 * w->sinj[k + 1] - pk * w->sinj[k];
+  return ex * dy - ey * dx + pk * pk1 * w->sin_dphi;
+}
+
+int epi_cil_contains(const epi_cil *w, const double *P, double dx, double dy)
+{
+  return edge_side(w, P, epi_cil_sector(w, dx, dy), dx, dy) > 0;
+}
+
+double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy, int j,
+                       double len)
+{
+  const int m = w->m;
+  /* Path q(s) = d + s v, s in [0, 1], from the tip d (relative to B) back to A's centre. */
+  const double vx = -len * w->cosj[j], vy = -len * w->sinj[j];
+  const double dx = Dx - vx, dy = Dy - vy;
+  const double sdp = w->sin_dphi;
+  int k = epi_cil_sector(w, dx, dy);
+  double s = 0; /* current position on the path */
+  for (int it = 0; it < 2 * m + 2; it++) {
+    int k1 = k + 1 == m ? 0 : k + 1;
+    double pk = PB[k], pk1 = PB[k1];
+    double ck = w->cosj[k], sk = w->sinj[k], ck1 = w->cosj[k + 1], sk1 = w->sinj[k + 1];
+    double ex = pk1 * ck1 - pk * ck, ey = pk1 * sk1 - pk * sk;
+    /* outer edge: f(s) = f0 + s f1, inside while f > 0 */
+    double f0 = ex * dy - ey * dx + pk * pk1 * sdp, f1 = ex * vy - ey * vx;
+    double s_edge = f1 < 0 ? -f0 / f1 : INFINITY;
+    /* lower side (ray k): g = cross(u_k, q) >= 0 inside; upper side (ray k+1): h < 0 */
+    double g0 = ck * dy - sk * dx, g1 = ck * vy - sk * vx;
+    double h0 = ck1 * dy - sk1 * dx, h1 = ck1 * vy - sk1 * vx;
+    double s_lo = g1 < 0 ? -g0 / g1 : INFINITY;
+    double s_hi = h1 > 0 ? -h0 / h1 : INFINITY;
+    if (s_edge <= s_lo && s_edge <= s_hi) {
+      if (s_edge < s) s_edge = s; /* round-off: the point was already on the edge */
+      if (s_edge >= 1) return 0;
+      double L = len * (1 - s_edge);
+      return L < 0 ? 0 : (L > len ? len : L);
+    }
+    double s_side = s_lo < s_hi ? s_lo : s_hi;
+    if (s_side >= 1) return 0; /* A's centre is inside B's contour */
+    if (s_side > s) s = s_side;
+    double qx = dx + s * vx, qy = dy + s * vy;
+    if (qx * qx + qy * qy <= 1e-24 * (dx * dx + dy * dy + len * len)) {
+      /* the path runs through B's centre: continue in the sector the path heads into */
+      k = epi_cil_sector(w, vx, vy);
+    } else if (s_lo < s_hi) {
+      k = k == 0 ? m - 1 : k - 1;
+    } else {
+      k = k1;
+    }
+  }
+  return len * (1 - s); /* not reached for valid contours */
+}
+
+int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                  const double *cy, const double *P_in, double *P_out)
+{
+  const int m = w->m;
+  const size_t nr = nc * (size_t)m;
+  w->n_pairs = w->n_inside = w->n_retracted = 0;
+  if (P_in < P_out + nr && P_out < P_in + nr && nr > 0) return EPI_EINVAL;
+  if (nc > w->nc_cap) {
+    double *pm = realloc(w->pmax, nc * sizeof *pm);
+    if (!pm) return EPI_ENOMEM;
+    w->pmax = pm;
+    w->nc_cap = nc;
+  }
+  double pall = 0;
+  for (size_t c = 0; c < nc; c++) {
+    const double *P = P_in + c * m;
+    double pm = 0;
+    for (int j = 0; j < m; j++) pm = P[j] > pm ? P[j] : pm;
+    if (!isfinite(pm)) return EPI_EINVAL;
+    w->pmax[c] = pm;
+    pall = pm > pall ? pm : pall;
+  }
+  memcpy(P_out, P_in, nr * sizeof *P_out);
+  if (pall == 0 || nc < 2) return EPI_OK;
+  int rc = epi_cell_grid_build(w->grid, box, nc, cx, cy, 2.0 * pall);
+  if (rc) return rc;
+  const epi_cell_grid *g = w->grid;
+  const double *cs = w->cosj, *sn = w->sinj;
+  for (size_t a = 0; a < nc; a++) {
+    const double pa = w->pmax[a];
+    if (pa == 0) continue;
+    const double *PA = P_in + a * m;
+    double *out = P_out + a * m;
+    int32_t bins[9];
+    int nb = epi_cell_grid_block(g, a, bins);
+    for (int q = 0; q < nb; q++) {
+      for (int32_t t = g->start[bins[q]]; t < g->start[bins[q] + 1]; t++) {
+        size_t b = (size_t)g->item[t];
+        const double pb = w->pmax[b];
+        if (b == a || pb == 0) continue;
+        double Dx = cx[a] - cx[b], Dy = cy[a] - cy[b];
+        epi_box_minimg(box, &Dx, &Dy);
+        double reach = pa + pb;
+        if (Dx * Dx + Dy * Dy >= reach * reach) continue;
+        w->n_pairs++;
+        const double *PB = P_in + b * m;
+        const double pb2 = pb * pb;
+        for (int j = 0; j < m; j++) {
+          double L = PA[j];
+          if (L == 0) continue;
+          double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
+          if (dx * dx + dy * dy >= pb2) continue; /* beyond B's farthest tip */
+          int k = epi_cil_sector(w, dx, dy);
+          if (edge_side(w, PB, k, dx, dy) <= 0) continue;
+          w->n_inside++;
+          double Ln = epi_cil_retract(w, PB, Dx, Dy, j, L);
+          if (Ln < out[j]) {
+            if (out[j] == L) w->n_retracted++;
+            out[j] = Ln;
+          }
+        }
+      }
+    }
+  }
+  return EPI_OK;
+}

@@ -1,0 +1,64 @@
+/* cil.h - contact inhibition of locomotion on protrusion contours (MODEL.md, step 2).
+ *
+ * A contour is m ray lengths P_k >= 0 at the angles phi_k = 2 pi k / m around a centre; its
+ * polygon joins the ray tips in order, so it is star-shaped about the centre and the sector
+ * [phi_k, phi_{k+1}) of the plane meets it in the triangle (centre, tip_k, tip_k+1).  That
+ * makes "is this point inside B's contour" O(1): the point's angle about B's centre picks
+ * the sector, one cross product decides the side of the segment tip_k -> tip_k+1.
+ *
+ * Rule: a ray tip of cell A that lies strictly inside the contour of another cell B is moved
+ * back along A's ray, towards A's centre, to the first point where it meets B's contour
+ * (found by walking B's sectors from the tip's sector; usually one or two steps).  When a tip
+ * is inside several contours it takes the shortest of those lengths.  Every decision reads
+ * the contours as they were before any retraction (P_in) and writes only P_out, so the result
+ * does not depend on the order of the cells.  Vectors between centres are minimum images
+ * (one image per pair: the box is assumed wider than two contour reaches).
+ * Neighbours come from a uniform grid (cell_grid.h) with bins >= 2 max P: O(N m) per call.
+ */
+#ifndef EPI_CIL_H
+#define EPI_CIL_H
+
+#include <stddef.h>
+
+#include "box.h"
+#include "cell_grid.h"
+
+typedef struct {
+  int m;
+  double dphi;       /* 2 pi / m */
+  double sin_dphi;   /* sin(2 pi / m) */
+  double *cosj;      /* [m + 1]: cos phi_j, entry m repeats entry 0 */
+  double *sinj;      /* [m + 1] */
+  epi_cell_grid *grid;
+  double *pmax;      /* [nc_cap]: largest ray of each cell in the last call */
+  size_t nc_cap;
+  /* statistics of the last epi_cil_apply */
+  size_t n_pairs;     /* pairs of cells close enough for their contours to overlap */
+  size_t n_inside;    /* ray tips found inside another cell's contour */
+  size_t n_retracted; /* rays shortened */
+} epi_cil;
+
+/* Workspace for up to nc cells (grows on demand) with m >= 3 rays per contour. */
+epi_cil *epi_cil_alloc(size_t nc, int m);
+void epi_cil_free(epi_cil *w);
+
+/* Sector k in [0, m) of the direction (dx, dy): cross(u_k, d) >= 0 and cross(u_k+1, d) < 0
+ * (decided with the same cross products everywhere, so sectors tile the plane exactly). */
+int epi_cil_sector(const epi_cil *w, double dx, double dy);
+
+/* 1 if the point d (relative to the contour's centre) is strictly inside the contour P[m]. */
+int epi_cil_contains(const epi_cil *w, const double *P, double dx, double dy);
+
+/* Cell A's ray j of length len, with A's centre at D relative to B's centre, has its tip
+ * inside B's contour PB.  Returns the length at which the ray, walked back from its tip
+ * towards A's centre, first meets B's contour (0 if A's centre itself is inside). */
+double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy, int j,
+                       double len);
+
+/* Apply contact inhibition to nc contours with centres (cx, cy) in box: reads P_in, writes
+ * P_out (both [c*m + j]; they must not overlap).  Returns EPI_OK, EPI_EINVAL (aliasing,
+ * non-finite input) or EPI_ENOMEM. */
+int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                  const double *cy, const double *P_in, double *P_out);
+
+#endif
