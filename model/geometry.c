@@ -81,9 +81,12 @@ int epi_polygon_is_convex(const double *x, const double *y, int n)
     int j = (i + 1) % n, k = (i + 2) % n;
     double ex = x[j] - x[i], ey = y[j] - y[i];
     double fx = x[k] - x[j], fy = y[k] - y[j];
-    double cr = ex * fy - ey * fx;
-    if (cr < 0.0) return 0;
-    if (cr == 0.0 && ex * fx + ey * fy <= 0.0) return 0; /* spike or repeated vertex */
+    double cr = ex * fy - ey * fx, dot = ex * fx + ey * fy;
+    /* A straight vertex (angle pi) is allowed; it must not turn into a reflex one by the
+     * rounding of a different unwrapping, hence the relative tolerance. */
+    double tol = 1e-12 * (ex * ex + ey * ey + fx * fx + fy * fy);
+    if (cr < -tol) return 0;
+    if (cr <= tol && dot <= 0.0) return 0; /* spike or repeated vertex */
     /* With every turn to the left and below pi, the edge direction crosses the +x axis
      * upwards once per winding. */
     if (ey < 0.0 && fy >= 0.0) up_crossings++;

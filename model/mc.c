@@ -1,0 +1,131 @@
+/* mc.c - the Metropolis driver: choose a vertex and a move, evaluate, accept, apply. */
+#include "mc.h"
+
+#include <math.h>
+
+#include "mc_internal.h"
+
+static const char *const move_names[EPI_NMOVES] = {"displace", "split", "collapse"};
+
+const char *epi_move_name(epi_move_kind k) { return (k >= 0 && k < EPI_NMOVES) ? move_names[k] : "?"; }
+
+void epi_mc_opts_set_defaults(epi_mc_opts *o)
+{
+  for (int k = 0; k < EPI_NMOVES; k++) o->weight[k] = 1.0;
+  o->confined = 0;
+  o->box_x0 = o->box_y0 = o->box_x1 = o->box_y1 = 0.0;
+}
+
+int epi_mc_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                   epi_move_kind kind, int32_t v, gsl_rng *rng, epi_proposal *prop)
+{
+  switch (kind) {
+  case EPI_MOVE_DISPLACE: return epi_propose_displace(m, p, o, v, rng, prop);
+  case EPI_MOVE_SPLIT: return epi_propose_split(m, p, o, v, rng, prop);
+  case EPI_MOVE_COLLAPSE: return epi_propose_collapse(m, p, o, v, rng, prop);
+  default: return EPI_EINVAL;
+  }
+}
+
+static void store_eval(epi_mesh *m, const epi_proposal *prop)
+{
+  for (int k = 0; k < prop->ncell; k++) {
+    const int32_t c = prop->cell[k];
+    const epi_cell_eval *e = &prop->eval[k];
+    m->area[c] = e->area;
+    m->perim[c] = e->perim;
+    m->ax[c] = e->cx;
+    m->ay[c] = e->cy;
+    m->energy[c] = e->energy;
+  }
+}
+
+static void store_rings(epi_mesh *m, const epi_proposal *prop)
+{
+  for (int k = 0; k < prop->ncell; k++) {
+    const int32_t c = prop->cell[k];
+    m->cn[c] = prop->n[k];
+    for (int s = 0; s < prop->n[k]; s++) {
+      m->cring[c * EPI_MAX_SIDES + s] = prop->ring[k][s];
+      m->cnbr[c * EPI_MAX_SIDES + s] = prop->nbr[k][s];
+    }
+  }
+}
+
+/* Rebuild the cell sets of the listed vertices from the proposal's rings. */
+static void rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const int32_t *verts, int nverts)
+{
+  for (int t = 0; t < nverts; t++) m->vncell[verts[t]] = 0;
+  for (int k = 0; k < prop->ncell; k++)
+    for (int s = 0; s < prop->n[k]; s++)
+      for (int t = 0; t < nverts; t++)
+        if (prop->ring[k][s] == verts[t])
+          m->vcell[verts[t] * EPI_MAX_VCELLS + m->vncell[verts[t]]++] = prop->cell[k];
+}
+
+static void set_position(epi_mesh *m, int32_t v, double x, double y)
+{
+  epi_box_wrap(&m->box, &x, &y);
+  m->vxy[2 * v] = x;
+  m->vxy[2 * v + 1] = y;
+}
+
+void epi_mc_apply(epi_mesh *m, const epi_proposal *prop)
+{
+  switch (prop->kind) {
+  case EPI_MOVE_DISPLACE:
+    set_position(m, prop->v, prop->pv[0], prop->pv[1]);
+    break;
+  case EPI_MOVE_SPLIT: {
+    int32_t w = epi_mesh_vertex_add(m, prop->pw[0], prop->pw[1]);
+    (void)w; /* == prop->w: the proposal was made against this nv */
+    set_position(m, prop->v, prop->pv[0], prop->pv[1]);
+    store_rings(m, prop);
+    const int32_t verts[2] = {prop->v, prop->w};
+    rebuild_vertex_cells(m, prop, verts, 2);
+    break;
+  }
+  case EPI_MOVE_COLLAPSE: {
+    set_position(m, prop->v, prop->pv[0], prop->pv[1]);
+    store_rings(m, prop);
+    rebuild_vertex_cells(m, prop, &prop->v, 1);
+    m->vncell[prop->w] = 0;
+    epi_mesh_vertex_remove(m, prop->w);
+    break;
+  }
+  default:
+    return;
+  }
+  store_eval(m, prop);
+}
+
+int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                   epi_mc_stats *st)
+{
+  if (m->nv == 0) return 0;
+  const int32_t v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+  const double wsum = o->weight[0] + o->weight[1] + o->weight[2];
+  const double u = gsl_rng_uniform(rng) * wsum;
+  epi_move_kind kind = (u < o->weight[0]) ? EPI_MOVE_DISPLACE
+                       : (u < o->weight[0] + o->weight[1]) ? EPI_MOVE_SPLIT
+                                                           : EPI_MOVE_COLLAPSE;
+  st->attempted[kind]++;
+  epi_proposal prop;
+  if (epi_mc_propose(m, p, o, kind, v, rng, &prop) != EPI_OK) {
+    st->invalid[kind]++;
+    return 0;
+  }
+  if (prop.dE > 0.0) {
+    if (!(p->chi > 0.0) || gsl_rng_uniform(rng) >= exp(-prop.dE / p->chi)) return 0;
+  }
+  epi_mc_apply(m, &prop);
+  st->accepted[kind]++;
+  return 1;
+}
+
+void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                  epi_mc_stats *st)
+{
+  const size_t n = m->nv;
+  for (size_t k = 0; k < n; k++) epi_mc_attempt(m, p, o, rng, st);
+}

@@ -1,0 +1,95 @@
+/* mc_collapse.c - move (iii), junction removal: one of v's edges (uniformly chosen) is
+ * collapsed to its midpoint; v takes the merged vertex, the other end is removed.  Refused
+ * when it would pinch the tissue (an inner junction joining two outline vertices), merge
+ * two edges (the ends share a neighbour) or leave a cell with < 3 sides. */
+#include "mc_internal.h"
+
+static int contains(const int32_t *a, int n, int32_t x)
+{
+  for (int k = 0; k < n; k++)
+    if (a[k] == x) return 1;
+  return 0;
+}
+
+int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                         int32_t v, gsl_rng *rng, epi_proposal *prop)
+{
+  int32_t nbv[EPI_MAX_VCELLS + 1], nbw[EPI_MAX_VCELLS + 1];
+  const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
+  if (dv < 1) return EPI_EINVAL;
+  const int32_t w = nbv[gsl_rng_uniform_int(rng, (unsigned long)dv)];
+  const int dw = epi_mesh_vertex_neighbours(m, w, nbw);
+  for (int k = 0; k < dv; k++)
+    if (nbv[k] != w && contains(nbw, dw, nbv[k])) return EPI_EMESH;
+
+  /* The cells around the merged vertex: the union of both sets. */
+  int32_t cells[2 * EPI_MAX_VCELLS];
+  int ncell = 0;
+  for (int q = 0; q < m->vncell[v]; q++) cells[ncell++] = m->vcell[v * EPI_MAX_VCELLS + q];
+  for (int q = 0; q < m->vncell[w]; q++) {
+    int32_t c = m->vcell[w * EPI_MAX_VCELLS + q];
+    if (!contains(cells, ncell, c)) cells[ncell++] = c;
+  }
+  if (ncell > EPI_MAX_VCELLS) return EPI_ECAP;
+
+  const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
+  double dx = m->vxy[2 * w] - ox, dy = m->vxy[2 * w + 1] - oy;
+  epi_box_minimg(&m->box, &dx, &dy);
+  prop->kind = EPI_MOVE_COLLAPSE;
+  prop->v = v;
+  prop->w = w;
+  prop->pv[0] = ox + 0.5 * dx;
+  prop->pv[1] = oy + 0.5 * dy;
+  if (!epi_confined_ok(o, prop->pv[0], prop->pv[1])) return EPI_EMESH;
+  const epi_pos_override ov = {{v, -1}, {prop->pv[0], 0.0}, {prop->pv[1], 0.0}};
+
+  int edge_free = 0, outline = 0;
+  for (int k = 0; k < ncell; k++) {
+    const int32_t c = cells[k];
+    const int n = m->cn[c];
+    const int32_t *r = m->cring + c * EPI_MAX_SIDES, *nb = m->cnbr + c * EPI_MAX_SIDES;
+    const int sv = epi_mesh_cell_slot(m, (size_t)c, v), sw = epi_mesh_cell_slot(m, (size_t)c, w);
+    int32_t *nr = prop->ring[k], *nn = prop->nbr[k];
+    int first = -1, second = -1; /* the collapsing edge first -> second in this ring */
+    if (sv >= 0 && sw >= 0) {
+      if ((sv + 1) % n == sw) {
+        first = sv;
+        second = sw;
+      } else if ((sw + 1) % n == sv) {
+        first = sw;
+        second = sv;
+      } else {
+        return EPI_EMESH; /* both in the ring but not adjacent: it would pinch this cell */
+      }
+      if (nb[first] == EPI_FREE) edge_free = 1;
+      if (n - 1 < 3) return EPI_EMESH;
+    }
+    int len = 0;
+    for (int t = 0; t < n; t++) {
+      if (t == first) continue;
+      nr[len] = (r[t] == w) ? v : r[t];
+      nn[len++] = nb[t];
+    }
+    (void)second;
+    prop->cell[k] = c;
+    prop->n[k] = (uint8_t)len;
+    for (int t = 0; t < len; t++)
+      if (nr[t] == v && (nn[t] == EPI_FREE || nn[(t + len - 1) % len] == EPI_FREE)) outline = 1;
+  }
+  if (!edge_free && epi_mesh_vertex_on_outline(m, v) && epi_mesh_vertex_on_outline(m, w))
+    return EPI_EMESH; /* an inner junction across the tissue: merging would pinch it */
+  prop->ncell = ncell;
+
+  double asum[2] = {0.0, 0.0}, dE = 0.0;
+  for (int k = 0; k < ncell; k++) {
+    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, cells[k], prop->ring[k], prop->nbr[k],
+                                prop->n[k], &prop->eval[k], asum);
+    if (rc) return rc;
+    dE += prop->eval[k].energy - m->energy[cells[k]];
+  }
+  if (!epi_angles_ok(asum[0], outline)) return EPI_EMESH;
+  if (outline && !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, prop->nbr, ox, oy))
+    return EPI_EMESH;
+  prop->dE = dE;
+  return EPI_OK;
+}

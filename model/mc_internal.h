@@ -1,0 +1,68 @@
+/* mc_internal.h - pieces shared by the three moves (not part of the public API). */
+#ifndef EPI_MC_INTERNAL_H
+#define EPI_MC_INTERNAL_H
+
+#include "mc.h"
+
+/* Position of vertex id, with up to two overridden vertices (moved or new). */
+typedef struct {
+  int32_t id[2];
+  double x[2], y[2];
+} epi_pos_override;
+
+static inline void epi_pos_lookup(const epi_mesh *m, const epi_pos_override *ov, int32_t id,
+                                  double *x, double *y)
+{
+  if (id == ov->id[0]) {
+    *x = ov->x[0];
+    *y = ov->y[0];
+  } else if (id == ov->id[1]) {
+    *x = ov->x[1];
+    *y = ov->y[1];
+  } else {
+    *x = m->vxy[2 * id];
+    *y = m->vxy[2 * id + 1];
+  }
+}
+
+/* Unwrapped coordinates of a ring around the reference point (rx, ry). */
+void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const int32_t *ring, int n,
+                     double rx, double ry, double *x, double *y);
+
+/* Evaluate cell k of the proposal from a ring (ids) and neighbour slots: convexity check
+ * then energy.  Returns 0 or EPI_EMESH. Also accumulates, for the vertices in ov, the
+ * interior angle they make in this cell (angle_sum[0/1]). */
+int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_override *ov,
+                       double rx, double ry, int32_t c, const int32_t *ring,
+                       const int32_t *nbr, int n, epi_cell_eval *out, double *angle_sum);
+
+/* The angles around a modified vertex must close once: sum < 3 pi for an interior vertex
+ * (the sum is a multiple of 2 pi), sum < 2 pi for an outline vertex (the outside sector
+ * is then positive). */
+static inline int epi_angles_ok(double sum, int on_outline)
+{
+  const double pi = 3.14159265358979323846;
+  return on_outline ? (sum < 2.0 * pi - 1e-12) : (sum < 3.0 * pi);
+}
+
+/* Outline check: the free edges at the vertices in ov (new positions) must not cross any
+ * edge of the cells near the proposal that the proposal does not touch, and those vertices
+ * must not lie inside such a cell.  cells[0..ncell-1] are the touched cells. */
+int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int32_t *cells,
+                        int ncell, const uint8_t *n, int32_t (*ring)[EPI_MAX_SIDES],
+                        int32_t (*nbr)[EPI_MAX_SIDES], double rx, double ry);
+
+/* Confinement of the expanding island before release. */
+static inline int epi_confined_ok(const epi_mc_opts *o, double x, double y)
+{
+  return !o->confined || (x >= o->box_x0 && x <= o->box_x1 && y >= o->box_y0 && y <= o->box_y1);
+}
+
+int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                         int32_t v, gsl_rng *rng, epi_proposal *prop);
+int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+                      gsl_rng *rng, epi_proposal *prop);
+int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                         int32_t v, gsl_rng *rng, epi_proposal *prop);
+
+#endif

@@ -1,0 +1,110 @@
+/* mc_valid.c - evaluating the cells a proposal touches, and the mesh-validity rules of
+ * MODEL.md: convex cells (interior angles in (0, pi]), >= 3 sides, angles closing once
+ * around every modified vertex, free edges crossing nothing. */
+#include <math.h>
+
+#include "geometry.h"
+#include "mc_internal.h"
+
+void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const int32_t *ring, int n,
+                     double rx, double ry, double *x, double *y)
+{
+  for (int k = 0; k < n; k++) {
+    double px, py;
+    epi_pos_lookup(m, ov, ring[k], &px, &py);
+    double dx = px - rx, dy = py - ry;
+    epi_box_minimg(&m->box, &dx, &dy);
+    x[k] = rx + dx;
+    y[k] = ry + dy;
+  }
+}
+
+int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_override *ov,
+                       double rx, double ry, int32_t c, const int32_t *ring,
+                       const int32_t *nbr, int n, epi_cell_eval *out, double *angle_sum)
+{
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  if (n < 3) return EPI_EMESH;
+  epi_ring_unwrap(m, ov, ring, n, rx, ry, x, y);
+  if (!epi_polygon_is_convex(x, y, n)) return EPI_EMESH;
+  if (angle_sum) {
+    for (int k = 0; k < n; k++) {
+      int t = (ring[k] == ov->id[0]) ? 0 : (ring[k] == ov->id[1]) ? 1 : -1;
+      if (t < 0) continue;
+      int kn = (k + 1) % n, kp = (k + n - 1) % n;
+      double ax = x[kn] - x[k], ay = y[kn] - y[k], bx = x[kp] - x[k], by = y[kp] - y[k];
+      angle_sum[t] += atan2(ax * by - ay * bx, ax * bx + ay * by);
+    }
+  }
+  const int has_basal = m->bx != NULL;
+  epi_cell_evaluate(x, y, nbr, n, m->J[c], m->K[c], p, &m->box, has_basal,
+                    has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out);
+  return EPI_OK;
+}
+
+#define NEAR_CAP 96
+
+int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int32_t *cells,
+                        int ncell, const uint8_t *n, int32_t (*ring)[EPI_MAX_SIDES],
+                        int32_t (*nbr)[EPI_MAX_SIDES], double rx, double ry)
+{
+  /* Free edges that moved: those with an overridden endpoint. */
+  double sx0[2 * EPI_PROP_MAXC], sy0[2 * EPI_PROP_MAXC], sx1[2 * EPI_PROP_MAXC], sy1[2 * EPI_PROP_MAXC];
+  int nseg = 0;
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  for (int k = 0; k < ncell; k++) {
+    int nk = n[k];
+    int moved_free = 0;
+    for (int s = 0; s < nk; s++) {
+      int32_t a = ring[k][s], b = ring[k][(s + 1) % nk];
+      int ova = (a == ov->id[0] || a == ov->id[1]), ovb = (b == ov->id[0] || b == ov->id[1]);
+      if (nbr[k][s] == EPI_FREE && (ova || ovb)) moved_free = 1;
+    }
+    if (!moved_free) continue;
+    epi_ring_unwrap(m, ov, ring[k], nk, rx, ry, x, y);
+    for (int s = 0; s < nk && nseg < 2 * EPI_PROP_MAXC; s++) {
+      int32_t a = ring[k][s], b = ring[k][(s + 1) % nk];
+      int ova = (a == ov->id[0] || a == ov->id[1]), ovb = (b == ov->id[0] || b == ov->id[1]);
+      if (nbr[k][s] != EPI_FREE || !(ova || ovb)) continue;
+      int s1 = (s + 1) % nk;
+      sx0[nseg] = x[s];
+      sy0[nseg] = y[s];
+      sx1[nseg] = x[s1];
+      sy1[nseg] = y[s1];
+      nseg++;
+    }
+  }
+  /* Untouched cells sharing a vertex with a touched cell. */
+  int32_t near[NEAR_CAP];
+  int nnear = 0;
+  for (int k = 0; k < ncell; k++)
+    for (int s = 0; s < n[k]; s++) {
+      int32_t u = ring[k][s];
+      if ((size_t)u >= m->nv) continue; /* the vertex a split creates */
+      for (int q = 0; q < m->vncell[u]; q++) {
+        int32_t c = m->vcell[u * EPI_MAX_VCELLS + q];
+        int skip = 0;
+        for (int t = 0; t < ncell && !skip; t++) skip = cells[t] == c;
+        for (int t = 0; t < nnear && !skip; t++) skip = near[t] == c;
+        if (!skip && nnear < NEAR_CAP) near[nnear++] = c;
+      }
+    }
+  const epi_pos_override none = {{-1, -1}, {0, 0}, {0, 0}};
+  for (int q = 0; q < nnear; q++) {
+    int32_t c = near[q];
+    int nc = m->cn[c];
+    epi_ring_unwrap(m, &none, m->cring + c * EPI_MAX_SIDES, nc, rx, ry, x, y);
+    for (int t = 0; t < 2; t++) {
+      if (ov->id[t] < 0) continue;
+      double dx = ov->x[t] - rx, dy = ov->y[t] - ry;
+      epi_box_minimg(&m->box, &dx, &dy);
+      if (epi_point_in_convex(x, y, nc, rx + dx, ry + dy)) return 0;
+    }
+    for (int e = 0; e < nseg; e++)
+      for (int s = 0; s < nc; s++) {
+        int s1 = (s + 1) % nc;
+        if (epi_segments_cross(sx0[e], sy0[e], sx1[e], sy1[e], x[s], y[s], x[s1], y[s1])) return 0;
+      }
+  }
+  return 1;
+}

@@ -1,0 +1,379 @@
+/* mesh.c - structure of the apical layer: allocation, construction, adjacency queries and
+ * the invariant check.  Geometry lives in geometry.c, energies in energy.c, moves in mc_*.c. */
+#include "mesh.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "geometry.h"
+
+static void *xcalloc(size_t n, size_t size) { return n ? calloc(n, size) : calloc(1, 1); }
+
+epi_mesh *epi_mesh_alloc(size_t nc, size_t nv_cap, epi_box box)
+{
+  epi_mesh *m = calloc(1, sizeof *m);
+  if (!m) return NULL;
+  m->box = box;
+  m->nc = nc;
+  m->nv_cap = nv_cap;
+  m->vxy = xcalloc(2 * nv_cap, sizeof *m->vxy);
+  m->vncell = xcalloc(nv_cap, sizeof *m->vncell);
+  m->vcell = xcalloc(nv_cap * EPI_MAX_VCELLS, sizeof *m->vcell);
+  m->cn = xcalloc(nc, sizeof *m->cn);
+  m->cring = xcalloc(nc * EPI_MAX_SIDES, sizeof *m->cring);
+  m->cnbr = xcalloc(nc * EPI_MAX_SIDES, sizeof *m->cnbr);
+  m->J = xcalloc(nc, sizeof *m->J);
+  m->K = xcalloc(nc, sizeof *m->K);
+  m->area = xcalloc(nc, sizeof *m->area);
+  m->perim = xcalloc(nc, sizeof *m->perim);
+  m->ax = xcalloc(nc, sizeof *m->ax);
+  m->ay = xcalloc(nc, sizeof *m->ay);
+  m->energy = xcalloc(nc, sizeof *m->energy);
+  if (!m->vxy || !m->vncell || !m->vcell || !m->cn || !m->cring || !m->cnbr || !m->J ||
+      !m->K || !m->area || !m->perim || !m->ax || !m->ay || !m->energy) {
+    epi_mesh_free(m);
+    return NULL;
+  }
+  return m;
+}
+
+void epi_mesh_free(epi_mesh *m)
+{
+  if (!m) return;
+  free(m->vxy);
+  free(m->vncell);
+  free(m->vcell);
+  free(m->cn);
+  free(m->cring);
+  free(m->cnbr);
+  free(m->J);
+  free(m->K);
+  free(m->area);
+  free(m->perim);
+  free(m->ax);
+  free(m->ay);
+  free(m->energy);
+  free(m->bx);
+  free(m->by);
+  free(m);
+}
+
+#define COPY_ARRAY(dst, src, count)                                                           \
+  do {                                                                                        \
+    if ((src) && (dst)) memcpy((dst), (src), (count) * sizeof *(src));                        \
+  } while (0)
+
+epi_mesh *epi_mesh_clone(const epi_mesh *m)
+{
+  epi_mesh *c = epi_mesh_alloc(m->nc, m->nv_cap, m->box);
+  if (!c) return NULL;
+  c->nv = m->nv;
+  COPY_ARRAY(c->vxy, m->vxy, 2 * m->nv_cap);
+  COPY_ARRAY(c->vncell, m->vncell, m->nv_cap);
+  COPY_ARRAY(c->vcell, m->vcell, m->nv_cap * EPI_MAX_VCELLS);
+  COPY_ARRAY(c->cn, m->cn, m->nc);
+  COPY_ARRAY(c->cring, m->cring, m->nc * EPI_MAX_SIDES);
+  COPY_ARRAY(c->cnbr, m->cnbr, m->nc * EPI_MAX_SIDES);
+  COPY_ARRAY(c->J, m->J, m->nc);
+  COPY_ARRAY(c->K, m->K, m->nc);
+  COPY_ARRAY(c->area, m->area, m->nc);
+  COPY_ARRAY(c->perim, m->perim, m->nc);
+  COPY_ARRAY(c->ax, m->ax, m->nc);
+  COPY_ARRAY(c->ay, m->ay, m->nc);
+  COPY_ARRAY(c->energy, m->energy, m->nc);
+  if (m->bx) {
+    if (epi_mesh_basal_alloc(c)) {
+      epi_mesh_free(c);
+      return NULL;
+    }
+    COPY_ARRAY(c->bx, m->bx, m->nc);
+    COPY_ARRAY(c->by, m->by, m->nc);
+  }
+  return c;
+}
+
+int epi_mesh_basal_alloc(epi_mesh *m)
+{
+  if (m->bx) return EPI_OK;
+  m->bx = xcalloc(m->nc, sizeof *m->bx);
+  m->by = xcalloc(m->nc, sizeof *m->by);
+  if (!m->bx || !m->by) {
+    free(m->bx);
+    free(m->by);
+    m->bx = m->by = NULL;
+    return EPI_ENOMEM;
+  }
+  memcpy(m->bx, m->ax, m->nc * sizeof *m->bx);
+  memcpy(m->by, m->ay, m->nc * sizeof *m->by);
+  return EPI_OK;
+}
+
+int32_t epi_mesh_vertex_add(epi_mesh *m, double x, double y)
+{
+  if (m->nv >= m->nv_cap) return -1;
+  int32_t v = (int32_t)m->nv++;
+  epi_box_wrap(&m->box, &x, &y);
+  m->vxy[2 * v] = x;
+  m->vxy[2 * v + 1] = y;
+  m->vncell[v] = 0;
+  return v;
+}
+
+int epi_mesh_cell_set_ring(epi_mesh *m, size_t c, const int32_t *verts, int n)
+{
+  if (c >= m->nc || n < 3 || n > EPI_MAX_SIDES) return EPI_EINVAL;
+  for (int k = 0; k < n; k++) {
+    if (verts[k] < 0 || (size_t)verts[k] >= m->nv) return EPI_EINVAL;
+    m->cring[c * EPI_MAX_SIDES + k] = verts[k];
+    m->cnbr[c * EPI_MAX_SIDES + k] = EPI_FREE;
+  }
+  m->cn[c] = (uint8_t)n;
+  return EPI_OK;
+}
+
+int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v)
+{
+  const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+  for (int k = 0; k < m->cn[c]; k++)
+    if (r[k] == v) return k;
+  return -1;
+}
+
+int epi_mesh_link(epi_mesh *m)
+{
+  for (size_t v = 0; v < m->nv; v++) m->vncell[v] = 0;
+  for (size_t c = 0; c < m->nc; c++) {
+    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+    if (m->cn[c] < 3) return EPI_EMESH;
+    for (int k = 0; k < m->cn[c]; k++) {
+      int32_t v = r[k];
+      for (int q = 0; q < k; q++)
+        if (r[q] == v) return EPI_EMESH; /* a vertex twice in one ring */
+      if (m->vncell[v] >= EPI_MAX_VCELLS) return EPI_ECAP;
+      m->vcell[v * EPI_MAX_VCELLS + m->vncell[v]++] = (int32_t)c;
+    }
+  }
+  /* Neighbour across directed edge (a, b) of cell c: the cell holding (b, a). */
+  for (size_t c = 0; c < m->nc; c++) {
+    const int n = m->cn[c];
+    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+    for (int k = 0; k < n; k++) {
+      int32_t a = r[k], b = r[(k + 1) % n];
+      int32_t across = EPI_FREE;
+      for (int q = 0; q < m->vncell[a]; q++) {
+        int32_t d = m->vcell[a * EPI_MAX_VCELLS + q];
+        if ((size_t)d == c) continue;
+        int sa = epi_mesh_cell_slot(m, (size_t)d, a);
+        int nd = m->cn[d];
+        int32_t before = m->cring[d * EPI_MAX_SIDES + (sa + nd - 1) % nd];
+        int32_t after = m->cring[d * EPI_MAX_SIDES + (sa + 1) % nd];
+        if (after == b) return EPI_EMESH; /* same directed edge in two cells */
+        if (before == b) {
+          if (across != EPI_FREE) return EPI_EMESH;
+          across = d;
+        }
+      }
+      m->cnbr[c * EPI_MAX_SIDES + k] = across;
+    }
+  }
+  for (size_t v = 0; v < m->nv; v++)
+    if (m->vncell[v] == 0) return EPI_EMESH; /* a vertex no cell uses */
+  return EPI_OK;
+}
+
+int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v)
+{
+  int32_t last = (int32_t)m->nv - 1;
+  if (v != last) {
+    m->vxy[2 * v] = m->vxy[2 * last];
+    m->vxy[2 * v + 1] = m->vxy[2 * last + 1];
+    m->vncell[v] = m->vncell[last];
+    memcpy(m->vcell + v * EPI_MAX_VCELLS, m->vcell + last * EPI_MAX_VCELLS,
+           EPI_MAX_VCELLS * sizeof *m->vcell);
+    for (int q = 0; q < m->vncell[v]; q++) {
+      int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+      int s = epi_mesh_cell_slot(m, (size_t)c, last);
+      m->cring[c * EPI_MAX_SIDES + s] = v;
+    }
+  }
+  m->nv--;
+  return last;
+}
+
+int epi_mesh_cell_unwrap(const epi_mesh *m, size_t c, double *x, double *y)
+{
+  const int n = m->cn[c];
+  const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+  const double x0 = m->vxy[2 * r[0]], y0 = m->vxy[2 * r[0] + 1];
+  for (int k = 0; k < n; k++) {
+    double dx = m->vxy[2 * r[k]] - x0, dy = m->vxy[2 * r[k] + 1] - y0;
+    epi_box_minimg(&m->box, &dx, &dy);
+    x[k] = x0 + dx;
+    y[k] = y0 + dy;
+  }
+  return n;
+}
+
+int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
+{
+  for (int q = 0; q < m->vncell[v]; q++) {
+    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+    int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);
+    const int32_t *nb = m->cnbr + c * EPI_MAX_SIDES;
+    if (nb[s] == EPI_FREE || nb[(s + n - 1) % n] == EPI_FREE) return 1;
+  }
+  return 0;
+}
+
+int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
+{
+  int d = 0;
+  for (int q = 0; q < m->vncell[v]; q++) {
+    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+    int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);
+    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+    int32_t cand[2] = {r[(s + 1) % n], r[(s + n - 1) % n]};
+    for (int t = 0; t < 2; t++) {
+      int seen = 0;
+      for (int e = 0; e < d; e++)
+        if (out[e] == cand[t]) seen = 1;
+      if (!seen && d < EPI_MAX_VCELLS + 1) out[d++] = cand[t];
+    }
+  }
+  return d;
+}
+
+int epi_mesh_vertex_fan(const epi_mesh *m, int32_t v, int32_t *faces, int32_t *nbrs)
+{
+  const int nc = m->vncell[v];
+  int32_t cells[EPI_MAX_VCELLS], nxt[EPI_MAX_VCELLS], prv[EPI_MAX_VCELLS];
+  for (int q = 0; q < nc; q++) {
+    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+    int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);
+    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+    cells[q] = c;
+    nxt[q] = r[(s + 1) % n];     /* the cell's sector at v runs CCW from nxt to prv */
+    prv[q] = r[(s + n - 1) % n];
+  }
+  /* The first cell: one whose nxt is no other cell's prv (after the outside), else any. */
+  int first = 0, outline = 0;
+  for (int q = 0; q < nc; q++) {
+    int has_before = 0;
+    for (int t = 0; t < nc; t++)
+      if (t != q && prv[t] == nxt[q]) has_before = 1;
+    if (!has_before) {
+      first = q;
+      outline = 1;
+      break;
+    }
+  }
+  int d = 0, cur = first;
+  uint32_t used = 0;
+  for (;;) {
+    faces[d] = cells[cur];
+    nbrs[d] = nxt[cur];
+    d++;
+    used |= 1u << cur;
+    int next = -1;
+    for (int t = 0; t < nc; t++)
+      if (!(used & (1u << t)) && nxt[t] == prv[cur]) next = t;
+    if (next < 0) {
+      if (outline) {
+        faces[d] = EPI_FREE;
+        nbrs[d] = prv[cur];
+        d++;
+      }
+      break;
+    }
+    cur = next;
+  }
+  return d;
+}
+
+double epi_mesh_total_area(const epi_mesh *m)
+{
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  long double a = 0.0L;
+  for (size_t c = 0; c < m->nc; c++) {
+    int n = epi_mesh_cell_unwrap(m, c, x, y);
+    a += epi_polygon_area(x, y, n);
+  }
+  return (double)a;
+}
+
+#define FAIL(...)                                                                             \
+  do {                                                                                        \
+    if (msg) snprintf(msg, msglen, __VA_ARGS__);                                              \
+    return EPI_EMESH;                                                                         \
+  } while (0)
+
+int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
+{
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  for (size_t c = 0; c < m->nc; c++) {
+    const int n = m->cn[c];
+    const int32_t *r = m->cring + c * EPI_MAX_SIDES, *nb = m->cnbr + c * EPI_MAX_SIDES;
+    if (n < 3 || n > EPI_MAX_SIDES) FAIL("cell %zu has %d sides", c, n);
+    for (int k = 0; k < n; k++) {
+      if (r[k] < 0 || (size_t)r[k] >= m->nv) FAIL("cell %zu slot %d: vertex %d out of range", c, k, r[k]);
+      for (int q = 0; q < k; q++)
+        if (r[q] == r[k]) FAIL("cell %zu: vertex %d twice", c, r[k]);
+      /* vertex set contains c */
+      int found = 0;
+      for (int q = 0; q < m->vncell[r[k]]; q++)
+        if ((size_t)m->vcell[r[k] * EPI_MAX_VCELLS + q] == c) found = 1;
+      if (!found) FAIL("vertex %d does not list its cell %zu", r[k], c);
+      /* neighbour slot symmetric: the cell across holds the reversed edge, pointing back */
+      int32_t a = r[k], b = r[(k + 1) % n], d = nb[k];
+      if (d != EPI_FREE) {
+        if (d < 0 || (size_t)d >= m->nc) FAIL("cell %zu slot %d: neighbour %d out of range", c, k, d);
+        int sb = epi_mesh_cell_slot(m, (size_t)d, b);
+        int nd = m->cn[d];
+        if (sb < 0 || m->cring[d * EPI_MAX_SIDES + (sb + 1) % nd] != a)
+          FAIL("cell %zu edge (%d,%d): neighbour %d lacks the reversed edge", c, a, b, d);
+        if (m->cnbr[d * EPI_MAX_SIDES + sb] != (int32_t)c)
+          FAIL("cell %zu edge (%d,%d): neighbour %d does not point back", c, a, b, d);
+      } else {
+        /* a free edge must not be held reversed by any other cell */
+        for (int q = 0; q < m->vncell[b]; q++) {
+          int32_t e = m->vcell[b * EPI_MAX_VCELLS + q];
+          if ((size_t)e == c) continue;
+          int sb = epi_mesh_cell_slot(m, (size_t)e, b);
+          if (m->cring[e * EPI_MAX_SIDES + (sb + 1) % m->cn[e]] == a)
+            FAIL("cell %zu edge (%d,%d) marked free but cell %d holds it", c, a, b, e);
+        }
+      }
+    }
+    epi_mesh_cell_unwrap(m, c, x, y);
+    if (!epi_polygon_is_convex(x, y, n)) FAIL("cell %zu is not convex", c);
+  }
+  for (size_t v = 0; v < m->nv; v++) {
+    if (m->vncell[v] == 0) FAIL("vertex %zu belongs to no cell", v);
+    for (int q = 0; q < m->vncell[v]; q++)
+      if (epi_mesh_cell_slot(m, (size_t)m->vcell[v * EPI_MAX_VCELLS + q], (int32_t)v) < 0)
+        FAIL("vertex %zu lists cell %d which does not hold it", v, m->vcell[v * EPI_MAX_VCELLS + q]);
+    int32_t faces[EPI_MAX_VCELLS + 1], nbrs[EPI_MAX_VCELLS + 1];
+    int d = epi_mesh_vertex_fan(m, (int32_t)v, faces, nbrs);
+    int ncell = 0;
+    for (int k = 0; k < d; k++) ncell += faces[k] != EPI_FREE;
+    if (ncell != m->vncell[v]) FAIL("vertex %zu: cells around it do not form one fan", v);
+    if (d < 2) FAIL("vertex %zu has degree %d", v, d);
+  }
+  if (m->box.kind == EPI_BOX_PERIODIC) {
+    double a = epi_mesh_total_area(m), want = m->box.lx * m->box.ly;
+    if (fabs(a - want) > 1e-9 * want) FAIL("periodic box area %.12g != sum of cell areas %.12g", want, a);
+  }
+  /* the geometric part of the cache (the energy needs the parameters: see energy.c) */
+  for (size_t c = 0; c < m->nc; c++) {
+    int n = epi_mesh_cell_unwrap(m, c, x, y);
+    double cx, cy, a = epi_polygon_centroid(x, y, n, &cx, &cy);
+    double dx = cx - m->ax[c], dy = cy - m->ay[c];
+    epi_box_minimg(&m->box, &dx, &dy);
+    if (fabs(a - m->area[c]) > 1e-9 * (1.0 + fabs(a)) || hypot(dx, dy) > 1e-9 * (1.0 + sqrt(fabs(a))))
+      FAIL("cell %zu: cached area/centre (%.12g, %.12g, %.12g) != recomputed (%.12g, %.12g, %.12g)", c,
+           m->area[c], m->ax[c], m->ay[c], a, cx, cy);
+  }
+  return EPI_OK;
+}
