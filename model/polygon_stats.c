@@ -1,0 +1,58 @@
+#include "polygon_stats.h"
+
+#include <gsl/gsl_fit.h>
+#include <math.h>
+#include <string.h>
+
+void epi_polygon_stats_init(epi_polygon_stats *s) { memset(s, 0, sizeof *s); }
+
+int epi_polygon_stats_add(epi_polygon_stats *s, int n, double area)
+{
+  if (n < 0 || n > EPI_MAX_SIDES) return EPI_EINVAL;
+  s->count[n]++;
+  s->area_sum[n] += area;
+  s->total++;
+  s->area_total += area;
+  return EPI_OK;
+}
+
+void epi_polygon_stats_add_mesh(epi_polygon_stats *s, const epi_mesh *m)
+{
+  for (size_t c = 0; c < m->nc; c++) epi_polygon_stats_add(s, m->cn[c], m->area[c]);
+}
+
+double epi_polygon_stats_fraction(const epi_polygon_stats *s, int n)
+{
+  if (s->total == 0 || n < 0 || n > EPI_MAX_SIDES) return NAN;
+  return (double)s->count[n] / (double)s->total;
+}
+
+double epi_polygon_stats_area_ratio(const epi_polygon_stats *s, int n)
+{
+  if (n < 0 || n > EPI_MAX_SIDES || s->count[n] == 0 || s->area_total == 0.0) return NAN;
+  double an = s->area_sum[n] / (double)s->count[n];
+  double a = s->area_total / (double)s->total;
+  return an / a;
+}
+
+int epi_polygon_stats_lewis(const epi_polygon_stats *s, uint64_t min_count, epi_lewis_fit *fit)
+{
+  double xs[EPI_MAX_SIDES + 1], ys[EPI_MAX_SIDES + 1];
+  size_t k = 0;
+  if (min_count < 1) min_count = 1;
+  for (int n = 0; n <= EPI_MAX_SIDES; n++) {
+    if (s->count[n] < min_count) continue;
+    xs[k] = n;
+    ys[k] = epi_polygon_stats_area_ratio(s, n);
+    k++;
+  }
+  fit->npoints = k;
+  fit->slope = fit->intercept = fit->slope_err = NAN;
+  if (k < 2) return EPI_EINVAL;
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(xs, 1, ys, 1, k, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  fit->intercept = c0;
+  fit->slope = c1;
+  fit->slope_err = (k > 2) ? sqrt(cov11) : NAN; /* two points fit exactly: no residual */
+  return EPI_OK;
+}
