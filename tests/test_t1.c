@@ -1,0 +1,128 @@
+/* test_t1 - a T1 transition happens through junction removal followed by junction
+ * formation the other way: cells A and B that shared the junction stop being neighbours,
+ * the cells C and D at its ends become neighbours, A and B lose a side, C and D gain one.
+ * And the plain MC in the soft regime performs T1s by itself. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "energy.h"
+#include "mc.h"
+#include "scene.h"
+#include "testlib.h"
+
+static int are_neighbours(const epi_mesh *m, int32_t a, int32_t b)
+{
+  for (int k = 0; k < m->cn[a]; k++)
+    if (m->cnbr[a * EPI_MAX_SIDES + k] == b) return 1;
+  return 0;
+}
+
+/* Number of (unordered) neighbour pairs that differ between two meshes with the same cells. */
+static long neighbour_changes(const epi_mesh *x, const epi_mesh *y)
+{
+  long d = 0;
+  for (size_t c = 0; c < x->nc; c++)
+    for (size_t e = c + 1; e < x->nc; e++)
+      d += are_neighbours(x, (int32_t)c, (int32_t)e) != are_neighbours(y, (int32_t)c, (int32_t)e);
+  return d;
+}
+
+int main(void)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
+  p.chi = 0.005;
+  epi_scene sc;
+  epi_scene_set_defaults(&sc);
+  sc.kind = EPI_SCENE_CONFLUENT;
+  sc.nx = sc.ny = 8;
+  char err[256], msg[256];
+  epi_mesh *m = epi_scene_build(&sc, &p, err, sizeof err);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 3);
+  epi_mc_opts o;
+  epi_mc_opts_set_defaults(&o);
+  epi_mc_stats st;
+  memset(&st, 0, sizeof st);
+  for (int k = 0; k < 200; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+
+  /* An inner junction (v, w) between A and B whose ends are 3-fold. */
+  int32_t A = -1, B = -1, v = -1, w = -1;
+  for (size_t c = 0; c < m->nc && A < 0; c++)
+    for (int k = 0; k < m->cn[c]; k++) {
+      int32_t a = m->cring[c * EPI_MAX_SIDES + k], b = m->cring[c * EPI_MAX_SIDES + (k + 1) % m->cn[c]];
+      if (m->vncell[a] == 3 && m->vncell[b] == 3) {
+        A = (int32_t)c;
+        B = m->cnbr[c * EPI_MAX_SIDES + k];
+        v = a;
+        w = b;
+        break;
+      }
+    }
+  if (!CHECK(A >= 0, "found a junction between two 3-fold vertices")) return testlib_summary();
+  /* C and D: the third cells at v and at w */
+  int32_t C = -1, D = -1;
+  for (int q = 0; q < 3; q++) {
+    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q], d = m->vcell[w * EPI_MAX_VCELLS + q];
+    if (c != A && c != B) C = c;
+    if (d != A && d != B) D = d;
+  }
+  CHECK(!are_neighbours(m, C, D), "C and D are not neighbours before");
+  const int nA = m->cn[A], nB = m->cn[B], nC = m->cn[C], nD = m->cn[D];
+
+  /* removal of (v, w): draw collapse proposals at v until the one on that edge comes up */
+  epi_proposal prop;
+  int found = 0;
+  for (int t = 0; t < 1000 && !found; t++)
+    found = epi_mc_propose(m, &p, &o, EPI_MOVE_COLLAPSE, v, rng, &prop) == EPI_OK && prop.w == w;
+  if (!CHECK(found, "the collapse of (v, w) is a valid proposal")) return testlib_summary();
+  int32_t u = (prop.v == (int32_t)m->nv - 1) ? prop.w : prop.v;
+  epi_mc_apply(m, &prop);
+  CHECK(epi_mesh_check(m, msg, sizeof msg) == 0, "mesh valid after removal: %s", msg);
+  CHECK_EQ_INT(m->vncell[u], 4, "merged vertex is 4-fold");
+  CHECK(!are_neighbours(m, A, B), "A and B are no longer neighbours after the removal");
+
+  /* formation the other way: a split of u whose new junction separates A from B */
+  found = 0;
+  epi_mesh *after = NULL;
+  for (int t = 0; t < 1000 && !found; t++) {
+    if (epi_mc_propose(m, &p, &o, EPI_MOVE_SPLIT, u, rng, &prop) != EPI_OK) continue;
+    epi_mesh *x = epi_mesh_clone(m);
+    epi_mc_apply(x, &prop);
+    if (are_neighbours(x, C, D)) {
+      found = 1;
+      after = x;
+    } else {
+      CHECK(are_neighbours(x, A, B), "the other split restores A|B");
+      epi_mesh_free(x);
+    }
+  }
+  if (!CHECK(found, "a split making C and D neighbours is proposed")) return testlib_summary();
+  CHECK(epi_mesh_check(after, msg, sizeof msg) == 0, "mesh valid after the T1: %s", msg);
+  CHECK(are_neighbours(after, C, D) && !are_neighbours(after, A, B), "T1: C|D replaced A|B");
+  CHECK_EQ_INT(after->cn[A], nA - 1, "A lost a side");
+  CHECK_EQ_INT(after->cn[B], nB - 1, "B lost a side");
+  CHECK_EQ_INT(after->cn[C], nC + 1, "C gained a side");
+  CHECK_EQ_INT(after->cn[D], nD + 1, "D gained a side");
+  epi_mesh_free(after);
+  epi_mesh_free(m);
+
+  /* the MC does T1s by itself in the soft regime (K below K0 = 0.302) */
+  p.K = 0.2;
+  p.chi = 0.03;
+  m = epi_scene_build(&sc, &p, err, sizeof err);
+  for (int k = 0; k < 100; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  epi_mesh *ref = epi_mesh_clone(m);
+  memset(&st, 0, sizeof st);
+  for (int k = 0; k < 2000; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  long changes = neighbour_changes(ref, m);
+  testlib_note("soft regime: %ld neighbour-pair changes in 2000 cycles (%llu removals, %llu formations)",
+               changes, (unsigned long long)st.accepted[EPI_MOVE_COLLAPSE],
+               (unsigned long long)st.accepted[EPI_MOVE_SPLIT]);
+  CHECK(changes >= 20, "the soft tissue rearranges its neighbours (T1s)");
+  epi_mesh_free(ref);
+  epi_mesh_free(m);
+  gsl_rng_free(rng);
+  return testlib_summary();
+}
