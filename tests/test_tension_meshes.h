@@ -30,7 +30,7 @@ static inline int32_t tm_vertex(epi_mesh *m, double x, double y)
   return epi_mesh_vertex_add(m, x, y);
 }
 
-static epi_mesh *tm_finish(epi_mesh *m, const epi_params *p)
+static inline epi_mesh *tm_finish(epi_mesh *m, const epi_params *p)
 {
   int rc = epi_mesh_link(m);
   if (rc) {
@@ -56,7 +56,7 @@ static inline void tm_hex_ring(epi_mesh *m, size_t c, double cx, double cy, doub
   epi_mesh_cell_set_ring(m, c, ring, 6);
 }
 
-static epi_mesh *hex_periodic(int nx, int ny, double l, const epi_params *p)
+static inline epi_mesh *hex_periodic(int nx, int ny, double l, const epi_params *p)
 {
   epi_box box = {EPI_BOX_PERIODIC, nx * sqrt(3.0) * l, ny * 1.5 * l};
   epi_mesh *m = epi_mesh_alloc((size_t)(nx * ny), (size_t)(2 * nx * ny + 8), box);
@@ -67,7 +67,7 @@ static epi_mesh *hex_periodic(int nx, int ny, double l, const epi_params *p)
   return tm_finish(m, p);
 }
 
-static epi_mesh *hex_island7(double l, const epi_params *p)
+static inline epi_mesh *hex_island7(double l, const epi_params *p)
 {
   epi_box box = {EPI_BOX_OPEN, 0.0, 0.0};
   epi_mesh *m = epi_mesh_alloc(7, 32, box);
@@ -79,7 +79,7 @@ static epi_mesh *hex_island7(double l, const epi_params *p)
   return tm_finish(m, p);
 }
 
-static epi_mesh *square_grid(int nx, int ny, epi_box_kind kind, const epi_params *p)
+static inline epi_mesh *square_grid(int nx, int ny, epi_box_kind kind, const epi_params *p)
 {
   epi_box box = {kind, (double)nx, 0.0};
   epi_mesh *m = epi_mesh_alloc((size_t)(nx * ny), (size_t)((nx + 1) * (ny + 1)), box);

@@ -1,0 +1,35 @@
+/* output.h - analysis results to files: DIR/profile.csv and DIR/summary.yaml. */
+#ifndef EPI_ANALYSIS_OUTPUT_H
+#define EPI_ANALYSIS_OUTPUT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "analysis.h"
+#include "epi_profile_t.h"
+
+/* What the run was, beside the numbers. */
+typedef struct {
+  const char *scene;      /* scene type name */
+  const char *run_id;
+  int64_t dropped;        /* STATE messages lost (sequence gaps) */
+  int64_t rejected;       /* states that could not be analysed */
+  int64_t burn_in;        /* states before --from-cycle */
+  int64_t from_cycle;
+  const char *input_error; /* first problem with the input ("" or NULL: none) */
+} output_meta;
+
+/* The header line of profile.csv (the column order of issue 4). */
+#define OUTPUT_CSV_HEADER                                                                     \
+  "row,n_cells,traction,traction_sem,stress,stress_sem,offset,offset_normal,offset_parallel," \
+  "cos2theta,abscos,tension,tension_sem,n_junctions"
+
+/* Write DIR/profile.csv (one line per row; NaN as "nan") and DIR/summary.yaml (libyaml
+ * emitter).  Files are written to a temporary name and renamed, so a reader never sees a
+ * half-written file.  Returns 0 or -1 with a message. */
+int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *err, size_t errlen);
+int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
+                         const analysis_summary *sum, const output_meta *meta, char *err,
+                         size_t errlen);
+
+#endif
