@@ -2,9 +2,9 @@
  *
  * Ranges: the physical parameters are non-negative and bounded by values far outside any
  * sensible use (so that a typo like K: 45 is caught); quantities that are divided by or
- * that set a scale (a0, zeta, dt, dr, chi, gamma) must be > 0.  params.m >= 3 so that a
- * contour is a polygon.  nx, ny >= 3 because a periodic direction needs three cells to
- * keep the minimum image unambiguous.
+ * that set a scale (a0, zeta, dt, dr, chi) must be > 0 (gamma = 0 is "no relaxation").
+ * params.m >= 3 so that a contour is a polygon.  nx, ny >= 3 because a periodic direction
+ * needs three cells to keep the minimum image unambiguous.
  */
 #include <stddef.h>
 #include <stdio.h>
@@ -52,7 +52,7 @@ static const epi_config_key keys[] = {
     D("params.dr", params.dr, 0, 10, 1, 1, "largest vertex displacement and new junction"),
     D("params.c", params.c, 0, 1e6, 0, 1, "apical spring scale (Eq. 7)"),
     D("params.s", params.s, 0, 100, 0, 1, "intracellular stiffness (Eq. 6, 7)"),
-    D("params.gamma", params.gamma, 0, 100, 1, 1, "protrusion regrowth rate (Eq. 3)"),
+    D("params.gamma", params.gamma, 0, 100, 0, 1, "protrusion regrowth rate (Eq. 3)"),
     D("params.rho", params.rho, 0, 10, 0, 1, "protrusion noise intensity (Eq. 3, 4)"),
     D("params.h0", params.h0, 0, 10, 0, 1, "cell-substrate adhesion / motility (Eq. 5)"),
     D("params.A1", params.A1, 0, 10, 0, 1, "target protrusion length (Eq. 3)"),

@@ -11,12 +11,16 @@ static int n_checks, n_failed, summarized, registered;
 
 static const char *prog_name(void)
 {
-  /* glibc's program_invocation_short_name needs _GNU_SOURCE; /proc is enough here. */
-  static char name[64];
+  /* glibc's program_invocation_short_name needs _GNU_SOURCE; /proc/self/cmdline (argv[0],
+   * NUL-terminated) is enough here and, unlike /proc/self/comm, not cut at 15 characters. */
+  static char name[256];
   if (!name[0]) {
-    FILE *f = fopen("/proc/self/comm", "r");
-    if (f && fgets(name, sizeof name, f)) name[strcspn(name, "\n")] = 0;
+    FILE *f = fopen("/proc/self/cmdline", "r");
+    size_t n = f ? fread(name, 1, sizeof name - 1, f) : 0;
     if (f) fclose(f);
+    name[n] = 0;
+    const char *slash = strrchr(name, '/');
+    if (slash) memmove(name, slash + 1, strlen(slash + 1) + 1);
     if (!name[0]) strcpy(name, "test");
   }
   return name;

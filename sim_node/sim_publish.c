@@ -1,0 +1,114 @@
+/* sim_publish.c - STATE and PARAMS messages of a run (see sim_run.h).
+ *
+ * PARAMS lists every numeric key of the schema (the same names `simctl set` takes), then
+ * "cells.<id>.J" / "cells.<id>.K" for the cells whose value differs from params.J /
+ * params.K (the overrides in force), and the effective configuration as YAML.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "epi_params_t.h"
+#include "epi_state_t.h"
+#include "sim_run.h"
+#include "state_msg.h"
+
+static int64_t wall_utime(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
+}
+
+int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
+{
+  if (!r->lcm) return 0;
+  epi_state_t msg;
+  int rc = epi_state_msg_fill(&msg, r->mesh, r->sub, r->cfg.substrate.contours, r->run_id,
+                              r->seq_state, r->cycle, r->revision, sim_run_energy(r));
+  if (rc) {
+    snprintf(err, errlen, "cycle %lld: cannot build the state message (code %d)",
+             (long long)r->cycle, rc);
+    return rc;
+  }
+  msg.utime = wall_utime();
+  rc = epi_state_t_publish(r->lcm, r->chan_state, &msg);
+  epi_state_msg_release(&msg);
+  if (rc) {
+    snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle,
+             r->chan_state);
+    return rc;
+  }
+  r->seq_state++;
+  return 0;
+}
+
+/* Per-cell entries: "cells.<id>.J" and "cells.<id>.K" where they differ from the default. */
+static size_t count_cell_entries(const sim_run *r)
+{
+  size_t n = 0;
+  for (size_t c = 0; c < r->mesh->nc; c++)
+    n += (r->mesh->J[c] != r->cfg.params.J) + (r->mesh->K[c] != r->cfg.params.K);
+  return n;
+}
+
+int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
+{
+  if (!r->lcm) return 0;
+  size_t nkeys = 0, i = 0;
+  while (epi_config_next_numeric(&i)) nkeys++;
+  size_t n = nkeys + count_cell_entries(r);
+
+  epi_params_t msg;
+  memset(&msg, 0, sizeof msg);
+  msg.name = calloc(n ? n : 1, sizeof *msg.name);
+  msg.value = calloc(n ? n : 1, sizeof *msg.value);
+  char *names = calloc(n ? n : 1, 32); /* storage for the cells.<id>.X names */
+  char cfgerr[256];
+  msg.config_yaml = epi_config_to_yaml(&r->cfg, cfgerr, sizeof cfgerr);
+  int rc = 0;
+  if (!msg.name || !msg.value || !names || !msg.config_yaml) {
+    snprintf(err, errlen, "cannot build the parameters message: %s",
+             msg.config_yaml ? "out of memory" : cfgerr);
+    rc = EPI_ENOMEM;
+    goto done;
+  }
+  size_t k = 0;
+  i = 0;
+  const epi_config_key *key;
+  while ((key = epi_config_next_numeric(&i))) {
+    msg.name[k] = (char *)key->path;
+    msg.value[k++] = epi_config_key_number(&r->cfg, key);
+  }
+  for (size_t c = 0; c < r->mesh->nc; c++) {
+    const double v[2] = {r->mesh->J[c], r->mesh->K[c]};
+    const double d[2] = {r->cfg.params.J, r->cfg.params.K};
+    for (int q = 0; q < 2; q++)
+      if (v[q] != d[q]) {
+        char *s = names + 32 * k;
+        snprintf(s, 32, "cells.%zu.%c", c, q ? 'K' : 'J');
+        msg.name[k] = s;
+        msg.value[k++] = v[q];
+      }
+  }
+  msg.utime = wall_utime();
+  msg.run_id = r->run_id;
+  msg.seq = r->seq_params;
+  msg.cycle = r->cycle;
+  msg.revision = r->revision;
+  msg.n = (int32_t)k;
+  if (epi_params_t_publish(r->lcm, r->chan_params, &msg)) {
+    snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle,
+             r->chan_params);
+    rc = 1;
+    goto done;
+  }
+  r->seq_params++;
+done:
+  free(msg.name);
+  free(msg.value);
+  free(names);
+  free(msg.config_yaml);
+  return rc;
+}

@@ -1,0 +1,159 @@
+/* sim_run.c - building and stepping a run (see sim_run.h). */
+#include "sim_run.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "energy.h"
+#include "scene.h"
+
+/* Overrides that name cells the scene does not have are configuration errors (the scene
+ * code skips them silently). */
+static int check_override_ids(const epi_config *cfg, const epi_mesh *m, char *err,
+                              size_t errlen)
+{
+  for (int i = 0; i < cfg->scene.n_overrides; i++) {
+    const epi_override *o = &cfg->scene.overrides[i];
+    const char *src = cfg->override_src[i];
+    for (int k = 0; o->center <= 0 && k < o->n_ids; k++)
+      if (o->ids[k] < 0 || (size_t)o->ids[k] >= m->nc) {
+        snprintf(err, errlen, "%s%skey 'scene.overrides.%d.ids': cell %d does not exist, the "
+                 "%s scene has cells 0 to %zu", src, *src ? ": " : "", i, o->ids[k],
+                 epi_scene_kind_name(cfg->scene.kind), m->nc - 1);
+        return EPI_EINVAL;
+      }
+    if (o->center > 0 && (size_t)o->center > m->nc) {
+      snprintf(err, errlen, "%s%skey 'scene.overrides.%d.center': %d cells asked for, the scene "
+               "has %zu", src, *src ? ": " : "", i, o->center, m->nc);
+      return EPI_EINVAL;
+    }
+  }
+  return EPI_OK;
+}
+
+static void set_confinement(sim_run *r)
+{
+  epi_mc_opts_set_defaults(&r->mc_opts);
+  if (r->cfg.scene.kind == EPI_SCENE_EXPANDING_ISLAND && r->cycle < r->cfg.scene.release_cycle) {
+    r->mc_opts.confined = 1;
+    epi_scene_confinement(&r->cfg.scene, &r->cfg.params, &r->mc_opts.box_x0, &r->mc_opts.box_y0,
+                          &r->mc_opts.box_x1, &r->mc_opts.box_y1);
+  }
+}
+
+sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen,
+                       int *config_error)
+{
+  *config_error = 0;
+  sim_run *r = calloc(1, sizeof *r);
+  if (!r) {
+    snprintf(err, errlen, "out of memory");
+    return NULL;
+  }
+  r->cfg = *cfg;
+  r->lcm = lcm;
+  epi_config_run_id(cfg, r->run_id, sizeof r->run_id);
+  snprintf(r->chan_state, sizeof r->chan_state, "%sSTATE", cfg->lcm.prefix);
+  snprintf(r->chan_params, sizeof r->chan_params, "%sPARAMS", cfg->lcm.prefix);
+
+  char msg[512];
+  r->mesh = epi_scene_build(&cfg->scene, &cfg->params, msg, sizeof msg);
+  if (!r->mesh) {
+    snprintf(err, errlen, "scene '%s': %s", epi_scene_kind_name(cfg->scene.kind), msg);
+    *config_error = 1;
+    goto fail;
+  }
+  if (check_override_ids(cfg, r->mesh, err, errlen)) {
+    *config_error = 1;
+    goto fail;
+  }
+  if (cfg->substrate.enabled) {
+    if (epi_substrate_check_params(&cfg->params, cfg->substrate.integrator, msg, sizeof msg)) {
+      snprintf(err, errlen, "substrate: %s", msg);
+      *config_error = 1;
+      goto fail;
+    }
+    r->sub = epi_substrate_alloc(r->mesh->nc, cfg->params.m);
+    if (epi_mesh_basal_alloc(r->mesh) != EPI_OK || !r->sub) {
+      snprintf(err, errlen, "out of memory for the basal layer of %zu cells", r->mesh->nc);
+      goto fail;
+    }
+    epi_mesh_cache_refresh(r->mesh, &cfg->params); /* the spring term is now part of E */
+  }
+  r->rng = gsl_rng_alloc(gsl_rng_mt19937);
+  if (!r->rng) {
+    snprintf(err, errlen, "out of memory for the generator");
+    goto fail;
+  }
+  gsl_rng_set(r->rng, (unsigned long)cfg->run.seed);
+  set_confinement(r);
+  return r;
+
+fail:
+  sim_run_free(r);
+  return NULL;
+}
+
+void sim_run_free(sim_run *r)
+{
+  if (!r) return;
+  if (r->rng) gsl_rng_free(r->rng);
+  if (r->sub) epi_substrate_free(r->sub);
+  if (r->mesh) epi_mesh_free(r->mesh);
+  free(r);
+}
+
+int sim_run_step(sim_run *r, char *err, size_t errlen)
+{
+  epi_mc_cycle(r->mesh, &r->cfg.params, &r->mc_opts, r->rng, &r->stats);
+  if (r->sub) {
+    int rc = epi_substrate_step(r->sub, r->mesh, &r->cfg.params, r->cfg.substrate.integrator,
+                                r->rng);
+    if (rc) {
+      snprintf(err, errlen, "cycle %lld: substrate step failed (code %d)",
+               (long long)r->cycle + 1, rc);
+      return rc;
+    }
+  }
+  r->cycle++;
+  if (r->mc_opts.confined && r->cycle >= r->cfg.scene.release_cycle) set_confinement(r);
+  return EPI_OK;
+}
+
+double sim_run_energy(const sim_run *r) { return epi_mesh_energy_cached(r->mesh); }
+
+int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_t errlen)
+{
+  epi_config *next = malloc(sizeof *next);
+  if (!next) {
+    snprintf(err, errlen, "out of memory");
+    return EPI_ENOMEM;
+  }
+  *next = r->cfg;
+  char src[EPI_CONFIG_SRC_LEN];
+  snprintf(src, sizeof src, "set %s=%s at cycle %lld", key, value, (long long)r->cycle);
+  int rc = epi_config_set_text(next, key, value, 1, src, err, errlen);
+  if (!rc) rc = epi_config_finalize(next, err, errlen);
+  if (!rc && r->sub &&
+      epi_substrate_check_params(&next->params, next->substrate.integrator, err, errlen))
+    rc = EPI_EINVAL;
+  if (rc) {
+    free(next);
+    return rc;
+  }
+  /* A new default J or K reaches every cell, with the scene's overrides re-applied on top
+   * (epi_scene_apply_overrides starts from the defaults). */
+  if (next->params.J != r->cfg.params.J || next->params.K != r->cfg.params.K) {
+    for (size_t c = 0; c < r->mesh->nc; c++) {
+      r->mesh->J[c] = next->params.J;
+      r->mesh->K[c] = next->params.K;
+    }
+    epi_scene_apply_overrides(&next->scene, &next->params, r->mesh);
+  }
+  r->cfg = *next;
+  free(next);
+  epi_mesh_cache_refresh(r->mesh, &r->cfg.params); /* energies depend on the parameters */
+  r->revision++;
+  return EPI_OK;
+}

@@ -1,0 +1,67 @@
+/* sim_run.h - one simulation run of sim_node: configuration, tissue, generator, counters.
+ *
+ * The main loop (main.c) only calls these functions at cycle boundaries, so live control
+ * (issue 5: <prefix>CONTROL handled with lcm_handle_timeout(0) between cycles; pause,
+ * resume, step, stop, set, checkpoint) slots in between sim_run_step() calls without
+ * touching the model code.
+ *
+ * Determinism: one gsl_rng_mt19937 seeded with run.seed drives both the MC and the
+ * substrate noise, in a fixed order (MC cycle, then substrate step), and nothing that
+ * depends on wall time reaches the model; same configuration and seed give the same
+ * trajectory bit for bit.
+ */
+#ifndef EPI_SIM_RUN_H
+#define EPI_SIM_RUN_H
+
+#include <gsl/gsl_rng.h>
+#include <lcm/lcm.h>
+#include <stdint.h>
+
+#include "config.h"
+#include "mc.h"
+#include "mesh.h"
+#include "substrate.h"
+
+typedef struct sim_run {
+  epi_config cfg;     /* effective configuration (live changes land here) */
+  epi_mesh *mesh;
+  epi_substrate *sub; /* NULL unless substrate.enabled */
+  gsl_rng *rng;
+  epi_mc_opts mc_opts;
+  epi_mc_stats stats; /* since the start of the run */
+  int64_t cycle;      /* MC cycles completed */
+  int32_t revision;   /* parameter revision: bumped by every accepted live change */
+  char run_id[EPI_CONFIG_ID_LEN];
+
+  lcm_t *lcm;         /* borrowed; NULL = publish nothing */
+  char chan_state[EPI_CONFIG_PREFIX_LEN + 16];
+  char chan_params[EPI_CONFIG_PREFIX_LEN + 16];
+  int64_t seq_state, seq_params; /* next sequence number per channel */
+} sim_run;
+
+/* Build the scene (with its overrides), the basal layer if enabled and the generator.
+ * cfg must be finalized.  On error returns NULL with a message; *config_error is set to 1
+ * when the configuration is at fault (e.g. an override names a cell the scene lacks),
+ * 0 for resource failures. */
+sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen,
+                       int *config_error);
+void sim_run_free(sim_run *r);
+
+/* One MC cycle, then the substrate step (if any); handles the release of an expanding
+ * island's confinement.  Returns 0 or an error code with a message. */
+int sim_run_step(sim_run *r, char *err, size_t errlen);
+
+/* Total energy E_T (cached per-cell sum). */
+double sim_run_energy(const sim_run *r);
+
+/* Change one live-tunable key (as `simctl set NAME VALUE` will): validated against the
+ * schema and the cross-key checks, applied to the model, revision bumped.  The caller
+ * publishes PARAMS afterwards.  Returns 0 or EPI_EINVAL with a message. */
+int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_t errlen);
+
+/* Publish the state on <prefix>STATE / the parameters on <prefix>PARAMS (sim_publish.c).
+ * Return 0, or nonzero with a message. */
+int sim_run_publish_state(sim_run *r, char *err, size_t errlen);
+int sim_run_publish_params(sim_run *r, char *err, size_t errlen);
+
+#endif

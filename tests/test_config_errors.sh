@@ -1,0 +1,93 @@
+#!/bin/bash
+# sim_node's command line: exit status 2 and a located message for every usage or
+# configuration error, 1 for runtime failures, 0 for a good run; --print-config round trip;
+# progress lines; a signal stops the run with its last state published.
+set -u
+SIM="$EPI_BUILD_DIR/sim_node"
+CFG="$EPI_SOURCE_DIR/config"
+T=$(mktemp -d /tmp/epi_cfgerr_XXXXXX)
+trap 'rm -rf "$T"' EXIT
+fails=0 checks=0
+
+# expect STATUS 'SUBSTRING' [SUBSTRING...] -- ARGS...
+expect() {
+  local want=$1; shift
+  local subs=()
+  while [ "$1" != "--" ]; do subs+=("$1"); shift; done
+  shift
+  checks=$((checks + 1))
+  "$SIM" "$@" >"$T/out" 2>"$T/err"
+  local rc=$?
+  if [ "$rc" != "$want" ]; then
+    echo "FAIL: sim_node $* exited $rc, want $want; stderr:"; cat "$T/err"
+    fails=$((fails + 1)); return
+  fi
+  for s in "${subs[@]}"; do
+    if ! grep -qF -- "$s" "$T/err"; then
+      echo "FAIL: sim_node $*: stderr lacks '$s'; stderr:"; cat "$T/err"
+      fails=$((fails + 1)); return
+    fi
+  done
+}
+
+# usage errors
+expect 2 "missing CONFIG" "usage: sim_node" --
+expect 2 "unknown option '--frobnicate'" -- "$CFG/island.yaml" --frobnicate
+expect 2 "more than one CONFIG" -- "$CFG/island.yaml" "$CFG/stripe.yaml"
+expect 2 "--set: missing value" -- "$CFG/island.yaml" --set
+expect 0 -- --help
+expect 0 -- --help-config
+
+# configuration errors, located
+expect 2 "/nonexistent.yaml: cannot open" -- /nonexistent.yaml
+printf 'scene:\n  type: island\nparams:\n  K: -1\n' >"$T/bad1.yaml"
+expect 2 "$T/bad1.yaml:4:6: key 'params.K': value '-1' out of range, allowed [0, 10]" -- "$T/bad1.yaml"
+printf 'params:\n  K: [0.1, 0.2]\n' >"$T/bad2.yaml"
+expect 2 "$T/bad2.yaml:2:6: key 'params.K': expected a number, got a list" -- "$T/bad2.yaml"
+printf 'run:\n  cycels: 10\n' >"$T/bad3.yaml"
+expect 2 "$T/bad3.yaml:2:3: unknown key 'run.cycels'" -- "$T/bad3.yaml"
+printf 'params:\n  K: 0.3\n  J: [\n' >"$T/bad4.yaml"
+expect 2 "$T/bad4.yaml:4:" "YAML syntax error" -- "$T/bad4.yaml"
+expect 2 "--set params.K=abc: key 'params.K': value 'abc' is not a number" -- "$CFG/island.yaml" --set params.K=abc
+expect 2 "--set scene.radius=0: key 'scene.radius': value '0' out of range, allowed [1, 10000]" -- "$CFG/island.yaml" --set scene.radius=0
+expect 2 "--cycles 1.5: key 'run.cycles': value '1.5' is not an integer" -- "$CFG/island.yaml" --cycles 1.5
+expect 2 "--seed -1: key 'run.seed'" "out of range" -- "$CFG/island.yaml" --seed -1
+expect 2 "--set params.gamma=3: key 'params.gamma'" "unstable" -- "$CFG/island.yaml" --set substrate.integrator=euler --set params.gamma=3
+# an override naming a cell the scene does not have (known only once the scene is built)
+expect 2 "sim_node: --set scene.overrides.0." "key 'scene.overrides.0.ids': cell 5000 does not exist" -- "$CFG/island.yaml" --set scene.overrides.0.ids=[5000] --set scene.overrides.0.K=1 --lcm-url "file://$T/x.lcmlog?mode=w"
+
+# runtime failure: an LCM URL that cannot be opened
+expect 1 "cannot open LCM URL" -- "$CFG/island.yaml" --cycles 1 --lcm-url "nosuchprovider://x"
+
+# the effective configuration round-trips through --print-config
+checks=$((checks + 1))
+"$SIM" "$CFG/island_hypercontractile.yaml" --set params.K=0.3 --set scene.radius=5 --print-config >"$T/a.yaml" &&
+  "$SIM" "$T/a.yaml" --print-config >"$T/b.yaml" && cmp -s "$T/a.yaml" "$T/b.yaml" &&
+  grep -q "K: 0.3" "$T/a.yaml" && grep -q "radius: 5" "$T/a.yaml" && grep -q "K_scale: 1.2" "$T/a.yaml" ||
+  { echo "FAIL: --print-config round trip"; diff "$T/a.yaml" "$T/b.yaml"; fails=$((fails + 1)); }
+
+# a good run: log written, progress lines (every 1 ms of wall time here) with rates
+expect 0 "cycles/s" "accepted: displace" "split" "collapse" "  E " "done: cycle 40/40" -- \
+  "$CFG/island.yaml" --set scene.radius=4 --set run.progress_every=0.001 --cycles 40 \
+  --lcm-url "file://$T/good.lcmlog?mode=w"
+checks=$((checks + 1))
+[ -s "$T/good.lcmlog" ] || { echo "FAIL: no log written"; fails=$((fails + 1)); }
+# --quiet: nothing on stderr
+expect 0 -- "$CFG/island.yaml" --set scene.radius=3 --cycles 5 --quiet --lcm-url "file://$T/q.lcmlog?mode=w"
+checks=$((checks + 1))
+[ ! -s "$T/err" ] || { echo "FAIL: --quiet printed:"; cat "$T/err"; fails=$((fails + 1)); }
+
+# SIGTERM: stops at a cycle boundary, publishes the last state, exits 1
+checks=$((checks + 1))
+"$SIM" "$CFG/confluent.yaml" --cycles 100000000 --quiet --lcm-url "file://$T/sig.lcmlog?mode=w" 2>"$T/sigerr" &
+pid=$!
+sleep 0.5
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+if [ "$rc" != 1 ] || ! grep -q "interrupted by signal 15 at cycle" "$T/sigerr"; then
+  echo "FAIL: SIGTERM: exit $rc"; cat "$T/sigerr"; fails=$((fails + 1))
+fi
+
+echo "test_config_errors: $checks checks, $fails failed"
+[ "$fails" = 0 ]
