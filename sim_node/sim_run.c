@@ -68,6 +68,9 @@ sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errl
     *config_error = 1;
     goto fail;
   }
+  for (int i = 0; i < cfg->scene.n_overrides; i++)
+    r->override_n[i] = epi_scene_override_cells(r->mesh, &cfg->scene.overrides[i],
+                                                r->override_cells[i], EPI_MAX_OVERRIDE_IDS);
   if (cfg->substrate.enabled) {
     if (epi_substrate_check_params(&cfg->params, cfg->substrate.integrator, msg, sizeof msg)) {
       snprintf(err, errlen, "substrate: %s", msg);
@@ -143,13 +146,22 @@ int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_
     return rc;
   }
   /* A new default J or K reaches every cell, with the scene's overrides re-applied on top
-   * (epi_scene_apply_overrides starts from the defaults). */
+   * in their order, to the cells they chose at the start (as epi_scene_apply_overrides). */
   if (next->params.J != r->cfg.params.J || next->params.K != r->cfg.params.K) {
     for (size_t c = 0; c < r->mesh->nc; c++) {
       r->mesh->J[c] = next->params.J;
       r->mesh->K[c] = next->params.K;
     }
-    epi_scene_apply_overrides(&next->scene, &next->params, r->mesh);
+    for (int k = 0; k < next->scene.n_overrides; k++) {
+      const epi_override *o = &next->scene.overrides[k];
+      for (int q = 0; q < r->override_n[k]; q++) {
+        int c = r->override_cells[k][q];
+        if (o->has_J) r->mesh->J[c] = o->J;
+        if (o->has_K) r->mesh->K[c] = o->K;
+        if (o->has_J_scale) r->mesh->J[c] *= o->J_scale;
+        if (o->has_K_scale) r->mesh->K[c] *= o->K_scale;
+      }
+    }
   }
   r->cfg = *next;
   free(next);

@@ -32,6 +32,11 @@ typedef struct sim_run {
   int64_t cycle;      /* MC cycles completed */
   int32_t revision;   /* parameter revision: bumped by every accepted live change */
   char run_id[EPI_CONFIG_ID_LEN];
+  /* The cells each scene override chose when the scene was built: `center` overrides pick
+   * by position, which changes as cells move, so a live change of params.J / params.K
+   * re-applies the overrides to these cells, not to a new selection. */
+  int override_n[EPI_MAX_OVERRIDES];
+  int override_cells[EPI_MAX_OVERRIDES][EPI_MAX_OVERRIDE_IDS];
 
   lcm_t *lcm;         /* borrowed; NULL = publish nothing */
   char chan_state[EPI_CONFIG_PREFIX_LEN + 16];
