@@ -8,18 +8,23 @@
 
 epi_cil *epi_cil_alloc(size_t nc, int m)
 {
-  if (m < 3) return NULL;
+  if (m < 3 || m > EPI_CIL_MAX_M) return NULL;
   epi_cil *w = calloc(1, sizeof *w);
   if (!w) return NULL;
   w->m = m;
   w->dphi = 2.0 * M_PI / m;
   w->sin_dphi = sin(w->dphi);
+  w->inv_dphi = m / (2.0 * M_PI);
   w->cosj = malloc((size_t)(m + 1) * sizeof *w->cosj);
   w->sinj = malloc((size_t)(m + 1) * sizeof *w->sinj);
   w->nc_cap = nc ? nc : 1;
   w->pmax = malloc(w->nc_cap * sizeof *w->pmax);
+  w->pmin = malloc(w->nc_cap * sizeof *w->pmin);
+  w->sx = malloc(w->nc_cap * sizeof *w->sx);
+  w->sy = malloc(w->nc_cap * sizeof *w->sy);
+  w->sp = malloc(w->nc_cap * sizeof *w->sp);
   w->grid = epi_cell_grid_alloc(w->nc_cap);
-  if (!w->cosj || !w->sinj || !w->pmax || !w->grid) {
+  if (!w->cosj || !w->sinj || !w->pmax || !w->pmin || !w->sx || !w->sy || !w->sp || !w->grid) {
     epi_cil_free(w);
     return NULL;
   }
@@ -38,6 +43,10 @@ void epi_cil_free(epi_cil *w)
   free(w->cosj);
   free(w->sinj);
   free(w->pmax);
+  free(w->pmin);
+  free(w->sx);
+  free(w->sy);
+  free(w->sp);
   epi_cell_grid_free(w->grid);
   free(w);
 }
@@ -57,17 +66,18 @@ static inline double fast_angle(double x, double y)
   return r;
 }
 
-int epi_cil_sector(const epi_cil *w, double dx, double dy)
+/* First guess from the fast angle, then the exact cross-product fix-up (a step at most for
+ * the guess's error; bounded for safety). */
+static inline int sector_of(const epi_cil *w, double dx, double dy)
 {
   const int m = w->m;
-  int k = (int)(fast_angle(dx, dy) * (m / (2.0 * M_PI)));
+  const double *c = w->cosj, *sn = w->sinj;
+  int k = (int)(fast_angle(dx, dy) * w->inv_dphi);
   if (k >= m) k = m - 1;
-  if (k < 0) k = 0;
-  /* exact fix-up: at most a step or two, bounded for safety */
   for (int it = 0; it < m; it++) {
-    if (w->cosj[k] * dy - w->sinj[k] * dx < 0) {
+    if (c[k] * dy - sn[k] * dx < 0) {
       k = k == 0 ? m - 1 : k - 1;
-    } else if (w->cosj[k + 1] * dy - w->sinj[k + 1] * dx >= 0) {
+    } else if (c[k + 1] * dy - sn[k + 1] * dx >= 0) {
       k = k == m - 1 ? 0 : k + 1;
     } else {
       break;
@@ -75,6 +85,8 @@ int epi_cil_sector(const epi_cil *w, double dx, double dy)
   }
   return k;
 }
+
+int epi_cil_sector(const epi_cil *w, double dx, double dy) { return sector_of(w, dx, dy); }
 
 /* Side of the outer edge tip_k -> tip_k+1 of sector k: > 0 strictly inside.  Written as
  * cross(e, d) - cross(e, w_k) with cross(e, w_k) = -P_k P_k+1 sin(dphi). */
@@ -89,18 +101,18 @@ static inline double edge_side(const epi_cil *w, const double *P, int k, double 
 
 int epi_cil_contains(const epi_cil *w, const double *P, double dx, double dy)
 {
-  return edge_side(w, P, epi_cil_sector(w, dx, dy), dx, dy) > 0;
+  return edge_side(w, P, sector_of(w, dx, dy), dx, dy) > 0;
 }
 
-double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy, int j,
-                       double len)
+/* The sector walk of epi_cil_retract, starting from the tip's sector k. */
+static double retract_from(const epi_cil *w, const double *PB, double Dx, double Dy, int j,
+                           double len, int k)
 {
   const int m = w->m;
   /* Path q(s) = d + s v, s in [0, 1], from the tip d (relative to B) back to A's centre. */
   const double vx = -len * w->cosj[j], vy = -len * w->sinj[j];
   const double dx = Dx - vx, dy = Dy - vy;
   const double sdp = w->sin_dphi;
-  int k = epi_cil_sector(w, dx, dy);
   double s = 0; /* current position on the path */
   for (int it = 0; it < 2 * m + 2; it++) {
     int k1 = k + 1 == m ? 0 : k + 1;
@@ -127,7 +139,7 @@ double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy,
     double qx = dx + s * vx, qy = dy + s * vy;
     if (qx * qx + qy * qy <= 1e-24 * (dx * dx + dy * dy + len * len)) {
       /* the path runs through B's centre: continue in the sector the path heads into */
-      k = epi_cil_sector(w, vx, vy);
+      k = sector_of(w, vx, vy);
     } else if (s_lo < s_hi) {
       k = k == 0 ? m - 1 : k - 1;
     } else {
@@ -135,6 +147,13 @@ double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy,
     }
   }
   return len * (1 - s); /* not reached for valid contours */
+}
+
+double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy, int j,
+                       double len)
+{
+  double dx = Dx + len * w->cosj[j], dy = Dy + len * w->sinj[j];
+  return retract_from(w, PB, Dx, Dy, j, len, sector_of(w, dx, dy));
 }
 
 int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
@@ -148,15 +167,28 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
     double *pm = realloc(w->pmax, nc * sizeof *pm);
     if (!pm) return EPI_ENOMEM;
     w->pmax = pm;
+    pm = realloc(w->pmin, nc * sizeof *pm);
+    if (!pm) return EPI_ENOMEM;
+    w->pmin = pm;
+    double **arr[3] = {&w->sx, &w->sy, &w->sp};
+    for (int i = 0; i < 3; i++) {
+      pm = realloc(*arr[i], nc * sizeof *pm);
+      if (!pm) return EPI_ENOMEM;
+      *arr[i] = pm;
+    }
     w->nc_cap = nc;
   }
   double pall = 0;
   for (size_t c = 0; c < nc; c++) {
     const double *P = P_in + c * m;
-    double pm = 0;
-    for (int j = 0; j < m; j++) pm = P[j] > pm ? P[j] : pm;
+    double pm = 0, pn = INFINITY;
+    for (int j = 0; j < m; j++) {
+      pm = P[j] > pm ? P[j] : pm;
+      pn = P[j] > 0 && P[j] < pn ? P[j] : pn;
+    }
     if (!isfinite(pm)) return EPI_EINVAL;
     w->pmax[c] = pm;
+    w->pmin[c] = pn;
     pall = pm > pall ? pm : pall;
   }
   memcpy(P_out, P_in, nr * sizeof *P_out);
@@ -165,34 +197,79 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   if (rc) return rc;
   const epi_cell_grid *g = w->grid;
   const double *cs = w->cosj, *sn = w->sinj;
-  for (size_t a = 0; a < nc; a++) {
-    const double pa = w->pmax[a];
+  /* centres and reaches in bin order, so the candidate loop reads contiguous memory */
+  for (size_t t = 0; t < nc; t++) {
+    int32_t c = g->item[t];
+    w->sx[t] = cx[c];
+    w->sy[t] = cy[c];
+    w->sp[t] = w->pmax[c];
+  }
+  const int wx = epi_box_wraps_x(box), wy = epi_box_wraps_y(box);
+  const double lx = box->lx, ly = box->ly;
+  for (size_t ta = 0; ta < nc; ta++) { /* A in bin order too: neighbours stay in cache */
+    const size_t a = (size_t)g->item[ta];
+    const double pa = w->sp[ta];
     if (pa == 0) continue;
+    const double ax = w->sx[ta], ay = w->sy[ta];
     const double *PA = P_in + a * m;
     double *out = P_out + a * m;
     int32_t bins[9];
     int nb = epi_cell_grid_block(g, a, bins);
     for (int q = 0; q < nb; q++) {
       for (int32_t t = g->start[bins[q]]; t < g->start[bins[q] + 1]; t++) {
-        size_t b = (size_t)g->item[t];
-        const double pb = w->pmax[b];
-        if (b == a || pb == 0) continue;
-        double Dx = cx[a] - cx[b], Dy = cy[a] - cy[b];
-        epi_box_minimg(box, &Dx, &Dy);
+        const double pb = w->sp[t];
+        if ((size_t)t == ta || pb == 0) continue;
+        double Dx = ax - w->sx[t], Dy = ay - w->sy[t];
+        /* minimum image; the rounding call only when the pair straddles a seam */
+        if (wx && fabs(Dx) > 0.5 * lx) Dx -= lx * nearbyint(Dx / lx);
+        if (wy && fabs(Dy) > 0.5 * ly) Dy -= ly * nearbyint(Dy / ly);
         double reach = pa + pb;
         if (Dx * Dx + Dy * Dy >= reach * reach) continue;
+        const size_t b = (size_t)g->item[t];
         w->n_pairs++;
         const double *PB = P_in + b * m;
-        const double pb2 = pb * pb;
-        for (int j = 0; j < m; j++) {
+        const double pb2 = pb * pb, D2 = Dx * Dx + Dy * Dy;
+        /* Only rays within a cone about -D can end inside B's contour.  A tip at length L
+         * is within B's reach pb iff cos(angle between u and -D) > g(L) =
+         * (D^2 + L^2 - pb^2) / (2 L |D|); the cone's half-angle is acos of the smallest g
+         * over A's ray lengths [pmin_A, pmax_A] (g is convex in L, least at
+         * L = sqrt(D^2 - pb^2) when that exists, else at pmin_A).  One ray of margin on each
+         * side absorbs the rounding of the index range. */
+        int j0 = 0, nj = m;
+        {
+          const double D = sqrt(D2), la = w->pmin[a];
+          double L = D2 > pb2 ? sqrt(D2 - pb2) : la;
+          L = L < la ? la : (L > pa ? pa : L);
+          double gmin = (D2 + L * L - pb2) / (2 * L * D);
+          if (gmin >= 1) continue;
+          if (gmin > -1) {
+            double half = fast_angle(gmin, sqrt(1 - gmin * gmin)) * w->inv_dphi;
+            double jc = fast_angle(-Dx, -Dy) * w->inv_dphi;
+            int lo = (int)floor(jc - half) - 1, hi = (int)ceil(jc + half) + 1;
+            if (hi - lo + 1 < m) {
+              j0 = ((lo % m) + m) % m;
+              nj = hi - lo + 1;
+            }
+          }
+        }
+        /* pass 1, branch-free: the rays of the cone whose tips are within pb of B's centre
+         * (zero rays have their tips at A's centre, never strictly inside B: skip them) */
+        int cand[EPI_CIL_MAX_M], nc2 = 0;
+        for (int q2 = 0, j = j0; q2 < nj; q2++, j = j + 1 == m ? 0 : j + 1) {
           double L = PA[j];
-          if (L == 0) continue;
           double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
-          if (dx * dx + dy * dy >= pb2) continue; /* beyond B's farthest tip */
-          int k = epi_cil_sector(w, dx, dy);
+          cand[nc2] = j;
+          nc2 += (dx * dx + dy * dy < pb2) & (L > 0);
+        }
+        /* pass 2: the exact inside test and the retraction */
+        for (int q2 = 0; q2 < nc2; q2++) {
+          const int j = cand[q2];
+          const double L = PA[j];
+          double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
+          int k = sector_of(w, dx, dy);
           if (edge_side(w, PB, k, dx, dy) <= 0) continue;
           w->n_inside++;
-          double Ln = epi_cil_retract(w, PB, Dx, Dy, j, L);
+          double Ln = retract_from(w, PB, Dx, Dy, j, L, k);
           if (Ln < out[j]) {
             if (out[j] == L) w->n_retracted++;
             out[j] = Ln;

@@ -23,14 +23,20 @@
 #include "box.h"
 #include "cell_grid.h"
 
+/* Largest number of rays per contour (params.m's range is [3, EPI_CIL_MAX_M]). */
+#define EPI_CIL_MAX_M 1024
+
 typedef struct {
   int m;
   double dphi;       /* 2 pi / m */
   double sin_dphi;   /* sin(2 pi / m) */
+  double inv_dphi;   /* m / (2 pi) */
   double *cosj;      /* [m + 1]: cos phi_j, entry m repeats entry 0 */
   double *sinj;      /* [m + 1] */
   epi_cell_grid *grid;
   double *pmax;      /* [nc_cap]: largest ray of each cell in the last call */
+  double *pmin;      /* [nc_cap]: shortest non-zero ray (INFINITY if none) */
+  double *sx, *sy, *sp; /* [nc_cap]: centres and pmax in the grid's bin order */
   size_t nc_cap;
   /* statistics of the last epi_cil_apply */
   size_t n_pairs;     /* pairs of cells close enough for their contours to overlap */
@@ -38,7 +44,8 @@ typedef struct {
   size_t n_retracted; /* rays shortened */
 } epi_cil;
 
-/* Workspace for up to nc cells (grows on demand) with m >= 3 rays per contour. */
+/* Workspace for up to nc cells (grows on demand) with 3 <= m <= EPI_CIL_MAX_M rays per
+ * contour; NULL otherwise. */
 epi_cil *epi_cil_alloc(size_t nc, int m);
 void epi_cil_free(epi_cil *w);
 

@@ -43,7 +43,7 @@ int epi_integrator_parse(const char *name, epi_integrator *k)
 
 epi_substrate *epi_substrate_alloc(size_t nc, int m)
 {
-  if (m < 3) return NULL;
+  if (m < 3 || m > EPI_CIL_MAX_M) return NULL;
   epi_substrate *s = calloc(1, sizeof *s);
   if (!s) return NULL;
   s->nc = nc;
@@ -87,11 +87,16 @@ int epi_substrate_check_params(const epi_params *p, epi_integrator integ, char *
   for (size_t i = 0; i < sizeof nn / sizeof nn[0]; i++)
     if (!(nn[i].v >= 0) || !isfinite(nn[i].v))
       return bad(msg, msglen, nn[i].name, nn[i].v, "must be finite and >= 0");
-  if (p->m < 3) return bad(msg, msglen, "m", p->m, "must be an integer >= 3");
+  if (p->m < 3 || p->m > EPI_CIL_MAX_M)
+    return bad(msg, msglen, "m", p->m, "must be an integer in [3, 1024]");
   if (integ == EPI_INTEGRATOR_EULER && p->gamma * p->dt >= 2)
     return bad(msg, msglen, "gamma", p->gamma,
                "gamma * dt must be < 2 for substrate.integrator = euler (unstable); "
                "use a smaller gamma or dt, or the exact integrator");
+  if (integ == EPI_INTEGRATOR_EULER && p->s * p->dt >= 2)
+    return bad(msg, msglen, "s", p->s,
+               "s * dt must be < 2 for substrate.integrator = euler (unstable); "
+               "use a smaller s or dt, or the exact integrator");
   if (integ != EPI_INTEGRATOR_EULER && integ != EPI_INTEGRATOR_EXACT) {
     if (msg && msglen)
       snprintf(msg, msglen, "substrate.integrator = %d: allowed are euler, exact", (int)integ);

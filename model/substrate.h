@@ -34,13 +34,13 @@ int epi_integrator_parse(const char *name, epi_integrator *k);
 
 typedef struct epi_substrate epi_substrate; /* opaque: see substrate.c */
 
-/* For nc cells with m >= 3 rays; all P = 0 (Eq. 2), tractions 0.  NULL on bad m or no
+/* For nc cells with 3 <= m <= 1024 rays; all P = 0 (Eq. 2), tractions 0.  NULL on bad m or no
  * memory.  The mesh passed to the step must have basal centres (epi_mesh_basal_alloc). */
 epi_substrate *epi_substrate_alloc(size_t nc, int m);
 void epi_substrate_free(epi_substrate *s);
 
 /* Check the parameters the substrate layer uses (gamma, rho, h0, s, A1, dt >= 0 and finite,
- * m >= 3, euler stable: gamma dt < 2).  Returns 0, or EPI_EINVAL with a message naming the
+ * 3 <= m <= 1024, euler stable: gamma dt < 2 and s dt < 2).  Returns 0, or EPI_EINVAL with a message naming the
  * field, its value and what is allowed (msg may be NULL). */
 int epi_substrate_check_params(const epi_params *p, epi_integrator integ, char *msg,
                                size_t msglen);
