@@ -26,7 +26,7 @@ static void line(sim_progress *p, const sim_run *r, double t, const char *tag)
 {
   double dt = t - p->t_last;
   int64_t dc = r->cycle - p->cycle_last;
-  fprintf(stderr, "sim_node: %s cycle %lld/%ld  %.1f cycles/s  accepted:", tag,
+  fprintf(stderr, "sim_node: %s%scycle %lld/%ld  %.1f cycles/s  accepted:", tag, *tag ? " " : "",
           (long long)r->cycle, r->cfg.run.cycles, dt > 0 ? (double)dc / dt : 0.0);
   for (int k = 0; k < EPI_NMOVES; k++) {
     uint64_t att = r->stats.attempted[k] - p->stats_last.attempted[k];
