@@ -51,8 +51,7 @@ void epi_config_format_double(double v, char *buf, size_t len)
     snprintf(buf, len, "%.*g", prec, v);
     if (strtod(buf, NULL) == v) break;
   }
-  /* keep a number that YAML reads as a float, not an integer, recognisable: not needed
-   * for loading (numbers are parsed by the schema type), so leave "1" as "1". */
+  /* "1" stays "1": keys are parsed by their schema type, not by YAML's guess. */
 }
 
 void epi_config_key_text(const epi_config *cfg, const epi_config_key *k, char *buf, size_t len)
