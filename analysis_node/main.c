@@ -410,6 +410,9 @@ int main(int argc, char **argv)
         N.events++;
       }
     } else {
+      /* scripts wait for this line before they start publishing */
+      fprintf(stderr, "analysis_node: listening on %s for %s and %s\n", N.url ? N.url : "(default)",
+              N.ch_state, N.ch_params);
       while (!g_stop) {
         int r = lcm_handle_timeout(N.lcm, 100);
         if (r < 0) {

@@ -1,0 +1,127 @@
+# test_analysis_log.sh - analysis_node on a sim_node log: outputs, Eq. 26 on the output,
+# determinism, --from-cycle, and damaged logs (truncated, bad sync word, corrupt payload,
+# garbage, empty, missing) giving a clear error naming the event and byte offset, exit 3,
+# and outputs holding what was valid.  No network: file:// only.
+set -u
+B=${EPI_BUILD_DIR:?}
+S=${EPI_SOURCE_DIR:?}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+ok() { echo "ok: $*"; }
+export LC_ALL=C
+
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 300 --set run.publish_every=10 \
+  --set run.params_every=100 --seed 3 --quiet --lcm-url "file://$T/run.lcmlog?mode=w" ||
+  { echo "FAIL: sim_node could not write the log"; exit 1; }
+
+an() { # an OUTDIR URL-or-path [args...] ; sets rc, stderr in OUTDIR.err
+  local out=$1 log=$2
+  shift 2
+  mkdir -p "$out"
+  "$B/analysis_node" --lcm-url "file://$log?speed=0" --out "$out" "$@" 2>"$out.err"
+  rc=$?
+}
+key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
+
+# ---- a good log ----------------------------------------------------------------------------
+an "$T/a" "$T/run.lcmlog"
+[ "$rc" = 0 ] && ok "clean log: exit 0" || { fail "clean log: exit $rc"; cat "$T/a.err"; }
+hdr='row,n_cells,traction,traction_sem,stress,stress_sem,offset,offset_normal,offset_parallel,cos2theta,abscos,tension,tension_sem,n_junctions'
+[ "$(head -1 "$T/a/profile.csv")" = "$hdr" ] && ok "profile.csv header" || fail "profile.csv header: $(head -1 "$T/a/profile.csv")"
+nrows=$(($(wc -l <"$T/a/profile.csv") - 1))
+[ "$nrows" -ge 2 ] && ok "$nrows rows" || fail "expected >= 2 rows, got $nrows"
+# Eq. 26 on the output: stress(r) = sum_{r'<=r} traction(r')
+awk -F, 'NR > 1 { s += $3; d = s - $5; if (d < 0) d = -d; if (d > 1e-9 * (1 + (s < 0 ? -s : s))) bad = 1 }
+         END { exit bad }' "$T/a/profile.csv" && ok "stress is the cumulative sum of traction" ||
+  fail "stress is not the cumulative sum of traction"
+# traction is outward at the edge and larger there than at the centre (the paper's Fig. 4c)
+awk -F, 'NR == 2 { e = $3 } END { exit !(e > 0 && e > $3) }' "$T/a/profile.csv" &&
+  ok "edge traction positive and above the centre's" || fail "edge traction profile"
+for k in scene cycles_analyzed mean_tension mean_tension_sem tension_positive_fraction \
+  hexagon_fraction polygon_fraction lewis_slope edge_traction center_traction center_stress \
+  center_tension; do
+  grep -q "^$k:" "$T/a/summary.yaml" || fail "summary.yaml lacks $k"
+done
+[ "$(key "$T/a" scene)" = island ] && ok "scene: island" || fail "scene: $(key "$T/a" scene)"
+states=$(key "$T/a" cycles_analyzed)
+[ "$states" = 31 ] && ok "31 states (cycles 0..300 every 10)" || fail "cycles_analyzed $states, expected 31"
+[ "$(key "$T/a" dropped)" = 0 ] && ok "no drops" || fail "dropped $(key "$T/a" dropped)"
+awk -v d="$(key "$T/a" tension_fd_max_abs_diff)" 'BEGIN { exit !(d < 1e-5) }' &&
+  ok "analytic and refined finite-difference tension agree (max diff $(key "$T/a" tension_fd_max_abs_diff))" ||
+  fail "tension_fd_max_abs_diff $(key "$T/a" tension_fd_max_abs_diff)"
+
+# ---- determinism, --from-cycle ----------------------------------------------------------
+an "$T/b" "$T/run.lcmlog"
+cmp -s "$T/a/profile.csv" "$T/b/profile.csv" && cmp -s "$T/a/summary.yaml" "$T/b/summary.yaml" &&
+  ok "second analysis identical" || fail "analysis is not deterministic"
+an "$T/c" "$T/run.lcmlog" --from-cycle 150
+[ "$(key "$T/c" cycles_analyzed)" = 16 ] && [ "$(key "$T/c" burn_in_states)" = 15 ] &&
+  ok "--from-cycle 150: 16 states, 15 burn-in" ||
+  fail "--from-cycle 150: $(key "$T/c" cycles_analyzed) analysed, $(key "$T/c" burn_in_states) burn-in"
+
+# ---- damaged logs ------------------------------------------------------------------------
+size=$(stat -c %s "$T/run.lcmlog")
+# byte offsets of every event's sync word
+mapfile -t offs < <(grep -obUaP '\xED\xA1\xDA\x01' "$T/run.lcmlog" | cut -d: -f1)
+nev=${#offs[@]}
+[ "$nev" -gt 30 ] || fail "expected > 30 events in the log, found $nev"
+
+# truncated in the middle of the last event
+cp "$T/run.lcmlog" "$T/trunc.lcmlog"
+truncate -s $((size - 50)) "$T/trunc.lcmlog"
+an "$T/d" "$T/trunc.lcmlog"
+last=$((nev - 1))
+[ "$rc" = 3 ] && ok "truncated log: exit 3" || fail "truncated log: exit $rc"
+grep -q "event $last at byte offset ${offs[$last]}: truncated event" "$T/d.err" &&
+  ok "truncated log: names event $last at byte ${offs[$last]}" || { fail "truncated log message"; cat "$T/d.err"; }
+[ -s "$T/d/profile.csv" ] && grep -q '^input_error:' "$T/d/summary.yaml" &&
+  ok "truncated log: outputs written, input_error recorded" || fail "truncated log: outputs"
+
+# bad sync word at event 12: everything before it is analysed
+cp "$T/run.lcmlog" "$T/sync.lcmlog"
+printf '\x00' | dd of="$T/sync.lcmlog" bs=1 seek=$((offs[12] + 1)) conv=notrunc status=none
+an "$T/e" "$T/sync.lcmlog"
+[ "$rc" = 3 ] && grep -q "event 12 at byte offset ${offs[12]}: bad sync word 0xed00da01" "$T/e.err" &&
+  ok "bad sync word: exit 3, names event 12 at byte ${offs[12]}" || { fail "bad sync word (exit $rc)"; cat "$T/e.err"; }
+n_e=$(key "$T/e" cycles_analyzed)
+[ "$n_e" -gt 0 ] && [ "$n_e" -lt "$states" ] && ok "bad sync word: $n_e states before it analysed" ||
+  fail "bad sync word: cycles_analyzed $n_e"
+
+# corrupt payload: the type fingerprint of a STATE message (framing intact) -> that message
+# is rejected with its event index, the rest is analysed
+victim=-1
+for ((i = 20; i < nev; i++)); do
+  o=${offs[$i]}
+  chlen=$(od -An -tu1 -j $((o + 20)) -N4 "$T/run.lcmlog" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4 }')
+  ch=$(dd if="$T/run.lcmlog" bs=1 skip=$((o + 28)) count="$chlen" status=none)
+  if [ "$ch" = EPI_STATE ]; then victim=$i; break; fi
+done
+cp "$T/run.lcmlog" "$T/payload.lcmlog"
+printf '\xff\xff' | dd of="$T/payload.lcmlog" bs=1 seek=$((offs[victim] + 28 + chlen + 2)) conv=notrunc status=none
+an "$T/f" "$T/payload.lcmlog"
+[ "$rc" = 3 ] && grep -q "event $victim (channel EPI_STATE): .* not a valid epi.state_t" "$T/f.err" &&
+  ok "corrupt STATE payload: exit 3, names event $victim" || { fail "corrupt payload (exit $rc)"; cat "$T/f.err"; }
+[ "$(key "$T/f" cycles_analyzed)" = $((states - 1)) ] && [ "$(key "$T/f" rejected)" = 1 ] &&
+  ok "corrupt STATE payload: the other $((states - 1)) states analysed" ||
+  fail "corrupt payload: cycles_analyzed $(key "$T/f" cycles_analyzed), rejected $(key "$T/f" rejected)"
+
+# garbage, empty, missing
+head -c 5000 /dev/urandom >"$T/garbage.lcmlog"
+an "$T/g" "$T/garbage.lcmlog"
+[ "$rc" = 3 ] && grep -q "event 0 at byte offset 0: bad sync word" "$T/g.err" &&
+  [ "$(head -1 "$T/g/profile.csv")" = "$hdr" ] && [ "$(key "$T/g" cycles_analyzed)" = 0 ] &&
+  ok "garbage: exit 3 at event 0, empty profile written" || { fail "garbage (exit $rc)"; cat "$T/g.err"; }
+: >"$T/empty.lcmlog"
+an "$T/h" "$T/empty.lcmlog"
+[ "$rc" = 0 ] && [ "$(key "$T/h" cycles_analyzed)" = 0 ] && ok "empty log: nothing to analyse, exit 0" ||
+  fail "empty log: exit $rc"
+an "$T/i" "$T/does-not-exist.lcmlog"
+[ "$rc" = 1 ] && grep -q "does-not-exist.lcmlog: cannot open" "$T/i.err" && ok "missing log: exit 1 with the path" ||
+  { fail "missing log (exit $rc)"; cat "$T/i.err"; }
+"$B/analysis_node" --from-cycle -3 2>"$T/j.err"
+[ $? = 2 ] && grep -q -- "--from-cycle -3: out of range" "$T/j.err" && ok "bad option: exit 2" || fail "bad option"
+
+echo "test_analysis_log: $fails failed"
+[ "$fails" = 0 ]
