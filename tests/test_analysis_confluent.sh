@@ -1,0 +1,41 @@
+# test_analysis_confluent.sh - the confluent summary against the theory of Eq. 17-24
+# (MODEL.md): with J = 0.375 the soft/hard boundary is K0 = 0.806 J = 0.302, so after
+# relaxation the mean junctional tension is negative at K = 0.2 (soft) and positive at
+# K = 0.45 (hard, nearly every junction under tension, close to the hexagonal value
+# 2(-J + 2 K l) = 0.37 for l = 0.62).  Polygon statistics must be a distribution with a
+# positive Lewis slope (larger cells have more sides).
+set -u
+B=${EPI_BUILD_DIR:?}
+S=${EPI_SOURCE_DIR:?}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+ok() { echo "ok: $*"; }
+key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
+for K in 0.2 0.45; do
+  "$B/sim_node" "$S/config/confluent.yaml" --set params.K=$K --set scene.nx=12 --set scene.ny=12 \
+    --cycles 1000 --set run.publish_every=20 --seed 2 --quiet --lcm-url "file://$T/k$K.lcmlog?mode=w" ||
+    { fail "sim_node K=$K"; continue; }
+  mkdir -p "$T/k$K"
+  "$B/analysis_node" --lcm-url "file://$T/k$K.lcmlog?speed=0" --out "$T/k$K" --from-cycle 400 2>"$T/k$K.err" ||
+    { fail "analysis K=$K"; cat "$T/k$K.err"; continue; }
+  echo "K=$K: $(grep -E '^(mean_tension|mean_tension_sem|tension_positive_fraction|hexagon_fraction|lewis_slope):' "$T/k$K/summary.yaml" | tr '\n' ' ')"
+  [ "$(key "$T/k$K" scene)" = confluent ] || fail "K=$K: scene $(key "$T/k$K" scene)"
+  [ "$(wc -l <"$T/k$K/profile.csv")" = 1 ] || fail "K=$K: a periodic tissue has no rows"
+  awk -v s="$(key "$T/k$K" lewis_slope)" 'BEGIN { exit !(s > 0) }' || fail "K=$K: Lewis slope $(key "$T/k$K" lewis_slope)"
+  sum=$(awk '/^polygon_fraction:/ { on = 1; next } on && /^  / { s += $2; next } { on = 0 } END { printf "%.12f", s }' "$T/k$K/summary.yaml")
+  awk -v s="$sum" 'BEGIN { exit !(s > 1 - 1e-9 && s < 1 + 1e-9) }' && ok "K=$K: polygon fractions sum to 1" ||
+    fail "K=$K: polygon fractions sum to $sum"
+done
+mt=$(key "$T/k0.2" mean_tension)
+awk -v t="$mt" -v e="$(key "$T/k0.2" mean_tension_sem)" 'BEGIN { exit !(t < 0 && t + 5 * e < 0) }' &&
+  ok "K = 0.2 < K0: soft regime, mean tension $mt < 0" || fail "K = 0.2: mean tension $mt not negative"
+mt=$(key "$T/k0.45" mean_tension)
+awk -v t="$mt" 'BEGIN { exit !(t > 0.3 && t < 0.45) }' && ok "K = 0.45 > K0: hard regime, mean tension $mt" ||
+  fail "K = 0.45: mean tension $mt outside (0.3, 0.45)"
+pf=$(key "$T/k0.45" tension_positive_fraction)
+awk -v f="$pf" 'BEGIN { exit !(f > 0.9) }' && ok "K = 0.45: $pf of junctions under tension" ||
+  fail "K = 0.45: positive fraction $pf"
+echo "test_analysis_confluent: $fails failed"
+[ "$fails" = 0 ]
