@@ -57,11 +57,9 @@ int epi_logscan_file(const char *path, epi_logscan *s)
       fail(s, off, "bad sync word 0x%08llx (expected 0xEDA1DA01)", (unsigned long long)magic);
       break;
     }
-    if ((int64_t)num != s->events) {
-      fail(s, off, "event number %lld out of sequence (expected %lld)", (long long)num,
-           (long long)s->events);
-      break;
-    }
+    /* the event number is not checked: LCM ignores it, and filtering tools keep the
+     * original numbers, so a gap there is not damage */
+    (void)num;
     const int32_t cl = (int32_t)(uint32_t)clen, dl = (int32_t)(uint32_t)dlen;
     if (cl <= 0 || cl >= MAX_CHANNEL) {
       fail(s, off, "channel length %d outside 1..%d", cl, MAX_CHANNEL - 1);

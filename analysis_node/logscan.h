@@ -3,7 +3,7 @@
  * LCM's own reader silently skips anything between sync words and stops at the first short
  * read, so a damaged log would be analysed as if it were merely shorter.  This scanner
  * walks the framing (sync word 0xEDA1DA01, event number, timestamp, channel length, data
- * length, channel, data) and reports the first event that is not well formed, with its
+ * length, channel, data; the event number itself is not checked, LCM ignores it) and reports the first event that is not well formed, with its
  * index and byte offset, so the caller can analyse exactly the valid prefix and say so.
  */
 #ifndef EPI_LOGSCAN_H

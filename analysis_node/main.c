@@ -297,8 +297,8 @@ static int write_outputs(node *N, const char *scene)
     fprintf(stderr, "analysis_node: out of memory\n");
     return -1;
   }
-  output_meta meta = {scene, N->run_id, N->dropped, N->rejected, N->burn_in, N->from_cycle,
-                      N->input_error};
+  output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
+                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error};
   int rc = 0;
   if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
       output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {

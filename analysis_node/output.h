@@ -15,6 +15,7 @@ typedef struct {
   int64_t dropped;        /* STATE messages lost (sequence gaps) */
   int64_t rejected;       /* states that could not be analysed */
   int64_t burn_in;        /* states before --from-cycle */
+  int64_t other_run;      /* messages of other run ids (ignored) */
   int64_t from_cycle;
   const char *input_error; /* first problem with the input ("" or NULL: none) */
 } output_meta;

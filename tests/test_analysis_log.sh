@@ -1,5 +1,6 @@
 # test_analysis_log.sh - analysis_node on a sim_node log: outputs, Eq. 26 on the output,
-# determinism, --from-cycle, and damaged logs (truncated, bad sync word, corrupt payload,
+# determinism, --from-cycle, --run-id, a lost STATE counted as dropped, and damaged logs
+# (truncated, bad sync word, corrupt payload,
 # garbage, empty, missing) giving a clear error naming the event and byte offset, exit 3,
 # and outputs holding what was valid.  No network: file:// only.
 set -u
@@ -106,6 +107,22 @@ an "$T/f" "$T/payload.lcmlog"
 [ "$(key "$T/f" cycles_analyzed)" = $((states - 1)) ] && [ "$(key "$T/f" rejected)" = 1 ] &&
   ok "corrupt STATE payload: the other $((states - 1)) states analysed" ||
   fail "corrupt payload: cycles_analyzed $(key "$T/f" cycles_analyzed), rejected $(key "$T/f" rejected)"
+
+# a STATE removed from the log (as a lossy transport would): one dropped message, exit 0
+cut0=${offs[$victim]}
+cut1=${offs[$((victim + 1))]}
+{ head -c "$cut0" "$T/run.lcmlog"; tail -c +$((cut1 + 1)) "$T/run.lcmlog"; } >"$T/gap.lcmlog"
+an "$T/k" "$T/gap.lcmlog"
+[ "$rc" = 0 ] && [ "$(key "$T/k" dropped)" = 1 ] && [ "$(key "$T/k" cycles_analyzed)" = $((states - 1)) ] &&
+  ok "missing STATE: counted as 1 dropped, exit 0" ||
+  { fail "missing STATE: exit $rc, dropped $(key "$T/k" dropped)"; cat "$T/k.err"; }
+# --run-id: another run is ignored and counted
+an "$T/l" "$T/run.lcmlog" --run-id not-this-run
+[ "$rc" = 0 ] && [ "$(key "$T/l" cycles_analyzed)" = 0 ] && [ "$(key "$T/l" other_run_messages)" = "$nev" ] &&
+  ok "--run-id of another run: all $nev messages ignored" ||
+  fail "--run-id: exit $rc, analysed $(key "$T/l" cycles_analyzed), other $(key "$T/l" other_run_messages)"
+an "$T/m" "$T/run.lcmlog" --run-id "$(key "$T/a" run_id)"
+[ "$(key "$T/m" cycles_analyzed)" = "$states" ] && ok "--run-id of this run: all states" || fail "--run-id of this run"
 
 # garbage, empty, missing
 head -c 5000 /dev/urandom >"$T/garbage.lcmlog"
