@@ -204,8 +204,6 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
     w->sy[t] = cy[c];
     w->sp[t] = w->pmax[c];
   }
-  const int wx = epi_box_wraps_x(box), wy = epi_box_wraps_y(box);
-  const double lx = box->lx, ly = box->ly;
   for (size_t ta = 0; ta < nc; ta++) { /* A in bin order too: neighbours stay in cache */
     const size_t a = (size_t)g->item[ta];
     const double pa = w->sp[ta];
@@ -220,9 +218,7 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
         const double pb = w->sp[t];
         if ((size_t)t == ta || pb == 0) continue;
         double Dx = ax - w->sx[t], Dy = ay - w->sy[t];
-        /* minimum image; the rounding call only when the pair straddles a seam */
-        if (wx && fabs(Dx) > 0.5 * lx) Dx -= lx * nearbyint(Dx / lx);
-        if (wy && fabs(Dy) > 0.5 * ly) Dy -= ly * nearbyint(Dy / ly);
+        epi_box_minimg(box, &Dx, &Dy);
         double reach = pa + pb;
         if (Dx * Dx + Dy * Dy >= reach * reach) continue;
         const size_t b = (size_t)g->item[t];
