@@ -20,10 +20,22 @@ static inline int epi_box_wraps_x(const epi_box *b) { return b->kind != EPI_BOX_
 static inline int epi_box_wraps_y(const epi_box *b) { return b->kind == EPI_BOX_PERIODIC; }
 
 /* Minimum-image version of the vector (dx, dy), in place. */
+static inline double epi_box_minimg_1d(double d, double l)
+{
+  /* Positions are kept in [0, l), so |d| < l + dr almost always and one conditional
+   * step suffices; the loops only run for stray inputs.  (Cheaper than nearbyint, which
+   * is a library call without SSE4.1, on the MC's hot path.) */
+  const double h = 0.5 * l;
+  if (!(fabs(d) <= 2.0 * l)) return d - l * nearbyint(d / l); /* far off (or not finite) */
+  while (d > h) d -= l;
+  while (d < -h) d += l;
+  return d;
+}
+
 static inline void epi_box_minimg(const epi_box *b, double *dx, double *dy)
 {
-  if (b->kind != EPI_BOX_OPEN) *dx -= b->lx * nearbyint(*dx / b->lx);
-  if (b->kind == EPI_BOX_PERIODIC) *dy -= b->ly * nearbyint(*dy / b->ly);
+  if (b->kind != EPI_BOX_OPEN) *dx = epi_box_minimg_1d(*dx, b->lx);
+  if (b->kind == EPI_BOX_PERIODIC) *dy = epi_box_minimg_1d(*dy, b->ly);
 }
 
 /* Wrap a position into [0, L) in the wrapping directions, in place. */

@@ -3,14 +3,19 @@
 
 #include <math.h>
 
-void epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int n, double J,
-                       double K, const epi_params *p, const epi_box *box, int has_basal,
-                       double bx, double by, epi_cell_eval *out)
+#include "geometry.h"
+
+int epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int n, double J,
+                      double K, const epi_params *p, const epi_box *box, int has_basal,
+                      double bx, double by, epi_cell_eval *out)
 {
   /* One pass over the edges: shoelace area and centroid relative to the first vertex (for
-   * precision far from the origin), lengths for the adhesion and contractility terms. */
+   * precision far from the origin), lengths for the adhesion and contractility terms, and the
+   * turn at every vertex for the convexity test of epi_polygon_is_convex (same rule). */
   const double x0 = x[0], y0 = y[0];
   double a2 = 0.0, sx = 0.0, sy = 0.0, shared_len = 0.0, sum_l2 = 0.0, perim = 0.0;
+  double px = x[0] - x[n - 1], py = y[0] - y[n - 1]; /* the edge into vertex 0 */
+  int convex = n >= 3, up_crossings = 0;
   for (int k = 0; k < n; k++) {
     int k1 = (k + 1 == n) ? 0 : k + 1;
     double xi = x[k] - x0, yi = y[k] - y0, xj = x[k1] - x0, yj = y[k1] - y0;
@@ -22,7 +27,15 @@ void epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int
     sum_l2 += l2;
     perim += l;
     if (nbr[k] != EPI_FREE) shared_len += l;
+    /* turn at vertex k from the incoming edge (px, py) to the outgoing (ex, ey) */
+    double turn = px * ey - py * ex, dot = px * ex + py * ey;
+    double tol = EPI_STRAIGHT_TOL * (px * px + py * py + l2);
+    if (turn < -tol || (turn <= tol && dot <= 0.0)) convex = 0;
+    if (py < 0.0 && ey >= 0.0) up_crossings++;
+    px = ex;
+    py = ey;
   }
+  if (up_crossings != 1) convex = 0;
   double area = 0.5 * a2;
   double cx = x0, cy = y0;
   if (a2 != 0.0) {
@@ -42,6 +55,7 @@ void epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int
   out->cx = cx;
   out->cy = cy;
   out->energy = e;
+  return convex;
 }
 
 void epi_mesh_cell_evaluate(const epi_mesh *m, const epi_params *p, size_t c, epi_cell_eval *out)

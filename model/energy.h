@@ -17,10 +17,12 @@ typedef struct {
 
 /* Geometry and energy of one cell from its unwrapped ring x,y (n vertices) and the
  * neighbour slots nbr (EPI_FREE = free edge).  has_basal: include c s |dr|^2 with the
- * basal centre (bx, by); the centroid is returned wrapped into the box. */
-void epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int n, double J,
-                       double K, const epi_params *p, const epi_box *box, int has_basal,
-                       double bx, double by, epi_cell_eval *out);
+ * basal centre (bx, by); the centroid is returned wrapped into the box.  Returns 1 when the
+ * ring is a convex polygon by the rule of epi_polygon_is_convex (computed in the same pass,
+ * for the MC's hot path), else 0. */
+int epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int n, double J,
+                      double K, const epi_params *p, const epi_box *box, int has_basal,
+                      double bx, double by, epi_cell_eval *out);
 
 /* Same, for cell c as it stands in the mesh. */
 void epi_mesh_cell_evaluate(const epi_mesh *m, const epi_params *p, size_t c, epi_cell_eval *out);

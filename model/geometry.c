@@ -84,7 +84,7 @@ int epi_polygon_is_convex(const double *x, const double *y, int n)
     double cr = ex * fy - ey * fx, dot = ex * fx + ey * fy;
     /* A straight vertex (angle pi) is allowed; it must not turn into a reflex one by the
      * rounding of a different unwrapping, hence the relative tolerance. */
-    double tol = 1e-12 * (ex * ex + ey * ey + fx * fx + fy * fy);
+    double tol = EPI_STRAIGHT_TOL * (ex * ex + ey * ey + fx * fx + fy * fy);
     if (cr < -tol) return 0;
     if (cr <= tol && dot <= 0.0) return 0; /* spike or repeated vertex */
     /* With every turn to the left and below pi, the edge direction crosses the +x axis

@@ -17,6 +17,9 @@ void epi_polygon_moments(const double *x, const double *y, int n, double *ixx, d
  * aspect ratio sqrt(lambda_max/lambda_min) (1 for isotropic shapes). */
 double epi_polygon_long_axis(const double *x, const double *y, int n, double *aspect);
 
+/* Relative tolerance under which a turn counts as straight (see epi_polygon_is_convex). */
+#define EPI_STRAIGHT_TOL 1e-12
+
 /* 1 if the CCW ring is a convex polygon: every interior angle in (0, pi] (angle pi, a
  * straight vertex, is allowed; a spike of angle 0 is not) and it winds exactly once. */
 int epi_polygon_is_convex(const double *x, const double *y, int n);

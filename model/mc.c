@@ -99,11 +99,10 @@ void epi_mc_apply(epi_mesh *m, const epi_proposal *prop)
   store_eval(m, prop);
 }
 
-int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
-                   epi_mc_stats *st)
+/* One attempt at vertex v. */
+static int attempt_at(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                      epi_mc_stats *st, int32_t v)
 {
-  if (m->nv == 0) return 0;
-  const int32_t v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
   const double wsum = o->weight[0] + o->weight[1] + o->weight[2];
   const double u = gsl_rng_uniform(rng) * wsum;
   epi_move_kind kind = (u < o->weight[0]) ? EPI_MOVE_DISPLACE
@@ -123,9 +122,56 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
   return 1;
 }
 
+int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                   epi_mc_stats *st)
+{
+  if (m->nv == 0) return 0;
+  return attempt_at(m, p, o, rng, st, (int32_t)gsl_rng_uniform_int(rng, m->nv));
+}
+
+/* Software prefetch, two attempts ahead: the vertex drawn for attempt k+2 and the cells of
+ * the vertex drawn for attempt k+1, so that in a large tissue the random memory accesses of
+ * one attempt overlap the work of the previous ones (bench/bench_mc). */
+static inline void prefetch_vertex(const epi_mesh *m, int32_t v)
+{
+  __builtin_prefetch(&m->vxy[2 * v]);
+  __builtin_prefetch(&m->vcell[v * EPI_MAX_VCELLS]);
+  __builtin_prefetch(&m->vncell[v]);
+}
+
+static inline void prefetch_cells(const epi_mesh *m, int32_t v)
+{
+  const int n = m->vncell[v];
+  for (int q = 0; q < n; q++) {
+    const int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+    __builtin_prefetch(&m->cring[c * EPI_MAX_SIDES]);
+    __builtin_prefetch(&m->cnbr[c * EPI_MAX_SIDES]);
+    __builtin_prefetch(&m->cn[c]);
+    __builtin_prefetch(&m->J[c]);
+    __builtin_prefetch(&m->K[c]);
+    __builtin_prefetch(&m->energy[c]);
+  }
+}
+
 void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
                   epi_mc_stats *st)
 {
   const size_t n = m->nv;
-  for (size_t k = 0; k < n; k++) epi_mc_attempt(m, p, o, rng, st);
+  if (n == 0) return;
+  /* The vertices are drawn two attempts ahead, each uniformly among the vertices there are
+   * when it is drawn; one whose id no longer exists (removed by a junction removal in
+   * between) is drawn again. */
+  int32_t next1 = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+  int32_t next2 = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+  prefetch_vertex(m, next1);
+  prefetch_vertex(m, next2);
+  for (size_t k = 0; k < n; k++) {
+    int32_t v = next1;
+    next1 = next2;
+    next2 = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    prefetch_vertex(m, next2);
+    if ((size_t)next1 < m->nv) prefetch_cells(m, next1);
+    while ((size_t)v >= m->nv) v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    attempt_at(m, p, o, rng, st, v);
+  }
 }

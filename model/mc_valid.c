@@ -26,7 +26,10 @@ int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_ove
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   if (n < 3) return EPI_EMESH;
   epi_ring_unwrap(m, ov, ring, n, rx, ry, x, y);
-  if (!epi_polygon_is_convex(x, y, n)) return EPI_EMESH;
+  const int has_basal = m->bx != NULL;
+  if (!epi_cell_evaluate(x, y, nbr, n, m->J[c], m->K[c], p, &m->box, has_basal,
+                         has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out))
+    return EPI_EMESH; /* not convex */
   if (angle_sum) {
     for (int k = 0; k < n; k++) {
       int t = (ring[k] == ov->id[0]) ? 0 : (ring[k] == ov->id[1]) ? 1 : -1;
@@ -36,9 +39,6 @@ int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_ove
       angle_sum[t] += atan2(ax * by - ay * bx, ax * bx + ay * by);
     }
   }
-  const int has_basal = m->bx != NULL;
-  epi_cell_evaluate(x, y, nbr, n, m->J[c], m->K[c], p, &m->box, has_basal,
-                    has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out);
   return EPI_OK;
 }
 

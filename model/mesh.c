@@ -133,6 +133,45 @@ int epi_mesh_cell_set_ring(epi_mesh *m, size_t c, const int32_t *verts, int n)
   return EPI_OK;
 }
 
+int epi_mesh_reorder_vertices(epi_mesh *m)
+{
+  const size_t nv = m->nv;
+  int32_t *perm = malloc((nv ? nv : 1) * sizeof *perm); /* old id -> new id */
+  double *xy = malloc((nv ? 2 * nv : 1) * sizeof *xy);
+  uint8_t *vn = malloc((nv ? nv : 1) * sizeof *vn);
+  int32_t *vc = malloc((nv ? nv : 1) * EPI_MAX_VCELLS * sizeof *vc);
+  if (!perm || !xy || !vn || !vc) {
+    free(perm);
+    free(xy);
+    free(vn);
+    free(vc);
+    return EPI_ENOMEM;
+  }
+  for (size_t v = 0; v < nv; v++) perm[v] = -1;
+  int32_t next = 0;
+  for (size_t c = 0; c < m->nc; c++)
+    for (int k = 0; k < m->cn[c]; k++) {
+      int32_t *r = &m->cring[c * EPI_MAX_SIDES + k];
+      if (perm[*r] < 0) perm[*r] = next++;
+      *r = perm[*r];
+    }
+  for (size_t v = 0; v < nv; v++) {
+    int32_t w = perm[v];
+    xy[2 * w] = m->vxy[2 * v];
+    xy[2 * w + 1] = m->vxy[2 * v + 1];
+    vn[w] = m->vncell[v];
+    memcpy(vc + (size_t)w * EPI_MAX_VCELLS, m->vcell + v * EPI_MAX_VCELLS, EPI_MAX_VCELLS * sizeof *vc);
+  }
+  memcpy(m->vxy, xy, 2 * nv * sizeof *xy);
+  memcpy(m->vncell, vn, nv * sizeof *vn);
+  memcpy(m->vcell, vc, nv * EPI_MAX_VCELLS * sizeof *vc);
+  free(perm);
+  free(xy);
+  free(vn);
+  free(vc);
+  return EPI_OK;
+}
+
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v)
 {
   const int32_t *r = m->cring + c * EPI_MAX_SIDES;
@@ -218,6 +257,7 @@ int epi_mesh_cell_unwrap(const epi_mesh *m, size_t c, double *x, double *y)
 
 int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
 {
+  if (m->box.kind == EPI_BOX_PERIODIC) return 0; /* no free edges */
   for (int q = 0; q < m->vncell[v]; q++) {
     int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
     int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);

@@ -68,6 +68,12 @@ int epi_mesh_link(epi_mesh *m);
  * slot; returns the old id of the moved vertex (or v if it was last). */
 int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v);
 
+/* Renumber the vertices in order of first use by cells 0, 1, 2, ...  Cells are laid out
+ * so that neighbouring cells have nearby ids (scene.c), so this keeps a cell's vertices
+ * close in memory after topological moves have appended new ones.  O(N); changes nothing
+ * but vertex ids.  Returns 0 or EPI_ENOMEM. */
+int epi_mesh_reorder_vertices(epi_mesh *m);
+
 /* Slot of vertex v in cell c's ring, or -1. */
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v);
 

@@ -2,6 +2,7 @@
 #include "scene.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -124,22 +125,32 @@ epi_mesh *epi_scene_build(const epi_scene *s, const epi_params *p, char *err, si
   }
   for (size_t k = 0; k < nv_lattice; k++) vid[k] = -1;
 #define VID(i, j) vid[(size_t)((j) % vy_n) * vx_n + ((i) % vx_n)]
+  /* Cells in Z (Morton) order of their lattice position, vertices in order of first use:
+   * neighbours in the tissue are then neighbours in memory, which is what keeps the cost
+   * of an attempt flat up to 10^6 cells (bench/bench_mc). */
   size_t c = 0;
-  for (int j = 0; j < gy; j++)
-    for (int i = 0; i < gx; i++) {
-      if (!cell_included(s, i, j)) continue;
-      const int ci[4] = {i, i + 1, i + 1, i}, cj[4] = {j, j, j + 1, j + 1};
-      int32_t ring[4];
-      for (int k = 0; k < 4; k++) {
-        int32_t *slot = &VID(ci[k], cj[k]);
-        if (*slot < 0) *slot = epi_mesh_vertex_add(m, ox + ci[k] * a, oy + cj[k] * a);
-        ring[k] = *slot;
-      }
-      epi_mesh_cell_set_ring(m, c, ring, 4);
-      m->J[c] = p->J;
-      m->K[c] = p->K;
-      c++;
+  const int gmax = gx > gy ? gx : gy;
+  int bits = 0;
+  while ((1 << bits) < gmax) bits++;
+  for (uint64_t z = 0; z < (uint64_t)1 << (2 * bits); z++) {
+    int i = 0, j = 0;
+    for (int b = 0; b < bits; b++) {
+      i |= (int)((z >> (2 * b)) & 1u) << b;
+      j |= (int)((z >> (2 * b + 1)) & 1u) << b;
     }
+    if (i >= gx || j >= gy || !cell_included(s, i, j)) continue;
+    const int ci[4] = {i, i + 1, i + 1, i}, cj[4] = {j, j, j + 1, j + 1};
+    int32_t ring[4];
+    for (int k = 0; k < 4; k++) {
+      int32_t *slot = &VID(ci[k], cj[k]);
+      if (*slot < 0) *slot = epi_mesh_vertex_add(m, ox + ci[k] * a, oy + cj[k] * a);
+      ring[k] = *slot;
+    }
+    epi_mesh_cell_set_ring(m, c, ring, 4);
+    m->J[c] = p->J;
+    m->K[c] = p->K;
+    c++;
+  }
 #undef VID
   free(vid);
   int rc = epi_mesh_link(m);

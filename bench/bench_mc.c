@@ -1,0 +1,174 @@
+/* bench_mc - cost of the apical Monte Carlo on confluent monolayers.
+ *
+ * For 10^3 .. 10^6 cells: MC attempts per second and ns per attempt of the full move mix
+ * (displacement, formation, removal), of displacements alone, and of a minimal hand-written
+ * displacement kernel on the same mesh (reference: same energy, same minimum image, no
+ * validity checks, no move mix, no statistics); peak memory per cell.
+ *
+ * Goals (issue 2): ns/attempt flat within 20% from 10^3 to 10^5 and at most 2x the 10^3 figure
+ * at 10^6; displacement within 2x of the reference kernel; under 1 KB per cell.
+ *
+ *   bench_mc [max_cells]     (default 1000000)
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+#include "energy.h"
+#include "mc.h"
+#include "scene.h"
+
+static double now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static size_t mesh_bytes(const epi_mesh *m)
+{
+  size_t v = m->nv_cap * (2 * sizeof(double) + sizeof(uint8_t) + EPI_MAX_VCELLS * sizeof(int32_t));
+  size_t c = m->nc * (sizeof(uint8_t) + 2 * EPI_MAX_SIDES * sizeof(int32_t) + 7 * sizeof(double));
+  return v + c;
+}
+
+/* The reference: the leanest displacement Metropolis on this mesh we can write. */
+typedef struct {
+  size_t nv, nc;
+  double *xy;
+  uint8_t *vn;
+  int32_t *vc;  /* 8 per vertex */
+  uint8_t *cn;
+  int32_t *ring; /* 16 per cell */
+  int32_t *nbr;
+  double *e;
+  double lx, ly, J, K, lambda, a0, dr, chi;
+} ref_mesh;
+
+static double ref_cell_energy(const ref_mesh *r, int32_t c, int32_t v, double vx, double vy)
+{
+  const int n = r->cn[c];
+  const int32_t *ring = r->ring + 16 * c, *nb = r->nbr + 16 * c;
+  double x[16], y[16];
+  for (int k = 0; k < n; k++) {
+    int32_t u = ring[k];
+    double px = (u == v) ? vx : r->xy[2 * u], py = (u == v) ? vy : r->xy[2 * u + 1];
+    double dx = px - vx, dy = py - vy;
+    dx -= r->lx * nearbyint(dx / r->lx);
+    dy -= r->ly * nearbyint(dy / r->ly);
+    x[k] = dx;
+    y[k] = dy;
+  }
+  double a2 = 0, sl = 0, sl2 = 0;
+  for (int k = 0; k < n; k++) {
+    int k1 = (k + 1 == n) ? 0 : k + 1;
+    a2 += x[k] * y[k1] - x[k1] * y[k];
+    double ex = x[k1] - x[k], ey = y[k1] - y[k], l2 = ex * ex + ey * ey;
+    sl2 += l2;
+    if (nb[k] >= 0) sl += sqrt(l2);
+  }
+  double da = 0.5 * a2 - r->a0;
+  return -r->J * sl + r->K * sl2 + r->lambda * da * da;
+}
+
+static long ref_run(ref_mesh *r, gsl_rng *rng, long attempts)
+{
+  long acc = 0;
+  double enew[8];
+  for (long t = 0; t < attempts; t++) {
+    int32_t v = (int32_t)gsl_rng_uniform_int(rng, r->nv);
+    double d = r->dr * gsl_rng_uniform(rng), th = 2 * M_PI * gsl_rng_uniform(rng);
+    double nx = r->xy[2 * v] + d * cos(th), ny = r->xy[2 * v + 1] + d * sin(th);
+    double dE = 0;
+    for (int q = 0; q < r->vn[v]; q++) {
+      int32_t c = r->vc[8 * v + q];
+      enew[q] = ref_cell_energy(r, c, v, nx, ny);
+      dE += enew[q] - r->e[c];
+    }
+    if (dE > 0 && gsl_rng_uniform(rng) >= exp(-dE / r->chi)) continue;
+    r->xy[2 * v] = nx - r->lx * floor(nx / r->lx);
+    r->xy[2 * v + 1] = ny - r->ly * floor(ny / r->ly);
+    for (int q = 0; q < r->vn[v]; q++) r->e[r->vc[8 * v + q]] = enew[q];
+    acc++;
+  }
+  return acc;
+}
+
+static void bench_size(int side, int with_ref)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
+  epi_scene sc;
+  epi_scene_set_defaults(&sc);
+  sc.kind = EPI_SCENE_CONFLUENT;
+  sc.nx = sc.ny = side;
+  char err[256];
+  epi_mesh *m = epi_scene_build(&sc, &p, err, sizeof err);
+  if (!m) {
+    fprintf(stderr, "bench_mc: %s\n", err);
+    exit(1);
+  }
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 1);
+  epi_mc_opts o;
+  epi_mc_opts_set_defaults(&o);
+  epi_mc_stats st;
+  memset(&st, 0, sizeof st);
+  /* warm up: the square lattice splits into a polygonal tissue in the first cycles */
+  for (int k = 0; k < 5; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  /* the splits appended half of the vertices in random order: put them back in cell order
+   * (sim_node does this every run.reorder_every cycles) */
+  epi_mesh_reorder_vertices(m);
+
+  const long target = 4000000; /* attempts per measurement */
+  int cycles = (int)(target / (long)m->nv);
+  if (cycles < 2) cycles = 2;
+  memset(&st, 0, sizeof st);
+  double t0 = now();
+  for (int k = 0; k < cycles; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  double t_mix = now() - t0;
+  long att_mix = (long)(st.attempted[0] + st.attempted[1] + st.attempted[2]);
+
+  epi_mc_opts od = o;
+  od.weight[EPI_MOVE_SPLIT] = od.weight[EPI_MOVE_COLLAPSE] = 0.0;
+  memset(&st, 0, sizeof st);
+  t0 = now();
+  for (int k = 0; k < cycles; k++) epi_mc_cycle(m, &p, &od, rng, &st);
+  double t_disp = now() - t0;
+  long att_disp = (long)st.attempted[0];
+
+  double ns_mix = 1e9 * t_mix / att_mix, ns_disp = 1e9 * t_disp / att_disp;
+  printf("%9zu cells %9zu vertices: mix %7.1f ns/attempt (%5.2f M/s)  displacement %7.1f ns",
+         m->nc, m->nv, ns_mix, 1e-6 * att_mix / t_mix, ns_disp);
+  if (with_ref) {
+    ref_mesh r = {m->nv, m->nc, m->vxy, m->vncell, m->vcell, m->cn, m->cring, m->cnbr, NULL,
+                  m->box.lx, m->box.ly, p.J, p.K, p.lambda, p.a0, p.dr, p.chi};
+    r.e = malloc(m->nc * sizeof *r.e);
+    for (size_t c = 0; c < m->nc; c++) r.e[c] = m->energy[c];
+    t0 = now();
+    ref_run(&r, rng, att_disp);
+    double ns_ref = 1e9 * (now() - t0) / att_disp;
+    printf("  reference %7.1f ns  ratio %.2f", ns_ref, ns_disp / ns_ref);
+    free(r.e);
+  }
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  printf("  mesh %4.0f B/cell  peak RSS %6.1f MB (%4.0f B/cell)\n",
+         (double)mesh_bytes(m) / m->nc, ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / m->nc);
+  fflush(stdout);
+  gsl_rng_free(rng);
+  epi_mesh_free(m);
+}
+
+int main(int argc, char **argv)
+{
+  long max_cells = argc > 1 ? atol(argv[1]) : 1000000;
+  const int sides[] = {32, 100, 316, 1000};
+  printf("bench_mc: confluent periodic monolayer, K=0.45 J=0.375, 1/3 of each move\n");
+  for (int i = 0; i < 4; i++)
+    if ((long)sides[i] * sides[i] <= max_cells) bench_size(sides[i], 1);
+  return 0;
+}
