@@ -129,9 +129,11 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
   return attempt_at(m, p, o, rng, st, (int32_t)gsl_rng_uniform_int(rng, m->nv));
 }
 
-/* Software prefetch, two attempts ahead: the vertex drawn for attempt k+2 and the cells of
- * the vertex drawn for attempt k+1, so that in a large tissue the random memory accesses of
- * one attempt overlap the work of the previous ones (bench/bench_mc). */
+/* Software prefetch, in three stages over the next attempts: the vertex drawn for attempt
+ * k+3, the cells of the vertex for k+2 (its cell list arrived meanwhile), the ring
+ * vertices of the vertex for k+1 (its rings arrived meanwhile).  In a large tissue the
+ * random memory accesses of one attempt then overlap the work of the previous ones
+ * (bench/bench_mc). */
 static inline void prefetch_vertex(const epi_mesh *m, int32_t v)
 {
   __builtin_prefetch(&m->vxy[2 * v]);
@@ -153,24 +155,37 @@ static inline void prefetch_cells(const epi_mesh *m, int32_t v)
   }
 }
 
+static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
+{
+  const int n = m->vncell[v];
+  for (int q = 0; q < n; q++) {
+    const int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+    for (int k = 0; k < m->cn[c]; k++) __builtin_prefetch(&m->vxy[2 * r[k]]);
+  }
+}
+
 void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
                   epi_mc_stats *st)
 {
   const size_t n = m->nv;
   if (n == 0) return;
-  /* The vertices are drawn two attempts ahead, each uniformly among the vertices there are
-   * when it is drawn; one whose id no longer exists (removed by a junction removal in
+  /* The vertices are drawn three attempts ahead, each uniformly among the vertices there
+   * are when it is drawn; one whose id no longer exists (removed by a junction removal in
    * between) is drawn again. */
-  int32_t next1 = (int32_t)gsl_rng_uniform_int(rng, m->nv);
-  int32_t next2 = (int32_t)gsl_rng_uniform_int(rng, m->nv);
-  prefetch_vertex(m, next1);
-  prefetch_vertex(m, next2);
+  int32_t ahead[3];
+  for (int t = 0; t < 3; t++) {
+    ahead[t] = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    prefetch_vertex(m, ahead[t]);
+  }
   for (size_t k = 0; k < n; k++) {
-    int32_t v = next1;
-    next1 = next2;
-    next2 = (int32_t)gsl_rng_uniform_int(rng, m->nv);
-    prefetch_vertex(m, next2);
-    if ((size_t)next1 < m->nv) prefetch_cells(m, next1);
+    int32_t v = ahead[0];
+    ahead[0] = ahead[1];
+    ahead[1] = ahead[2];
+    ahead[2] = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    prefetch_vertex(m, ahead[2]);
+    if ((size_t)ahead[1] < m->nv) prefetch_cells(m, ahead[1]);
+    if ((size_t)ahead[0] < m->nv) prefetch_ring_vertices(m, ahead[0]);
     while ((size_t)v >= m->nv) v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
     attempt_at(m, p, o, rng, st, v);
   }

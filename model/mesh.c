@@ -6,10 +6,28 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #include "geometry.h"
 
-static void *xcalloc(size_t n, size_t size) { return n ? calloc(n, size) : calloc(1, 1); }
+/* Zeroed memory; large arrays are 2 MB aligned and asked to use transparent huge pages:
+ * the MC touches them at random, and with 4 KB pages a 10^5-cell tissue spends much of an
+ * attempt in TLB misses (bench/bench_mc). */
+static void *xcalloc(size_t n, size_t size)
+{
+  const size_t huge = (size_t)2 << 20;
+  size_t bytes = n * size;
+  if (n && bytes / n != size) return NULL;
+  if (bytes < 2 * huge) return calloc(bytes ? bytes : 1, 1);
+  void *p = NULL;
+  size_t rounded = (bytes + huge - 1) / huge * huge;
+  if (posix_memalign(&p, huge, rounded)) return NULL;
+#ifdef MADV_HUGEPAGE
+  madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+  memset(p, 0, rounded);
+  return p;
+}
 
 epi_mesh *epi_mesh_alloc(size_t nc, size_t nv_cap, epi_box box)
 {

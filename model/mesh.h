@@ -73,6 +73,8 @@ int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v);
  * close in memory after topological moves have appended new ones.  O(N); changes nothing
  * but vertex ids.  Returns 0 or EPI_ENOMEM. */
 int epi_mesh_reorder_vertices(epi_mesh *m);
+/* How often (in MC cycles) sim_node reorders; part of the trajectory, so fixed. */
+#define EPI_MESH_REORDER_EVERY 100
 
 /* Slot of vertex v in cell c's ring, or -1. */
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v);

@@ -120,6 +120,11 @@ int sim_run_step(sim_run *r, char *err, size_t errlen)
     }
   }
   r->cycle++;
+  /* keep each cell's vertices close in memory (topological moves append new ones) */
+  if (r->cycle % EPI_MESH_REORDER_EVERY == 0 && epi_mesh_reorder_vertices(r->mesh) != EPI_OK) {
+    snprintf(err, errlen, "cycle %lld: out of memory reordering vertices", (long long)r->cycle);
+    return EPI_ENOMEM;
+  }
   if (r->mc_opts.confined && r->cycle >= r->cfg.scene.release_cycle) set_confinement(r);
   return EPI_OK;
 }
