@@ -1,9 +1,16 @@
 /* sim_node - run a scene and publish its state over LCM.
  *
  *   sim_node CONFIG [--set key=value]... [--cycles N] [--seed S] [--lcm-url URL] [--quiet]
+ *            [--checkpoint-out FILE] [--no-control]
+ *   sim_node --resume FILE [--cycles N] [--set key=value]... [--lcm-url URL] ...
  *
- * Exit status: 0 done, 2 usage or configuration error, 1 runtime failure (or interrupted).
+ * Live control (docs/control.md): unless the URL is a file:// log or --no-control is given,
+ * requests on <prefix>CONTROL are handled at every cycle boundary (sim_control.h).
+ *
+ * Exit status: 0 done (also after a `stop` request), 2 usage or configuration error,
+ * 1 runtime failure (or interrupted by a signal).
  */
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +20,8 @@
 
 #include "cli.h"
 #include "config.h"
+#include "sim_checkpoint.h"
+#include "sim_control.h"
 #include "sim_progress.h"
 #include "sim_run.h"
 
@@ -24,6 +33,8 @@ static void usage(FILE *f)
   fprintf(f,
           "usage: sim_node CONFIG [--set key=value]... [--cycles N] [--seed S]\n"
           "                [--lcm-url URL] [--quiet] [--print-config]\n"
+          "                [--checkpoint-out FILE] [--no-control]\n"
+          "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
           "       sim_node --help | --help-config\n"
           "\n"
           "Runs the scene of CONFIG (YAML) and publishes <prefix>STATE every run.publish_every\n"
@@ -35,6 +46,11 @@ static void usage(FILE *f)
           "  --lcm-url URL    LCM URL (default: lcm.url, else $LCM_DEFAULT_URL, else LCM's);\n"
           "                   'file://out.lcmlog?mode=w' writes a log without any network\n"
           "  --quiet          no progress lines on stderr\n"
+          "  --checkpoint-out FILE  write a checkpoint when the run ends (also on stop/signal)\n"
+          "  --resume FILE    continue the run of a checkpoint (its configuration, state and\n"
+          "                   generator); --cycles N is the new total; --set only for live\n"
+          "                   keys and lcm.url, lcm.prefix, run.id\n"
+          "  --no-control     do not listen on <prefix>CONTROL\n"
           "  --print-config   print the effective configuration as YAML and exit\n"
           "  --help-config    list every configuration key with its range and default\n");
 }
@@ -42,8 +58,8 @@ static void usage(FILE *f)
 typedef struct {
   const char *config_path;
   epi_cli_sets sets;
-  const char *cycles, *seed, *lcm_url;
-  int quiet, print_config;
+  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out;
+  int quiet, print_config, no_control;
 } options;
 
 /* 0 ok, 2 usage error, -1 help printed (exit 0). */
@@ -64,6 +80,19 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     }
     if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
       o->quiet = 1;
+      continue;
+    }
+    if (!strcmp(a, "--no-control")) {
+      o->no_control = 1;
+      continue;
+    }
+    if ((rc = epi_cli_option(argc, argv, &i, "--resume", &o->resume, err, errlen))) {
+      if (rc < 0) return 2;
+      continue;
+    }
+    if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-out", &o->checkpoint_out, err,
+                             errlen))) {
+      if (rc < 0) return 2;
       continue;
     }
     if (!strcmp(a, "--print-config")) {
@@ -92,7 +121,13 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
       return snprintf(err, errlen, "more than one CONFIG ('%s' and '%s')", o->config_path, a), 2;
     o->config_path = a;
   }
-  if (!o->config_path) return snprintf(err, errlen, "missing CONFIG (a YAML file)"), 2;
+  if (o->resume && o->config_path)
+    return snprintf(err, errlen, "give CONFIG or --resume FILE, not both"), 2;
+  if (o->resume && o->seed)
+    return snprintf(err, errlen, "--seed with --resume: the generator state comes from the "
+                    "checkpoint"), 2;
+  if (!o->config_path && !o->resume)
+    return snprintf(err, errlen, "missing CONFIG (a YAML file) or --resume FILE"), 2;
   return 0;
 }
 
@@ -121,14 +156,20 @@ static int publish_every_due(const sim_run *r, long every)
   return every > 0 && r->cycle % every == 0;
 }
 
-/* The run proper.  Live control (issue 5) goes at the top of the loop body: handle
- * <prefix>CONTROL with lcm_handle_timeout(lcm, 0) (or block while paused), then step. */
-static int run_loop(sim_run *r, sim_progress *prog, char *err, size_t errlen)
+/* The run proper.  At every cycle boundary the control requests that have arrived are
+ * handled first (blocking there while paused), then one cycle runs.  A resumed run does
+ * not publish its first state again: the run it continues published that cycle. */
+static int run_loop(sim_run *r, sim_control *ctl, int resumed, sim_progress *prog, char *err,
+                    size_t errlen)
 {
-  if (sim_run_publish_params(r, err, errlen) || sim_run_publish_state(r, err, errlen)) return 1;
+  if (sim_run_publish_params(r, err, errlen)) return 1;
+  if (!resumed && sim_run_publish_state(r, err, errlen)) return 1;
   int64_t last_state = r->cycle;
-  while (r->cycle < r->cfg.run.cycles && !stop_requested) {
+  while (!stop_requested) {
+    if (ctl && sim_control_boundary(ctl, &stop_requested)) break;
+    if (stop_requested || r->cycle >= r->cfg.run.cycles) break;
     if (sim_run_step(r, err, errlen)) return 1;
+    if (ctl) sim_control_cycle_done(ctl);
     if (publish_every_due(r, r->cfg.run.publish_every) || r->cycle == r->cfg.run.cycles) {
       if (sim_run_publish_state(r, err, errlen)) return 1;
       last_state = r->cycle;
@@ -137,9 +178,10 @@ static int run_loop(sim_run *r, sim_progress *prog, char *err, size_t errlen)
       if (sim_run_publish_params(r, err, errlen)) return 1;
     sim_progress_tick(prog, r);
   }
+  /* leave the last state in the log / on the bus before going (stop, signal, or a
+   * run.cycles lowered below the current cycle) */
+  if (last_state != r->cycle && sim_run_publish_state(r, err, errlen)) return 1;
   if (stop_requested) {
-    /* leave the last state in the log / on the bus before going */
-    if (last_state != r->cycle && sim_run_publish_state(r, err, errlen)) return 1;
     snprintf(err, errlen, "interrupted by signal %d at cycle %lld of %ld (state published)",
              (int)stop_requested, (long long)r->cycle, r->cfg.run.cycles);
     return 1;
@@ -164,15 +206,27 @@ int main(int argc, char **argv)
   }
   epi_config *cfg = malloc(sizeof *cfg);
   if (!cfg) return fprintf(stderr, "sim_node: out of memory\n"), 1;
-  rc = build_config(&o, cfg, err, sizeof err);
-  epi_cli_sets_free(&o.sets);
+  epi_checkpoint ck;
+  epi_cli_sets live;
+  memset(&ck, 0, sizeof ck);
+  epi_cli_sets_init(&live);
+  if (o.resume)
+    rc = sim_resume_load(o.resume, &o.sets, o.cycles, &ck, cfg, &live, err, sizeof err);
+  else
+    rc = build_config(&o, cfg, err, sizeof err);
   if (rc) {
     fprintf(stderr, "sim_node: %s\n", err);
+    epi_checkpoint_release(&ck);
+    epi_cli_sets_free(&live);
+    epi_cli_sets_free(&o.sets);
     free(cfg);
     return 2;
   }
   if (o.print_config) {
     rc = epi_config_write_yaml(cfg, stdout, err, sizeof err);
+    epi_checkpoint_release(&ck);
+    epi_cli_sets_free(&live);
+    epi_cli_sets_free(&o.sets);
     free(cfg);
     if (rc) fprintf(stderr, "sim_node: %s\n", err);
     return rc ? 1 : 0;
@@ -184,17 +238,39 @@ int main(int argc, char **argv)
   lcm_t *lcm = lcm_create(url);
   if (!lcm) {
     fprintf(stderr, "sim_node: cannot open LCM URL '%s'\n", url ? url : "(LCM's default)");
+    epi_checkpoint_release(&ck);
     free(cfg);
     return 1;
   }
-  int config_error = 0;
-  sim_run *r = sim_run_alloc(cfg, lcm, err, sizeof err, &config_error);
+  int config_error = 1;
+  sim_run *r = o.resume ? sim_run_from_checkpoint(&ck, cfg, lcm, err, sizeof err)
+                        : sim_run_alloc(cfg, lcm, err, sizeof err, &config_error);
+  epi_checkpoint_release(&ck);
   free(cfg);
+  if (r && o.resume && sim_resume_apply_live(r, &live, err, sizeof err)) {
+    sim_run_free(r);
+    r = NULL;
+  }
+  epi_cli_sets_free(&live);
+  epi_cli_sets_free(&o.sets);
   if (!r) {
     fprintf(stderr, "sim_node: %s\n", err);
     lcm_destroy(lcm);
     return config_error ? 2 : 1;
   }
+
+  /* LCM's receive thread must not take our signals: block them while it starts. */
+  sigset_t sigs, old;
+  sigemptyset(&sigs);
+  sigaddset(&sigs, SIGINT);
+  sigaddset(&sigs, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &sigs, &old);
+  sim_control *ctl = NULL;
+  if (!o.no_control && !(url && !strncmp(url, "file://", 7))) {
+    ctl = sim_control_alloc(r, lcm, err, sizeof err);
+    if (!ctl) fprintf(stderr, "sim_node: %s; running without live control\n", err);
+  }
+  pthread_sigmask(SIG_SETMASK, &old, NULL);
 
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
@@ -209,9 +285,27 @@ int main(int argc, char **argv)
             "%ld cycles, seed %ld, url %s\n", r->run_id, epi_scene_kind_name(r->cfg.scene.kind),
             r->mesh->nc, r->mesh->nv, r->sub ? "on" : "off", r->cfg.run.cycles, r->cfg.run.seed,
             url ? url : "(LCM's default)");
-  rc = run_loop(r, &prog, err, sizeof err);
+  if (!o.quiet && o.resume)
+    fprintf(stderr, "sim_node: resumed from %s at cycle %lld (revision %d)\n", o.resume,
+            (long long)r->cycle, r->revision);
+  rc = run_loop(r, ctl, o.resume != NULL, &prog, err, sizeof err);
   if (!o.quiet) sim_progress_final(&prog, r);
   if (rc) fprintf(stderr, "sim_node: %s\n", err);
+  if (o.checkpoint_out) {
+    char cerr[1024];
+    size_t bytes = 0;
+    if (sim_run_checkpoint(r, o.checkpoint_out, &bytes, cerr, sizeof cerr)) {
+      fprintf(stderr, "sim_node: %s\n", cerr);
+      if (!rc) rc = 1;
+    } else if (!o.quiet) {
+      fprintf(stderr, "sim_node: checkpoint of cycle %lld written to %s (%zu bytes)\n",
+              (long long)r->cycle, o.checkpoint_out, bytes);
+    }
+  }
+  if (ctl) {
+    if (!o.quiet) sim_control_print_counts(ctl, stderr);
+    sim_control_free(ctl);
+  }
   sim_run_free(r);
   lcm_destroy(lcm);
   return rc;
