@@ -92,6 +92,12 @@ foreach(prog sim_node analysis_node simctl)
   endif()
 endforeach()
 
+# epi_render: pictures of states from a log (cairo)
+if(CAIRO_FOUND)
+  add_executable(epi_render ${CMAKE_SOURCE_DIR}/render/epi_render.c)
+  target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO)
+endif()
+
 # --- benchmarks (print their figures; not part of ctest) -----------------------------------
 file(GLOB EPI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.c)
 foreach(f ${EPI_BENCH_SOURCES})
