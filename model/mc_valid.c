@@ -19,6 +19,22 @@ void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const int32_
   }
 }
 
+/* Minimum-image geometry needs every cell to span less than half the box in each wrapping
+ * direction (else its unwrapping is ambiguous). */
+static int epi_ring_fits_box(const epi_box *b, const double *x, const double *y, int n)
+{
+  double x0 = x[0], x1 = x[0], y0 = y[0], y1 = y[0];
+  for (int k = 1; k < n; k++) {
+    x0 = fmin(x0, x[k]);
+    x1 = fmax(x1, x[k]);
+    y0 = fmin(y0, y[k]);
+    y1 = fmax(y1, y[k]);
+  }
+  if (epi_box_wraps_x(b) && x1 - x0 >= 0.5 * b->lx) return 0;
+  if (epi_box_wraps_y(b) && y1 - y0 >= 0.5 * b->ly) return 0;
+  return 1;
+}
+
 int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_override *ov,
                        double rx, double ry, int32_t c, const int32_t *ring,
                        const int32_t *nbr, int n, epi_cell_eval *out, double *angle_sum)
@@ -26,6 +42,7 @@ int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_ove
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   if (n < 3) return EPI_EMESH;
   epi_ring_unwrap(m, ov, ring, n, rx, ry, x, y);
+  if (m->box.kind != EPI_BOX_OPEN && !epi_ring_fits_box(&m->box, x, y, n)) return EPI_EMESH;
   const int has_basal = m->bx != NULL;
   if (!epi_cell_evaluate(x, y, nbr, n, m->J[c], m->K[c], p, &m->box, has_basal,
                          has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out))
