@@ -33,7 +33,7 @@ static void usage(FILE *f)
   fprintf(f,
           "usage: sim_node CONFIG [--set key=value]... [--cycles N] [--seed S]\n"
           "                [--lcm-url URL] [--quiet] [--print-config]\n"
-          "                [--checkpoint-out FILE] [--no-control]\n"
+          "                [--checkpoint-out FILE] [--no-control] [--paused]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
           "       sim_node --help | --help-config\n"
           "\n"
@@ -51,6 +51,8 @@ static void usage(FILE *f)
           "                   generator); --cycles N is the new total; --set only for live\n"
           "                   keys and lcm.url, lcm.prefix, run.id\n"
           "  --no-control     do not listen on <prefix>CONTROL\n"
+          "  --paused         start paused (after publishing the first state): nothing runs\n"
+          "                   until `simctl resume` or `simctl step N`\n"
           "  --print-config   print the effective configuration as YAML and exit\n"
           "  --help-config    list every configuration key with its range and default\n");
 }
@@ -59,7 +61,7 @@ typedef struct {
   const char *config_path;
   epi_cli_sets sets;
   const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out;
-  int quiet, print_config, no_control;
+  int quiet, print_config, no_control, paused;
 } options;
 
 /* 0 ok, 2 usage error, -1 help printed (exit 0). */
@@ -80,6 +82,10 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     }
     if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
       o->quiet = 1;
+      continue;
+    }
+    if (!strcmp(a, "--paused")) {
+      o->paused = 1;
       continue;
     }
     if (!strcmp(a, "--no-control")) {
@@ -269,6 +275,7 @@ int main(int argc, char **argv)
   if (!o.no_control && !(url && !strncmp(url, "file://", 7))) {
     ctl = sim_control_alloc(r, lcm, err, sizeof err);
     if (!ctl) fprintf(stderr, "sim_node: %s; running without live control\n", err);
+    else if (o.paused) sim_control_set_paused(ctl, 1);
   }
   pthread_sigmask(SIG_SETMASK, &old, NULL);
 

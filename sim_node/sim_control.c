@@ -412,6 +412,12 @@ int sim_control_boundary(sim_control *c, volatile sig_atomic_t *interrupt)
   return c->stop;
 }
 
+void sim_control_set_paused(sim_control *c, int paused)
+{
+  c->paused = paused;
+  c->steps_left = 0;
+}
+
 void sim_control_cycle_done(sim_control *c)
 {
   if (c->steps_left > 0) c->steps_left--;

@@ -38,6 +38,9 @@ void sim_control_free(sim_control *c);
  * publish a reply is not fatal (the request was still applied); it is counted. */
 int sim_control_boundary(sim_control *c, volatile sig_atomic_t *interrupt);
 
+/* Start paused (sim_node --paused): nothing runs until `resume` or `step N`. */
+void sim_control_set_paused(sim_control *c, int paused);
+
 /* Call after every completed cycle: counts down the cycles of a `step N`. */
 void sim_control_cycle_done(sim_control *c);
 

@@ -1,0 +1,147 @@
+/* netns_util.h - helpers for the multi-process LCM tests (control, isolation, fuzz):
+ * a private network namespace, child processes with time limits, and reading logs.
+ *
+ * Networking rule of the project: processes talk over UDP multicast only inside a network
+ * namespace the test creates itself.  netns_enter() re-executes the test under
+ * `unshare -n` and brings up lo with the multicast route, so nothing leaves the test.
+ */
+#ifndef EPI_NETNS_UTIL_H
+#define EPI_NETNS_UTIL_H
+
+#include <errno.h>
+#include <lcm/eventlog.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#define NETNS_URL "udpm://239.255.76.67:7667?ttl=0"
+
+/* Re-exec under `unshare -n` (once), then set up lo.  Exits 1 when impossible. */
+static __attribute__((unused)) void netns_enter(int argc, char **argv)
+{
+  (void)argc;
+  if (!getenv("EPI_TEST_IN_NETNS")) {
+    setenv("EPI_TEST_IN_NETNS", "1", 1);
+    char **a = calloc((size_t)argc + 3, sizeof *a);
+    a[0] = "unshare";
+    a[1] = "-n";
+    for (int i = 0; i < argc; i++) a[i + 2] = argv[i];
+    execvp("unshare", a);
+    fprintf(stderr, "FAIL: cannot exec unshare -n: %s\n", strerror(errno));
+    exit(1);
+  }
+  if (system("ip link set lo up && ip link set lo multicast on && "
+             "ip route add 224.0.0.0/4 dev lo") != 0) {
+    fprintf(stderr, "FAIL: cannot set up lo in the private network namespace\n");
+    exit(1);
+  }
+  setenv("LCM_DEFAULT_URL", NETNS_URL, 1);
+}
+
+static __attribute__((unused)) double netns_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Start argv[0] (NULL-terminated argv) with stdout/stderr to the file `log` (NULL: inherit). */
+static __attribute__((unused)) pid_t netns_spawn(char *const *argv, const char *log)
+{
+  pid_t p = fork();
+  if (p == 0) {
+    if (log) {
+      FILE *f = fopen(log, "w");
+      if (f) {
+        dup2(fileno(f), 1);
+        dup2(fileno(f), 2);
+      }
+    }
+    execvp(argv[0], argv);
+    _exit(127);
+  }
+  return p;
+}
+
+/* Wait for pid at most `seconds`; returns its exit status, or -1 after killing it when it
+ * did not finish (or died of a signal: -2 - signal number). */
+static __attribute__((unused)) int netns_wait(pid_t pid, double seconds)
+{
+  double t_end = netns_now() + seconds;
+  int st;
+  for (;;) {
+    pid_t r = waitpid(pid, &st, WNOHANG);
+    if (r == pid) return WIFEXITED(st) ? WEXITSTATUS(st) : -2 - WTERMSIG(st);
+    if (r < 0) return -1;
+    if (netns_now() > t_end) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &st, 0);
+      return -1;
+    }
+    usleep(10000);
+  }
+}
+
+/* Wait until file `path` contains `text` (at most `seconds`); 1 if it did. */
+static __attribute__((unused)) int netns_wait_text(const char *path, const char *text, double seconds)
+{
+  double t_end = netns_now() + seconds;
+  while (netns_now() < t_end) {
+    FILE *f = fopen(path, "r");
+    if (f) {
+      char buf[8192];
+      size_t n = fread(buf, 1, sizeof buf - 1, f);
+      fclose(f);
+      buf[n] = 0;
+      if (strstr(buf, text)) return 1;
+    }
+    usleep(20000);
+  }
+  return 0;
+}
+
+/* Run a shell command, capturing its stdout+stderr into out (may be NULL); returns the exit
+ * status. */
+static __attribute__((unused)) int netns_run(const char *cmd, char *out, size_t outlen)
+{
+  FILE *p = popen(cmd, "r");
+  if (!p) return -1;
+  size_t n = 0;
+  char buf[4096];
+  size_t r;
+  while ((r = fread(buf, 1, sizeof buf, p)) > 0)
+    if (out && n + 1 < outlen) {
+      size_t k = r < outlen - 1 - n ? r : outlen - 1 - n;
+      memcpy(out + n, buf, k);
+      n += k;
+    }
+  if (out && outlen) out[n] = 0;
+  int st = pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* Call fn for every event of a log whose channel equals `channel` (NULL: all). */
+typedef void (*netns_event_fn)(const lcm_eventlog_event_t *ev, void *user);
+static __attribute__((unused)) long netns_log_each(const char *path, const char *channel, netns_event_fn fn, void *user)
+{
+  lcm_eventlog_t *log = lcm_eventlog_create(path, "r");
+  if (!log) return -1;
+  long n = 0;
+  lcm_eventlog_event_t *ev;
+  while ((ev = lcm_eventlog_read_next_event(log))) {
+    if (!channel || !strcmp(ev->channel, channel)) {
+      fn(ev, user);
+      n++;
+    }
+    lcm_eventlog_free_event(ev);
+  }
+  lcm_eventlog_destroy(log);
+  return n;
+}
+
+#endif
