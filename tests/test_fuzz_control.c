@@ -1,0 +1,210 @@
+/* test_fuzz_control.c - issue 5, item 6: 10^4 malformed or random messages on every channel
+ * neither crash nor stall sim_node (private network namespace).
+ *
+ * While a run of 3000 cycles is up, the test publishes 10^4 messages: random bytes of
+ * random length; the right type fingerprint followed by random bytes; real control_t
+ * encodings with flipped bytes, truncated, or with a string length made negative / huge /
+ * unterminated; and well-formed requests with random text (unknown commands, random keys
+ * and values, other run ids) - on CONTROL mostly, and on STATE, PARAMS and REPLY too.
+ * Then: sim_node still answers a request, finishes with status 0 in bounded time, published every state with
+ * consecutive sequence numbers (as recorded by lcm-logger), counted the malformed
+ * messages, and its parameters never changed (revision 0 throughout); analysis_node, fed
+ * the same garbage on STATE/PARAMS, is still alive at the end, exits with 0 or 3 (3 = "the
+ * input had errors") and analysed every state of the run.
+ */
+#include <stdint.h>
+
+#include "epi_control_t.h"
+#include "epi_params_t.h"
+#include "epi_reply_t.h"
+#include "epi_state_t.h"
+#include "netns_util.h"
+#include "testlib.h"
+
+#define NMSG 10000
+
+static uint64_t rs = 88172645463325252ull;
+static uint64_t rnd(void)
+{
+  rs ^= rs << 13;
+  rs ^= rs >> 7;
+  rs ^= rs << 17;
+  return rs;
+}
+
+static void put_be64(unsigned char *p, int64_t v)
+{
+  for (int i = 7; i >= 0; i--, v >>= 8) p[i] = (unsigned char)(v & 0xff);
+}
+
+static const char *words[] = {"set", "get", "step", "checkpoint", "frob", "", "params.K",
+                              "params.nope", "scene.nx", "cells.1.K", "-1", "nan", "1e308",
+                              "run.cycles", "\x01\x02", "OTHER"};
+
+typedef struct {
+  int n, gaps, bad_rev;
+  int64_t last_seq;
+} seen;
+
+static void on_state(const lcm_eventlog_event_t *ev, void *user)
+{
+  seen *s = user;
+  epi_state_t m;
+  if (epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0) return;
+  if (!strcmp(m.run_id, "FUZZ")) {
+    if (s->n && m.seq != s->last_seq + 1) s->gaps++;
+    s->bad_rev += m.param_revision != 0;
+    s->last_seq = m.seq;
+    s->n++;
+  }
+  epi_state_t_decode_cleanup(&m);
+}
+
+int main(int argc, char **argv)
+{
+  const char *B = getenv("EPI_BUILD_DIR"), *S = getenv("EPI_SOURCE_DIR");
+  if (!B || !S) return fprintf(stderr, "FAIL: EPI_BUILD_DIR / EPI_SOURCE_DIR not set\n"), 1;
+  netns_enter(argc, argv);
+  char T[128], log[200], simerr[200], anerr[200], cfg[300], sim[300], an[300], outdir[200];
+  snprintf(T, sizeof T, "/tmp/test_fuzz.%d", (int)getpid());
+  mkdir(T, 0777);
+  snprintf(log, sizeof log, "%s/run.lcmlog", T);
+  snprintf(simerr, sizeof simerr, "%s/sim.err", T);
+  snprintf(anerr, sizeof anerr, "%s/an.err", T);
+  snprintf(outdir, sizeof outdir, "%s/an", T);
+  snprintf(cfg, sizeof cfg, "%s/config/island.yaml", S);
+  snprintf(sim, sizeof sim, "%s/sim_node", B);
+  snprintf(an, sizeof an, "%s/analysis_node", B);
+
+  char *largv[] = {"lcm-logger", "--lcm-url=" NETNS_URL, "-q", "-f", "-c", "EPI_STATE", log, NULL};
+  pid_t logger = netns_spawn(largv, NULL);
+  char *aargv[] = {an, "--run-id", "FUZZ", "--out", outdir, "--publish-every", "0", NULL};
+  pid_t anp = netns_spawn(aargv, anerr);
+  netns_wait_text(anerr, "listening on", 5);
+  usleep(300000);
+  char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "10000", "--set",
+                   "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
+                   "run.progress_every=0", NULL};
+  double t0 = netns_now();
+  pid_t simp = netns_spawn(sargv, simerr);
+
+  lcm_t *lcm = lcm_create(NETNS_URL);
+  if (!CHECK(lcm != NULL, "lcm_create")) return testlib_summary();
+  /* a real request to mutate (addressed to another run: if a mutation still decodes, it is
+   * ignored or refused, never a change of the run) */
+  epi_control_t base = {0, "OTHER", 1, 7, "fuzz", "set", "params.K", "0.3", 0, ""};
+  unsigned char enc[512];
+  int elen = epi_control_t_encode(enc, 0, sizeof enc, &base);
+  const char *chans[] = {"EPI_CONTROL", "EPI_CONTROL", "EPI_CONTROL", "EPI_CONTROL",
+                         "EPI_STATE", "EPI_PARAMS", "EPI_REPLY"};
+  const int64_t hashes[] = {__epi_control_t_get_hash(), __epi_control_t_get_hash(),
+                            __epi_control_t_get_hash(), __epi_control_t_get_hash(),
+                            __epi_state_t_get_hash(), __epi_params_t_get_hash(),
+                            __epi_reply_t_get_hash()};
+  int sent = 0;
+  for (int i = 0; i < NMSG; i++) {
+    int ch = (int)(rnd() % 7);
+    unsigned char buf[600];
+    int len = 0;
+    switch (rnd() % 5) {
+    case 0: /* random bytes */
+      len = (int)(rnd() % 400);
+      for (int k = 0; k < len; k++) buf[k] = (unsigned char)rnd();
+      break;
+    case 1: /* right fingerprint, random body */
+      len = 8 + (int)(rnd() % 400);
+      put_be64(buf, hashes[ch]);
+      for (int k = 8; k < len; k++) buf[k] = (unsigned char)rnd();
+      break;
+    case 2: { /* a real control encoding, damaged */
+      memcpy(buf, enc, (size_t)elen);
+      len = elen;
+      int kind = (int)(rnd() % 4);
+      if (kind == 0) len = (int)(rnd() % (unsigned)elen); /* truncated */
+      else if (kind == 1)
+        for (int f = 0; f < 3; f++) buf[rnd() % (unsigned)elen] ^= (unsigned char)(1u << (rnd() % 8));
+      else if (kind == 2) { /* the run_id string length (after fingerprint and utime) */
+        const int32_t bad[] = {-1, -2147483647, 0, 0x7fffffff, 100000};
+        int32_t v = bad[rnd() % 5];
+        for (int b = 0; b < 4; b++) buf[16 + b] = (unsigned char)(v >> (24 - 8 * b));
+      } else { /* strip a terminating NUL */
+        for (int k = elen - 1; k > 8; k--)
+          if (buf[k] == 0 && rnd() % 3 == 0) { buf[k] = 'x'; break; }
+      }
+      break;
+    }
+    default: { /* well-formed, random text */
+      epi_control_t q = base;
+      q.run_id = rnd() % 4 ? "OTHER" : "NOTFUZZ";
+      q.command = (char *)words[rnd() % 16];
+      q.name = (char *)words[rnd() % 16];
+      q.value = (char *)words[rnd() % 16];
+      q.count = (int64_t)rnd();
+      len = epi_control_t_encode(buf, 0, sizeof buf, &q);
+      ch = 0;
+      break;
+    }
+    }
+    if (len < 0) len = 0;
+    if (lcm_publish(lcm, chans[ch], buf, (unsigned)len) == 0) sent++;
+    if (i % 200 == 199) usleep(20000); /* about 10^4 per second: a flood, not a socket overrun */
+  }
+  CHECK(sent == NMSG, "%d of %d fuzz messages published", sent, NMSG);
+  /* and one well-formed request to the run, answered after all that */
+  char cmd[600], out[4096];
+  snprintf(cmd, sizeof cmd, "'%s/simctl' --run-id FUZZ --timeout 5 get params.K 2>&1", B);
+  int crc = netns_run(cmd, out, sizeof out);
+  CHECK(crc == 0 && strstr(out, "revision 0"), "the run answers after the fuzz: %s", out);
+
+  int rc = netns_wait(simp, 60);
+  double dt = netns_now() - t0;
+  CHECK_EQ_INT(rc, 0, "sim_node survives and finishes (status; -1 = killed after 60 s)");
+  testlib_note("run with fuzz took %.2f s", dt);
+  usleep(500000);
+  int st, arc;
+  if (waitpid(anp, &st, WNOHANG) == anp) {
+    arc = WIFEXITED(st) ? WEXITSTATUS(st) : -2 - WTERMSIG(st);
+    CHECK(0, "analysis_node still alive after the garbage (it ended: status %d)", arc);
+  } else {
+    kill(anp, SIGTERM);
+    arc = netns_wait(anp, 20);
+  }
+  CHECK(arc == 0 || arc == 3, "analysis_node exits 0 or 3 (got %d; < 0: crashed or hung)", arc);
+  kill(logger, SIGINT);
+  netns_wait(logger, 10);
+
+  seen s = {0};
+  netns_log_each(log, "EPI_STATE", on_state, &s);
+  CHECK_EQ_INT(s.n, 1001, "states of the run recorded");
+  CHECK_EQ_INT(s.gaps, 0, "STATE sequence numbers consecutive");
+  CHECK_EQ_INT(s.bad_rev, 0, "parameters never changed");
+
+  FILE *f = fopen(simerr, "r");
+  char line[600];
+  long malformed = -1, other = -1, req = -1, refused = -1;
+  while (f && fgets(line, sizeof line, f))
+    if (strstr(line, "control:"))
+      sscanf(strstr(line, "control:"), "control: %ld requests (%ld refused), %ld malformed "
+             "messages ignored, %ld for other runs", &req, &refused, &malformed, &other);
+  if (f) fclose(f);
+  testlib_note("sim_node: %ld requests (%ld refused), %ld malformed, %ld for other runs", req,
+               refused, malformed, other);
+  CHECK(malformed > 1000, "malformed CONTROL messages counted (%ld)", malformed);
+  CHECK(other > 100, "requests for other runs ignored (%ld)", other);
+
+  char sumf[300];
+  snprintf(sumf, sizeof sumf, "%s/summary.yaml", outdir);
+  f = fopen(sumf, "r");
+  long analyzed = -1;
+  while (f && fgets(line, sizeof line, f)) sscanf(line, "cycles_analyzed: %ld", &analyzed);
+  if (f) fclose(f);
+  CHECK_EQ_INT(analyzed, 1001, "analysis_node analysed every state of the run");
+  lcm_destroy(lcm);
+  if (!testlib_failures()) {
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", T);
+    if (system(cmd)) {}
+  } else {
+    testlib_note("files kept in %s", T);
+  }
+  return testlib_summary();
+}
