@@ -41,6 +41,7 @@ cmp -s "$T/run/profile.csv" "$T/replay/profile.csv" && ok "replayed log reproduc
   --run-id LONG >"$T/long.out" 2>&1 &
 lp=$!
 for _ in $(seq 100); do [ -x "$T/long/simctl" ] && grep -q "listening" "$T/long/analysis_node.log" 2>/dev/null && break; sleep 0.05; done
+for _ in $(seq 50); do "$T/long/simctl" --timeout 0.3 get run.id >/dev/null 2>&1 && break; done # sim_node is up
 out=$("$T/long/simctl" --timeout 5 set params.K 0.3 2>&1)
 case "$out" in *"ok: run LONG"*"revision 1"*) ok "steered through DIR/simctl: $out" ;; *) fail "simctl via the wrapper: $out" ;; esac
 sleep 0.5
