@@ -1,0 +1,85 @@
+/* test_wire_check.c - io/wire_check layouts agree with the lcm-gen encodings of every
+ * project type (a type changed in lcmtypes/ without its layout fails here), and damaged
+ * encodings are refused: every truncation, a negative or huge string length, a string
+ * without its NUL, a negative array length, the wrong fingerprint. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "epi_control_t.h"
+#include "epi_params_t.h"
+#include "epi_reply_t.h"
+#include "epi_state_t.h"
+#include "testlib.h"
+#include "wire_check.h"
+
+static void check_type(const char *what, unsigned char *buf, int len, int64_t hash,
+                       const char *layout, int str_len_at, int arr_len_at)
+{
+  char err[200];
+  CHECK(epi_wire_check(buf, (size_t)len, hash, layout, err, sizeof err) == 0, "%s: valid (%s)",
+        what, err);
+  int refused = 0;
+  for (int n = 0; n < len; n++) refused += epi_wire_check(buf, (size_t)n, hash, layout, NULL, 0) != 0;
+  CHECK_EQ_INT(refused, len, "%s: every truncation refused", what);
+  CHECK(epi_wire_check(buf, (size_t)len, hash ^ 1, layout, NULL, 0) != 0, "%s: wrong fingerprint", what);
+  unsigned char save[4];
+  memcpy(save, buf + str_len_at, 4);
+  const unsigned char neg[4] = {0xff, 0xff, 0xff, 0xfe}, huge[4] = {0x7f, 0, 0, 0}, zero[4] = {0};
+  memcpy(buf + str_len_at, neg, 4);
+  CHECK(epi_wire_check(buf, (size_t)len, hash, layout, NULL, 0) != 0, "%s: negative string length", what);
+  memcpy(buf + str_len_at, huge, 4);
+  CHECK(epi_wire_check(buf, (size_t)len, hash, layout, NULL, 0) != 0, "%s: huge string length", what);
+  memcpy(buf + str_len_at, zero, 4);
+  CHECK(epi_wire_check(buf, (size_t)len, hash, layout, NULL, 0) != 0, "%s: zero string length", what);
+  memcpy(buf + str_len_at, save, 4);
+  int sl = (buf[str_len_at] << 24) | (buf[str_len_at + 1] << 16) | (buf[str_len_at + 2] << 8) | buf[str_len_at + 3];
+  buf[str_len_at + 4 + sl - 1] = 'x';
+  CHECK(epi_wire_check(buf, (size_t)len, hash, layout, NULL, 0) != 0, "%s: unterminated string", what);
+  buf[str_len_at + 4 + sl - 1] = 0;
+  if (arr_len_at >= 0) {
+    memcpy(save, buf + arr_len_at, 4);
+    memcpy(buf + arr_len_at, neg, 4);
+    CHECK(epi_wire_check(buf, (size_t)len, hash, layout, NULL, 0) != 0, "%s: negative array length", what);
+    memcpy(buf + arr_len_at, save, 4);
+  }
+  CHECK(epi_wire_check(buf, (size_t)len, hash, layout, NULL, 0) == 0, "%s: valid again", what);
+}
+
+int main(void)
+{
+  unsigned char buf[4096];
+  /* run_id is the first string everywhere: fingerprint (8) + utime (8) */
+  epi_control_t c = {1, "run", 2, 3, "cli", "set", "params.K", "0.3", 4, "/tmp/x"};
+  int len = epi_control_t_encode(buf, 0, sizeof buf, &c);
+  check_type("control_t", buf, len, __epi_control_t_get_hash(), epi_wire_layout_control, 16, -1);
+
+  char *names[] = {"a", "params.K"};
+  double vals[] = {1, 2};
+  epi_reply_t r = {1, "run", 2, 3, "cli", 1, "ok", 4, 5, 0, 2, names, vals};
+  len = epi_reply_t_encode(buf, 0, sizeof buf, &r);
+  /* n: after utime, run_id(4+4), seq, request_id, client(4+4), ok, reason(4+3), revision, cycle, paused */
+  int n_at = 8 + 8 + 8 + 8 + 8 + 8 + 1 + 7 + 4 + 8 + 1;
+  check_type("reply_t", buf, len, __epi_reply_t_get_hash(), epi_wire_layout_reply, 16, n_at);
+
+  epi_params_t p = {1, "run", 2, 3, 4, 2, names, vals, "scene: {}\n"};
+  len = epi_params_t_encode(buf, 0, sizeof buf, &p);
+  check_type("params_t", buf, len, __epi_params_t_get_hash(), epi_wire_layout_params, 16,
+             8 + 8 + 8 + 8 + 8 + 4);
+
+  epi_state_t s;
+  memset(&s, 0, sizeof s);
+  double vx[3] = {0, 1, 0}, vy[3] = {0, 0, 1}, d1[1] = {0.5};
+  int16_t cn[1] = {3};
+  int32_t off[1] = {0}, ring[3] = {0, 1, 2};
+  float contour[3] = {1, 2, 3};
+  s.run_id = "run";
+  s.nv = 3, s.vx = vx, s.vy = vy;
+  s.nc = 1, s.ring_len = 3, s.cell_nv = cn, s.ring_offset = off, s.ring = ring;
+  s.apical_x = s.apical_y = s.area = s.perimeter = s.cell_energy = s.J = s.K = d1;
+  s.nb = 1, s.basal_x = s.basal_y = s.traction_x = s.traction_y = d1;
+  s.m = 3, s.ncontour = 3, s.contour = contour;
+  len = epi_state_t_encode(buf, 0, sizeof buf, &s);
+  check_type("state_t", buf, len, __epi_state_t_get_hash(), epi_wire_layout_state, 16,
+             8 + 8 + 8 + 8 + 8 + 4 + 1 + 32);
+  return testlib_summary();
+}
