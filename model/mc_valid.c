@@ -24,11 +24,11 @@ void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const int32_
 static int epi_ring_fits_box(const epi_box *b, const double *x, const double *y, int n)
 {
   double x0 = x[0], x1 = x[0], y0 = y[0], y1 = y[0];
-  for (int k = 1; k < n; k++) {
-    x0 = fmin(x0, x[k]);
-    x1 = fmax(x1, x[k]);
-    y0 = fmin(y0, y[k]);
-    y1 = fmax(y1, y[k]);
+  for (int k = 1; k < n; k++) { /* plain comparisons: fmin/fmax are library calls here */
+    x0 = x[k] < x0 ? x[k] : x0;
+    x1 = x[k] > x1 ? x[k] : x1;
+    y0 = y[k] < y0 ? y[k] : y0;
+    y1 = y[k] > y1 ? y[k] : y1;
   }
   if (epi_box_wraps_x(b) && x1 - x0 >= 0.5 * b->lx) return 0;
   if (epi_box_wraps_y(b) && y1 - y0 >= 0.5 * b->ly) return 0;
