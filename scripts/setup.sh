@@ -14,6 +14,7 @@ packages=(
   libgsl-dev libyaml-dev                      # numerics, configuration
   libcairo2-dev                               # pictures
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests
+  parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
 )
 
