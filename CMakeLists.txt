@@ -109,7 +109,8 @@ endforeach()
 # --- tests: every tests/test_*.c is a ctest, every tests/test_*.sh too ---------------------
 enable_testing()
 file(GLOB EPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.c)
-add_library(epi_testlib STATIC ${CMAKE_SOURCE_DIR}/tests/testlib/testlib.c)
+add_library(epi_testlib STATIC ${CMAKE_SOURCE_DIR}/tests/testlib/testlib.c
+  ${CMAKE_SOURCE_DIR}/tests/testlib/tissue.c)
 target_include_directories(epi_testlib PUBLIC ${CMAKE_SOURCE_DIR}/tests/testlib)
 target_link_libraries(epi_testlib PUBLIC epi_io)
 foreach(f ${EPI_TEST_SOURCES})

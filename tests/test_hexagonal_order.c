@@ -15,14 +15,9 @@
 #include "mc.h"
 #include "scene.h"
 #include "testlib.h"
+#include "tissue.h"
 
 #define N 12
-
-static void histogram(const epi_mesh *m, double *frac)
-{
-  for (int k = 0; k <= EPI_MAX_SIDES; k++) frac[k] = 0.0;
-  for (size_t c = 0; c < m->nc; c++) frac[m->cn[c]] += 1.0 / (double)m->nc;
-}
 
 /* Brick tiling: split lattice vertex (i, j) along one diagonal in even rows, the other in
  * odd rows, so that every cell gains exactly two sides. */
@@ -52,14 +47,9 @@ static double run_from_brick(double K, double chi, long cycles)
   epi_params_set_defaults(&p);
   p.K = K;
   p.chi = chi;
-  epi_scene sc;
-  epi_scene_set_defaults(&sc);
-  sc.kind = EPI_SCENE_CONFLUENT;
-  sc.nx = sc.ny = N;
-  char err[256], msg[256];
-  epi_mesh *m = epi_scene_build(&sc, &p, err, sizeof err);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, 11);
+  char msg[256];
+  epi_mesh *m = test_tissue(EPI_SCENE_CONFLUENT, N, &p);
+  gsl_rng *rng = test_rng(11);
   make_brick(m, &p, rng);
   /* relax the new short junctions (displacements only, nearly no noise) before the test */
   epi_mc_opts relax;
@@ -71,15 +61,11 @@ static double run_from_brick(double K, double chi, long cycles)
   memset(&st0, 0, sizeof st0);
   for (int k = 0; k < 2000; k++) epi_mc_cycle(m, &cold, &relax, rng, &st0);
   double f[EPI_MAX_SIDES + 1];
-  histogram(m, f);
+  test_polygon_histogram(m, f);
   CHECK(f[6] > 0.95, "K=%g: the brick tiling is hexagonal (%.3f)", K, f[6]);
-  epi_mc_opts o;
-  epi_mc_opts_set_defaults(&o);
-  epi_mc_stats st;
-  memset(&st, 0, sizeof st);
-  for (long k = 0; k < cycles; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  test_mc_run(m, &p, rng, cycles, NULL);
   CHECK(epi_mesh_check(m, msg, sizeof msg) == 0, "mesh valid: %s", msg);
-  histogram(m, f);
+  test_polygon_histogram(m, f);
   testlib_note("from brick, K=%g chi=%g, %ld cycles: 4:%.3f 5:%.3f 6:%.3f 7:%.3f 8:%.3f", K, chi,
                cycles, f[4], f[5], f[6], f[7], f[8]);
   gsl_rng_free(rng);
@@ -100,23 +86,13 @@ int main(void)
   p.K = 0.5;
   p.J = 0.375;
   p.chi = 0.04;
-  epi_scene sc;
-  epi_scene_set_defaults(&sc);
-  sc.kind = EPI_SCENE_CONFLUENT;
-  sc.nx = sc.ny = N;
-  char err[256];
-  epi_mesh *m = epi_scene_build(&sc, &p, err, sizeof err);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, 1);
-  epi_mc_opts o;
-  epi_mc_opts_set_defaults(&o);
-  epi_mc_stats st;
-  memset(&st, 0, sizeof st);
+  epi_mesh *m = test_tissue(EPI_SCENE_CONFLUENT, N, &p);
+  gsl_rng *rng = test_rng(1);
   double f0[EPI_MAX_SIDES + 1], f[EPI_MAX_SIDES + 1];
-  for (int k = 0; k < 20; k++) epi_mc_cycle(m, &p, &o, rng, &st);
-  histogram(m, f0);
-  for (int k = 0; k < 20000; k++) epi_mc_cycle(m, &p, &o, rng, &st);
-  histogram(m, f);
+  test_mc_run(m, &p, rng, 20, NULL);
+  test_polygon_histogram(m, f0);
+  test_mc_run(m, &p, rng, 20000, NULL);
+  test_polygon_histogram(m, f);
   testlib_note("square lattice, K=0.5: after 20 cycles 4:%.3f 5:%.3f 6:%.3f 7:%.3f 8:%.3f",
                f0[4], f0[5], f0[6], f0[7], f0[8]);
   testlib_note("square lattice, K=0.5: after 20020 cycles 4:%.3f 5:%.3f 6:%.3f 7:%.3f 8:%.3f",

@@ -10,6 +10,7 @@
 #include "mc.h"
 #include "scene.h"
 #include "testlib.h"
+#include "tissue.h"
 
 static int are_neighbours(const epi_mesh *m, int32_t a, int32_t b)
 {
@@ -33,19 +34,13 @@ int main(void)
   epi_params p;
   epi_params_set_defaults(&p);
   p.chi = 0.005;
-  epi_scene sc;
-  epi_scene_set_defaults(&sc);
-  sc.kind = EPI_SCENE_CONFLUENT;
-  sc.nx = sc.ny = 8;
-  char err[256], msg[256];
-  epi_mesh *m = epi_scene_build(&sc, &p, err, sizeof err);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, 3);
+  char msg[256];
+  epi_mesh *m = test_tissue(EPI_SCENE_CONFLUENT, 8, &p);
+  gsl_rng *rng = test_rng(3);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
   epi_mc_stats st;
-  memset(&st, 0, sizeof st);
-  for (int k = 0; k < 200; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  test_mc_run(m, &p, rng, 200, NULL);
 
   /* An inner junction (v, w) between A and B whose ends are 3-fold. */
   int32_t A = -1, B = -1, v = -1, w = -1;
@@ -111,11 +106,11 @@ int main(void)
   /* the MC does T1s by itself in the soft regime (K below K0 = 0.302) */
   p.K = 0.2;
   p.chi = 0.03;
-  m = epi_scene_build(&sc, &p, err, sizeof err);
-  for (int k = 0; k < 100; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  m = test_tissue(EPI_SCENE_CONFLUENT, 8, &p);
+  test_mc_run(m, &p, rng, 100, NULL);
   epi_mesh *ref = epi_mesh_clone(m);
   memset(&st, 0, sizeof st);
-  for (int k = 0; k < 2000; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  test_mc_run(m, &p, rng, 2000, &st);
   long changes = neighbour_changes(ref, m);
   testlib_note("soft regime: %ld neighbour-pair changes in 2000 cycles (%llu removals, %llu formations)",
                changes, (unsigned long long)st.accepted[EPI_MOVE_COLLAPSE],

@@ -1,0 +1,48 @@
+#include "tissue.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+gsl_rng *test_rng(unsigned long seed)
+{
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  if (!r) {
+    fprintf(stderr, "test_rng: out of memory\n");
+    exit(1);
+  }
+  gsl_rng_set(r, seed);
+  return r;
+}
+
+epi_mesh *test_tissue(epi_scene_kind kind, int size, const epi_params *p)
+{
+  epi_scene sc;
+  epi_scene_set_defaults(&sc);
+  sc.kind = kind;
+  sc.nx = sc.ny = size;
+  sc.radius = size;
+  sc.width = size / 2 > 0 ? size / 2 : 1;
+  char err[256];
+  epi_mesh *m = epi_scene_build(&sc, p, err, sizeof err);
+  if (!m) {
+    fprintf(stderr, "test_tissue: %s scene of size %d: %s\n", epi_scene_kind_name(kind), size, err);
+    exit(1);
+  }
+  return m;
+}
+
+void test_mc_run(epi_mesh *m, const epi_params *p, gsl_rng *rng, long cycles, epi_mc_stats *st)
+{
+  epi_mc_opts o;
+  epi_mc_opts_set_defaults(&o);
+  epi_mc_stats local;
+  memset(&local, 0, sizeof local);
+  for (long k = 0; k < cycles; k++) epi_mc_cycle(m, p, &o, rng, st ? st : &local);
+}
+
+void test_polygon_histogram(const epi_mesh *m, double *frac)
+{
+  for (int k = 0; k <= EPI_MAX_SIDES; k++) frac[k] = 0.0;
+  for (size_t c = 0; c < m->nc; c++) frac[m->cn[c]] += 1.0 / (double)m->nc;
+}

@@ -1,0 +1,25 @@
+/* tissue.h - building blocks the model tests share: a seeded generator, a scene built and
+ * run with the model's MC. */
+#ifndef EPI_TEST_TISSUE_H
+#define EPI_TEST_TISSUE_H
+
+#include <gsl/gsl_rng.h>
+
+#include "mc.h"
+#include "scene.h"
+
+/* mt19937 seeded with seed (free with gsl_rng_free). */
+gsl_rng *test_rng(unsigned long seed);
+
+/* The scene `kind` of linear size `size` (confluent: size x size; stripe: size along x and
+ * size/2 rows; island: radius size; expanding island: size x size) with zeta = 1, built
+ * with p; aborts the test (exit 1) with a message if it cannot be built. */
+epi_mesh *test_tissue(epi_scene_kind kind, int size, const epi_params *p);
+
+/* `cycles` MC cycles with the model's moves (stats may be NULL). */
+void test_mc_run(epi_mesh *m, const epi_params *p, gsl_rng *rng, long cycles, epi_mc_stats *st);
+
+/* Fraction of cells with n sides, for n = 0..EPI_MAX_SIDES. */
+void test_polygon_histogram(const epi_mesh *m, double *frac);
+
+#endif
