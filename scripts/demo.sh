@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# demo.sh - the main job: set up (scripts/setup.sh), then run the island scene with the
+# nodes together (scripts/launch: sim_node + analysis_node + lcm-logger, in a private
+# network namespace), and draw the last state.
+#
+#   scripts/demo.sh [CONFIG] [--out DIR] [launch options...]   (default config/island.yaml, out/island)
+#
+# Outputs: DIR/run.lcmlog (the log; replay it with scripts/replay), DIR/profile.csv and
+# DIR/summary.yaml (analysis_node), DIR/island.png (epi_render).  While it runs, steer it from
+# another terminal with DIR/simctl (e.g. DIR/simctl set params.K 0.3); Ctrl-C stops all cleanly.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$here/scripts/setup.sh" "$here/build"
+config="$here/config/island.yaml"
+if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then config="$1"; shift; fi
+out="$here/out/$(basename "$config" .yaml)"
+args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    *) args+=("$1"); shift ;;
+  esac
+done
+if [ -e "$out/run.lcmlog" ]; then
+  old="$out.$(date +%Y%m%d-%H%M%S)"
+  echo "demo: keeping the previous run in $old"
+  mv "$out" "$old"
+fi
+rc=0
+EPI_BUILD_DIR="$here/build" "$here/scripts/launch" "$config" --out "$out" "${args[@]}" || rc=$?
+if [ -s "$out/run.lcmlog" ]; then
+  "$here/build/epi_render" "$out/run.lcmlog" "$out/island.png" && echo "demo: picture $out/island.png"
+fi
+if [ -s "$out/summary.yaml" ]; then
+  echo "demo: summary ($out/summary.yaml):"
+  grep -E '^(scene|cycles_analyzed|edge_traction|center_stress|center_tension|mean_tension|dropped):' "$out/summary.yaml" | sed 's/^/  /'
+fi
+exit "$rc"
