@@ -19,7 +19,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#define NETNS_URL "udpm://239.255.76.67:7667?ttl=0"
+#define NETNS_URL "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
 
 /* Re-exec under `unshare -n` (once), then set up lo.  Exits 1 when impossible. */
 static __attribute__((unused)) void netns_enter(int argc, char **argv)

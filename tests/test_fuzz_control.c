@@ -1,7 +1,7 @@
 /* test_fuzz_control.c - issue 5, item 6: 10^4 malformed or random messages on every channel
  * neither crash nor stall sim_node (private network namespace).
  *
- * While a run of 3000 cycles is up, the test publishes 10^4 messages: random bytes of
+ * While a run of 20000 cycles is up, the test publishes 10^4 messages: random bytes of
  * random length; the right type fingerprint followed by random bytes; real control_t
  * encodings with flipped bytes, truncated, or with a string length made negative / huge /
  * unterminated; and well-formed requests with random text (unknown commands, random keys
@@ -20,6 +20,7 @@
 #include "epi_state_t.h"
 #include "netns_util.h"
 #include "testlib.h"
+#include "wire_check.h"
 
 #define NMSG 10000
 
@@ -50,7 +51,11 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
 {
   seen *s = user;
   epi_state_t m;
-  if (epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0) return;
+  /* the log holds the fuzzer's garbage STATE messages too: check before decoding */
+  if (epi_wire_check(ev->data, (size_t)ev->datalen, __epi_state_t_get_hash(),
+                     epi_wire_layout_state, NULL, 0) ||
+      epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0)
+    return;
   if (!strcmp(m.run_id, "FUZZ")) {
     if (s->n && m.seq != s->last_seq + 1) s->gaps++;
     s->bad_rev += m.param_revision != 0;
@@ -82,7 +87,7 @@ int main(int argc, char **argv)
   pid_t anp = netns_spawn(aargv, anerr);
   netns_wait_text(anerr, "listening on", 5);
   usleep(300000);
-  char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "10000", "--set",
+  char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "20000", "--set",
                    "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
                    "run.progress_every=0", NULL};
   double t0 = netns_now();
@@ -147,7 +152,7 @@ int main(int argc, char **argv)
     }
     if (len < 0) len = 0;
     if (lcm_publish(lcm, chans[ch], buf, (unsigned)len) == 0) sent++;
-    if (i % 200 == 199) usleep(20000); /* about 10^4 per second: a flood, not a socket overrun */
+    if (i % 100 == 99) usleep(20000); /* about 5000 per second: a flood, not a socket overrun */
   }
   CHECK(sent == NMSG, "%d of %d fuzz messages published", sent, NMSG);
   /* and one well-formed request to the run, answered after all that */
@@ -175,7 +180,7 @@ int main(int argc, char **argv)
 
   seen s = {0};
   netns_log_each(log, "EPI_STATE", on_state, &s);
-  CHECK_EQ_INT(s.n, 1001, "states of the run recorded");
+  CHECK_EQ_INT(s.n, 2001, "states of the run recorded");
   CHECK_EQ_INT(s.gaps, 0, "STATE sequence numbers consecutive");
   CHECK_EQ_INT(s.bad_rev, 0, "parameters never changed");
 
@@ -198,7 +203,7 @@ int main(int argc, char **argv)
   long analyzed = -1;
   while (f && fgets(line, sizeof line, f)) sscanf(line, "cycles_analyzed: %ld", &analyzed);
   if (f) fclose(f);
-  CHECK_EQ_INT(analyzed, 1001, "analysis_node analysed every state of the run");
+  CHECK_EQ_INT(analyzed, 2001, "analysis_node analysed every state of the run");
   lcm_destroy(lcm);
   if (!testlib_failures()) {
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", T);
