@@ -1,7 +1,7 @@
 /* analysis_node - profiles and summaries of a tissue run from its STATE/PARAMS messages.
  *
  *   analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--prefix P] [--run-id ID]
- *                 [--publish-every N] [--profile-url URL]
+ *                 [--publish-every N] [--profile-url URL] [--status-every S]
  *
  * Subscribes to <prefix>STATE and <prefix>PARAMS on any LCM URL.  A file:// log opened for
  * reading (mode=r) is first checked event by event (logscan.h); the valid prefix is
@@ -30,6 +30,7 @@
 #include "epi_state_t.h"
 #include "logscan.h"
 #include "output.h"
+#include "wire_check.h"
 #include "params_msg.h"
 
 #define MAX_REPORTED 10 /* per-message problems printed in full; the rest are counted */
@@ -44,6 +45,7 @@ typedef struct {
   /* options */
   const char *url, *out, *prefix, *run_id_opt, *profile_url;
   long from_cycle, publish_every;
+  double status_every; /* seconds between live status lines (live URLs only; 0: none) */
   /* channels */
   char ch_state[128], ch_params[128], ch_profile[128];
   lcm_t *lcm, *lcm_pub;
@@ -120,7 +122,11 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
   char at[200];
   where(N, channel, at, sizeof at);
   epi_params_t msg;
-  if (epi_params_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
+  char why[200];
+  /* LCM's generated decoders trust the lengths they read: check the bytes first */
+  if (epi_wire_check(rbuf->data, rbuf->data_size, __epi_params_t_get_hash(),
+                     epi_wire_layout_params, why, sizeof why) != 0 ||
+      epi_params_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
     input_problem(N, "%s: %u bytes that are not a valid epi.params_t (corrupt message?)", at,
                   (unsigned)rbuf->data_size);
     N->rejected++;
@@ -171,7 +177,10 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
   char at[200];
   where(N, channel, at, sizeof at);
   epi_state_t msg;
-  if (epi_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
+  char why[200];
+  if (epi_wire_check(rbuf->data, rbuf->data_size, __epi_state_t_get_hash(),
+                     epi_wire_layout_state, why, sizeof why) != 0 ||
+      epi_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
     input_problem(N, "%s: %u bytes that are not a valid epi.state_t (corrupt message?)", at,
                   (unsigned)rbuf->data_size);
     N->rejected++;
@@ -232,6 +241,7 @@ static void usage(FILE *f)
   fprintf(f,
           "usage: analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--prefix P]\n"
           "                     [--run-id ID] [--publish-every N] [--profile-url URL]\n"
+          "                     [--status-every S]\n"
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
@@ -242,6 +252,9 @@ static void usage(FILE *f)
           "                      0: only at the end); always once at the end\n"
           "  --profile-url URL   publish PROFILE on this LCM URL instead of --lcm-url (needed\n"
           "                      to publish at all when reading a log file)\n"
+          "  --status-every S    on a live URL, print a status line every S seconds: cycle,\n"
+          "                      edge traction, centre stress, mean tension, dropped (default 2;\n"
+          "                      0: none)\n"
           "exit: 0 ok, 1 output/LCM failure, 2 usage, 3 input errors (outputs hold the valid part)\n");
 }
 
@@ -279,6 +292,12 @@ static int parse_args(node *N, int argc, char **argv)
         goto bad;
       continue;
     }
+    if ((r = epi_cli_option(argc, argv, &i, "--status-every", &v, err, sizeof err)) != 0) {
+      long sec;
+      if (r < 0 || epi_cli_parse_long("--status-every", v, 0, 3600, &sec, err, sizeof err)) goto bad;
+      N->status_every = (double)sec;
+      continue;
+    }
     snprintf(err, sizeof err, "unknown argument '%s'", argv[i]);
   bad:
     fprintf(stderr, "analysis_node: %s\n", err);
@@ -309,6 +328,25 @@ static int write_outputs(node *N, const char *scene)
   return rc;
 }
 
+/* The live line a user watches while steering a run: where it is and what it measures. */
+static void print_status(node *N)
+{
+  if (N->A->states == 0) {
+    fprintf(stderr, "analysis_node: waiting for states (%lld events, %lld dropped)\n",
+            (long long)N->events, (long long)N->dropped);
+    return;
+  }
+  epi_profile_t prof;
+  analysis_summary sum;
+  if (analysis_finish(N->A, &prof, &sum) != 0) return;
+  fprintf(stderr,
+          "analysis_node: cycle %lld  states %lld  edge traction %.4g  centre stress %.4g  "
+          "mean tension %.4g  dropped %lld\n",
+          (long long)N->A->last_cycle, (long long)N->A->states, sum.edge_traction,
+          sum.center_stress, sum.mean_tension, (long long)N->dropped);
+  analysis_profile_release(&prof);
+}
+
 static const char *scene_name(const node *N)
 {
   if (N->nrevs > 0) return epi_scene_kind_name(N->revs[N->nrevs - 1].kind);
@@ -327,6 +365,7 @@ int main(int argc, char **argv)
   N.out = ".";
   N.prefix = "EPI_";
   N.publish_every = 10;
+  N.status_every = 2.0;
   if (parse_args(&N, argc, argv)) return 2;
   N.url = epi_cli_lcm_url(N.url);
   snprintf(N.ch_state, sizeof N.ch_state, "%sSTATE", N.prefix);
@@ -413,6 +452,7 @@ int main(int argc, char **argv)
       /* scripts wait for this line before they start publishing */
       fprintf(stderr, "analysis_node: listening on %s for %s and %s\n", N.url ? N.url : "(default)",
               N.ch_state, N.ch_params);
+      int64_t next_status = now_us() + (int64_t)(N.status_every * 1e6);
       while (!g_stop) {
         int r = lcm_handle_timeout(N.lcm, 100);
         if (r < 0) {
@@ -421,6 +461,10 @@ int main(int argc, char **argv)
           break;
         }
         if (r > 0) N.events++;
+        if (N.status_every > 0 && now_us() >= next_status) {
+          print_status(&N);
+          next_status = now_us() + (int64_t)(N.status_every * 1e6);
+        }
       }
     }
   }

@@ -72,7 +72,7 @@ static const epi_config_key keys[] = {
     L("run.seed", run.seed, 0, 4294967295.0, "1", 0, "seed of the gsl_rng_mt19937 generator"),
     L("run.publish_every", run.publish_every, 0, BIG, "10", 1,
       "STATE every this many cycles (0: only the first and the last)"),
-    L("run.params_every", run.params_every, 0, BIG, "1000", 1,
+    L("run.params_every", run.params_every, 0, BIG, "100", 1,
       "PARAMS republished every this many cycles (0: only at start and on changes)"),
     {"run.progress_every", EPI_CFG_DOUBLE, OFF(run.progress_every), 0, 0, 1e6, 0, 0, 0, NULL,
      "5", 1, "seconds of wall time between progress lines on stderr (0: none)", NULL},

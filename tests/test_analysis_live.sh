@@ -28,7 +28,7 @@ unshare -n bash -c '
   URL="udpm://239.255.76.67:7667?ttl=0"
   lcm-logger --lcm-url="$URL" -c "EPI_PROFILE" -q "$T/profiles.lcmlog" >/dev/null 2>&1 &
   logger=$!
-  "$B/analysis_node" --lcm-url "$URL" --out "$T/live" --publish-every 5 2>"$T/live.err" &
+  "$B/analysis_node" --lcm-url "$URL" --out "$T/live" --publish-every 5 --status-every 1 2>"$T/live.err" &
   an=$!
   for i in $(seq 100); do grep -q "listening on" "$T/live.err" && break; sleep 0.05; done
   sleep 0.3   # the logger subscribes too
@@ -51,6 +51,8 @@ key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
   fail "states: live $(key "$T/live" cycles_analyzed), file $(key "$T/file" cycles_analyzed)"
 cmp "$T/file/profile.csv" "$T/live/profile.csv" && ok "profile.csv identical (file:// vs live replay)" ||
   { fail "profile.csv differs"; diff "$T/file/profile.csv" "$T/live/profile.csv" | head; }
+grep -Eq "analysis_node: cycle [0-9]+ +states [0-9]+ +edge traction [0-9.e+-]+ +centre stress [0-9.e+-]+ +mean tension [0-9.e+-]+ +dropped 0" "$T/live.err" &&
+  ok "live status line printed" || { fail "no live status line"; cat "$T/live.err"; }
 np=$(grep -caF EPI_PROFILE "$T/profiles.lcmlog" 2>/dev/null || echo 0)
 [ "$np" -ge 2 ] && ok "PROFILE published ($np messages captured)" || fail "PROFILE not published ($np)"
 echo "test_analysis_live: $fails failed"
