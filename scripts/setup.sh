@@ -16,6 +16,7 @@ packages=(
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests
   parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
+  libjchart2d-java                            # lcm-spy's plots of numeric fields
 )
 
 missing=()
