@@ -5,6 +5,9 @@
  * displacement kernel on the same mesh (reference: same energy, same minimum image, no
  * validity checks, no move mix, no statistics); peak memory per cell.
  *
+ * Also the cost of displacement proposals at vertices taken in memory order against uniformly
+ * random ones (the memory-access share of an attempt).
+ *
  * Goals (issue 2): ns/attempt flat within 20% from 10^3 to 10^5 and at most 2x the 10^3 figure
  * at 10^6; displacement within 2x of the reference kernel; under 1 KB per cell.
  *
@@ -153,6 +156,24 @@ static void bench_size(int side, int with_ref)
     double ns_ref = 1e9 * (now() - t0) / att_disp;
     printf("  reference %7.1f ns  ratio %.2f", ns_ref, ns_disp / ns_ref);
     free(r.e);
+  }
+  /* The same displacement proposals (evaluated, not applied) at vertices in memory order
+   * and at uniformly random vertices: the difference is the cost of the memory accesses. */
+  {
+    epi_proposal pr;
+    const long n = 2000000;
+    long valid = 0;
+    t0 = now();
+    for (long k = 0; k < n; k++)
+      valid += epi_mc_propose(m, &p, &o, EPI_MOVE_DISPLACE, (int32_t)(k % (long)m->nv), rng, &pr) == 0;
+    double t_seq = now() - t0;
+    t0 = now();
+    for (long k = 0; k < n; k++)
+      valid += epi_mc_propose(m, &p, &o, EPI_MOVE_DISPLACE,
+                              (int32_t)gsl_rng_uniform_int(rng, m->nv), rng, &pr) == 0;
+    double t_rnd = now() - t0;
+    printf("  proposals: in order %6.1f ns, random %6.1f ns", 1e9 * t_seq / n, 1e9 * t_rnd / n);
+    if (valid == 0) printf(" (none valid!)");
   }
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
