@@ -90,7 +90,7 @@ static void cell_quantities(const epi_mesh *m, const epi_rows *rows, const epi_s
     double rx = rows->rx[c], ry = rows->ry[c];
     ca->tr[c] = traction ? msg->traction_x[c] * rx + msg->traction_y[c] * ry : NAN;
     if (m->bx) {
-      double dx = m->ax[c] - m->bx[c], dy = m->ay[c] - m->by[c];
+      double dx = m->cell[c].ax - m->bx[c], dy = m->cell[c].ay - m->by[c];
       epi_box_minimg(&m->box, &dx, &dy);
       ca->off[c] = hypot(dx, dy);
       ca->offn[c] = fabs(dx * rx + dy * ry);

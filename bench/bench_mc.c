@@ -33,31 +33,30 @@ static double now(void)
 
 static size_t mesh_bytes(const epi_mesh *m)
 {
-  size_t v = m->nv_cap * (2 * sizeof(double) + sizeof(uint8_t) + EPI_MAX_VCELLS * sizeof(int32_t));
-  size_t c = m->nc * (sizeof(uint8_t) + 2 * EPI_MAX_SIDES * sizeof(int32_t) + 7 * sizeof(double));
+  size_t v = m->nv_cap * (2 * sizeof(double) + sizeof(epi_vertex_cells));
+  size_t c = m->nc * (sizeof(epi_cell) + EPI_MAX_SIDES * sizeof(epi_ring_slot));
   return v + c;
 }
 
-/* The reference: the leanest displacement Metropolis on this mesh we can write. */
+/* The reference: the leanest displacement Metropolis on this mesh (its layout, mesh.h) we
+ * can write.  It moves the mesh's vertices but keeps its energies in a copy of the cell
+ * records. */
 typedef struct {
   size_t nv, nc;
   double *xy;
-  uint8_t *vn;
-  int32_t *vc;  /* 8 per vertex */
-  uint8_t *cn;
-  int32_t *ring; /* 16 per cell */
-  int32_t *nbr;
-  double *e;
+  const epi_vertex_cells *vc;
+  const epi_ring_slot *ring; /* 16 per cell */
+  epi_cell *cell;            /* ring length and energy */
   double lx, ly, J, K, lambda, a0, dr, chi;
 } ref_mesh;
 
 static double ref_cell_energy(const ref_mesh *r, int32_t c, int32_t v, double vx, double vy)
 {
-  const int n = r->cn[c];
-  const int32_t *ring = r->ring + 16 * c, *nb = r->nbr + 16 * c;
+  const int n = r->cell[c].n;
+  const epi_ring_slot *ring = r->ring + 16 * c;
   double x[16], y[16];
   for (int k = 0; k < n; k++) {
-    int32_t u = ring[k];
+    int32_t u = ring[k].v;
     double px = (u == v) ? vx : r->xy[2 * u], py = (u == v) ? vy : r->xy[2 * u + 1];
     double dx = px - vx, dy = py - vy;
     dx -= r->lx * nearbyint(dx / r->lx);
@@ -71,7 +70,7 @@ static double ref_cell_energy(const ref_mesh *r, int32_t c, int32_t v, double vx
     a2 += x[k] * y[k1] - x[k1] * y[k];
     double ex = x[k1] - x[k], ey = y[k1] - y[k], l2 = ex * ex + ey * ey;
     sl2 += l2;
-    if (nb[k] >= 0) sl += sqrt(l2);
+    if (ring[k].nbr >= 0) sl += sqrt(l2);
   }
   double da = 0.5 * a2 - r->a0;
   return -r->J * sl + r->K * sl2 + r->lambda * da * da;
@@ -86,15 +85,16 @@ static long ref_run(ref_mesh *r, gsl_rng *rng, long attempts)
     double d = r->dr * gsl_rng_uniform(rng), th = 2 * M_PI * gsl_rng_uniform(rng);
     double nx = r->xy[2 * v] + d * cos(th), ny = r->xy[2 * v + 1] + d * sin(th);
     double dE = 0;
-    for (int q = 0; q < r->vn[v]; q++) {
-      int32_t c = r->vc[8 * v + q];
+    const epi_vertex_cells *vc = &r->vc[v];
+    for (int q = 0; q < vc->n; q++) {
+      int32_t c = vc->cell[q];
       enew[q] = ref_cell_energy(r, c, v, nx, ny);
-      dE += enew[q] - r->e[c];
+      dE += enew[q] - r->cell[c].energy;
     }
     if (dE > 0 && gsl_rng_uniform(rng) >= exp(-dE / r->chi)) continue;
     r->xy[2 * v] = nx - r->lx * floor(nx / r->lx);
     r->xy[2 * v + 1] = ny - r->ly * floor(ny / r->ly);
-    for (int q = 0; q < r->vn[v]; q++) r->e[r->vc[8 * v + q]] = enew[q];
+    for (int q = 0; q < vc->n; q++) r->cell[vc->cell[q]].energy = enew[q];
     acc++;
   }
   return acc;
@@ -147,15 +147,15 @@ static void bench_size(int side, int with_ref)
   printf("%9zu cells %9zu vertices: mix %7.1f ns/attempt (%5.2f M/s)  displacement %7.1f ns",
          m->nc, m->nv, ns_mix, 1e-6 * att_mix / t_mix, ns_disp);
   if (with_ref) {
-    ref_mesh r = {m->nv, m->nc, m->vxy, m->vncell, m->vcell, m->cn, m->cring, m->cnbr, NULL,
+    ref_mesh r = {m->nv, m->nc, m->vxy, m->vcells, m->ring, NULL,
                   m->box.lx, m->box.ly, p.J, p.K, p.lambda, p.a0, p.dr, p.chi};
-    r.e = malloc(m->nc * sizeof *r.e);
-    for (size_t c = 0; c < m->nc; c++) r.e[c] = m->energy[c];
+    r.cell = aligned_alloc(sizeof *r.cell, m->nc * sizeof *r.cell);
+    memcpy(r.cell, m->cell, m->nc * sizeof *r.cell);
     t0 = now();
     ref_run(&r, rng, att_disp);
     double ns_ref = 1e9 * (now() - t0) / att_disp;
     printf("  reference %7.1f ns  ratio %.2f", ns_ref, ns_disp / ns_ref);
-    free(r.e);
+    free(r.cell);
   }
   /* The same displacement proposals (evaluated, not applied) at vertices in memory order
    * and at uniformly random vertices: the difference is the cost of the memory accesses. */

@@ -124,7 +124,7 @@ static void basal_centre(void)
       const double t = steps * p.dt;
       for (long k = 0; k < steps; k++) epi_substrate_basal_update(s, m, &p, (epi_integrator)integ);
       /* dr_b/dt = F + s (r_a - r_b) with r_b(0) = r_a: offset(t) = F/s (1 - e^{-s t}) */
-      double offs = m->bx[0] - m->ax[0], want = F / p.s * (1.0 - exp(-p.s * t));
+      double offs = m->bx[0] - m->cell[0].ax, want = F / p.s * (1.0 - exp(-p.s * t));
       e[integ] = fabs(offs - want) / (F / p.s);
       epi_substrate_free(s);
       epi_mesh_free(m);

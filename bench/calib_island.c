@@ -117,7 +117,7 @@ int main(int argc, char **argv)
     const double *fx = epi_substrate_traction_x(s), *fy = epi_substrate_traction_y(s);
     for (size_t c = 0; c < m->nc; c++) {
       double rx = rows->rx[c], ry = rows->ry[c];
-      double dx = m->ax[c] - m->bx[c], dy = m->ay[c] - m->by[c];
+      double dx = m->cell[c].ax - m->bx[c], dy = m->cell[c].ay - m->by[c];
       qc[Q_TR * m->nc + c] = fx[c] * rx + fy[c] * ry;
       qc[Q_OFF * m->nc + c] = hypot(dx, dy);
       qc[Q_OFFN * m->nc + c] = fabs(dx * rx + dy * ry);

@@ -137,18 +137,9 @@ int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *byt
 
   const size_t nc = m->nc, nv = m->nv;
   put_rec(&b, "VXY ", m->vxy, 2 * nv * sizeof *m->vxy);
-  put_rec(&b, "VNCL", m->vncell, nv * sizeof *m->vncell);
-  put_rec(&b, "VCEL", m->vcell, nv * EPI_MAX_VCELLS * sizeof *m->vcell);
-  put_rec(&b, "CN  ", m->cn, nc * sizeof *m->cn);
-  put_rec(&b, "RING", m->cring, nc * EPI_MAX_SIDES * sizeof *m->cring);
-  put_rec(&b, "NBR ", m->cnbr, nc * EPI_MAX_SIDES * sizeof *m->cnbr);
-  put_rec(&b, "J   ", m->J, nc * sizeof(double));
-  put_rec(&b, "K   ", m->K, nc * sizeof(double));
-  put_rec(&b, "AREA", m->area, nc * sizeof(double));
-  put_rec(&b, "PERI", m->perim, nc * sizeof(double));
-  put_rec(&b, "AX  ", m->ax, nc * sizeof(double));
-  put_rec(&b, "AY  ", m->ay, nc * sizeof(double));
-  put_rec(&b, "ENRG", m->energy, nc * sizeof(double));
+  put_rec(&b, "VCLS", m->vcells, nv * sizeof *m->vcells);
+  put_rec(&b, "CELL", m->cell, nc * sizeof *m->cell);
+  put_rec(&b, "RING", m->ring, nc * EPI_MAX_SIDES * sizeof *m->ring);
   if (h.has_basal) {
     put_rec(&b, "BX  ", m->bx, nc * sizeof(double));
     put_rec(&b, "BY  ", m->by, nc * sizeof(double));
@@ -399,18 +390,9 @@ static int parse(rbuf *b, epi_checkpoint *ck)
   if (!m) return rfail(b, "out of memory for a mesh of %zu cells", nc);
   m->nv = nv;
   if ((rc = get_array(b, "VXY ", m->vxy, 2 * nv * sizeof *m->vxy)) ||
-      (rc = get_array(b, "VNCL", m->vncell, nv * sizeof *m->vncell)) ||
-      (rc = get_array(b, "VCEL", m->vcell, nv * EPI_MAX_VCELLS * sizeof *m->vcell)) ||
-      (rc = get_array(b, "CN  ", m->cn, nc * sizeof *m->cn)) ||
-      (rc = get_array(b, "RING", m->cring, nc * EPI_MAX_SIDES * sizeof *m->cring)) ||
-      (rc = get_array(b, "NBR ", m->cnbr, nc * EPI_MAX_SIDES * sizeof *m->cnbr)) ||
-      (rc = get_array(b, "J   ", m->J, nc * sizeof(double))) ||
-      (rc = get_array(b, "K   ", m->K, nc * sizeof(double))) ||
-      (rc = get_array(b, "AREA", m->area, nc * sizeof(double))) ||
-      (rc = get_array(b, "PERI", m->perim, nc * sizeof(double))) ||
-      (rc = get_array(b, "AX  ", m->ax, nc * sizeof(double))) ||
-      (rc = get_array(b, "AY  ", m->ay, nc * sizeof(double))) ||
-      (rc = get_array(b, "ENRG", m->energy, nc * sizeof(double))))
+      (rc = get_array(b, "VCLS", m->vcells, nv * sizeof *m->vcells)) ||
+      (rc = get_array(b, "CELL", m->cell, nc * sizeof *m->cell)) ||
+      (rc = get_array(b, "RING", m->ring, nc * EPI_MAX_SIDES * sizeof *m->ring)))
     return rc;
   if (h.has_basal) {
     if (epi_mesh_basal_alloc(m)) return rfail(b, "out of memory");
@@ -420,10 +402,14 @@ static int parse(rbuf *b, epi_checkpoint *ck)
   }
   /* The arrays are only trusted as a mesh once they pass the model's own check (the
    * checksum catches accidents, not a file written by a broken program). */
-  for (size_t v = 0; v < nv; v++)
-    for (int k = 0; k < m->vncell[v] && k < EPI_MAX_VCELLS; k++)
-      if (m->vcell[v * EPI_MAX_VCELLS + k] < 0 || (size_t)m->vcell[v * EPI_MAX_VCELLS + k] >= nc)
-        return rfail(b, "vertex %zu names cell %d", v, m->vcell[v * EPI_MAX_VCELLS + k]);
+  for (size_t v = 0; v < nv; v++) {
+    const epi_vertex_cells *vc = &m->vcells[v];
+    if (vc->n > EPI_MAX_VCELLS)
+      return rfail(b, "vertex %zu has %d cells (at most %d)", v, vc->n, EPI_MAX_VCELLS);
+    for (int k = 0; k < vc->n; k++)
+      if (vc->cell[k] < 0 || (size_t)vc->cell[k] >= nc)
+        return rfail(b, "vertex %zu names cell %d", v, vc->cell[k]);
+  }
   char msg[300];
   if (epi_mesh_check(m, msg, sizeof msg)) return rfail(b, "the stored mesh is invalid: %s", msg);
 

@@ -10,7 +10,7 @@
  * gsl_rng type), the effective configuration as YAML, cycle, parameter revision, run id,
  * per-channel sequence numbers and the cells each scene override chose at build time.
  *
- * Format (version 1), native byte order, marked so that a file from a machine of the
+ * Format (version EPI_CHECKPOINT_VERSION), native byte order, marked so that a file from a machine of the
  * other order is refused rather than misread:
  *   "EPICKPT\n"  u32 version  u32 0x01020304  then records, then
  *   "END\n"  u64 FNV-1a 64 of every byte before it.
@@ -32,7 +32,10 @@
 #include "scene.h"
 #include "substrate.h"
 
-#define EPI_CHECKPOINT_VERSION 1
+/* Version 2: the mesh records are its record arrays (mesh.h) as they are in memory:
+ * "VXY " positions, "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot.
+ * Version 1 (one record per struct-of-arrays field) is refused. */
+#define EPI_CHECKPOINT_VERSION 2
 
 typedef struct {
   char *config_yaml;               /* the effective configuration */

@@ -21,12 +21,12 @@ int epi_state_msg_fill(epi_state_t *msg, const epi_mesh *m, const epi_substrate 
   msg->box_ly = m->box.ly;
   msg->energy = energy;
   double total_area = 0.0;
-  for (size_t c = 0; c < m->nc; c++) total_area += m->area[c];
+  for (size_t c = 0; c < m->nc; c++) total_area += m->cell[c].area;
   msg->height = total_area > 0.0 ? (double)m->nc * 1.0 / total_area : 0.0;
 
   const size_t nv = m->nv, nc = m->nc;
   size_t ring_len = 0;
-  for (size_t c = 0; c < nc; c++) ring_len += m->cn[c];
+  for (size_t c = 0; c < nc; c++) ring_len += m->cell[c].n;
   msg->nv = (int32_t)nv;
   msg->nc = (int32_t)nc;
   msg->ring_len = (int32_t)ring_len;
@@ -51,16 +51,16 @@ int epi_state_msg_fill(epi_state_t *msg, const epi_mesh *m, const epi_substrate 
   }
   size_t off = 0;
   for (size_t c = 0; c < nc; c++) {
-    msg->cell_nv[c] = m->cn[c];
+    msg->cell_nv[c] = m->cell[c].n;
     msg->ring_offset[c] = (int32_t)off;
-    for (int k = 0; k < m->cn[c]; k++) msg->ring[off++] = m->cring[c * EPI_MAX_SIDES + k];
-    msg->apical_x[c] = m->ax[c];
-    msg->apical_y[c] = m->ay[c];
-    msg->area[c] = m->area[c];
-    msg->perimeter[c] = m->perim[c];
-    msg->cell_energy[c] = m->energy[c];
-    msg->J[c] = m->J[c];
-    msg->K[c] = m->K[c];
+    for (int k = 0; k < m->cell[c].n; k++) msg->ring[off++] = epi_mesh_ring(m, c)[k].v;
+    msg->apical_x[c] = m->cell[c].ax;
+    msg->apical_y[c] = m->cell[c].ay;
+    msg->area[c] = m->cell[c].area;
+    msg->perimeter[c] = m->cell[c].perim;
+    msg->cell_energy[c] = m->cell[c].energy;
+    msg->J[c] = m->cell[c].J;
+    msg->K[c] = m->cell[c].K;
   }
   if (sub && m->bx) {
     msg->nb = (int32_t)nc;
@@ -158,8 +158,8 @@ epi_mesh *epi_state_msg_to_mesh(const epi_state_t *msg, const epi_params *p, cha
       epi_mesh_free(m);
       return NULL;
     }
-    m->J[c] = msg->J[c];
-    m->K[c] = msg->K[c];
+    m->cell[c].J = msg->J[c];
+    m->cell[c].K = msg->K[c];
   }
   int rc = epi_mesh_link(m);
   if (rc != EPI_OK) {

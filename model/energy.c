@@ -5,7 +5,7 @@
 
 #include "geometry.h"
 
-int epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int n, double J,
+int epi_cell_evaluate(const double *x, const double *y, const epi_ring_slot *ring, int n, double J,
                       double K, const epi_params *p, const epi_box *box, int has_basal,
                       double bx, double by, epi_cell_eval *out)
 {
@@ -26,7 +26,7 @@ int epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int 
     double ex = xj - xi, ey = yj - yi, l2 = ex * ex + ey * ey, l = sqrt(l2);
     sum_l2 += l2;
     perim += l;
-    if (nbr[k] != EPI_FREE) shared_len += l;
+    if (ring[k].nbr != EPI_FREE) shared_len += l;
     /* turn at vertex k from the incoming edge (px, py) to the outgoing (ex, ey) */
     double turn = px * ey - py * ex, dot = px * ex + py * ey;
     double tol = EPI_STRAIGHT_TOL * (px * px + py * py + l2);
@@ -63,7 +63,7 @@ void epi_mesh_cell_evaluate(const epi_mesh *m, const epi_params *p, size_t c, ep
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   int n = epi_mesh_cell_unwrap(m, c, x, y);
   int has_basal = m->bx != NULL;
-  epi_cell_evaluate(x, y, m->cnbr + c * EPI_MAX_SIDES, n, m->J[c], m->K[c], p, &m->box,
+  epi_cell_evaluate(x, y, epi_mesh_ring(m, c), n, m->cell[c].J, m->cell[c].K, p, &m->box,
                     has_basal, has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out);
 }
 
@@ -81,7 +81,7 @@ double epi_mesh_energy_total(const epi_mesh *m, const epi_params *p)
 double epi_mesh_energy_cached(const epi_mesh *m)
 {
   long double e = 0.0L;
-  for (size_t c = 0; c < m->nc; c++) e += m->energy[c];
+  for (size_t c = 0; c < m->nc; c++) e += m->cell[c].energy;
   return (double)e;
 }
 
@@ -90,10 +90,6 @@ void epi_mesh_cache_refresh(epi_mesh *m, const epi_params *p)
   for (size_t c = 0; c < m->nc; c++) {
     epi_cell_eval ev;
     epi_mesh_cell_evaluate(m, p, c, &ev);
-    m->area[c] = ev.area;
-    m->perim[c] = ev.perim;
-    m->ax[c] = ev.cx;
-    m->ay[c] = ev.cy;
-    m->energy[c] = ev.energy;
+    epi_cell_store_eval(&m->cell[c], &ev);
   }
 }

@@ -15,12 +15,22 @@ typedef struct {
   double area, perim, cx, cy, energy;
 } epi_cell_eval;
 
-/* Geometry and energy of one cell from its unwrapped ring x,y (n vertices) and the
- * neighbour slots nbr (EPI_FREE = free edge).  has_basal: include c s |dr|^2 with the
+/* Write an evaluation into a cell's cache fields. */
+static inline void epi_cell_store_eval(epi_cell *cell, const epi_cell_eval *e)
+{
+  cell->area = e->area;
+  cell->perim = e->perim;
+  cell->ax = e->cx;
+  cell->ay = e->cy;
+  cell->energy = e->energy;
+}
+
+/* Geometry and energy of one cell from its unwrapped ring x,y (n vertices) and its ring
+ * slots (only ring[k].nbr is read: EPI_FREE = free edge).  has_basal: include c s |dr|^2 with the
  * basal centre (bx, by); the centroid is returned wrapped into the box.  Returns 1 when the
  * ring is a convex polygon by the rule of epi_polygon_is_convex (computed in the same pass,
  * for the MC's hot path), else 0. */
-int epi_cell_evaluate(const double *x, const double *y, const int32_t *nbr, int n, double J,
+int epi_cell_evaluate(const double *x, const double *y, const epi_ring_slot *ring, int n, double J,
                       double K, const epi_params *p, const epi_box *box, int has_basal,
                       double bx, double by, epi_cell_eval *out);
 

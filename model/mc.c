@@ -2,6 +2,7 @@
 #include "mc.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "mc_internal.h"
 
@@ -29,38 +30,29 @@ int epi_mc_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
 
 static void store_eval(epi_mesh *m, const epi_proposal *prop)
 {
-  for (int k = 0; k < prop->ncell; k++) {
-    const int32_t c = prop->cell[k];
-    const epi_cell_eval *e = &prop->eval[k];
-    m->area[c] = e->area;
-    m->perim[c] = e->perim;
-    m->ax[c] = e->cx;
-    m->ay[c] = e->cy;
-    m->energy[c] = e->energy;
-  }
+  for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &prop->eval[k]);
 }
 
 static void store_rings(epi_mesh *m, const epi_proposal *prop)
 {
   for (int k = 0; k < prop->ncell; k++) {
     const int32_t c = prop->cell[k];
-    m->cn[c] = prop->n[k];
-    for (int s = 0; s < prop->n[k]; s++) {
-      m->cring[c * EPI_MAX_SIDES + s] = prop->ring[k][s];
-      m->cnbr[c * EPI_MAX_SIDES + s] = prop->nbr[k][s];
-    }
+    m->cell[c].n = prop->n[k];
+    memcpy(epi_mesh_ring(m, (size_t)c), prop->ring[k], prop->n[k] * sizeof prop->ring[k][0]);
   }
 }
 
 /* Rebuild the cell sets of the listed vertices from the proposal's rings. */
 static void rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const int32_t *verts, int nverts)
 {
-  for (int t = 0; t < nverts; t++) m->vncell[verts[t]] = 0;
+  for (int t = 0; t < nverts; t++) m->vcells[verts[t]].n = 0;
   for (int k = 0; k < prop->ncell; k++)
     for (int s = 0; s < prop->n[k]; s++)
       for (int t = 0; t < nverts; t++)
-        if (prop->ring[k][s] == verts[t])
-          m->vcell[verts[t] * EPI_MAX_VCELLS + m->vncell[verts[t]]++] = prop->cell[k];
+        if (prop->ring[k][s].v == verts[t]) {
+          epi_vertex_cells *vc = &m->vcells[verts[t]];
+          vc->cell[vc->n++] = prop->cell[k];
+        }
 }
 
 static void set_position(epi_mesh *m, int32_t v, double x, double y)
@@ -89,7 +81,7 @@ void epi_mc_apply(epi_mesh *m, const epi_proposal *prop)
     set_position(m, prop->v, prop->pv[0], prop->pv[1]);
     store_rings(m, prop);
     rebuild_vertex_cells(m, prop, &prop->v, 1);
-    m->vncell[prop->w] = 0;
+    m->vcells[prop->w].n = 0;
     epi_mesh_vertex_remove(m, prop->w);
     break;
   }
@@ -137,31 +129,26 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
 static inline void prefetch_vertex(const epi_mesh *m, int32_t v)
 {
   __builtin_prefetch(&m->vxy[2 * v]);
-  __builtin_prefetch(&m->vcell[v * EPI_MAX_VCELLS]);
-  __builtin_prefetch(&m->vncell[v]);
+  __builtin_prefetch(&m->vcells[v]);
 }
 
 static inline void prefetch_cells(const epi_mesh *m, int32_t v)
 {
-  const int n = m->vncell[v];
-  for (int q = 0; q < n; q++) {
-    const int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
-    __builtin_prefetch(&m->cring[c * EPI_MAX_SIDES]);
-    __builtin_prefetch(&m->cnbr[c * EPI_MAX_SIDES]);
-    __builtin_prefetch(&m->cn[c]);
-    __builtin_prefetch(&m->J[c]);
-    __builtin_prefetch(&m->K[c]);
-    __builtin_prefetch(&m->energy[c]);
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) {
+    const int32_t c = vc->cell[q];
+    __builtin_prefetch(&m->cell[c]);
+    __builtin_prefetch(epi_mesh_ring(m, (size_t)c)); /* slots 0..7: a ring of up to 8 sides */
   }
 }
 
 static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
 {
-  const int n = m->vncell[v];
-  for (int q = 0; q < n; q++) {
-    const int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
-    for (int k = 0; k < m->cn[c]; k++) __builtin_prefetch(&m->vxy[2 * r[k]]);
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) {
+    const int32_t c = vc->cell[q];
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    for (int k = 0; k < m->cell[c].n; k++) __builtin_prefetch(&m->vxy[2 * r[k].v]);
   }
 }
 

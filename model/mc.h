@@ -48,8 +48,7 @@ typedef struct {
   int ncell;
   int32_t cell[EPI_PROP_MAXC];
   uint8_t n[EPI_PROP_MAXC];                   /* new ring lengths (topological moves) */
-  int32_t ring[EPI_PROP_MAXC][EPI_MAX_SIDES]; /* new rings (topological moves) */
-  int32_t nbr[EPI_PROP_MAXC][EPI_MAX_SIDES];
+  epi_ring_slot ring[EPI_PROP_MAXC][EPI_MAX_SIDES]; /* new rings (topological moves) */
   epi_cell_eval eval[EPI_PROP_MAXC];          /* new geometry and energy of each cell */
   double dE;
 } epi_proposal;

@@ -25,9 +25,9 @@ int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_op
   /* The cells around the merged vertex: the union of both sets. */
   int32_t cells[2 * EPI_MAX_VCELLS];
   int ncell = 0;
-  for (int q = 0; q < m->vncell[v]; q++) cells[ncell++] = m->vcell[v * EPI_MAX_VCELLS + q];
-  for (int q = 0; q < m->vncell[w]; q++) {
-    int32_t c = m->vcell[w * EPI_MAX_VCELLS + q];
+  for (int q = 0; q < m->vcells[v].n; q++) cells[ncell++] = m->vcells[v].cell[q];
+  for (int q = 0; q < m->vcells[w].n; q++) {
+    int32_t c = m->vcells[w].cell[q];
     if (!contains(cells, ncell, c)) cells[ncell++] = c;
   }
   if (ncell > EPI_MAX_VCELLS) return EPI_ECAP;
@@ -46,10 +46,10 @@ int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_op
   int edge_free = 0, outline = 0;
   for (int k = 0; k < ncell; k++) {
     const int32_t c = cells[k];
-    const int n = m->cn[c];
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES, *nb = m->cnbr + c * EPI_MAX_SIDES;
+    const int n = m->cell[c].n;
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
     const int sv = epi_mesh_cell_slot(m, (size_t)c, v), sw = epi_mesh_cell_slot(m, (size_t)c, w);
-    int32_t *nr = prop->ring[k], *nn = prop->nbr[k];
+    epi_ring_slot *nr = prop->ring[k];
     int first = -1, second = -1; /* the collapsing edge first -> second in this ring */
     if (sv >= 0 && sw >= 0) {
       if ((sv + 1) % n == sw) {
@@ -61,20 +61,19 @@ int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_op
       } else {
         return EPI_EMESH; /* both in the ring but not adjacent: it would pinch this cell */
       }
-      if (nb[first] == EPI_FREE) edge_free = 1;
+      if (r[first].nbr == EPI_FREE) edge_free = 1;
       if (n - 1 < 3) return EPI_EMESH;
     }
     int len = 0;
     for (int t = 0; t < n; t++) {
       if (t == first) continue;
-      nr[len] = (r[t] == w) ? v : r[t];
-      nn[len++] = nb[t];
+      nr[len++] = (epi_ring_slot){(r[t].v == w) ? v : r[t].v, r[t].nbr};
     }
     (void)second;
     prop->cell[k] = c;
     prop->n[k] = (uint8_t)len;
     for (int t = 0; t < len; t++)
-      if (nr[t] == v && (nn[t] == EPI_FREE || nn[(t + len - 1) % len] == EPI_FREE)) outline = 1;
+      if (nr[t].v == v && (nr[t].nbr == EPI_FREE || nr[(t + len - 1) % len].nbr == EPI_FREE)) outline = 1;
   }
   if (!edge_free && epi_mesh_vertex_on_outline(m, v) && epi_mesh_vertex_on_outline(m, w))
     return EPI_EMESH; /* an inner junction across the tissue: merging would pinch it */
@@ -82,13 +81,13 @@ int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_op
 
   double asum[2] = {0.0, 0.0}, dE = 0.0;
   for (int k = 0; k < ncell; k++) {
-    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, cells[k], prop->ring[k], prop->nbr[k],
-                                prop->n[k], &prop->eval[k], asum);
+    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, cells[k], prop->ring[k], prop->n[k],
+                                &prop->eval[k], asum);
     if (rc) return rc;
-    dE += prop->eval[k].energy - m->energy[cells[k]];
+    dE += prop->eval[k].energy - m->cell[cells[k]].energy;
   }
   if (!epi_angles_ok(asum[0], outline)) return EPI_EMESH;
-  if (outline && !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, prop->nbr, ox, oy))
+  if (outline && !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, ox, oy))
     return EPI_EMESH;
   prop->dE = dE;
   return EPI_OK;

@@ -1,6 +1,7 @@
 /* mc_displace.c - move (i): displace a vertex by a distance uniform in [0, dr] in a uniform
  * direction.  The hot path: only the cells around v are evaluated, from the cache. */
 #include <math.h>
+#include <string.h>
 
 #include "mc_internal.h"
 
@@ -20,7 +21,8 @@ int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_op
   prop->pv[1] = ny;
   const epi_pos_override ov = {{v, -1}, {nx, 0.0}, {ny, 0.0}};
 
-  const int nc = m->vncell[v];
+  const epi_vertex_cells *around = &m->vcells[v];
+  const int nc = around->n;
   const int outline = epi_mesh_vertex_on_outline(m, v);
   /* Angles must be summed only where convexity alone does not guarantee that they close
    * once (see epi_angles_ok): interior vertices of degree >= 4, outline ones with >= 3 cells. */
@@ -29,25 +31,21 @@ int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_op
   double dE = 0.0;
   prop->ncell = nc;
   for (int q = 0; q < nc; q++) {
-    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+    const int32_t c = around->cell[q];
     prop->cell[q] = c;
-    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, c, m->cring + c * EPI_MAX_SIDES,
-                                m->cnbr + c * EPI_MAX_SIDES, m->cn[c], &prop->eval[q],
-                                need_angles ? asum : NULL);
+    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, c, epi_mesh_ring(m, (size_t)c), m->cell[c].n,
+                                &prop->eval[q], need_angles ? asum : NULL);
     if (rc) return rc;
-    dE += prop->eval[q].energy - m->energy[c];
+    dE += prop->eval[q].energy - m->cell[c].energy;
   }
   if (need_angles && !epi_angles_ok(asum[0], outline)) return EPI_EMESH;
   if (outline) {
     for (int q = 0; q < nc; q++) {
       int32_t c = prop->cell[q];
-      prop->n[q] = m->cn[c];
-      for (int s = 0; s < m->cn[c]; s++) {
-        prop->ring[q][s] = m->cring[c * EPI_MAX_SIDES + s];
-        prop->nbr[q][s] = m->cnbr[c * EPI_MAX_SIDES + s];
-      }
+      prop->n[q] = m->cell[c].n;
+      memcpy(prop->ring[q], epi_mesh_ring(m, (size_t)c), prop->n[q] * sizeof prop->ring[q][0]);
     }
-    if (!epi_prop_outline_ok(m, &ov, prop->cell, nc, prop->n, prop->ring, prop->nbr, ox, oy))
+    if (!epi_prop_outline_ok(m, &ov, prop->cell, nc, prop->n, prop->ring, ox, oy))
       return EPI_EMESH;
   }
   prop->dE = dE;

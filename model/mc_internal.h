@@ -26,15 +26,15 @@ static inline void epi_pos_lookup(const epi_mesh *m, const epi_pos_override *ov,
 }
 
 /* Unwrapped coordinates of a ring around the reference point (rx, ry). */
-void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const int32_t *ring, int n,
+void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const epi_ring_slot *ring, int n,
                      double rx, double ry, double *x, double *y);
 
-/* Evaluate cell k of the proposal from a ring (ids) and neighbour slots: convexity check
+/* Evaluate cell k of the proposal from a ring (vertex ids and neighbour slots): convexity check
  * then energy.  Returns 0 or EPI_EMESH. Also accumulates, for the vertices in ov, the
  * interior angle they make in this cell (angle_sum[0/1]). */
 int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_override *ov,
-                       double rx, double ry, int32_t c, const int32_t *ring,
-                       const int32_t *nbr, int n, epi_cell_eval *out, double *angle_sum);
+                       double rx, double ry, int32_t c, const epi_ring_slot *ring, int n,
+                       epi_cell_eval *out, double *angle_sum);
 
 /* The angles around a modified vertex must close once: sum < 3 pi for an interior vertex
  * (the sum is a multiple of 2 pi), sum < 2 pi for an outline vertex (the outside sector
@@ -49,8 +49,8 @@ static inline int epi_angles_ok(double sum, int on_outline)
  * edge of the cells near the proposal that the proposal does not touch, and those vertices
  * must not lie inside such a cell.  cells[0..ncell-1] are the touched cells. */
 int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int32_t *cells,
-                        int ncell, const uint8_t *n, int32_t (*ring)[EPI_MAX_SIDES],
-                        int32_t (*nbr)[EPI_MAX_SIDES], double rx, double ry);
+                        int ncell, const uint8_t *n, epi_ring_slot (*ring)[EPI_MAX_SIDES],
+                        double rx, double ry);
 
 /* Confinement of the expanding island before release. */
 static inline int epi_confined_ok(const epi_mc_opts *o, double x, double y)

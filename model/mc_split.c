@@ -67,28 +67,22 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
     cells_v += in_g1;
     cells_w += in_g2;
     const int32_t c = faces[f];
-    const int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES, *nb = m->cnbr + c * EPI_MAX_SIDES;
-    int32_t *nr = prop->ring[ncell], *nn = prop->nbr[ncell];
+    const int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    epi_ring_slot *nr = prop->ring[ncell];
     int k = 0;
     if ((f == a || f == b) && n + 1 > EPI_MAX_SIDES) return EPI_ECAP;
     for (int t = 0; t < n; t++) {
       if (t != s) {
-        nr[k] = r[t];
-        nn[k++] = nb[t];
+        nr[k++] = r[t];
       } else if (f == a) { /* prv (group 1), v, w, nxt (group 2) */
-        nr[k] = v;
-        nn[k++] = faces[b];
-        nr[k] = w;
-        nn[k++] = nb[t];
+        nr[k++] = (epi_ring_slot){v, faces[b]};
+        nr[k++] = (epi_ring_slot){w, r[t].nbr};
       } else if (f == b) { /* prv (group 2), w, v, nxt (group 1) */
-        nr[k] = w;
-        nn[k++] = faces[a];
-        nr[k] = v;
-        nn[k++] = nb[t];
+        nr[k++] = (epi_ring_slot){w, faces[a]};
+        nr[k++] = (epi_ring_slot){v, r[t].nbr};
       } else {
-        nr[k] = in_g1 ? v : w;
-        nn[k++] = nb[t];
+        nr[k++] = (epi_ring_slot){in_g1 ? v : w, r[t].nbr};
       }
     }
     prop->cell[ncell] = c;
@@ -100,14 +94,14 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
 
   double asum[2] = {0.0, 0.0}, dE = 0.0;
   for (int k = 0; k < ncell; k++) {
-    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, prop->cell[k], prop->ring[k], prop->nbr[k],
-                                prop->n[k], &prop->eval[k], asum);
+    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, prop->cell[k], prop->ring[k], prop->n[k],
+                                &prop->eval[k], asum);
     if (rc) return rc;
-    dE += prop->eval[k].energy - m->energy[prop->cell[k]];
+    dE += prop->eval[k].energy - m->cell[prop->cell[k]].energy;
   }
   if (!epi_angles_ok(asum[0], outline_v) || !epi_angles_ok(asum[1], outline_w)) return EPI_EMESH;
   if ((outline_v || outline_w) &&
-      !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, prop->nbr, ox, oy))
+      !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, ox, oy))
     return EPI_EMESH;
   prop->dE = dE;
   return EPI_OK;

@@ -6,12 +6,12 @@
 #include "geometry.h"
 #include "mc_internal.h"
 
-void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const int32_t *ring, int n,
+void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const epi_ring_slot *ring, int n,
                      double rx, double ry, double *x, double *y)
 {
   for (int k = 0; k < n; k++) {
     double px, py;
-    epi_pos_lookup(m, ov, ring[k], &px, &py);
+    epi_pos_lookup(m, ov, ring[k].v, &px, &py);
     double dx = px - rx, dy = py - ry;
     epi_box_minimg(&m->box, &dx, &dy);
     x[k] = rx + dx;
@@ -36,20 +36,20 @@ static int epi_ring_fits_box(const epi_box *b, const double *x, const double *y,
 }
 
 int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_override *ov,
-                       double rx, double ry, int32_t c, const int32_t *ring,
-                       const int32_t *nbr, int n, epi_cell_eval *out, double *angle_sum)
+                       double rx, double ry, int32_t c, const epi_ring_slot *ring, int n,
+                       epi_cell_eval *out, double *angle_sum)
 {
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   if (n < 3) return EPI_EMESH;
   epi_ring_unwrap(m, ov, ring, n, rx, ry, x, y);
   if (m->box.kind != EPI_BOX_OPEN && !epi_ring_fits_box(&m->box, x, y, n)) return EPI_EMESH;
   const int has_basal = m->bx != NULL;
-  if (!epi_cell_evaluate(x, y, nbr, n, m->J[c], m->K[c], p, &m->box, has_basal,
+  if (!epi_cell_evaluate(x, y, ring, n, m->cell[c].J, m->cell[c].K, p, &m->box, has_basal,
                          has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out))
     return EPI_EMESH; /* not convex */
   if (angle_sum) {
     for (int k = 0; k < n; k++) {
-      int t = (ring[k] == ov->id[0]) ? 0 : (ring[k] == ov->id[1]) ? 1 : -1;
+      int t = (ring[k].v == ov->id[0]) ? 0 : (ring[k].v == ov->id[1]) ? 1 : -1;
       if (t < 0) continue;
       int kn = (k + 1) % n, kp = (k + n - 1) % n;
       double ax = x[kn] - x[k], ay = y[kn] - y[k], bx = x[kp] - x[k], by = y[kp] - y[k];
@@ -62,8 +62,8 @@ int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_ove
 #define NEAR_CAP 96
 
 int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int32_t *cells,
-                        int ncell, const uint8_t *n, int32_t (*ring)[EPI_MAX_SIDES],
-                        int32_t (*nbr)[EPI_MAX_SIDES], double rx, double ry)
+                        int ncell, const uint8_t *n, epi_ring_slot (*ring)[EPI_MAX_SIDES],
+                        double rx, double ry)
 {
   /* Free edges that moved: those with an overridden endpoint. */
   double sx0[2 * EPI_PROP_MAXC], sy0[2 * EPI_PROP_MAXC], sx1[2 * EPI_PROP_MAXC], sy1[2 * EPI_PROP_MAXC];
@@ -73,16 +73,16 @@ int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int
     int nk = n[k];
     int moved_free = 0;
     for (int s = 0; s < nk; s++) {
-      int32_t a = ring[k][s], b = ring[k][(s + 1) % nk];
+      int32_t a = ring[k][s].v, b = ring[k][(s + 1) % nk].v;
       int ova = (a == ov->id[0] || a == ov->id[1]), ovb = (b == ov->id[0] || b == ov->id[1]);
-      if (nbr[k][s] == EPI_FREE && (ova || ovb)) moved_free = 1;
+      if (ring[k][s].nbr == EPI_FREE && (ova || ovb)) moved_free = 1;
     }
     if (!moved_free) continue;
     epi_ring_unwrap(m, ov, ring[k], nk, rx, ry, x, y);
     for (int s = 0; s < nk && nseg < 2 * EPI_PROP_MAXC; s++) {
-      int32_t a = ring[k][s], b = ring[k][(s + 1) % nk];
+      int32_t a = ring[k][s].v, b = ring[k][(s + 1) % nk].v;
       int ova = (a == ov->id[0] || a == ov->id[1]), ovb = (b == ov->id[0] || b == ov->id[1]);
-      if (nbr[k][s] != EPI_FREE || !(ova || ovb)) continue;
+      if (ring[k][s].nbr != EPI_FREE || !(ova || ovb)) continue;
       int s1 = (s + 1) % nk;
       sx0[nseg] = x[s];
       sy0[nseg] = y[s];
@@ -96,10 +96,10 @@ int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int
   int nnear = 0;
   for (int k = 0; k < ncell; k++)
     for (int s = 0; s < n[k]; s++) {
-      int32_t u = ring[k][s];
+      int32_t u = ring[k][s].v;
       if ((size_t)u >= m->nv) continue; /* the vertex a split creates */
-      for (int q = 0; q < m->vncell[u]; q++) {
-        int32_t c = m->vcell[u * EPI_MAX_VCELLS + q];
+      for (int q = 0; q < m->vcells[u].n; q++) {
+        int32_t c = m->vcells[u].cell[q];
         int skip = 0;
         for (int t = 0; t < ncell && !skip; t++) skip = cells[t] == c;
         for (int t = 0; t < nnear && !skip; t++) skip = near[t] == c;
@@ -109,8 +109,8 @@ int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int
   const epi_pos_override none = {{-1, -1}, {0, 0}, {0, 0}};
   for (int q = 0; q < nnear; q++) {
     int32_t c = near[q];
-    int nc = m->cn[c];
-    epi_ring_unwrap(m, &none, m->cring + c * EPI_MAX_SIDES, nc, rx, ry, x, y);
+    int nc = m->cell[c].n;
+    epi_ring_unwrap(m, &none, epi_mesh_ring(m, (size_t)c), nc, rx, ry, x, y);
     for (int t = 0; t < 2; t++) {
       if (ov->id[t] < 0) continue;
       double dx = ov->x[t] - rx, dy = ov->y[t] - ry;

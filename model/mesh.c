@@ -10,20 +10,22 @@
 
 #include "geometry.h"
 
-/* Zeroed memory; large arrays are 2 MB aligned and asked to use transparent huge pages:
+/* Zeroed memory, 64-byte aligned so that no per-vertex or per-cell record (mesh.h) straddles
+ * two cache lines; large arrays are 2 MB aligned and asked to use transparent huge pages:
  * the MC touches them at random, and with 4 KB pages a 10^5-cell tissue spends much of an
  * attempt in TLB misses (bench/bench_mc). */
 static void *xcalloc(size_t n, size_t size)
 {
-  const size_t huge = (size_t)2 << 20;
+  const size_t line = 64, huge = (size_t)2 << 20;
   size_t bytes = n * size;
   if (n && bytes / n != size) return NULL;
-  if (bytes < 2 * huge) return calloc(bytes ? bytes : 1, 1);
+  const size_t align = bytes < 2 * huge ? line : huge;
+  size_t rounded = (bytes + align - 1) / align * align;
+  if (rounded == 0) rounded = align;
   void *p = NULL;
-  size_t rounded = (bytes + huge - 1) / huge * huge;
-  if (posix_memalign(&p, huge, rounded)) return NULL;
+  if (posix_memalign(&p, align, rounded)) return NULL;
 #ifdef MADV_HUGEPAGE
-  madvise(p, rounded, MADV_HUGEPAGE);
+  if (align == huge) madvise(p, rounded, MADV_HUGEPAGE);
 #endif
   memset(p, 0, rounded);
   return p;
@@ -37,20 +39,10 @@ epi_mesh *epi_mesh_alloc(size_t nc, size_t nv_cap, epi_box box)
   m->nc = nc;
   m->nv_cap = nv_cap;
   m->vxy = xcalloc(2 * nv_cap, sizeof *m->vxy);
-  m->vncell = xcalloc(nv_cap, sizeof *m->vncell);
-  m->vcell = xcalloc(nv_cap * EPI_MAX_VCELLS, sizeof *m->vcell);
-  m->cn = xcalloc(nc, sizeof *m->cn);
-  m->cring = xcalloc(nc * EPI_MAX_SIDES, sizeof *m->cring);
-  m->cnbr = xcalloc(nc * EPI_MAX_SIDES, sizeof *m->cnbr);
-  m->J = xcalloc(nc, sizeof *m->J);
-  m->K = xcalloc(nc, sizeof *m->K);
-  m->area = xcalloc(nc, sizeof *m->area);
-  m->perim = xcalloc(nc, sizeof *m->perim);
-  m->ax = xcalloc(nc, sizeof *m->ax);
-  m->ay = xcalloc(nc, sizeof *m->ay);
-  m->energy = xcalloc(nc, sizeof *m->energy);
-  if (!m->vxy || !m->vncell || !m->vcell || !m->cn || !m->cring || !m->cnbr || !m->J ||
-      !m->K || !m->area || !m->perim || !m->ax || !m->ay || !m->energy) {
+  m->vcells = xcalloc(nv_cap, sizeof *m->vcells);
+  m->cell = xcalloc(nc, sizeof *m->cell);
+  m->ring = xcalloc(nc * EPI_MAX_SIDES, sizeof *m->ring);
+  if (!m->vxy || !m->vcells || !m->cell || !m->ring) {
     epi_mesh_free(m);
     return NULL;
   }
@@ -61,18 +53,9 @@ void epi_mesh_free(epi_mesh *m)
 {
   if (!m) return;
   free(m->vxy);
-  free(m->vncell);
-  free(m->vcell);
-  free(m->cn);
-  free(m->cring);
-  free(m->cnbr);
-  free(m->J);
-  free(m->K);
-  free(m->area);
-  free(m->perim);
-  free(m->ax);
-  free(m->ay);
-  free(m->energy);
+  free(m->vcells);
+  free(m->cell);
+  free(m->ring);
   free(m->bx);
   free(m->by);
   free(m);
@@ -89,18 +72,9 @@ epi_mesh *epi_mesh_clone(const epi_mesh *m)
   if (!c) return NULL;
   c->nv = m->nv;
   COPY_ARRAY(c->vxy, m->vxy, 2 * m->nv_cap);
-  COPY_ARRAY(c->vncell, m->vncell, m->nv_cap);
-  COPY_ARRAY(c->vcell, m->vcell, m->nv_cap * EPI_MAX_VCELLS);
-  COPY_ARRAY(c->cn, m->cn, m->nc);
-  COPY_ARRAY(c->cring, m->cring, m->nc * EPI_MAX_SIDES);
-  COPY_ARRAY(c->cnbr, m->cnbr, m->nc * EPI_MAX_SIDES);
-  COPY_ARRAY(c->J, m->J, m->nc);
-  COPY_ARRAY(c->K, m->K, m->nc);
-  COPY_ARRAY(c->area, m->area, m->nc);
-  COPY_ARRAY(c->perim, m->perim, m->nc);
-  COPY_ARRAY(c->ax, m->ax, m->nc);
-  COPY_ARRAY(c->ay, m->ay, m->nc);
-  COPY_ARRAY(c->energy, m->energy, m->nc);
+  COPY_ARRAY(c->vcells, m->vcells, m->nv_cap);
+  COPY_ARRAY(c->cell, m->cell, m->nc);
+  COPY_ARRAY(c->ring, m->ring, m->nc * EPI_MAX_SIDES);
   if (m->bx) {
     if (epi_mesh_basal_alloc(c)) {
       epi_mesh_free(c);
@@ -123,8 +97,10 @@ int epi_mesh_basal_alloc(epi_mesh *m)
     m->bx = m->by = NULL;
     return EPI_ENOMEM;
   }
-  memcpy(m->bx, m->ax, m->nc * sizeof *m->bx);
-  memcpy(m->by, m->ay, m->nc * sizeof *m->by);
+  for (size_t c = 0; c < m->nc; c++) {
+    m->bx[c] = m->cell[c].ax;
+    m->by[c] = m->cell[c].ay;
+  }
   return EPI_OK;
 }
 
@@ -135,19 +111,20 @@ int32_t epi_mesh_vertex_add(epi_mesh *m, double x, double y)
   epi_box_wrap(&m->box, &x, &y);
   m->vxy[2 * v] = x;
   m->vxy[2 * v + 1] = y;
-  m->vncell[v] = 0;
+  m->vcells[v].n = 0;
   return v;
 }
 
 int epi_mesh_cell_set_ring(epi_mesh *m, size_t c, const int32_t *verts, int n)
 {
   if (c >= m->nc || n < 3 || n > EPI_MAX_SIDES) return EPI_EINVAL;
+  epi_ring_slot *r = epi_mesh_ring(m, c);
   for (int k = 0; k < n; k++) {
     if (verts[k] < 0 || (size_t)verts[k] >= m->nv) return EPI_EINVAL;
-    m->cring[c * EPI_MAX_SIDES + k] = verts[k];
-    m->cnbr[c * EPI_MAX_SIDES + k] = EPI_FREE;
+    r[k].v = verts[k];
+    r[k].nbr = EPI_FREE;
   }
-  m->cn[c] = (uint8_t)n;
+  m->cell[c].n = (uint8_t)n;
   return EPI_OK;
 }
 
@@ -156,87 +133,85 @@ int epi_mesh_reorder_vertices(epi_mesh *m)
   const size_t nv = m->nv;
   int32_t *perm = malloc((nv ? nv : 1) * sizeof *perm); /* old id -> new id */
   double *xy = malloc((nv ? 2 * nv : 1) * sizeof *xy);
-  uint8_t *vn = malloc((nv ? nv : 1) * sizeof *vn);
-  int32_t *vc = malloc((nv ? nv : 1) * EPI_MAX_VCELLS * sizeof *vc);
-  if (!perm || !xy || !vn || !vc) {
+  epi_vertex_cells *vc = xcalloc(nv ? nv : 1, sizeof *vc);
+  if (!perm || !xy || !vc) {
     free(perm);
     free(xy);
-    free(vn);
     free(vc);
     return EPI_ENOMEM;
   }
   for (size_t v = 0; v < nv; v++) perm[v] = -1;
   int32_t next = 0;
-  for (size_t c = 0; c < m->nc; c++)
-    for (int k = 0; k < m->cn[c]; k++) {
-      int32_t *r = &m->cring[c * EPI_MAX_SIDES + k];
-      if (perm[*r] < 0) perm[*r] = next++;
-      *r = perm[*r];
+  for (size_t c = 0; c < m->nc; c++) {
+    epi_ring_slot *r = epi_mesh_ring(m, c);
+    for (int k = 0; k < m->cell[c].n; k++) {
+      if (perm[r[k].v] < 0) perm[r[k].v] = next++;
+      r[k].v = perm[r[k].v];
     }
+  }
   for (size_t v = 0; v < nv; v++) {
     int32_t w = perm[v];
     xy[2 * w] = m->vxy[2 * v];
     xy[2 * w + 1] = m->vxy[2 * v + 1];
-    vn[w] = m->vncell[v];
-    memcpy(vc + (size_t)w * EPI_MAX_VCELLS, m->vcell + v * EPI_MAX_VCELLS, EPI_MAX_VCELLS * sizeof *vc);
+    vc[w] = m->vcells[v];
   }
   memcpy(m->vxy, xy, 2 * nv * sizeof *xy);
-  memcpy(m->vncell, vn, nv * sizeof *vn);
-  memcpy(m->vcell, vc, nv * EPI_MAX_VCELLS * sizeof *vc);
+  memcpy(m->vcells, vc, nv * sizeof *vc);
   free(perm);
   free(xy);
-  free(vn);
   free(vc);
   return EPI_OK;
 }
 
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v)
 {
-  const int32_t *r = m->cring + c * EPI_MAX_SIDES;
-  for (int k = 0; k < m->cn[c]; k++)
-    if (r[k] == v) return k;
+  const epi_ring_slot *r = epi_mesh_ring(m, c);
+  for (int k = 0; k < m->cell[c].n; k++)
+    if (r[k].v == v) return k;
   return -1;
 }
 
 int epi_mesh_link(epi_mesh *m)
 {
-  for (size_t v = 0; v < m->nv; v++) m->vncell[v] = 0;
+  for (size_t v = 0; v < m->nv; v++) m->vcells[v].n = 0;
   for (size_t c = 0; c < m->nc; c++) {
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
-    if (m->cn[c] < 3) return EPI_EMESH;
-    for (int k = 0; k < m->cn[c]; k++) {
-      int32_t v = r[k];
+    const epi_ring_slot *r = epi_mesh_ring(m, c);
+    if (m->cell[c].n < 3) return EPI_EMESH;
+    for (int k = 0; k < m->cell[c].n; k++) {
+      epi_vertex_cells *vc = &m->vcells[r[k].v];
       for (int q = 0; q < k; q++)
-        if (r[q] == v) return EPI_EMESH; /* a vertex twice in one ring */
-      if (m->vncell[v] >= EPI_MAX_VCELLS) return EPI_ECAP;
-      m->vcell[v * EPI_MAX_VCELLS + m->vncell[v]++] = (int32_t)c;
+        if (r[q].v == r[k].v) return EPI_EMESH; /* a vertex twice in one ring */
+      if (vc->n >= EPI_MAX_VCELLS) return EPI_ECAP;
+      vc->cell[vc->n++] = (int32_t)c;
     }
   }
   /* Neighbour across directed edge (a, b) of cell c: the cell holding (b, a). */
   for (size_t c = 0; c < m->nc; c++) {
-    const int n = m->cn[c];
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+    const int n = m->cell[c].n;
+    epi_ring_slot *r = epi_mesh_ring(m, c);
     for (int k = 0; k < n; k++) {
-      int32_t a = r[k], b = r[(k + 1) % n];
+      int32_t a = r[k].v, b = r[(k + 1) % n].v;
       int32_t across = EPI_FREE;
-      for (int q = 0; q < m->vncell[a]; q++) {
-        int32_t d = m->vcell[a * EPI_MAX_VCELLS + q];
+      const epi_vertex_cells *vc = &m->vcells[a];
+      for (int q = 0; q < vc->n; q++) {
+        int32_t d = vc->cell[q];
         if ((size_t)d == c) continue;
         int sa = epi_mesh_cell_slot(m, (size_t)d, a);
-        int nd = m->cn[d];
-        int32_t before = m->cring[d * EPI_MAX_SIDES + (sa + nd - 1) % nd];
-        int32_t after = m->cring[d * EPI_MAX_SIDES + (sa + 1) % nd];
+        int nd = m->cell[d].n;
+        const epi_ring_slot *rd = epi_mesh_ring(m, (size_t)d);
+        int32_t before = rd[(sa + nd - 1) % nd].v;
+        int32_t after = rd[(sa + 1) % nd].v;
         if (after == b) return EPI_EMESH; /* same directed edge in two cells */
         if (before == b) {
           if (across != EPI_FREE) return EPI_EMESH;
           across = d;
         }
       }
-      m->cnbr[c * EPI_MAX_SIDES + k] = across;
+      r[k].nbr = across;
     }
   }
   for (size_t v = 0; v < m->nv; v++)
-    if (m->vncell[v] == 0) return EPI_EMESH; /* a vertex no cell uses */
+    if (m->vcells[v].n == 0) return EPI_EMESH; /* a vertex no cell uses */
   return EPI_OK;
 }
 
@@ -246,13 +221,11 @@ int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v)
   if (v != last) {
     m->vxy[2 * v] = m->vxy[2 * last];
     m->vxy[2 * v + 1] = m->vxy[2 * last + 1];
-    m->vncell[v] = m->vncell[last];
-    memcpy(m->vcell + v * EPI_MAX_VCELLS, m->vcell + last * EPI_MAX_VCELLS,
-           EPI_MAX_VCELLS * sizeof *m->vcell);
-    for (int q = 0; q < m->vncell[v]; q++) {
-      int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
+    m->vcells[v] = m->vcells[last];
+    for (int q = 0; q < m->vcells[v].n; q++) {
+      int32_t c = m->vcells[v].cell[q];
       int s = epi_mesh_cell_slot(m, (size_t)c, last);
-      m->cring[c * EPI_MAX_SIDES + s] = v;
+      epi_mesh_ring(m, (size_t)c)[s].v = v;
     }
   }
   m->nv--;
@@ -261,11 +234,11 @@ int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v)
 
 int epi_mesh_cell_unwrap(const epi_mesh *m, size_t c, double *x, double *y)
 {
-  const int n = m->cn[c];
-  const int32_t *r = m->cring + c * EPI_MAX_SIDES;
-  const double x0 = m->vxy[2 * r[0]], y0 = m->vxy[2 * r[0] + 1];
+  const int n = m->cell[c].n;
+  const epi_ring_slot *r = epi_mesh_ring(m, c);
+  const double x0 = m->vxy[2 * r[0].v], y0 = m->vxy[2 * r[0].v + 1];
   for (int k = 0; k < n; k++) {
-    double dx = m->vxy[2 * r[k]] - x0, dy = m->vxy[2 * r[k] + 1] - y0;
+    double dx = m->vxy[2 * r[k].v] - x0, dy = m->vxy[2 * r[k].v + 1] - y0;
     epi_box_minimg(&m->box, &dx, &dy);
     x[k] = x0 + dx;
     y[k] = y0 + dy;
@@ -276,11 +249,12 @@ int epi_mesh_cell_unwrap(const epi_mesh *m, size_t c, double *x, double *y)
 int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
 {
   if (m->box.kind == EPI_BOX_PERIODIC) return 0; /* no free edges */
-  for (int q = 0; q < m->vncell[v]; q++) {
-    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
-    int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);
-    const int32_t *nb = m->cnbr + c * EPI_MAX_SIDES;
-    if (nb[s] == EPI_FREE || nb[(s + n - 1) % n] == EPI_FREE) return 1;
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) {
+    int32_t c = vc->cell[q];
+    int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    if (r[s].nbr == EPI_FREE || r[(s + n - 1) % n].nbr == EPI_FREE) return 1;
   }
   return 0;
 }
@@ -288,11 +262,12 @@ int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
 int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
 {
   int d = 0;
-  for (int q = 0; q < m->vncell[v]; q++) {
-    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
-    int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
-    int32_t cand[2] = {r[(s + 1) % n], r[(s + n - 1) % n]};
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) {
+    int32_t c = vc->cell[q];
+    int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    int32_t cand[2] = {r[(s + 1) % n].v, r[(s + n - 1) % n].v};
     for (int t = 0; t < 2; t++) {
       int seen = 0;
       for (int e = 0; e < d; e++)
@@ -305,15 +280,15 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
 
 int epi_mesh_vertex_fan(const epi_mesh *m, int32_t v, int32_t *faces, int32_t *nbrs)
 {
-  const int nc = m->vncell[v];
+  const int nc = m->vcells[v].n;
   int32_t cells[EPI_MAX_VCELLS], nxt[EPI_MAX_VCELLS], prv[EPI_MAX_VCELLS];
   for (int q = 0; q < nc; q++) {
-    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q];
-    int n = m->cn[c], s = epi_mesh_cell_slot(m, (size_t)c, v);
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES;
+    int32_t c = m->vcells[v].cell[q];
+    int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
     cells[q] = c;
-    nxt[q] = r[(s + 1) % n];     /* the cell's sector at v runs CCW from nxt to prv */
-    prv[q] = r[(s + n - 1) % n];
+    nxt[q] = r[(s + 1) % n].v;     /* the cell's sector at v runs CCW from nxt to prv */
+    prv[q] = r[(s + n - 1) % n].v;
   }
   /* The first cell: one whose nxt is no other cell's prv (after the outside), else any. */
   int first = 0, outline = 0;
@@ -371,35 +346,38 @@ int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
 {
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   for (size_t c = 0; c < m->nc; c++) {
-    const int n = m->cn[c];
-    const int32_t *r = m->cring + c * EPI_MAX_SIDES, *nb = m->cnbr + c * EPI_MAX_SIDES;
+    const int n = m->cell[c].n;
+    const epi_ring_slot *r = epi_mesh_ring(m, c);
     if (n < 3 || n > EPI_MAX_SIDES) FAIL("cell %zu has %d sides", c, n);
     for (int k = 0; k < n; k++) {
-      if (r[k] < 0 || (size_t)r[k] >= m->nv) FAIL("cell %zu slot %d: vertex %d out of range", c, k, r[k]);
+      if (r[k].v < 0 || (size_t)r[k].v >= m->nv) FAIL("cell %zu slot %d: vertex %d out of range", c, k, r[k].v);
       for (int q = 0; q < k; q++)
-        if (r[q] == r[k]) FAIL("cell %zu: vertex %d twice", c, r[k]);
+        if (r[q].v == r[k].v) FAIL("cell %zu: vertex %d twice", c, r[k].v);
       /* vertex set contains c */
+      const epi_vertex_cells *vc = &m->vcells[r[k].v];
       int found = 0;
-      for (int q = 0; q < m->vncell[r[k]]; q++)
-        if ((size_t)m->vcell[r[k] * EPI_MAX_VCELLS + q] == c) found = 1;
-      if (!found) FAIL("vertex %d does not list its cell %zu", r[k], c);
+      for (int q = 0; q < vc->n; q++)
+        if ((size_t)vc->cell[q] == c) found = 1;
+      if (!found) FAIL("vertex %d does not list its cell %zu", r[k].v, c);
       /* neighbour slot symmetric: the cell across holds the reversed edge, pointing back */
-      int32_t a = r[k], b = r[(k + 1) % n], d = nb[k];
+      int32_t a = r[k].v, b = r[(k + 1) % n].v, d = r[k].nbr;
       if (d != EPI_FREE) {
         if (d < 0 || (size_t)d >= m->nc) FAIL("cell %zu slot %d: neighbour %d out of range", c, k, d);
         int sb = epi_mesh_cell_slot(m, (size_t)d, b);
-        int nd = m->cn[d];
-        if (sb < 0 || m->cring[d * EPI_MAX_SIDES + (sb + 1) % nd] != a)
+        int nd = m->cell[d].n;
+        const epi_ring_slot *rd = epi_mesh_ring(m, (size_t)d);
+        if (sb < 0 || rd[(sb + 1) % nd].v != a)
           FAIL("cell %zu edge (%d,%d): neighbour %d lacks the reversed edge", c, a, b, d);
-        if (m->cnbr[d * EPI_MAX_SIDES + sb] != (int32_t)c)
+        if (rd[sb].nbr != (int32_t)c)
           FAIL("cell %zu edge (%d,%d): neighbour %d does not point back", c, a, b, d);
       } else {
         /* a free edge must not be held reversed by any other cell */
-        for (int q = 0; q < m->vncell[b]; q++) {
-          int32_t e = m->vcell[b * EPI_MAX_VCELLS + q];
+        const epi_vertex_cells *vb = &m->vcells[b];
+        for (int q = 0; q < vb->n; q++) {
+          int32_t e = vb->cell[q];
           if ((size_t)e == c) continue;
           int sb = epi_mesh_cell_slot(m, (size_t)e, b);
-          if (m->cring[e * EPI_MAX_SIDES + (sb + 1) % m->cn[e]] == a)
+          if (epi_mesh_ring(m, (size_t)e)[(sb + 1) % m->cell[e].n].v == a)
             FAIL("cell %zu edge (%d,%d) marked free but cell %d holds it", c, a, b, e);
         }
       }
@@ -408,15 +386,16 @@ int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
     if (!epi_polygon_is_convex(x, y, n)) FAIL("cell %zu is not convex", c);
   }
   for (size_t v = 0; v < m->nv; v++) {
-    if (m->vncell[v] == 0) FAIL("vertex %zu belongs to no cell", v);
-    for (int q = 0; q < m->vncell[v]; q++)
-      if (epi_mesh_cell_slot(m, (size_t)m->vcell[v * EPI_MAX_VCELLS + q], (int32_t)v) < 0)
-        FAIL("vertex %zu lists cell %d which does not hold it", v, m->vcell[v * EPI_MAX_VCELLS + q]);
+    const epi_vertex_cells *vc = &m->vcells[v];
+    if (vc->n == 0) FAIL("vertex %zu belongs to no cell", v);
+    for (int q = 0; q < vc->n; q++)
+      if (epi_mesh_cell_slot(m, (size_t)vc->cell[q], (int32_t)v) < 0)
+        FAIL("vertex %zu lists cell %d which does not hold it", v, vc->cell[q]);
     int32_t faces[EPI_MAX_VCELLS + 1], nbrs[EPI_MAX_VCELLS + 1];
     int d = epi_mesh_vertex_fan(m, (int32_t)v, faces, nbrs);
     int ncell = 0;
     for (int k = 0; k < d; k++) ncell += faces[k] != EPI_FREE;
-    if (ncell != m->vncell[v]) FAIL("vertex %zu: cells around it do not form one fan", v);
+    if (ncell != vc->n) FAIL("vertex %zu: cells around it do not form one fan", v);
     if (d < 2) FAIL("vertex %zu has degree %d", v, d);
   }
   if (m->box.kind == EPI_BOX_PERIODIC) {
@@ -427,11 +406,12 @@ int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
   for (size_t c = 0; c < m->nc; c++) {
     int n = epi_mesh_cell_unwrap(m, c, x, y);
     double cx, cy, a = epi_polygon_centroid(x, y, n, &cx, &cy);
-    double dx = cx - m->ax[c], dy = cy - m->ay[c];
+    const epi_cell *e = &m->cell[c];
+    double dx = cx - e->ax, dy = cy - e->ay;
     epi_box_minimg(&m->box, &dx, &dy);
-    if (fabs(a - m->area[c]) > 1e-9 * (1.0 + fabs(a)) || hypot(dx, dy) > 1e-9 * (1.0 + sqrt(fabs(a))))
+    if (fabs(a - e->area) > 1e-9 * (1.0 + fabs(a)) || hypot(dx, dy) > 1e-9 * (1.0 + sqrt(fabs(a))))
       FAIL("cell %zu: cached area/centre (%.12g, %.12g, %.12g) != recomputed (%.12g, %.12g, %.12g)", c,
-           m->area[c], m->ax[c], m->ay[c], a, cx, cy);
+           e->area, e->ax, e->ay, a, cx, cy);
   }
   return EPI_OK;
 }

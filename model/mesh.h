@@ -9,8 +9,16 @@
  * Positions are wrapped into the box in periodic directions; every geometric quantity is
  * computed from minimum-image edge vectors (epi_mesh_cell_unwrap).
  *
- * Layout is struct-of-arrays with fixed-capacity rings so that one cell's ring and its
- * neighbour slots are one cache line each (EPI_MAX_SIDES int32).
+ * Layout: the MC visits a uniformly random vertex and the ~3 cells around it, so in a large
+ * tissue every cache line it touches is a miss (docs/performance.md).  The data one attempt
+ * needs are therefore grouped by what is touched together, one record per vertex or cell:
+ *   vxy[]     positions, 16 B per vertex (dense: a cell's ring vertices share lines);
+ *   vcells[]  the cells around a vertex and their count, one 64-byte line per vertex;
+ *   cell[]    a cell's hot scalars (ring length, J, K, cached energy and geometry), one
+ *             64-byte line per cell;
+ *   ring[]    a cell's ring slots, vertex id and cell across interleaved, EPI_MAX_SIDES
+ *             slots of 8 B per cell: a ring of up to 8 sides is one 64-byte line.
+ * Every record array is 64-byte aligned, so no record straddles two lines.
  */
 #ifndef EPI_MESH_H
 #define EPI_MESH_H
@@ -24,30 +32,53 @@
 #define EPI_MAX_VCELLS 8  /* cells around one vertex; moves that exceed it are refused */
 #define EPI_FREE (-1)     /* "no cell across this edge" */
 
+/* Slot k of a cell's ring: vertex k and the cell across the edge from vertex k to k+1. */
+typedef struct {
+  int32_t v;    /* vertex id (rings run CCW) */
+  int32_t nbr;  /* cell across edge k -> k+1, or EPI_FREE */
+} epi_ring_slot;
+
+/* The cells around one vertex (one cache line). */
+typedef struct {
+  _Alignas(64) int32_t cell[EPI_MAX_VCELLS]; /* unordered */
+  uint8_t n;                                 /* how many */
+} epi_vertex_cells;
+
+/* The per-cell scalars an MC attempt reads and writes (one cache line). */
+typedef struct {
+  _Alignas(64) double energy; /* E_i of Eq. 7 (cache) */
+  double J, K;                /* adhesion and contractility */
+  double area, perim;         /* cache */
+  double ax, ay;              /* cache: apical centre r_a, area-weighted centroid, wrapped */
+  uint8_t n;                  /* ring length */
+} epi_cell;
+
+_Static_assert(sizeof(epi_vertex_cells) == 64, "epi_vertex_cells is one cache line");
+_Static_assert(sizeof(epi_cell) == 64, "epi_cell is one cache line");
+
 typedef struct {
   epi_box box;
 
   /* vertices */
   size_t nv, nv_cap;
-  double *vxy;       /* [2v], [2v+1]: position */
-  uint8_t *vncell;   /* number of cells around v */
-  int32_t *vcell;    /* [v*EPI_MAX_VCELLS + k]: those cells (unordered) */
+  double *vxy;               /* [2v], [2v+1]: position */
+  epi_vertex_cells *vcells;  /* [v]: the cells around v */
 
-  /* cells */
+  /* cells; the cache fields of cell[] are kept exact by every accepted move
+   * (epi_mesh_cache_refresh rebuilds them) */
   size_t nc;
-  uint8_t *cn;       /* ring length */
-  int32_t *cring;    /* [c*EPI_MAX_SIDES + k]: vertex ids, CCW */
-  int32_t *cnbr;     /* [c*EPI_MAX_SIDES + k]: cell across edge k -> k+1, or EPI_FREE */
-  double *J, *K;     /* per-cell adhesion and contractility */
-
-  /* per-cell cache kept exact by every accepted move (epi_mesh_cache_refresh rebuilds it) */
-  double *area, *perim;
-  double *ax, *ay;   /* apical centre r_a: area-weighted centroid, wrapped */
-  double *energy;    /* E_i of Eq. 7 */
+  epi_cell *cell;            /* [c] */
+  epi_ring_slot *ring;       /* [c*EPI_MAX_SIDES + k]: use epi_mesh_ring(m, c)[k] */
 
   /* basal centre r_b, NULL unless the scene has a substrate layer (energy term c s |dr|^2) */
   double *bx, *by;
 } epi_mesh;
+
+/* The ring of cell c: slots 0 .. m->cell[c].n - 1. */
+static inline epi_ring_slot *epi_mesh_ring(const epi_mesh *m, size_t c)
+{
+  return m->ring + c * EPI_MAX_SIDES;
+}
 
 /* Allocate a mesh for nc cells and up to nv_cap vertices; rings empty, nv = 0. */
 epi_mesh *epi_mesh_alloc(size_t nc, size_t nv_cap, epi_box box);

@@ -18,7 +18,7 @@ int epi_polygon_stats_add(epi_polygon_stats *s, int n, double area)
 
 void epi_polygon_stats_add_mesh(epi_polygon_stats *s, const epi_mesh *m)
 {
-  for (size_t c = 0; c < m->nc; c++) epi_polygon_stats_add(s, m->cn[c], m->area[c]);
+  for (size_t c = 0; c < m->nc; c++) epi_polygon_stats_add(s, m->cell[c].n, m->cell[c].area);
 }
 
 double epi_polygon_stats_fraction(const epi_polygon_stats *s, int n)

@@ -57,9 +57,9 @@ static int assign_rows(epi_rows *r, const epi_mesh *m)
   size_t head = 0, tail = 0;
   for (size_t c = 0; c < nc; c++) {
     r->row[c] = 0;
-    const int32_t *nbr = m->cnbr + c * EPI_MAX_SIDES;
-    for (int k = 0; k < m->cn[c]; k++)
-      if (nbr[k] == EPI_FREE) {
+    const epi_ring_slot *ring = epi_mesh_ring(m, c);
+    for (int k = 0; k < m->cell[c].n; k++)
+      if (ring[k].nbr == EPI_FREE) {
         r->row[c] = 1;
         queue[tail++] = (int32_t)c;
         break;
@@ -68,9 +68,9 @@ static int assign_rows(epi_rows *r, const epi_mesh *m)
   r->nrows = tail ? 1 : 0;
   while (head < tail) {
     int32_t c = queue[head++];
-    const int32_t *nbr = m->cnbr + (size_t)c * EPI_MAX_SIDES;
-    for (int k = 0; k < m->cn[c]; k++) {
-      int32_t d = nbr[k];
+    const epi_ring_slot *ring = epi_mesh_ring(m, (size_t)c);
+    for (int k = 0; k < m->cell[c].n; k++) {
+      int32_t d = ring[k].nbr;
       if (d == EPI_FREE || r->row[d] != 0) continue;
       r->row[d] = r->row[c] + 1;
       if (r->row[d] > r->nrows) r->nrows = r->row[d];
@@ -85,9 +85,9 @@ static void assign_directions(epi_rows *r, const epi_mesh *m)
 {
   double sa = 0.0, sx = 0.0, sy = 0.0;
   for (size_t c = 0; c < m->nc; c++) {
-    sa += m->area[c];
-    sx += m->area[c] * m->ax[c];
-    sy += m->area[c] * m->ay[c];
+    sa += m->cell[c].area;
+    sx += m->cell[c].area * m->cell[c].ax;
+    sy += m->cell[c].area * m->cell[c].ay;
   }
   r->cx = sa > 0.0 ? sx / sa : 0.0;
   r->cy = sa > 0.0 ? sy / sa : 0.0;
@@ -95,10 +95,10 @@ static void assign_directions(epi_rows *r, const epi_mesh *m)
     double dx = 0.0, dy = 0.0;
     switch (m->box.kind) {
     case EPI_BOX_OPEN:
-      dx = m->ax[c] - r->cx;
-      dy = m->ay[c] - r->cy;
+      dx = m->cell[c].ax - r->cx;
+      dy = m->cell[c].ay - r->cy;
       break;
-    case EPI_BOX_STRIPE: dy = (m->ay[c] >= r->cy) ? 1.0 : -1.0; break;
+    case EPI_BOX_STRIPE: dy = (m->cell[c].ay >= r->cy) ? 1.0 : -1.0; break;
     case EPI_BOX_PERIODIC: break;
     }
     double l = hypot(dx, dy);

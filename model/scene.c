@@ -147,8 +147,8 @@ epi_mesh *epi_scene_build(const epi_scene *s, const epi_params *p, char *err, si
       ring[k] = *slot;
     }
     epi_mesh_cell_set_ring(m, c, ring, 4);
-    m->J[c] = p->J;
-    m->K[c] = p->K;
+    m->cell[c].J = p->J;
+    m->cell[c].K = p->K;
     c++;
   }
 #undef VID
@@ -174,9 +174,9 @@ static void tissue_centre(const epi_mesh *m, double *x, double *y)
   }
   double sa = 0.0, sx = 0.0, sy = 0.0;
   for (size_t c = 0; c < m->nc; c++) {
-    sa += m->area[c];
-    sx += m->area[c] * m->ax[c];
-    sy += m->area[c] * m->ay[c];
+    sa += m->cell[c].area;
+    sx += m->cell[c].area * m->cell[c].ax;
+    sy += m->cell[c].area * m->cell[c].ay;
   }
   *x = sx / sa;
   *y = sy / sa;
@@ -209,7 +209,7 @@ int epi_scene_override_cells(const epi_mesh *m, const epi_override *o, int *ids,
   struct dist_id *d = malloc(m->nc * sizeof *d);
   if (!d) return 0;
   for (size_t c = 0; c < m->nc; c++) {
-    double dx = m->ax[c] - cx, dy = m->ay[c] - cy;
+    double dx = m->cell[c].ax - cx, dy = m->cell[c].ay - cy;
     epi_box_minimg(&m->box, &dx, &dy);
     /* rounded so that lattice-symmetric cells tie exactly and the id decides */
     d[c].d2 = nearbyint((dx * dx + dy * dy) * 1e9);
@@ -232,10 +232,10 @@ void epi_scene_apply_overrides(const epi_scene *s, const epi_params *p, epi_mesh
     int n = epi_scene_override_cells(m, o, ids, EPI_MAX_OVERRIDE_IDS);
     for (int q = 0; q < n; q++) {
       int c = ids[q];
-      if (o->has_J) m->J[c] = o->J;
-      if (o->has_K) m->K[c] = o->K;
-      if (o->has_J_scale) m->J[c] *= o->J_scale;
-      if (o->has_K_scale) m->K[c] *= o->K_scale;
+      if (o->has_J) m->cell[c].J = o->J;
+      if (o->has_K) m->cell[c].K = o->K;
+      if (o->has_J_scale) m->cell[c].J *= o->J_scale;
+      if (o->has_K_scale) m->cell[c].K *= o->K_scale;
     }
   }
 }

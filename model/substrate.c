@@ -186,10 +186,10 @@ int epi_substrate_basal_update(epi_substrate *s, epi_mesh *mesh, const epi_param
     gain = dt;
   }
   for (size_t c = 0; c < s->nc; c++) {
-    double dx = mesh->bx[c] - mesh->ax[c], dy = mesh->by[c] - mesh->ay[c];
+    double dx = mesh->bx[c] - mesh->cell[c].ax, dy = mesh->by[c] - mesh->cell[c].ay;
     epi_box_minimg(&mesh->box, &dx, &dy);
-    double x = mesh->ax[c] + dx * decay + s->fx[c] * gain;
-    double y = mesh->ay[c] + dy * decay + s->fy[c] * gain;
+    double x = mesh->cell[c].ax + dx * decay + s->fx[c] * gain;
+    double y = mesh->cell[c].ay + dy * decay + s->fy[c] * gain;
     epi_box_wrap(&mesh->box, &x, &y);
     mesh->bx[c] = x;
     mesh->by[c] = y;

@@ -8,12 +8,12 @@
 
 /* ---- per-term energies and gradients -------------------------------------------------- */
 
-double epi_term_adhesion(const double *x, const double *y, const int32_t *nbr, int n, double J,
+double epi_term_adhesion(const double *x, const double *y, const epi_ring_slot *ring, int n, double J,
                          double *gx, double *gy)
 {
   double e = 0.0;
   for (int k = 0; k < n; k++) {
-    if (nbr[k] == EPI_FREE) continue;
+    if (ring[k].nbr == EPI_FREE) continue;
     int k1 = (k + 1) % n;
     double dx = x[k1] - x[k], dy = y[k1] - y[k];
     double l = hypot(dx, dy);
@@ -127,11 +127,11 @@ double epi_term_spring(const double *x, const double *y, int n, double cs, doubl
   return cs * (dx * dx + dy * dy);
 }
 
-double epi_cell_energy_gradient(const double *x, const double *y, const int32_t *nbr, int n,
+double epi_cell_energy_gradient(const double *x, const double *y, const epi_ring_slot *ring, int n,
                                 double J, double K, const epi_params *p, const epi_box *box,
                                 int has_basal, double bx, double by, double *gx, double *gy)
 {
-  double e = epi_term_adhesion(x, y, nbr, n, J, gx, gy);
+  double e = epi_term_adhesion(x, y, ring, n, J, gx, gy);
   e += epi_term_contractility(x, y, n, K, gx, gy);
   e += epi_term_area(x, y, n, p->lambda, p->a0, gx, gy);
   if (has_basal) e += epi_term_spring(x, y, n, p->c * p->s, bx, by, box, gx, gy);
@@ -144,17 +144,16 @@ size_t epi_mesh_junctions(const epi_mesh *m, epi_junction *out, size_t cap)
 {
   size_t count = 0;
   for (size_t c = 0; c < m->nc; c++) {
-    const int32_t *ring = m->cring + c * EPI_MAX_SIDES;
-    const int32_t *nbr = m->cnbr + c * EPI_MAX_SIDES;
-    int n = m->cn[c];
+    const epi_ring_slot *ring = epi_mesh_ring(m, c);
+    int n = m->cell[c].n;
     for (int k = 0; k < n; k++) {
-      if (nbr[k] == EPI_FREE || (size_t)nbr[k] <= c) continue;
+      if (ring[k].nbr == EPI_FREE || (size_t)ring[k].nbr <= c) continue;
       if (out && count < cap) {
         out[count].c1 = (int32_t)c;
-        out[count].c2 = nbr[k];
+        out[count].c2 = ring[k].nbr;
         out[count].k1 = k;
-        out[count].a = ring[k];
-        out[count].b = ring[(k + 1) % n];
+        out[count].a = ring[k].v;
+        out[count].b = ring[(k + 1) % n].v;
       }
       count++;
     }
@@ -164,15 +163,14 @@ size_t epi_mesh_junctions(const epi_mesh *m, epi_junction *out, size_t cap)
 
 int epi_junction_at(const epi_mesh *m, size_t c, int k, epi_junction *j)
 {
-  if (c >= m->nc || k < 0 || k >= m->cn[c]) return EPI_EINVAL;
-  int32_t nb = m->cnbr[c * EPI_MAX_SIDES + k];
-  if (nb == EPI_FREE) return EPI_EINVAL;
-  const int32_t *ring = m->cring + c * EPI_MAX_SIDES;
+  if (c >= m->nc || k < 0 || k >= m->cell[c].n) return EPI_EINVAL;
+  const epi_ring_slot *ring = epi_mesh_ring(m, c);
+  if (ring[k].nbr == EPI_FREE) return EPI_EINVAL;
   j->c1 = (int32_t)c;
-  j->c2 = nb;
+  j->c2 = ring[k].nbr;
   j->k1 = k;
-  j->a = ring[k];
-  j->b = ring[(k + 1) % m->cn[c]];
+  j->a = ring[k].v;
+  j->b = ring[(k + 1) % m->cell[c].n].v;
   return EPI_OK;
 }
 
@@ -196,7 +194,8 @@ double epi_junction_length(const epi_mesh *m, const epi_junction *j)
 double epi_junction_line_tension(const epi_mesh *m, const epi_junction *j)
 {
   double l = epi_junction_length(m, j);
-  return (-m->J[j->c1] + 2.0 * m->K[j->c1] * l) + (-m->J[j->c2] + 2.0 * m->K[j->c2] * l);
+  const epi_cell *c1 = &m->cell[j->c1], *c2 = &m->cell[j->c2];
+  return (-c1->J + 2.0 * c1->K * l) + (-c2->J + 2.0 * c2->K * l);
 }
 
 /* The distinct cells around a or b (at most 2 EPI_MAX_VCELLS). */
@@ -205,8 +204,9 @@ static int affected_cells(const epi_mesh *m, const epi_junction *j, int32_t *cel
   int nc = 0;
   const int32_t vs[2] = {j->a, j->b};
   for (int t = 0; t < 2; t++) {
-    const int32_t *vc = m->vcell + (size_t)vs[t] * EPI_MAX_VCELLS;
-    for (int q = 0; q < m->vncell[vs[t]]; q++) {
+    const epi_vertex_cells *around = &m->vcells[vs[t]];
+    const int32_t *vc = around->cell;
+    for (int q = 0; q < around->n; q++) {
       int dup = 0;
       for (int r = 0; r < nc; r++) dup |= (cells[r] == vc[q]);
       if (!dup) cells[nc++] = vc[q];
@@ -236,14 +236,13 @@ int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junct
     size_t c = (size_t)cells[q];
     double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES], gx[EPI_MAX_SIDES] = {0}, gy[EPI_MAX_SIDES] = {0};
     int n = epi_mesh_cell_unwrap(m, c, x, y);
-    epi_cell_energy_gradient(x, y, m->cnbr + c * EPI_MAX_SIDES, n, m->J[c], m->K[c], p, &m->box,
-                             has_basal, has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0,
-                             gx, gy);
-    const int32_t *ring = m->cring + c * EPI_MAX_SIDES;
+    const epi_ring_slot *ring = epi_mesh_ring(m, c);
+    epi_cell_energy_gradient(x, y, ring, n, m->cell[c].J, m->cell[c].K, p, &m->box, has_basal,
+                             has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx, gy);
     for (int k = 0; k < n; k++) {
       double gu = gx[k] * ux + gy[k] * uy;
-      if (ring[k] == j->a) d -= 0.5 * gu; /* a moves by -u dl/2 */
-      if (ring[k] == j->b) d += 0.5 * gu; /* b moves by +u dl/2 */
+      if (ring[k].v == j->a) d -= 0.5 * gu; /* a moves by -u dl/2 */
+      if (ring[k].v == j->b) d += 0.5 * gu; /* b moves by +u dl/2 */
     }
   }
   if (dEdl) *dEdl = d;
@@ -253,10 +252,10 @@ int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junct
 }
 
 /* Slot of the edge (a -> b) in cell c's ring, or -1. */
-static int edge_slot(const int32_t *ring, int n, int32_t a, int32_t b)
+static int edge_slot(const epi_ring_slot *ring, int n, int32_t a, int32_t b)
 {
   for (int k = 0; k < n; k++)
-    if (ring[k] == a && ring[(k + 1) % n] == b) return k;
+    if (ring[k].v == a && ring[(k + 1) % n].v == b) return k;
   return -1;
 }
 
@@ -274,24 +273,24 @@ int epi_tension_fd(const epi_mesh *m, const epi_params *p, const epi_junction *j
     size_t c = (size_t)cells[q];
     double x0[EPI_MAX_SIDES], y0[EPI_MAX_SIDES], x1[EPI_MAX_SIDES], y1[EPI_MAX_SIDES];
     int n = epi_mesh_cell_unwrap(m, c, x0, y0);
-    const int32_t *ring = m->cring + c * EPI_MAX_SIDES;
-    const int32_t *nbr = m->cnbr + c * EPI_MAX_SIDES;
+    const epi_ring_slot *ring = epi_mesh_ring(m, c);
+    const double J = m->cell[c].J, K = m->cell[c].K;
     memcpy(x1, x0, sizeof(double) * (size_t)n);
     memcpy(y1, y0, sizeof(double) * (size_t)n);
     for (int k = 0; k < n; k++) {
-      if (ring[k] == j->a) {
+      if (ring[k].v == j->a) {
         x1[k] -= 0.5 * dl * ux;
         y1[k] -= 0.5 * dl * uy;
       }
-      if (ring[k] == j->b) {
+      if (ring[k].v == j->b) {
         x1[k] += 0.5 * dl * ux;
         y1[k] += 0.5 * dl * uy;
       }
     }
     double bx = has_basal ? m->bx[c] : 0.0, by = has_basal ? m->by[c] : 0.0;
     epi_cell_eval e0, e1;
-    epi_cell_evaluate(x0, y0, nbr, n, m->J[c], m->K[c], p, &m->box, has_basal, bx, by, &e0);
-    epi_cell_evaluate(x1, y1, nbr, n, m->J[c], m->K[c], p, &m->box, has_basal, bx, by, &e1);
+    epi_cell_evaluate(x0, y0, ring, n, J, K, p, &m->box, has_basal, bx, by, &e0);
+    epi_cell_evaluate(x1, y1, ring, n, J, K, p, &m->box, has_basal, bx, by, &e1);
     double own0 = 0.0, own1 = 0.0;
     /* e's own terms: a -> b in c1's ring, b -> a in c2's. */
     int ks = -1;
@@ -301,8 +300,8 @@ int epi_tension_fd(const epi_mesh *m, const epi_params *p, const epi_junction *j
       int k2 = (ks + 1) % n;
       double l0 = hypot(x0[k2] - x0[ks], y0[k2] - y0[ks]);
       double l1 = hypot(x1[k2] - x1[ks], y1[k2] - y1[ks]);
-      own0 = -m->J[c] * l0 + m->K[c] * l0 * l0;
-      own1 = -m->J[c] * l1 + m->K[c] * l1 * l1;
+      own0 = -J * l0 + K * l0 * l0;
+      own1 = -J * l1 + K * l1 * l1;
     }
     /* difference per cell first: the big per-cell energies cancel before summing */
     dE += (e1.energy - e0.energy) - (own1 - own0);

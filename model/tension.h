@@ -31,8 +31,8 @@
 #include "mesh.h"
 #include "params.h"
 
-/* -J sum over shared edges (nbr[k] != EPI_FREE, edge k -> k+1) of l_k. */
-double epi_term_adhesion(const double *x, const double *y, const int32_t *nbr, int n, double J,
+/* -J sum over shared edges (ring[k].nbr != EPI_FREE, edge k -> k+1) of l_k. */
+double epi_term_adhesion(const double *x, const double *y, const epi_ring_slot *ring, int n, double J,
                          double *gx, double *gy);
 /* K sum over all edges of l_k^2. */
 double epi_term_contractility(const double *x, const double *y, int n, double K, double *gx,
@@ -52,7 +52,7 @@ double epi_centroid_gradient(const double *x, const double *y, int n, double *dc
 
 /* Sum of the four terms (the spring only when has_basal) = E_i of Eq. 7; gradient added
  * into gx, gy when not NULL. */
-double epi_cell_energy_gradient(const double *x, const double *y, const int32_t *nbr, int n,
+double epi_cell_energy_gradient(const double *x, const double *y, const epi_ring_slot *ring, int n,
                                 double J, double K, const epi_params *p, const epi_box *box,
                                 int has_basal, double bx, double by, double *gx, double *gy);
 

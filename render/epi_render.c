@@ -185,7 +185,7 @@ int main(int argc, char **argv)
     cairo_stroke(cr);
     if (s.nb == s.nc) { /* traction, scaled so that 0.01 is one cell diameter */
       double fx = s.traction_x[c] * 100.0, fy = s.traction_y[c] * 100.0;
-      double bx = cxx + (m->bx[c] - m->ax[c]), by = cyy + (m->by[c] - m->ay[c]);
+      double bx = cxx + (m->bx[c] - m->cell[c].ax), by = cyy + (m->by[c] - m->cell[c].ay);
       cairo_arc(cr, bx, by, 2.5 / scale, 0, 2 * M_PI);
       cairo_set_source_rgb(cr, 0.1, 0.2, 0.9);
       cairo_fill(cr);

@@ -128,8 +128,8 @@ static void cell_recompute(sim_run *r, int cell)
       if (o->has_K_scale) K *= o->K_scale;
     }
   }
-  r->mesh->J[cell] = J;
-  r->mesh->K[cell] = K;
+  r->mesh->cell[cell].J = J;
+  r->mesh->cell[cell].K = K;
 }
 
 /* A live per-cell value becomes an override {ids: [id], J|K: value} appended to the
@@ -214,9 +214,9 @@ static void do_set(sim_control *c, const epi_control_t *q, answer *a)
   }
   if (cell) {
     if (id >= 0 && (size_t)id < r->mesh->nc)
-      fmt_double(which == 'J' ? r->mesh->J[id] : r->mesh->K[id], before, sizeof before);
+      fmt_double(which == 'J' ? r->mesh->cell[id].J : r->mesh->cell[id].K, before, sizeof before);
     rc = set_cell(r, id, which, q->name, q->value, err, sizeof err);
-    if (!rc) fmt_double(which == 'J' ? r->mesh->J[id] : r->mesh->K[id], after, sizeof after);
+    if (!rc) fmt_double(which == 'J' ? r->mesh->cell[id].J : r->mesh->cell[id].K, after, sizeof after);
   } else {
     epi_config_get_text(&r->cfg, q->name, before, sizeof before);
     rc = sim_run_set(r, q->name, q->value, err, sizeof err);
@@ -246,7 +246,7 @@ static void do_get(sim_control *c, const epi_control_t *q, answer *a)
                "J or K)", q->name, r->mesh->nc - 1);
       return;
     }
-    double v = which == 'J' ? r->mesh->J[id] : r->mesh->K[id];
+    double v = which == 'J' ? r->mesh->cell[id].J : r->mesh->cell[id].K;
     char text[40];
     fmt_double(v, text, sizeof text);
     answer_value(a, q->name, v);
@@ -274,13 +274,13 @@ static void do_get(sim_control *c, const epi_control_t *q, answer *a)
   while ((k = epi_config_next_numeric(&i))) answer_value(a, k->path, epi_config_key_number(&r->cfg, k));
   char name[48];
   for (size_t cc = 0; cc < r->mesh->nc; cc++) {
-    if (r->mesh->J[cc] != r->cfg.params.J) {
+    if (r->mesh->cell[cc].J != r->cfg.params.J) {
       snprintf(name, sizeof name, "cells.%zu.J", cc);
-      answer_value(a, name, r->mesh->J[cc]);
+      answer_value(a, name, r->mesh->cell[cc].J);
     }
-    if (r->mesh->K[cc] != r->cfg.params.K) {
+    if (r->mesh->cell[cc].K != r->cfg.params.K) {
       snprintf(name, sizeof name, "cells.%zu.K", cc);
-      answer_value(a, name, r->mesh->K[cc]);
+      answer_value(a, name, r->mesh->cell[cc].K);
     }
   }
   a->ok = 1;

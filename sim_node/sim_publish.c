@@ -49,7 +49,7 @@ static size_t count_cell_entries(const sim_run *r)
 {
   size_t n = 0;
   for (size_t c = 0; c < r->mesh->nc; c++)
-    n += (r->mesh->J[c] != r->cfg.params.J) + (r->mesh->K[c] != r->cfg.params.K);
+    n += (r->mesh->cell[c].J != r->cfg.params.J) + (r->mesh->cell[c].K != r->cfg.params.K);
   return n;
 }
 
@@ -82,7 +82,7 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
     msg.value[k++] = epi_config_key_number(&r->cfg, key);
   }
   for (size_t c = 0; c < r->mesh->nc; c++) {
-    const double v[2] = {r->mesh->J[c], r->mesh->K[c]};
+    const double v[2] = {r->mesh->cell[c].J, r->mesh->cell[c].K};
     const double d[2] = {r->cfg.params.J, r->cfg.params.K};
     for (int q = 0; q < 2; q++)
       if (v[q] != d[q]) {

@@ -39,10 +39,7 @@ static int arrays_equal(const epi_mesh *a, const epi_mesh *b)
     return 0;
   size_t nc = a->nc, nv = a->nv;
 #define EQ(f, n) (memcmp(a->f, b->f, (n) * sizeof *a->f) == 0)
-  int ok = EQ(vxy, 2 * nv) && EQ(vncell, nv) && EQ(vcell, nv * EPI_MAX_VCELLS) && EQ(cn, nc) &&
-           EQ(cring, nc * EPI_MAX_SIDES) && EQ(cnbr, nc * EPI_MAX_SIDES) && EQ(J, nc) &&
-           EQ(K, nc) && EQ(area, nc) && EQ(perim, nc) && EQ(ax, nc) && EQ(ay, nc) &&
-           EQ(energy, nc);
+  int ok = EQ(vxy, 2 * nv) && EQ(vcells, nv) && EQ(cell, nc) && EQ(ring, nc * EPI_MAX_SIDES);
   if (ok && (a->bx || b->bx)) ok = a->bx && b->bx && EQ(bx, nc) && EQ(by, nc);
 #undef EQ
   return ok;

@@ -79,7 +79,7 @@ int main(void)
     if (m->box.kind == EPI_BOX_PERIODIC)
       CHECK_REL(epi_mesh_total_area(m), m->box.lx * m->box.ly, 1e-12, "%s: box area", x->name);
     int maxn = 0;
-    for (size_t c = 0; c < m->nc; c++) maxn = m->cn[c] > maxn ? m->cn[c] : maxn;
+    for (size_t c = 0; c < m->nc; c++) maxn = m->cell[c].n > maxn ? m->cell[c].n : maxn;
     testlib_note("%-28s E=%10.4g  accepted %6llu/%6llu/%6llu  invalid %6llu/%6llu/%6llu  max sides %d",
                  x->name, e, (unsigned long long)st.accepted[0], (unsigned long long)st.accepted[1],
                  (unsigned long long)st.accepted[2], (unsigned long long)st.invalid[0],

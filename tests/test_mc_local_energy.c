@@ -42,7 +42,7 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
       int32_t v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
       epi_proposal prop;
       epi_mesh *base = m; /* the mesh the proposal is made on */
-      if (kind == EPI_MOVE_SPLIT && epi_mesh_vertex_on_outline(m, v) + m->vncell[v] < 4) {
+      if (kind == EPI_MOVE_SPLIT && epi_mesh_vertex_on_outline(m, v) + m->vcells[v].n < 4) {
         /* An ordered tissue has few vertices of degree >= 4: make one by a junction
          * removal (the first half of a T1) on a copy, and split that. */
         if (epi_mc_propose(m, &p, &o, EPI_MOVE_COLLAPSE, v, rng, &prop) != EPI_OK) continue;

@@ -51,16 +51,16 @@ static void run(const char *name, epi_scene *sc, double K, double chi, long want
 
   /* the checker catches damage: a reversed ring, a broken neighbour slot */
   epi_mesh *bad = epi_mesh_clone(m);
-  int32_t *r = bad->cring;
-  int32_t t = r[0];
-  r[0] = r[1];
-  r[1] = t;
+  epi_ring_slot *r = epi_mesh_ring(bad, 0);
+  int32_t t = r[0].v;
+  r[0].v = r[1].v;
+  r[1].v = t;
   CHECK(epi_mesh_check(bad, msg, sizeof msg) != 0, "%s: a swapped ring is caught", name);
   epi_mesh_free(bad);
   bad = epi_mesh_clone(m);
-  for (int k = 0; k < bad->cn[0]; k++)
-    if (bad->cnbr[k] != EPI_FREE) {
-      bad->cnbr[k] = EPI_FREE;
+  for (int k = 0; k < bad->cell[0].n; k++)
+    if (epi_mesh_ring(bad, 0)[k].nbr != EPI_FREE) {
+      epi_mesh_ring(bad, 0)[k].nbr = EPI_FREE;
       break;
     }
   CHECK(epi_mesh_check(bad, msg, sizeof msg) != 0, "%s: a lost neighbour slot is caught", name);

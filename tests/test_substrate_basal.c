@@ -19,7 +19,8 @@ enum { NC = 3 };
 
 typedef struct {
   epi_mesh mesh;
-  double ax[NC], ay[NC], bx[NC], by[NC];
+  epi_cell cell[NC];
+  double bx[NC], by[NC];
 } fake_mesh;
 
 static void fake_init(fake_mesh *f, epi_box box)
@@ -27,8 +28,7 @@ static void fake_init(fake_mesh *f, epi_box box)
   memset(f, 0, sizeof *f);
   f->mesh.box = box;
   f->mesh.nc = NC;
-  f->mesh.ax = f->ax;
-  f->mesh.ay = f->ay;
+  f->mesh.cell = f->cell;
   f->mesh.bx = f->bx;
   f->mesh.by = f->by;
 }
@@ -57,8 +57,8 @@ static void run(epi_integrator integ, double s_stiff, double dt, int n)
   epi_box open = {EPI_BOX_OPEN, 0, 0};
   fake_init(&f, open);
   for (int c = 0; c < NC; c++) {
-    f.ax[c] = f.bx[c] = 1.5 * c;
-    f.ay[c] = f.by[c] = -0.5 * c;
+    f.cell[c].ax = f.bx[c] = 1.5 * c;
+    f.cell[c].ay = f.by[c] = -0.5 * c;
   }
   const double *fx = epi_substrate_traction_x(s), *fy = epi_substrate_traction_y(s);
   double worst = 0;
@@ -70,7 +70,7 @@ static void run(epi_integrator integ, double s_stiff, double dt, int n)
     else g = (1 - pow(1 - s_stiff * dt, i)) / s_stiff;
     for (int c = 0; c < NC; c++) {
       double ex = fx[c] * g, ey = fy[c] * g;
-      double e = hypot(f.bx[c] - f.ax[c] - ex, f.by[c] - f.ay[c] - ey);
+      double e = hypot(f.bx[c] - f.cell[c].ax - ex, f.by[c] - f.cell[c].ay - ey);
       double rel = e / hypot(ex, ey);
       if (rel > worst) worst = rel;
     }
@@ -92,14 +92,14 @@ static void test_restoring(void)
   epi_box open = {EPI_BOX_OPEN, 0, 0};
   fake_init(&f, open);
   for (int c = 0; c < NC; c++) {
-    f.ax[c] = c;
+    f.cell[c].ax = c;
     f.bx[c] = c + 0.2;
   }
   for (int integ = 0; integ < 2; integ++) {
     for (int c = 0; c < NC; c++) f.bx[c] = c + 0.2;
     epi_substrate_basal_update(s, &f.mesh, &p, (epi_integrator)integ);
     double want = integ == EPI_INTEGRATOR_EXACT ? 0.2 * exp(-p.s) : 0.2 * (1 - p.s);
-    CHECK_CLOSE(f.bx[1] - f.ax[1], want, 1e-15, "%s: the spring pulls r_b back to r_a",
+    CHECK_CLOSE(f.bx[1] - f.cell[1].ax, want, 1e-15, "%s: the spring pulls r_b back to r_a",
                 epi_integrator_name((epi_integrator)integ));
   }
   epi_substrate_free(s);
@@ -119,8 +119,8 @@ static void test_seam(void)
   /* r_a near the right seam, r_b just across it (offset -0.1 in minimum image) */
   double ax[NC] = {9.98, 0.01, 5}, ay[NC] = {4, 4, 7.99};
   for (int c = 0; c < NC; c++) {
-    f.ax[c] = ax[c];
-    f.ay[c] = ay[c];
+    f.cell[c].ax = ax[c];
+    f.cell[c].ay = ay[c];
     f.bx[c] = ax[c];
     f.by[c] = ay[c];
   }
@@ -131,7 +131,7 @@ static void test_seam(void)
     inside &= f.bx[c] >= 0 && f.bx[c] < per.lx && f.by[c] >= 0 && f.by[c] < per.ly;
   CHECK(inside, "basal centres wrapped into the box");
   double F = p.h0 * M_PI * 0.3, g = -expm1(-p.s * 5) / p.s;
-  double d0 = f.bx[0] - f.ax[0], d1 = f.bx[1] - f.ax[1], d2 = f.by[2] - f.ay[2], z = 0;
+  double d0 = f.bx[0] - f.cell[0].ax, d1 = f.bx[1] - f.cell[1].ax, d2 = f.by[2] - f.cell[2].ay, z = 0;
   epi_box_minimg(&per, &d0, &z);
   epi_box_minimg(&per, &d1, &z);
   epi_box_minimg(&per, &z, &d2);

@@ -23,8 +23,8 @@
 
 static int on_edge(const epi_mesh *m, size_t c)
 {
-  for (int k = 0; k < m->cn[c]; k++)
-    if (m->cnbr[c * EPI_MAX_SIDES + k] == EPI_FREE) return 1;
+  for (int k = 0; k < m->cell[c].n; k++)
+    if (epi_mesh_ring(m, c)[k].nbr == EPI_FREE) return 1;
   return 0;
 }
 
@@ -51,7 +51,7 @@ static void check_local_dE(const epi_mesh *m, const epi_params *p, gsl_rng *rng,
     epi_mesh_free(m2);
   }
   double off = 0;
-  for (size_t c = 0; c < m->nc; c++) off += hypot(m->ax[c] - m->bx[c], m->ay[c] - m->by[c]);
+  for (size_t c = 0; c < m->nc; c++) off += hypot(m->cell[c].ax - m->bx[c], m->cell[c].ay - m->by[c]);
   CHECK(valid > n / 10 && bad == 0, "local dE = global change with the spring on (%d valid, "
         "%d bad, worst %.2e, mean |dr| %.3f from the substrate run)", valid, bad, worst,
         off / m->nc);

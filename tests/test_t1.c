@@ -14,8 +14,8 @@
 
 static int are_neighbours(const epi_mesh *m, int32_t a, int32_t b)
 {
-  for (int k = 0; k < m->cn[a]; k++)
-    if (m->cnbr[a * EPI_MAX_SIDES + k] == b) return 1;
+  for (int k = 0; k < m->cell[a].n; k++)
+    if (epi_mesh_ring(m, (size_t)a)[k].nbr == b) return 1;
   return 0;
 }
 
@@ -45,11 +45,12 @@ int main(void)
   /* An inner junction (v, w) between A and B whose ends are 3-fold. */
   int32_t A = -1, B = -1, v = -1, w = -1;
   for (size_t c = 0; c < m->nc && A < 0; c++)
-    for (int k = 0; k < m->cn[c]; k++) {
-      int32_t a = m->cring[c * EPI_MAX_SIDES + k], b = m->cring[c * EPI_MAX_SIDES + (k + 1) % m->cn[c]];
-      if (m->vncell[a] == 3 && m->vncell[b] == 3) {
+    for (int k = 0; k < m->cell[c].n; k++) {
+      const epi_ring_slot *r = epi_mesh_ring(m, c);
+      int32_t a = r[k].v, b = r[(k + 1) % m->cell[c].n].v;
+      if (m->vcells[a].n == 3 && m->vcells[b].n == 3) {
         A = (int32_t)c;
-        B = m->cnbr[c * EPI_MAX_SIDES + k];
+        B = r[k].nbr;
         v = a;
         w = b;
         break;
@@ -59,12 +60,12 @@ int main(void)
   /* C and D: the third cells at v and at w */
   int32_t C = -1, D = -1;
   for (int q = 0; q < 3; q++) {
-    int32_t c = m->vcell[v * EPI_MAX_VCELLS + q], d = m->vcell[w * EPI_MAX_VCELLS + q];
+    int32_t c = m->vcells[v].cell[q], d = m->vcells[w].cell[q];
     if (c != A && c != B) C = c;
     if (d != A && d != B) D = d;
   }
   CHECK(!are_neighbours(m, C, D), "C and D are not neighbours before");
-  const int nA = m->cn[A], nB = m->cn[B], nC = m->cn[C], nD = m->cn[D];
+  const int nA = m->cell[A].n, nB = m->cell[B].n, nC = m->cell[C].n, nD = m->cell[D].n;
 
   /* removal of (v, w): draw collapse proposals at v until the one on that edge comes up */
   epi_proposal prop;
@@ -75,7 +76,7 @@ int main(void)
   int32_t u = (prop.v == (int32_t)m->nv - 1) ? prop.w : prop.v;
   epi_mc_apply(m, &prop);
   CHECK(epi_mesh_check(m, msg, sizeof msg) == 0, "mesh valid after removal: %s", msg);
-  CHECK_EQ_INT(m->vncell[u], 4, "merged vertex is 4-fold");
+  CHECK_EQ_INT(m->vcells[u].n, 4, "merged vertex is 4-fold");
   CHECK(!are_neighbours(m, A, B), "A and B are no longer neighbours after the removal");
 
   /* formation the other way: a split of u whose new junction separates A from B */
@@ -96,10 +97,10 @@ int main(void)
   if (!CHECK(found, "a split making C and D neighbours is proposed")) return testlib_summary();
   CHECK(epi_mesh_check(after, msg, sizeof msg) == 0, "mesh valid after the T1: %s", msg);
   CHECK(are_neighbours(after, C, D) && !are_neighbours(after, A, B), "T1: C|D replaced A|B");
-  CHECK_EQ_INT(after->cn[A], nA - 1, "A lost a side");
-  CHECK_EQ_INT(after->cn[B], nB - 1, "B lost a side");
-  CHECK_EQ_INT(after->cn[C], nC + 1, "C gained a side");
-  CHECK_EQ_INT(after->cn[D], nD + 1, "D gained a side");
+  CHECK_EQ_INT(after->cell[A].n, nA - 1, "A lost a side");
+  CHECK_EQ_INT(after->cell[B].n, nB - 1, "B lost a side");
+  CHECK_EQ_INT(after->cell[C].n, nC + 1, "C gained a side");
+  CHECK_EQ_INT(after->cell[D].n, nD + 1, "D gained a side");
   epi_mesh_free(after);
   epi_mesh_free(m);
 

@@ -25,7 +25,7 @@ typedef double (*term_fn)(const double *x, const double *y, int n, void *ctx, do
                           double *gy);
 
 typedef struct {
-  const int32_t *nbr;
+  const epi_ring_slot *ring;
   double J, K, lambda, a0, cs, bx, by;
   epi_box box;
 } term_ctx;
@@ -33,7 +33,7 @@ typedef struct {
 static double t_adh(const double *x, const double *y, int n, void *c, double *gx, double *gy)
 {
   term_ctx *t = c;
-  return epi_term_adhesion(x, y, t->nbr, n, t->J, gx, gy);
+  return epi_term_adhesion(x, y, t->ring, n, t->J, gx, gy);
 }
 static double t_con(const double *x, const double *y, int n, void *c, double *gx, double *gy)
 {
@@ -87,8 +87,9 @@ static void test_term_gradients(void)
     x[k] = 3.2 + r[k] * cos(t);
     y[k] = -1.7 + 0.8 * r[k] * sin(t);
   }
-  int32_t nbr[7] = {1, 2, EPI_FREE, 4, 5, 6, 7};
-  term_ctx t = {nbr, 0.375, 0.45, 0.5, 1.0, 400 * 0.001, 3.35, -1.62, {EPI_BOX_OPEN, 0, 0}};
+  /* vertex ids are not read by the terms; the neighbour slots mark edge 2 free */
+  const epi_ring_slot ring[7] = {{0, 1}, {1, 2}, {2, EPI_FREE}, {3, 4}, {4, 5}, {5, 6}, {6, 7}};
+  term_ctx t = {ring, 0.375, 0.45, 0.5, 1.0, 400 * 0.001, 3.35, -1.62, {EPI_BOX_OPEN, 0, 0}};
   struct {
     const char *name;
     term_fn f;
@@ -123,8 +124,8 @@ static void test_term_gradients(void)
   p.lambda = t.lambda;
   p.a0 = t.a0;
   epi_cell_eval ev;
-  epi_cell_evaluate(x, y, nbr, n, t.J, t.K, &p, &t.box, 1, t.bx, t.by, &ev);
-  double e = epi_cell_energy_gradient(x, y, nbr, n, t.J, t.K, &p, &t.box, 1, t.bx, t.by, NULL, NULL);
+  epi_cell_evaluate(x, y, ring, n, t.J, t.K, &p, &t.box, 1, t.bx, t.by, &ev);
+  double e = epi_cell_energy_gradient(x, y, ring, n, t.J, t.K, &p, &t.box, 1, t.bx, t.by, NULL, NULL);
   CHECK_CLOSE(e, ev.energy, 1e-12, "sum of terms %.15g vs epi_cell_evaluate %.15g", e, ev.energy);
 }
 
@@ -184,9 +185,9 @@ static void test_perturbed_v_curve(void)
   epi_mesh_basal_alloc(m);
   epi_mesh_cache_refresh(m, &p);
   for (size_t c = 0; c < m->nc; c++) {
-    m->bx[c] = m->ax[c] + 0.3 * (gsl_rng_uniform(rng) - 0.5);
-    m->by[c] = m->ay[c] + 0.3 * (gsl_rng_uniform(rng) - 0.5);
-    m->K[c] = p.K * (1.0 + 0.2 * (gsl_rng_uniform(rng) - 0.5)); /* per-cell K too */
+    m->bx[c] = m->cell[c].ax + 0.3 * (gsl_rng_uniform(rng) - 0.5);
+    m->by[c] = m->cell[c].ay + 0.3 * (gsl_rng_uniform(rng) - 0.5);
+    m->cell[c].K = p.K * (1.0 + 0.2 * (gsl_rng_uniform(rng) - 0.5)); /* per-cell K too */
   }
   epi_mesh_cache_refresh(m, &p);
   char msg[256];

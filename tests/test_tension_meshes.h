@@ -38,8 +38,8 @@ static inline epi_mesh *tm_finish(epi_mesh *m, const epi_params *p)
     exit(2);
   }
   for (size_t c = 0; c < m->nc; c++) {
-    m->J[c] = p->J;
-    m->K[c] = p->K;
+    m->cell[c].J = p->J;
+    m->cell[c].K = p->K;
   }
   epi_mesh_cache_refresh(m, p);
   return m;

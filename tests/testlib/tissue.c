@@ -44,5 +44,5 @@ void test_mc_run(epi_mesh *m, const epi_params *p, gsl_rng *rng, long cycles, ep
 void test_polygon_histogram(const epi_mesh *m, double *frac)
 {
   for (int k = 0; k <= EPI_MAX_SIDES; k++) frac[k] = 0.0;
-  for (size_t c = 0; c < m->nc; c++) frac[m->cn[c]] += 1.0 / (double)m->nc;
+  for (size_t c = 0; c < m->nc; c++) frac[m->cell[c].n] += 1.0 / (double)m->nc;
 }
