@@ -136,8 +136,8 @@ epi_mesh *epi_state_msg_to_mesh(const epi_state_t *msg, const epi_params *p, cha
   }
   epi_box box = {(epi_box_kind)msg->boundary, msg->box_lx, msg->box_ly};
   const size_t nc = (size_t)msg->nc, nv = (size_t)msg->nv;
-  /* room for the vertices that analysis moves or adds (finite-difference tension) */
-  epi_mesh *m = epi_mesh_alloc(nc, nv + 3 * nc + 16, box);
+  /* the analysis moves vertices but never adds any; a little room all the same */
+  epi_mesh *m = epi_mesh_alloc(nc, nv + 16, box);
   if (!m) {
     snprintf(err, errlen, "state seq %lld: out of memory for %zu cells", (long long)msg->seq, nc);
     return NULL;

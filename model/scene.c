@@ -108,10 +108,11 @@ epi_mesh *epi_scene_build(const epi_scene *s, const epi_params *p, char *err, si
   for (int j = 0; j < gy; j++)
     for (int i = 0; i < gx; i++) ncells += cell_included(s, i, j);
 
-  /* Vertex capacity: topological moves change the count by one each; an ordered tissue
-   * settles near 2 per cell, the square lattice starts near 1 per cell. */
+  /* Vertex capacity: a tissue of 3-fold vertices has 2 per cell (Euler), plus the outline's
+   * 2-fold ones; the square lattice starts near 1 per cell.  Splits beyond the capacity are
+   * refused (counted as invalid), never fatal. */
   size_t nv_lattice = (size_t)vx_n * (size_t)vy_n;
-  size_t cap = nv_lattice + 3 * ncells + 16;
+  size_t cap = nv_lattice + (3 * ncells) / 2 + 16;
   epi_mesh *m = epi_mesh_alloc(ncells, cap, box);
   if (!m) {
     snprintf(err, errlen, "out of memory for %zu cells", ncells);
