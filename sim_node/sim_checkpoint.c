@@ -103,16 +103,8 @@ sim_run *sim_run_from_checkpoint(epi_checkpoint *ck, const epi_config *cfg, lcm_
              "overrides", ck->n_overrides, cfg->scene.n_overrides);
     return NULL;
   }
-  sim_run *r = calloc(1, sizeof *r);
-  if (!r) {
-    snprintf(err, errlen, "out of memory");
-    return NULL;
-  }
-  r->cfg = *cfg;
-  r->lcm = lcm;
-  epi_config_run_id(cfg, r->run_id, sizeof r->run_id);
-  snprintf(r->chan_state, sizeof r->chan_state, "%sSTATE", cfg->lcm.prefix);
-  snprintf(r->chan_params, sizeof r->chan_params, "%sPARAMS", cfg->lcm.prefix);
+  sim_run *r = sim_run_new(cfg, lcm, err, errlen);
+  if (!r) return NULL;
   r->mesh = ck->mesh;
   r->sub = ck->sub;
   r->rng = ck->rng;

@@ -42,10 +42,8 @@ static void set_confinement(sim_run *r)
   }
 }
 
-sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen,
-                       int *config_error)
+sim_run *sim_run_new(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen)
 {
-  *config_error = 0;
   sim_run *r = calloc(1, sizeof *r);
   if (!r) {
     snprintf(err, errlen, "out of memory");
@@ -56,6 +54,15 @@ sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errl
   epi_config_run_id(cfg, r->run_id, sizeof r->run_id);
   snprintf(r->chan_state, sizeof r->chan_state, "%sSTATE", cfg->lcm.prefix);
   snprintf(r->chan_params, sizeof r->chan_params, "%sPARAMS", cfg->lcm.prefix);
+  return r;
+}
+
+sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen,
+                       int *config_error)
+{
+  *config_error = 0;
+  sim_run *r = sim_run_new(cfg, lcm, err, errlen);
+  if (!r) return NULL;
 
   char msg[512];
   r->mesh = epi_scene_build(&cfg->scene, &cfg->params, msg, sizeof msg);

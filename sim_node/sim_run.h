@@ -48,6 +48,11 @@ typedef struct sim_run {
  * cfg must be finalized.  On error returns NULL with a message; *config_error is set to 1
  * when the configuration is at fault (e.g. an override names a cell the scene lacks),
  * 0 for resource failures. */
+/* A run with its configuration, run id and channel names set and nothing else (mesh, rng,
+ * substrate NULL): the common start of sim_run_alloc and sim_run_from_checkpoint.  NULL
+ * (with a message) when out of memory. */
+sim_run *sim_run_new(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen);
+
 sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen,
                        int *config_error);
 void sim_run_free(sim_run *r);
