@@ -3,22 +3,15 @@
 # changes only A; without --run-id simctl refuses to steer while two runs are up; an
 # analysis_node told to follow B analyses only B's states and counts A's as other runs.
 set -u
-B=${EPI_BUILD_DIR:?}
-S=${EPI_SOURCE_DIR:?}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-unshare -n true 2>/dev/null || { echo "FAIL: cannot create a network namespace (unshare -n)"; exit 1; }
-export B S T
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+netns_available
 unshare -n bash -c '
   set -u
-  ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-  export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
-  fails=0
-  fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-  ok() { echo "ok: $*"; }
+  . "$S/tests/lib.sh"
+  netns_lo
   "$B/analysis_node" --run-id B --out "$T/an" --publish-every 0 2>"$T/an.err" &
   an=$!
-  for i in $(seq 100); do grep -q "listening on" "$T/an.err" && break; sleep 0.05; done
+  wait_for "$T/an.err" "listening on"
   common="$S/config/island.yaml --set scene.radius=4 --set run.cycles=1000 --set run.publish_every=10 --quiet --paused"
   "$B/sim_node" $common --set run.id=A --seed 1 & a=$!
   "$B/sim_node" $common --set run.id=B --seed 2 & b=$!
@@ -38,11 +31,10 @@ unshare -n bash -c '
   [ $ra = 0 ] && [ $rb = 0 ] && ok "both runs finish" || fail "exit A $ra, B $rb"
   sleep 0.5
   kill -TERM $an; wait $an
-  key() { sed -n "s/^$1: *//p" "$T/an/summary.yaml" | tr -d "\""; }
-  [ "$(key cycles_analyzed)" = 101 ] && ok "analysis followed B only (101 states)" || fail "states analysed: $(key cycles_analyzed)"
-  [ "$(key run_id)" = B ] && ok "summary names run B" || fail "run_id: $(key run_id)"
-  n=$(key other_run_messages); [ "${n:-0}" -ge 101 ] && ok "A messages counted as other run ($n)" || fail "other_run_messages: $n"
-  [ "$(key dropped)" = 0 ] && ok "nothing dropped" || fail "dropped: $(key dropped)"
+  [ "$(key "$T/an" cycles_analyzed)" = 101 ] && ok "analysis followed B only (101 states)" || fail "states analysed: $(key "$T/an" cycles_analyzed)"
+  [ "$(key "$T/an" run_id)" = B ] && ok "summary names run B" || fail "run_id: $(key "$T/an" run_id)"
+  n=$(key "$T/an" other_run_messages); [ "${n:-0}" -ge 101 ] && ok "A messages counted as other run ($n)" || fail "other_run_messages: $n"
+  [ "$(key "$T/an" dropped)" = 0 ] && ok "nothing dropped" || fail "dropped: $(key "$T/an" dropped)"
   echo "test_isolation: $fails failed"
   [ $fails = 0 ]
 '

@@ -3,22 +3,15 @@
 # periodic PARAMS, analyses the states from its start to the run's last cycle and counts
 # no dropped messages (gaps are counted from the first state it sees).
 set -u
-B=${EPI_BUILD_DIR:?}
-S=${EPI_SOURCE_DIR:?}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-unshare -n true 2>/dev/null || { echo "FAIL: cannot create a network namespace (unshare -n)"; exit 1; }
-export B S T
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+netns_available
 unshare -n bash -c '
   set -u
-  ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-  export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
-  fails=0
-  fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-  ok() { echo "ok: $*"; }
+  . "$S/tests/lib.sh"
+  netns_lo
   "$B/analysis_node" --run-id R --out "$T/a1" --publish-every 0 2>"$T/a1.err" &
   a1=$!
-  for i in $(seq 100); do grep -q "listening on" "$T/a1.err" && break; sleep 0.05; done
+  wait_for "$T/a1.err" "listening on"
   "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 12000 --set run.publish_every=10 \
     --set run.params_every=100 --set run.id=R --quiet &
   sim=$!
@@ -33,15 +26,14 @@ unshare -n bash -c '
   sleep 0.5
   kill -TERM $a2; wait $a2; r2=$?
   [ $r2 = 0 ] && ok "restarted analysis_node exits 0" || { fail "exit $r2"; cat "$T/a2.err"; }
-  key() { sed -n "s/^$1: *//p" "$T/a2/summary.yaml" | tr -d "\""; }
   line=$(grep "states analysed" "$T/a2.err")
   first=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\1/p")
   last=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\2/p")
-  n=$(key cycles_analyzed)
+  n=$(key "$T/a2" cycles_analyzed)
   [ "${first:-0}" -gt 0 ] && [ "$last" = 12000 ] && ok "followed the run from cycle $first to its end ($n states)" ||
     fail "cycles ${first:-?}..${last:-?}: $line"
-  [ "$(key run_id)" = R ] && ok "same run id" || fail "run_id $(key run_id)"
-  [ "$(key dropped)" = 0 ] && ok "no dropped messages" || fail "dropped $(key dropped)"
+  [ "$(key "$T/a2" run_id)" = R ] && ok "same run id" || fail "run_id $(key "$T/a2" run_id)"
+  [ "$(key "$T/a2" dropped)" = 0 ] && ok "no dropped messages" || fail "dropped $(key "$T/a2" dropped)"
   [ -n "$first" ] && [ -n "$n" ] && [ $(( (last - first) / 10 + 1 - n )) -le 10 ] &&
     ok "states analysed from the first full PARAMS on (at most 10 skipped waiting for PARAMS)" ||
     fail "states: $n for cycles $first..$last"
