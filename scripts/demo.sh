@@ -27,7 +27,10 @@ if [ -e "$out/run.lcmlog" ]; then
   mv "$out" "$old"
 fi
 rc=0
-EPI_BUILD_DIR="$here/build" "$here/scripts/launch" "$config" --out "$out" "${args[@]}" || rc=$?
+# 20000 cycles (~20 s for the island): time to watch the status lines and to steer; the
+# first 2000 (the basal layer's relaxation, 1/s = 1000 cycles) are left out of the averages.
+EPI_BUILD_DIR="$here/build" "$here/scripts/launch" "$config" --out "$out" --cycles 20000 \
+  --from-cycle 2000 "${args[@]}" || rc=$?
 if [ -s "$out/run.lcmlog" ]; then
   "$here/build/epi_render" "$out/run.lcmlog" "$out/island.png" && echo "demo: picture $out/island.png"
 fi
