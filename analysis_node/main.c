@@ -116,17 +116,29 @@ static const param_rev *find_rev(const node *N, int32_t rev)
   return NULL;
 }
 
+/* LCM's generated decoders trust the lengths they read: the bytes are checked against the
+ * type's layout first (io/wire_check.h).  0 if they may be decoded, else the problem is
+ * reported (with the checker's reason) and counted. */
+static int wire_ok(node *N, const lcm_recv_buf_t *rbuf, const char *at, int64_t hash,
+                   const char *layout, const char *type)
+{
+  char why[200];
+  if (epi_wire_check(rbuf->data, rbuf->data_size, hash, layout, why, sizeof why) == 0) return 0;
+  input_problem(N, "%s: %u bytes that are not a valid %s: %s", at, (unsigned)rbuf->data_size,
+                type, why);
+  N->rejected++;
+  return -1;
+}
+
 static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
   node *N = user;
   char at[200];
   where(N, channel, at, sizeof at);
   epi_params_t msg;
-  char why[200];
-  /* LCM's generated decoders trust the lengths they read: check the bytes first */
-  if (epi_wire_check(rbuf->data, rbuf->data_size, __epi_params_t_get_hash(),
-                     epi_wire_layout_params, why, sizeof why) != 0 ||
-      epi_params_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
+  if (wire_ok(N, rbuf, at, __epi_params_t_get_hash(), epi_wire_layout_params, "epi.params_t"))
+    return;
+  if (epi_params_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
     input_problem(N, "%s: %u bytes that are not a valid epi.params_t (corrupt message?)", at,
                   (unsigned)rbuf->data_size);
     N->rejected++;
@@ -177,10 +189,9 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
   char at[200];
   where(N, channel, at, sizeof at);
   epi_state_t msg;
-  char why[200];
-  if (epi_wire_check(rbuf->data, rbuf->data_size, __epi_state_t_get_hash(),
-                     epi_wire_layout_state, why, sizeof why) != 0 ||
-      epi_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
+  if (wire_ok(N, rbuf, at, __epi_state_t_get_hash(), epi_wire_layout_state, "epi.state_t"))
+    return;
+  if (epi_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
     input_problem(N, "%s: %u bytes that are not a valid epi.state_t (corrupt message?)", at,
                   (unsigned)rbuf->data_size);
     N->rejected++;

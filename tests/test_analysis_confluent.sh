@@ -5,14 +5,7 @@
 # 2(-J + 2 K l) = 0.37 for l = 0.62).  Polygon statistics must be a distribution with a
 # positive Lewis slope (larger cells have more sides).
 set -u
-B=${EPI_BUILD_DIR:?}
-S=${EPI_SOURCE_DIR:?}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-ok() { echo "ok: $*"; }
-key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 for K in 0.2 0.45; do
   "$B/sim_node" "$S/config/confluent.yaml" --set params.K=$K --set scene.nx=12 --set scene.ny=12 \
     --cycles 1000 --set run.publish_every=20 --seed 2 --quiet --lcm-url "file://$T/k$K.lcmlog?mode=w" ||

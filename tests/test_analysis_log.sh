@@ -4,13 +4,7 @@
 # garbage, empty, missing) giving a clear error naming the event and byte offset, exit 3,
 # and outputs holding what was valid.  No network: file:// only.
 set -u
-B=${EPI_BUILD_DIR:?}
-S=${EPI_SOURCE_DIR:?}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-ok() { echo "ok: $*"; }
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C
 
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 300 --set run.publish_every=10 \
@@ -24,7 +18,6 @@ an() { # an OUTDIR URL-or-path [args...] ; sets rc, stderr in OUTDIR.err
   "$B/analysis_node" --lcm-url "file://$log?speed=0" --out "$out" "$@" 2>"$out.err"
   rc=$?
 }
-key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
 
 # ---- a good log ----------------------------------------------------------------------------
 an "$T/a" "$T/run.lcmlog"
