@@ -50,6 +50,8 @@ typedef struct {
     long publish_every;   /* STATE every this many cycles (0: only first and last) */
     long params_every;    /* PARAMS republished every this many cycles (0: only at start) */
     double progress_every; /* seconds of wall time between progress lines (0: off) */
+    long anneal_cycles;   /* chi falls from anneal_chi to params.chi over these cycles (0: off) */
+    double anneal_chi;    /* chi at cycle 0 of an annealed run */
     char id[EPI_CONFIG_ID_LEN]; /* "" = derived (epi_config_run_id) */
   } run;
   struct {

@@ -74,6 +74,11 @@ static const epi_config_key keys[] = {
       "STATE every this many cycles (0: only the first and the last)"),
     L("run.params_every", run.params_every, 0, BIG, "100", 1,
       "PARAMS republished every this many cycles (0: only at start and on changes)"),
+    L("run.anneal_cycles", run.anneal_cycles, 0, BIG, "0", 1,
+      "anneal: chi falls geometrically from run.anneal_chi to params.chi over this many cycles "
+      "from cycle 0 (0: no annealing)"),
+    {"run.anneal_chi", EPI_CFG_DOUBLE, OFF(run.anneal_chi), 0, 0, 10, 1, 0, 0, NULL, "0.07", 1,
+     "anneal: chi at cycle 0 (used when run.anneal_cycles > 0)", NULL},
     {"run.progress_every", EPI_CFG_DOUBLE, OFF(run.progress_every), 0, 0, 1e6, 0, 0, 0, NULL,
      "5", 1, "seconds of wall time between progress lines on stderr (0: none)", NULL},
     {"run.id", EPI_CFG_STRING, OFF(run.id), EPI_CONFIG_ID_LEN, 0, 0, 0, 0, 0, NULL, "", 0,

@@ -1,4 +1,7 @@
+/* params.c - the defaults of MODEL.md's table and the noise schedule. */
 #include "params.h"
+
+#include <math.h>
 
 void epi_params_set_defaults(epi_params *p)
 {
@@ -16,4 +19,12 @@ void epi_params_set_defaults(epi_params *p)
   p->A1 = 0.8;
   p->dt = 1.0;
   p->m = 50;
+}
+
+double epi_params_anneal_chi(double chi_start, double chi_end, long cycles, long cycle)
+{
+  if (cycles <= 0 || cycle >= cycles) return chi_end;
+  if (cycle <= 0) return chi_start;
+  /* geometric: equal ratios per cycle, so every decade of chi gets the same number of cycles */
+  return chi_start * pow(chi_end / chi_start, (double)cycle / (double)cycles);
 }

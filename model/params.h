@@ -26,4 +26,10 @@ typedef struct {
 /* MODEL.md's defaults, with the calibrated chi, gamma, rho (docs/calibration.md). */
 void epi_params_set_defaults(epi_params *p);
 
+/* Annealing schedule: the noise of MC cycle `cycle` (0-based) when it falls geometrically
+ * from chi_start at cycle 0 to chi_end at cycle `cycles`, and stays at chi_end from then on
+ * (cycles <= 0: chi_end throughout).  Ordering the square lattice into hexagons needs it
+ * (docs/model.md, "Ordering from the square lattice"). */
+double epi_params_anneal_chi(double chi_start, double chi_end, long cycles, long cycle);
+
 #endif

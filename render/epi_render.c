@@ -1,8 +1,9 @@
 /* epi_render - draw a tissue state from a log as a PNG (cairo), like Suppl. Movie 1:
- * apical cells (red, shaded by row from the edge or by aspect ratio), long axes (green),
+ * apical cells (red, shaded by row from the edge or by aspect ratio, or coloured by their
+ * number of sides), long axes (green),
  * basal protrusion contours when the log has them (blue), traction vectors (black).
  *
- *   epi_render LOG OUT.png [--cycle N] [--prefix P] [--size PIXELS] [--color row|aspect]
+ *   epi_render LOG OUT.png [--cycle N] [--prefix P] [--size PIXELS] [--color row|aspect|sides]
  *
  * LOG is a file written by sim_node --lcm-url 'file://LOG?mode=w' or lcm-logger.  Without
  * --cycle the last state is drawn; with it, the first state at or after cycle N. */
@@ -19,10 +20,24 @@
 #include "rows.h"
 #include "state_msg.h"
 
+/* --color sides, as in Fig. 2b: hexagons pale grey, fewer sides in blues, more in reds. */
+static void sides_color(int n, double rgb[3])
+{
+  static const double tab[][3] = {
+      {0.20, 0.30, 0.80}, /* <= 4 */
+      {0.45, 0.65, 0.95}, /* 5 */
+      {0.88, 0.88, 0.88}, /* 6 */
+      {0.95, 0.55, 0.45}, /* 7 */
+      {0.80, 0.15, 0.15}, /* >= 8 */
+  };
+  int k = n <= 4 ? 0 : n >= 8 ? 4 : n - 4;
+  for (int i = 0; i < 3; i++) rgb[i] = tab[k][i];
+}
+
 static void usage(void)
 {
   fprintf(stderr, "usage: epi_render LOG OUT.png [--cycle N] [--prefix P] [--size PIXELS] "
-                  "[--color row|aspect]\n");
+                  "[--color row|aspect|sides]\n");
 }
 
 /* Read the log and keep the wanted state (decoded). Returns 0, or 1 with a message. */
@@ -84,8 +99,8 @@ int main(int argc, char **argv)
       prefix = val;
     } else if ((r = epi_cli_option(argc, argv, &i, "--color", &val, err, sizeof err))) {
       color = val;
-      if (strcmp(color, "row") && strcmp(color, "aspect")) {
-        fprintf(stderr, "epi_render: --color: '%s' is not one of row, aspect\n", color);
+      if (strcmp(color, "row") && strcmp(color, "aspect") && strcmp(color, "sides")) {
+        fprintf(stderr, "epi_render: --color: '%s' is not one of row, aspect, sides\n", color);
         return 2;
       }
     } else if (argv[i][0] == '-') {
@@ -166,10 +181,16 @@ int main(int argc, char **argv)
       else cairo_line_to(cr, x[k], y[k]);
     }
     cairo_close_path(cr);
-    double shade;
-    if (strcmp(color, "aspect") == 0) shade = fmin(1.0, (aspect - 1.0) / 1.5);
-    else shade = rows->nrows > 0 && rows->row[c] > 0 ? 1.0 - (rows->row[c] - 1.0) / rows->nrows : 0.3;
-    cairo_set_source_rgb(cr, 1.0, 0.85 - 0.55 * shade, 0.85 - 0.55 * shade);
+    if (strcmp(color, "sides") == 0) {
+      double rgb[3];
+      sides_color(n, rgb);
+      cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+    } else {
+      double shade;
+      if (strcmp(color, "aspect") == 0) shade = fmin(1.0, (aspect - 1.0) / 1.5);
+      else shade = rows->nrows > 0 && rows->row[c] > 0 ? 1.0 - (rows->row[c] - 1.0) / rows->nrows : 0.3;
+      cairo_set_source_rgb(cr, 1.0, 0.85 - 0.55 * shade, 0.85 - 0.55 * shade);
+    }
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0.55, 0.0, 0.0);
     cairo_set_line_width(cr, 1.2 / scale);

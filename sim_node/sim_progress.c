@@ -34,7 +34,9 @@ static void line(sim_progress *p, const sim_run *r, double t, const char *tag)
     fprintf(stderr, " %s %.4f", epi_move_name((epi_move_kind)k),
             att ? (double)acc / (double)att : 0.0);
   }
-  fprintf(stderr, "  E %.10g\n", sim_run_energy(r));
+  fprintf(stderr, "  E %.10g", sim_run_energy(r));
+  if (r->cycle < r->cfg.run.anneal_cycles) fprintf(stderr, "  annealing: chi %.4g", sim_run_chi(r));
+  fputc('\n', stderr);
   p->t_last = t;
   p->cycle_last = r->cycle;
   p->stats_last = r->stats;

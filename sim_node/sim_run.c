@@ -114,9 +114,17 @@ void sim_run_free(sim_run *r)
   free(r);
 }
 
+double sim_run_chi(const sim_run *r)
+{
+  return epi_params_anneal_chi(r->cfg.run.anneal_chi, r->cfg.params.chi, r->cfg.run.anneal_cycles,
+                               (long)r->cycle);
+}
+
 int sim_run_step(sim_run *r, char *err, size_t errlen)
 {
-  epi_mc_cycle(r->mesh, &r->cfg.params, &r->mc_opts, r->rng, &r->stats);
+  epi_params mc_params = r->cfg.params; /* params.chi, or the annealing schedule's chi */
+  mc_params.chi = sim_run_chi(r);
+  epi_mc_cycle(r->mesh, &mc_params, &r->mc_opts, r->rng, &r->stats);
   if (r->sub) {
     int rc = epi_substrate_step(r->sub, r->mesh, &r->cfg.params, r->cfg.substrate.integrator,
                                 r->rng);

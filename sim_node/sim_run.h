@@ -63,6 +63,9 @@ int sim_run_step(sim_run *r, char *err, size_t errlen);
 
 /* Total energy E_T (cached per-cell sum). */
 double sim_run_energy(const sim_run *r);
+/* The noise the next cycle runs at: params.chi, or the annealing schedule's value while
+ * r->cycle < run.anneal_cycles. */
+double sim_run_chi(const sim_run *r);
 
 /* Change one live-tunable key (as `simctl set NAME VALUE` will): validated against the
  * schema and the cross-key checks, applied to the model, revision bumped.  The caller

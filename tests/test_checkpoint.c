@@ -288,6 +288,11 @@ int main(void)
             "--set 'scene.overrides=[]' --set scene.overrides.0.center=4 "
             "--set scene.overrides.0.K_scale=1.2",
             170, 400);
+  /* stopped in the middle of an annealing schedule: chi depends on the cycle */
+  split_run("annealed", "hexagonal_order.yaml",
+            "--set scene.nx=6 --set scene.ny=6 --set run.publish_every=10 "
+            "--set run.anneal_cycles=300 --set run.anneal_chi=0.1",
+            150, 400);
   split_run("expanding", "expanding_island.yaml",
             "--set scene.nx=6 --set scene.release_cycle=100 --set run.publish_every=10", 60, 250);
 

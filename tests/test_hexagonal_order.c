@@ -4,9 +4,10 @@
  *    from the square lattice by splitting its 4-fold vertices with alternating cuts keeps
  *    (relaxed) >= 90% hexagons under the full MC at K = 0.5 (hard), and loses it at K = 0.2
  *    (soft) at the same noise.
- * 2. From the square lattice by the MC alone, deep in the hard regime (K = 0.5, J = 0.375),
- *    hexagons become the most common class and their fraction grows past the quench.  The full order of Fig. 2b is not reached from the square lattice in
- *    reachable times: see docs/model.md ("Ordering from the square lattice"). */
+ * 2. From the square lattice at constant chi, deep in the hard regime (K = 0.5, J = 0.375),
+ *    hexagons become the most common class and their fraction grows past the quench, but
+ *    the tissue stays a glass; mostly hexagons need the annealing schedule
+ *    (tests/test_fig2b_order.sh, docs/model.md "Ordering from the square lattice"). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

@@ -21,10 +21,12 @@ check "largest side is the asked size (got ${w}x${h})" '[ "$w" -eq 400 -o "$h" -
 "$B/epi_render" "$tmp/run.lcmlog" "$tmp/c20.png" --cycle 20 --color aspect
 check "a chosen cycle renders" '[ -s "$tmp/c20.png" ]'
 check "an earlier cycle is a different picture" '! cmp -s "$tmp/c20.png" "$tmp/last.png"'
+"$B/epi_render" "$tmp/run.lcmlog" "$tmp/sides.png" --size 400 --color sides
+check "colour by number of sides renders another picture of the same state" '[ -s "$tmp/sides.png" ] && ! cmp -s "$tmp/sides.png" "$tmp/last.png"'
 "$B/epi_render" "$tmp/run.lcmlog" "$tmp/x.png" --cycle 99999 2>"$tmp/err"; rc=$?
 check "a cycle past the log is refused" '[ $rc -eq 1 ] && grep -q "no EPI_STATE state at or after" "$tmp/err"'
 "$B/epi_render" "$tmp/run.lcmlog" "$tmp/x.png" --color blue 2>"$tmp/err"; rc=$?
-check "a bad colour is refused" '[ $rc -eq 2 ] && grep -q "not one of row, aspect" "$tmp/err"'
+check "a bad colour is refused" '[ $rc -eq 2 ] && grep -q "not one of row, aspect, sides" "$tmp/err"'
 "$B/epi_render" "$tmp/missing.lcmlog" "$tmp/x.png" 2>"$tmp/err"; rc=$?
 check "a missing log is refused" '[ $rc -eq 1 ] && grep -q "cannot open log" "$tmp/err"'
 echo "$pass passed, $fail failed"
