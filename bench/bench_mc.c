@@ -11,7 +11,11 @@
  * Goals (issue 2): ns/attempt flat within 20% from 10^3 to 10^5 and at most 2x the 10^3 figure
  * at 10^6; displacement within 2x of the reference kernel; under 1 KB per cell.
  *
- *   bench_mc [max_cells]     (default 1000000)
+ * Every size is k x k copies of one relaxed 32 x 32 tissue (relaxed_base below).  The
+ * ratio to 10^3 is measured in alternating blocks (interleaved_ratio): this host's speed
+ * drifts by tens of percent within minutes.
+ *
+ *   bench_mc [max_cells]     (default 1100000: all four sizes)
  */
 #include <math.h>
 #include <stdio.h>
@@ -100,52 +104,104 @@ static long ref_run(ref_mesh *r, gsl_rng *rng, long attempts)
   return acc;
 }
 
-static void bench_size(int side, int with_ref)
+/* ns per attempt of about `attempts` attempts of the model's move mix on m. */
+static double time_mix(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                       long attempts)
 {
-  epi_params p;
-  epi_params_set_defaults(&p);
+  epi_mc_stats st;
+  memset(&st, 0, sizeof st);
+  int cycles = (int)(attempts / (long)m->nv);
+  if (cycles < 1) cycles = 1;
+  double t0 = now();
+  for (int k = 0; k < cycles; k++) epi_mc_cycle(m, p, o, rng, &st);
+  return 1e9 * (now() - t0) / (double)(st.attempted[0] + st.attempted[1] + st.attempted[2]);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Every size is measured in the same state: a relaxed 32 x 32 tissue (2000 cycles from
+ * the square lattice, past its transient of many junction formations and removals), tiled
+ * k x k times (epi_mesh_tile), so that the local structure, the acceptance rates and the
+ * rate of topological changes do not depend on the size; only the memory does. */
+#define BASE_SIDE 32
+#define BASE_CYCLES 2000
+
+static epi_mesh *relaxed_base(const epi_params *p, const epi_mc_opts *o, gsl_rng *rng)
+{
   epi_scene sc;
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_CONFLUENT;
-  sc.nx = sc.ny = side;
+  sc.nx = sc.ny = BASE_SIDE;
   char err[256];
-  epi_mesh *m = epi_scene_build(&sc, &p, err, sizeof err);
+  epi_mesh *m = epi_scene_build(&sc, p, err, sizeof err);
   if (!m) {
     fprintf(stderr, "bench_mc: %s\n", err);
     exit(1);
   }
+  epi_mc_stats st;
+  memset(&st, 0, sizeof st);
+  for (int k = 0; k < BASE_CYCLES; k++) {
+    epi_mc_cycle(m, p, o, rng, &st);
+    if ((k + 1) % EPI_MESH_REORDER_EVERY == 0) epi_mesh_reorder_vertices(m);
+  }
+  return m;
+}
+
+/* k x k copies of the base, vertices in cell order (as sim_node keeps them, every
+ * EPI_MESH_REORDER_EVERY cycles). */
+static epi_mesh *tiled_tissue(const epi_mesh *base, int k, const epi_params *p)
+{
+  epi_mesh *m = epi_mesh_tile(base, k, k);
+  if (!m || epi_mesh_reorder_vertices(m) != EPI_OK) {
+    fprintf(stderr, "bench_mc: out of memory for %d x %d copies of the base tissue\n", k, k);
+    exit(1);
+  }
+  epi_mesh_cache_refresh(m, p);
+  return m;
+}
+
+/* This host's timings drift by tens of percent within minutes (other tenants), so the
+ * flatness figure is measured against the 10^3 tissue in alternating blocks: the median of
+ * NPAIR ratios, each of two blocks taken back to back. */
+#define NPAIR 7
+static double interleaved_ratio(epi_mesh *m, epi_mesh *small, const epi_params *p,
+                                const epi_mc_opts *o, gsl_rng *rng)
+{
+  double q[NPAIR];
+  for (int i = 0; i < NPAIR; i++) {
+    double a = time_mix(small, p, o, rng, 1000000);
+    q[i] = time_mix(m, p, o, rng, 1000000) / a;
+  }
+  qsort(q, NPAIR, sizeof q[0], cmp_double);
+  return q[NPAIR / 2];
+}
+
+static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh *small)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 1);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
-  epi_mc_stats st;
-  memset(&st, 0, sizeof st);
-  /* warm up: the square lattice splits into a polygonal tissue in the first cycles */
-  for (int k = 0; k < 5; k++) epi_mc_cycle(m, &p, &o, rng, &st);
-  /* the splits appended half of the vertices in random order: put them back in cell order
-   * (sim_node does this every run.reorder_every cycles) */
-  epi_mesh_reorder_vertices(m);
+  epi_mesh *m = tiled_tissue(base, copies, &p);
+  double t0;
 
   const long target = 4000000; /* attempts per measurement */
-  int cycles = (int)(target / (long)m->nv);
-  if (cycles < 2) cycles = 2;
-  memset(&st, 0, sizeof st);
-  double t0 = now();
-  for (int k = 0; k < cycles; k++) epi_mc_cycle(m, &p, &o, rng, &st);
-  double t_mix = now() - t0;
-  long att_mix = (long)(st.attempted[0] + st.attempted[1] + st.attempted[2]);
+  const double ns_mix = time_mix(m, &p, &o, rng, target);
 
   epi_mc_opts od = o;
   od.weight[EPI_MOVE_SPLIT] = od.weight[EPI_MOVE_COLLAPSE] = 0.0;
-  memset(&st, 0, sizeof st);
-  t0 = now();
-  for (int k = 0; k < cycles; k++) epi_mc_cycle(m, &p, &od, rng, &st);
-  double t_disp = now() - t0;
-  long att_disp = (long)st.attempted[0];
-
-  double ns_mix = 1e9 * t_mix / att_mix, ns_disp = 1e9 * t_disp / att_disp;
+  const double ns_disp = time_mix(m, &p, &od, rng, target);
+  const long att_disp = target;
+  /* before the reference kernel, which leaves the mesh's cached energies stale */
+  const double flat = small ? interleaved_ratio(m, small, &p, &o, rng) : 1.0;
   printf("%9zu cells %9zu vertices: mix %7.1f ns/attempt (%5.2f M/s)  displacement %7.1f ns",
-         m->nc, m->nv, ns_mix, 1e-6 * att_mix / t_mix, ns_disp);
+         m->nc, m->nv, ns_mix, 1e3 / ns_mix, ns_disp);
   if (with_ref) {
     ref_mesh r = {m->nv, m->nc, m->vxy, m->vcells, m->ring, NULL,
                   m->box.lx, m->box.ly, p.J, p.K, p.lambda, p.a0, p.dr, p.chi};
@@ -156,6 +212,7 @@ static void bench_size(int side, int with_ref)
     double ns_ref = 1e9 * (now() - t0) / att_disp;
     printf("  reference %7.1f ns  ratio %.2f", ns_ref, ns_disp / ns_ref);
     free(r.cell);
+    epi_mesh_cache_refresh(m, &p); /* the kernel moved vertices without updating the cache */
   }
   /* The same displacement proposals (evaluated, not applied) at vertices in memory order
    * and at uniformly random vertices: the difference is the cost of the memory accesses. */
@@ -175,6 +232,7 @@ static void bench_size(int side, int with_ref)
     printf("  proposals: in order %6.1f ns, random %6.1f ns", 1e9 * t_seq / n, 1e9 * t_rnd / n);
     if (valid == 0) printf(" (none valid!)");
   }
+  if (small) printf("  mix / mix at 10^3, interleaved: %.2f", flat);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   printf("  mesh %4.0f B/cell  peak RSS %6.1f MB (%4.0f B/cell)\n",
@@ -186,10 +244,24 @@ static void bench_size(int side, int with_ref)
 
 int main(int argc, char **argv)
 {
-  long max_cells = argc > 1 ? atol(argv[1]) : 1000000;
-  const int sides[] = {32, 100, 316, 1000};
-  printf("bench_mc: confluent periodic monolayer, K=0.45 J=0.375, 1/3 of each move\n");
-  for (int i = 0; i < 4; i++)
-    if ((long)sides[i] * sides[i] <= max_cells) bench_size(sides[i], 1);
+  long max_cells = argc > 1 ? atol(argv[1]) : 1100000;
+  const int copies[] = {1, 3, 10, 32}; /* 1024, 9216, 102400, 1048576 cells */
+  printf("bench_mc: confluent periodic monolayer, K=0.45 J=0.375, 1/3 of each move; k x k "
+         "copies of a %d x %d tissue relaxed for %d cycles\n", BASE_SIDE, BASE_SIDE, BASE_CYCLES);
+  epi_params p;
+  epi_params_set_defaults(&p);
+  epi_mc_opts o;
+  epi_mc_opts_set_defaults(&o);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 2);
+  epi_mesh *base = relaxed_base(&p, &o, rng);
+  epi_mesh *small = tiled_tissue(base, 1, &p); /* the yardstick of flatness */
+  for (int i = 0; i < 4; i++) {
+    long cells = (long)copies[i] * copies[i] * BASE_SIDE * BASE_SIDE;
+    if (cells <= max_cells) bench_size(base, copies[i], 1, i ? small : NULL);
+  }
+  epi_mesh_free(small);
+  epi_mesh_free(base);
+  gsl_rng_free(rng);
   return 0;
 }

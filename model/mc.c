@@ -91,26 +91,44 @@ void epi_mc_apply(epi_mesh *m, const epi_proposal *prop)
   store_eval(m, prop);
 }
 
-/* One attempt at vertex v. */
-static int attempt_at(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
-                      epi_mc_stats *st, int32_t v)
+/* What an attempt is made of, drawn before it is made (the MC cycle draws it ahead): the
+ * vertex, the move kind and, for a junction removal, the uniform that picks the edge. */
+typedef struct {
+  int32_t v;
+  epi_move_kind kind;
+  double u_edge;
+} attempt_draw;
+
+static attempt_draw draw_attempt(const epi_mesh *m, const epi_mc_opts *o, gsl_rng *rng)
 {
+  attempt_draw d;
+  d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
   const double wsum = o->weight[0] + o->weight[1] + o->weight[2];
   const double u = gsl_rng_uniform(rng) * wsum;
-  epi_move_kind kind = (u < o->weight[0]) ? EPI_MOVE_DISPLACE
-                       : (u < o->weight[0] + o->weight[1]) ? EPI_MOVE_SPLIT
-                                                           : EPI_MOVE_COLLAPSE;
-  st->attempted[kind]++;
+  d.kind = (u < o->weight[0]) ? EPI_MOVE_DISPLACE
+           : (u < o->weight[0] + o->weight[1]) ? EPI_MOVE_SPLIT
+                                               : EPI_MOVE_COLLAPSE;
+  d.u_edge = d.kind == EPI_MOVE_COLLAPSE ? gsl_rng_uniform(rng) : 0.0;
+  return d;
+}
+
+/* One attempt: propose, accept by Metropolis, apply. */
+static int attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                   epi_mc_stats *st, const attempt_draw *d)
+{
+  st->attempted[d->kind]++;
   epi_proposal prop;
-  if (epi_mc_propose(m, p, o, kind, v, rng, &prop) != EPI_OK) {
-    st->invalid[kind]++;
+  int rc = d->kind == EPI_MOVE_COLLAPSE ? epi_propose_collapse_u(m, p, o, d->v, d->u_edge, &prop)
+                                        : epi_mc_propose(m, p, o, d->kind, d->v, rng, &prop);
+  if (rc != EPI_OK) {
+    st->invalid[d->kind]++;
     return 0;
   }
   if (prop.dE > 0.0) {
     if (!(p->chi > 0.0) || gsl_rng_uniform(rng) >= exp(-prop.dE / p->chi)) return 0;
   }
   epi_mc_apply(m, &prop);
-  st->accepted[kind]++;
+  st->accepted[d->kind]++;
   return 1;
 }
 
@@ -118,14 +136,16 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
                    epi_mc_stats *st)
 {
   if (m->nv == 0) return 0;
-  return attempt_at(m, p, o, rng, st, (int32_t)gsl_rng_uniform_int(rng, m->nv));
+  const attempt_draw d = draw_attempt(m, o, rng);
+  return attempt(m, p, o, rng, st, &d);
 }
 
-/* Software prefetch, in three stages over the next attempts: the vertex drawn for attempt
- * k+3, the cells of the vertex for k+2 (its cell list arrived meanwhile), the ring
- * vertices of the vertex for k+1 (its rings arrived meanwhile).  In a large tissue the
- * random memory accesses of one attempt then overlap the work of the previous ones
- * (bench/bench_mc). */
+/* Software prefetch.  In a tissue larger than the caches every attempt waits for a chain
+ * of dependent memory reads: the vertex's cell list -> its cells and rings -> the ring
+ * vertices, and for a junction removal also the other end's cell list -> its cells ->
+ * their ring vertices.  The cycle therefore draws each attempt (vertex, move kind, edge)
+ * five attempts ahead and walks the chain one link per attempt (bench/bench_mc,
+ * docs/performance.md). */
 static inline void prefetch_vertex(const epi_mesh *m, int32_t v)
 {
   __builtin_prefetch(&m->vxy[2 * v]);
@@ -152,28 +172,51 @@ static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
   }
 }
 
+/* A drawn attempt on its way through the prefetch stages; w: a removal's other end as
+ * seen when the vertex's rings arrived (only a prefetch hint: the attempt picks the edge
+ * again from the mesh as it is then). */
+typedef struct {
+  attempt_draw d;
+  int32_t w;
+} pipeline_slot;
+
+#define EPI_MC_AHEAD 5
+
 void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
                   epi_mc_stats *st)
 {
   const size_t n = m->nv;
   if (n == 0) return;
-  /* The vertices are drawn three attempts ahead, each uniformly among the vertices there
-   * are when it is drawn; one whose id no longer exists (removed by a junction removal in
-   * between) is drawn again. */
-  int32_t ahead[3];
-  for (int t = 0; t < 3; t++) {
-    ahead[t] = (int32_t)gsl_rng_uniform_int(rng, m->nv);
-    prefetch_vertex(m, ahead[t]);
+  /* Attempts are drawn EPI_MC_AHEAD attempts ahead, each vertex uniformly among the
+   * vertices there are when it is drawn; one whose id no longer exists (removed by a
+   * junction removal in between) is drawn again.  Slot q holds attempt k + q. */
+  pipeline_slot ahead[EPI_MC_AHEAD];
+  for (int t = 0; t < EPI_MC_AHEAD; t++) {
+    ahead[t].d = draw_attempt(m, o, rng);
+    ahead[t].w = -1;
+    prefetch_vertex(m, ahead[t].d.v);
   }
   for (size_t k = 0; k < n; k++) {
-    int32_t v = ahead[0];
-    ahead[0] = ahead[1];
-    ahead[1] = ahead[2];
-    ahead[2] = (int32_t)gsl_rng_uniform_int(rng, m->nv);
-    prefetch_vertex(m, ahead[2]);
-    if ((size_t)ahead[1] < m->nv) prefetch_cells(m, ahead[1]);
-    if ((size_t)ahead[0] < m->nv) prefetch_ring_vertices(m, ahead[0]);
-    while ((size_t)v >= m->nv) v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
-    attempt_at(m, p, o, rng, st, v);
+    attempt_draw d = ahead[0].d;
+    memmove(ahead, ahead + 1, (EPI_MC_AHEAD - 1) * sizeof ahead[0]);
+    pipeline_slot *s = &ahead[EPI_MC_AHEAD - 1];
+    s->d = draw_attempt(m, o, rng);
+    s->w = -1;
+    prefetch_vertex(m, s->d.v);                                 /* k + 5 */
+    if ((size_t)ahead[3].d.v < m->nv) prefetch_cells(m, ahead[3].d.v); /* k + 4 */
+    s = &ahead[2];                                              /* k + 3 */
+    if ((size_t)s->d.v < m->nv) {
+      prefetch_ring_vertices(m, s->d.v);
+      if (s->d.kind == EPI_MOVE_COLLAPSE) {
+        s->w = epi_collapse_other_end(m, s->d.v, s->d.u_edge);
+        if (s->w >= 0) prefetch_vertex(m, s->w);
+      }
+    }
+    s = &ahead[1];                                              /* k + 2 */
+    if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_cells(m, s->w);
+    s = &ahead[0];                                              /* k + 1 */
+    if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_ring_vertices(m, s->w);
+    while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    attempt(m, p, o, rng, st, &d);
   }
 }

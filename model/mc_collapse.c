@@ -11,13 +11,32 @@ static int contains(const int32_t *a, int n, int32_t x)
   return 0;
 }
 
+static int32_t pick(const int32_t *nb, int d, double u)
+{
+  int k = (int)(u * d);
+  return nb[k < d ? k : d - 1];
+}
+
+int32_t epi_collapse_other_end(const epi_mesh *m, int32_t v, double u)
+{
+  int32_t nbv[EPI_MAX_VCELLS + 1];
+  const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
+  return dv < 1 ? -1 : pick(nbv, dv, u);
+}
+
 int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                          int32_t v, gsl_rng *rng, epi_proposal *prop)
+{
+  return epi_propose_collapse_u(m, p, o, v, gsl_rng_uniform(rng), prop);
+}
+
+int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, double u, epi_proposal *prop)
 {
   int32_t nbv[EPI_MAX_VCELLS + 1], nbw[EPI_MAX_VCELLS + 1];
   const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
   if (dv < 1) return EPI_EINVAL;
-  const int32_t w = nbv[gsl_rng_uniform_int(rng, (unsigned long)dv)];
+  const int32_t w = pick(nbv, dv, u);
   const int dw = epi_mesh_vertex_neighbours(m, w, nbw);
   for (int k = 0; k < dv; k++)
     if (nbv[k] != w && contains(nbw, dw, nbv[k])) return EPI_EMESH;

@@ -64,5 +64,11 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
                       gsl_rng *rng, epi_proposal *prop);
 int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                          int32_t v, gsl_rng *rng, epi_proposal *prop);
+/* The same with the edge chosen by u in [0, 1): the (int)(u d)-th of v's d neighbours in
+ * the order of epi_mesh_vertex_neighbours (the MC cycle draws u ahead, mc.c). */
+int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, double u, epi_proposal *prop);
+/* The other end of the edge epi_propose_collapse_u(.., v, u, ..) collapses, or -1. */
+int32_t epi_collapse_other_end(const epi_mesh *m, int32_t v, double u);
 
 #endif

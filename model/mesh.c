@@ -163,6 +163,47 @@ int epi_mesh_reorder_vertices(epi_mesh *m)
   return EPI_OK;
 }
 
+epi_mesh *epi_mesh_tile(const epi_mesh *m, int kx, int ky)
+{
+  if (m->box.kind != EPI_BOX_PERIODIC || kx < 1 || ky < 1) return NULL;
+  const size_t nt = (size_t)kx * (size_t)ky, nv = m->nv;
+  epi_box box = m->box;
+  box.lx *= kx;
+  box.ly *= ky;
+  epi_mesh *t = epi_mesh_alloc(m->nc * nt, m->nv_cap * nt, box);
+  if (!t) return NULL;
+  for (int j = 0; j < ky; j++)
+    for (int i = 0; i < kx; i++)
+      for (size_t v = 0; v < nv; v++)
+        epi_mesh_vertex_add(t, m->vxy[2 * v] + i * m->box.lx, m->vxy[2 * v + 1] + j * m->box.ly);
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  int32_t ring[EPI_MAX_SIDES];
+  for (int j = 0; j < ky; j++)
+    for (int i = 0; i < kx; i++)
+      for (size_t c = 0; c < m->nc; c++) {
+        /* the cell unwrapped around its first vertex, which stays in tile (i, j); each other
+         * vertex is the copy in the tile its unwrapped position falls into */
+        const int n = epi_mesh_cell_unwrap(m, c, x, y);
+        const epi_ring_slot *r = epi_mesh_ring(m, c);
+        for (int k = 0; k < n; k++) {
+          const int32_t u = r[k].v;
+          int di = (int)lround((x[k] - m->vxy[2 * u]) / m->box.lx);
+          int dj = (int)lround((y[k] - m->vxy[2 * u + 1]) / m->box.ly);
+          int ti = ((i + di) % kx + kx) % kx, tj = ((j + dj) % ky + ky) % ky;
+          ring[k] = (int32_t)((size_t)u + nv * ((size_t)ti + (size_t)kx * (size_t)tj));
+        }
+        const size_t tc = c + m->nc * ((size_t)i + (size_t)kx * (size_t)j);
+        epi_mesh_cell_set_ring(t, tc, ring, n);
+        t->cell[tc].J = m->cell[c].J;
+        t->cell[tc].K = m->cell[c].K;
+      }
+  if (epi_mesh_link(t) != EPI_OK) {
+    epi_mesh_free(t);
+    return NULL;
+  }
+  return t;
+}
+
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v)
 {
   const epi_ring_slot *r = epi_mesh_ring(m, c);

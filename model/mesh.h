@@ -13,7 +13,7 @@
  * tissue every cache line it touches is a miss (docs/performance.md).  The data one attempt
  * needs are therefore grouped by what is touched together, one record per vertex or cell:
  *   vxy[]     positions, 16 B per vertex (dense: a cell's ring vertices share lines);
- *   vcells[]  the cells around a vertex and their count, one 64-byte line per vertex;
+ *   vcells[]  the cells around a vertex and their count, 32 B per vertex (two per line);
  *   cell[]    a cell's hot scalars (ring length, J, K, cached energy and geometry), one
  *             64-byte line per cell;
  *   ring[]    a cell's ring slots, vertex id and cell across interleaved, EPI_MAX_SIDES
@@ -29,7 +29,7 @@
 #include "box.h"
 
 #define EPI_MAX_SIDES 16  /* ring capacity of a cell; moves that exceed it are refused */
-#define EPI_MAX_VCELLS 8  /* cells around one vertex; moves that exceed it are refused */
+#define EPI_MAX_VCELLS 7  /* cells around one vertex; moves that exceed it are refused */
 #define EPI_FREE (-1)     /* "no cell across this edge" */
 
 /* Slot k of a cell's ring: vertex k and the cell across the edge from vertex k to k+1. */
@@ -38,9 +38,9 @@ typedef struct {
   int32_t nbr;  /* cell across edge k -> k+1, or EPI_FREE */
 } epi_ring_slot;
 
-/* The cells around one vertex (one cache line). */
+/* The cells around one vertex (half a cache line: two vertices per line). */
 typedef struct {
-  _Alignas(64) int32_t cell[EPI_MAX_VCELLS]; /* unordered */
+  _Alignas(32) int32_t cell[EPI_MAX_VCELLS]; /* unordered */
   uint8_t n;                                 /* how many */
 } epi_vertex_cells;
 
@@ -53,7 +53,7 @@ typedef struct {
   uint8_t n;                  /* ring length */
 } epi_cell;
 
-_Static_assert(sizeof(epi_vertex_cells) == 64, "epi_vertex_cells is one cache line");
+_Static_assert(sizeof(epi_vertex_cells) == 32, "epi_vertex_cells is half a cache line");
 _Static_assert(sizeof(epi_cell) == 64, "epi_cell is one cache line");
 
 typedef struct {
@@ -104,6 +104,13 @@ int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v);
  * close in memory after topological moves have appended new ones.  O(N); changes nothing
  * but vertex ids.  Returns 0 or EPI_ENOMEM. */
 int epi_mesh_reorder_vertices(epi_mesh *m);
+
+/* A periodic mesh made of kx x ky copies of the periodic mesh m side by side (box kx lx by
+ * ky ly), cells tile by tile; per-cell J and K are copied, the cached energies are not
+ * (call epi_mesh_cache_refresh).  The vertex capacity is m's per copy.  NULL if m is not
+ * periodic, k < 1 or out of memory.  Used to make large tissues in the state of a relaxed
+ * small one (bench/bench_mc). */
+epi_mesh *epi_mesh_tile(const epi_mesh *m, int kx, int ky);
 /* How often (in MC cycles) sim_node reorders; part of the trajectory, so fixed. */
 #define EPI_MESH_REORDER_EVERY 100
 

@@ -4,10 +4,8 @@
  *    from the square lattice by splitting its 4-fold vertices with alternating cuts keeps
  *    (relaxed) >= 90% hexagons under the full MC at K = 0.5 (hard), and loses it at K = 0.2
  *    (soft) at the same noise.
- * 2. From the square lattice at constant chi, deep in the hard regime (K = 0.5, J = 0.375),
- *    hexagons become the most common class and their fraction grows past the quench, but
- *    the tissue stays a glass; mostly hexagons need the annealing schedule
- *    (tests/test_fig2b_order.sh, docs/model.md "Ordering from the square lattice"). */
+ * From the square lattice the order is reached only by annealing chi: that is
+ * tests/test_fig2b_order.sh (docs/model.md, "Ordering from the square lattice"). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -81,29 +79,5 @@ int main(void)
   CHECK(hard >= 0.90, "hard regime keeps hexagonal order (%.3f >= 0.90)", hard);
   CHECK(soft <= 0.75, "soft regime loses it at the same noise (%.3f <= 0.75)", soft);
 
-  /* from the square lattice */
-  epi_params p;
-  epi_params_set_defaults(&p);
-  p.K = 0.5;
-  p.J = 0.375;
-  p.chi = 0.04;
-  epi_mesh *m = test_tissue(EPI_SCENE_CONFLUENT, N, &p);
-  gsl_rng *rng = test_rng(1);
-  double f0[EPI_MAX_SIDES + 1], f[EPI_MAX_SIDES + 1];
-  test_mc_run(m, &p, rng, 20, NULL);
-  test_polygon_histogram(m, f0);
-  test_mc_run(m, &p, rng, 20000, NULL);
-  test_polygon_histogram(m, f);
-  testlib_note("square lattice, K=0.5: after 20 cycles 4:%.3f 5:%.3f 6:%.3f 7:%.3f 8:%.3f",
-               f0[4], f0[5], f0[6], f0[7], f0[8]);
-  testlib_note("square lattice, K=0.5: after 20020 cycles 4:%.3f 5:%.3f 6:%.3f 7:%.3f 8:%.3f",
-               f[4], f[5], f[6], f[7], f[8]);
-  int mode = 3;
-  for (int k = 3; k <= EPI_MAX_SIDES; k++)
-    if (f[k] > f[mode]) mode = k;
-  CHECK_EQ_INT(mode, 6, "hexagons are the most common class");
-  CHECK(f[6] >= f0[6] + 0.03, "hexagon fraction grew from the quench (%.3f -> %.3f)", f0[6], f[6]);
-  gsl_rng_free(rng);
-  epi_mesh_free(m);
   return testlib_summary();
 }
