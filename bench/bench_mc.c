@@ -164,20 +164,24 @@ static epi_mesh *tiled_tissue(const epi_mesh *base, int k, const epi_params *p)
   return m;
 }
 
-/* This host's timings drift by tens of percent within minutes (other tenants), so the
- * flatness figure is measured against the 10^3 tissue in alternating blocks: the median of
- * NPAIR ratios, each of two blocks taken back to back. */
+/* This host's speed changes by up to 2x within minutes (other tenants), so the flatness
+ * figures are measured against the 10^3 tissue in NPAIR alternating pairs of blocks: the
+ * median of the pairs' ratios, and the ratio of the two series' minima (each the speed of
+ * the calmest moment it saw). */
 #define NPAIR 7
-static double interleaved_ratio(epi_mesh *m, epi_mesh *small, const epi_params *p,
-                                const epi_mc_opts *o, gsl_rng *rng)
+static void interleaved_ratio(epi_mesh *m, epi_mesh *small, const epi_params *p,
+                              const epi_mc_opts *o, gsl_rng *rng, double *median, double *of_min)
 {
-  double q[NPAIR];
+  double q[NPAIR], a_min = INFINITY, b_min = INFINITY;
   for (int i = 0; i < NPAIR; i++) {
-    double a = time_mix(small, p, o, rng, 1000000);
-    q[i] = time_mix(m, p, o, rng, 1000000) / a;
+    double a = time_mix(small, p, o, rng, 1000000), b = time_mix(m, p, o, rng, 1000000);
+    q[i] = b / a;
+    a_min = fmin(a_min, a);
+    b_min = fmin(b_min, b);
   }
   qsort(q, NPAIR, sizeof q[0], cmp_double);
-  return q[NPAIR / 2];
+  *median = q[NPAIR / 2];
+  *of_min = b_min / a_min;
 }
 
 static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh *small)
@@ -199,7 +203,8 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
   const double ns_disp = time_mix(m, &p, &od, rng, target);
   const long att_disp = target;
   /* before the reference kernel, which leaves the mesh's cached energies stale */
-  const double flat = small ? interleaved_ratio(m, small, &p, &o, rng) : 1.0;
+  double flat = 1.0, flat_min = 1.0;
+  if (small) interleaved_ratio(m, small, &p, &o, rng, &flat, &flat_min);
   printf("%9zu cells %9zu vertices: mix %7.1f ns/attempt (%5.2f M/s)  displacement %7.1f ns",
          m->nc, m->nv, ns_mix, 1e3 / ns_mix, ns_disp);
   if (with_ref) {
@@ -232,7 +237,7 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
     printf("  proposals: in order %6.1f ns, random %6.1f ns", 1e9 * t_seq / n, 1e9 * t_rnd / n);
     if (valid == 0) printf(" (none valid!)");
   }
-  if (small) printf("  mix / mix at 10^3, interleaved: %.2f", flat);
+  if (small) printf("  mix / mix at 10^3, interleaved: median %.2f, of minima %.2f", flat, flat_min);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   printf("  mesh %4.0f B/cell  peak RSS %6.1f MB (%4.0f B/cell)\n",

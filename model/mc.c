@@ -178,6 +178,7 @@ static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
 typedef struct {
   attempt_draw d;
   int32_t w;
+  int skip; /* nothing beyond the vertex record is needed (a split refused by its count) */
 } pipeline_slot;
 
 #define EPI_MC_AHEAD 5
@@ -194,6 +195,7 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
   for (int t = 0; t < EPI_MC_AHEAD; t++) {
     ahead[t].d = draw_attempt(m, o, rng);
     ahead[t].w = -1;
+    ahead[t].skip = 0;
     prefetch_vertex(m, ahead[t].d.v);
   }
   for (size_t k = 0; k < n; k++) {
@@ -202,10 +204,16 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     pipeline_slot *s = &ahead[EPI_MC_AHEAD - 1];
     s->d = draw_attempt(m, o, rng);
     s->w = -1;
+    s->skip = 0;
     prefetch_vertex(m, s->d.v);                                 /* k + 5 */
-    if ((size_t)ahead[3].d.v < m->nv) prefetch_cells(m, ahead[3].d.v); /* k + 4 */
-    s = &ahead[2];                                              /* k + 3 */
+    s = &ahead[3];                                              /* k + 4 */
     if ((size_t)s->d.v < m->nv) {
+      /* most splits are refused from the cell count alone: their cells are not needed */
+      s->skip = s->d.kind == EPI_MOVE_SPLIT && epi_split_impossible(m, s->d.v);
+      if (!s->skip) prefetch_cells(m, s->d.v);
+    }
+    s = &ahead[2];                                              /* k + 3 */
+    if ((size_t)s->d.v < m->nv && !s->skip) {
       prefetch_ring_vertices(m, s->d.v);
       if (s->d.kind == EPI_MOVE_COLLAPSE) {
         s->w = epi_collapse_other_end(m, s->d.v, s->d.u_edge);

@@ -62,6 +62,14 @@ int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_op
                          int32_t v, gsl_rng *rng, epi_proposal *prop);
 int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
                       gsl_rng *rng, epi_proposal *prop);
+/* 1 when v's degree is < 4 (no split possible) by its cell count alone: an interior vertex
+ * has as many edges as cells, an outline vertex one more; in a periodic box every vertex is
+ * interior.  0 when the rings must be read to know. */
+static inline int epi_split_impossible(const epi_mesh *m, int32_t v)
+{
+  const int n = m->vcells[v].n;
+  return n < 3 || (n == 3 && m->box.kind == EPI_BOX_PERIODIC);
+}
 int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                          int32_t v, gsl_rng *rng, epi_proposal *prop);
 /* The same with the edge chosen by u in [0, 1): the (int)(u d)-th of v's d neighbours in

@@ -11,6 +11,7 @@
 int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
                       gsl_rng *rng, epi_proposal *prop)
 {
+  if (epi_split_impossible(m, v)) return EPI_EINVAL; /* without reading the rings */
   int32_t faces[EPI_MAX_VCELLS + 1], nbrs[EPI_MAX_VCELLS + 1];
   const int d = epi_mesh_vertex_fan(m, v, faces, nbrs);
   if (d < 4) return EPI_EINVAL;
