@@ -77,6 +77,20 @@ expect 0 -- "$CFG/island.yaml" --set scene.radius=3 --cycles 5 --quiet --lcm-url
 checks=$((checks + 1))
 [ ! -s "$T/err" ] || { echo "FAIL: --quiet printed:"; cat "$T/err"; fails=$((fails + 1)); }
 
+# annealing: the keys are validated like any other, and progress lines show the current chi
+# while the schedule runs (0.1 at cycle 0 falling to params.chi = 0.005 at cycle 1000)
+expect 2 "key 'run.anneal_chi': value '0' out of range, allowed (0, 10]" -- \
+  "$CFG/confluent.yaml" --set run.anneal_chi=0
+expect 2 "key 'run.anneal_cycles'" "out of range" -- "$CFG/confluent.yaml" --set run.anneal_cycles=-5
+expect 0 "annealing: chi" -- "$CFG/confluent.yaml" --set scene.nx=6 --set scene.ny=6 \
+  --set run.anneal_cycles=1000 --set run.anneal_chi=0.1 --set run.progress_every=0.001 \
+  --cycles 300 --lcm-url "file://$T/anneal.lcmlog?mode=w"
+checks=$((checks + 1))
+chis=$(grep -o "annealing: chi [0-9.e-]*" "$T/err" | awk '{print $3}')
+echo "$chis" | awk 'NR == 1 { first = $1 } { last = $1; n++; if (NR > 1 && $1 > prev + 1e-12) up = 1; prev = $1 }
+  END { exit !(n >= 2 && !up && first <= 0.1 && last < first && last > 0.005) }' ||
+  { echo "FAIL: annealing chi on the progress lines does not fall from <= 0.1 towards 0.005:" $chis; fails=$((fails + 1)); }
+
 # SIGTERM: stops at a cycle boundary, publishes the last state, exits 1
 checks=$((checks + 1))
 "$SIM" "$CFG/confluent.yaml" --cycles 100000000 --quiet --lcm-url "file://$T/sig.lcmlog?mode=w" 2>"$T/sigerr" &
