@@ -3,8 +3,9 @@
  *
  * Pointer chasing through a random cyclic permutation of 64-byte lines: with one chain every
  * load waits for the previous one (latency); with c independent chains c loads are in
- * flight at once (how many lines per ns the core can have outstanding).  Over 4 MB (in the
- * L3) and 64 MB (beyond it), on 2 MB huge pages (as the mesh allocates) and on 4 KB pages.
+ * flight at once (how many lines per ns the core can have outstanding).  Over 4 to 512 MB (the
+ * L3 of this host's CPU is 32 MB, shared), on 2 MB huge pages (as the mesh allocates) and on
+ * 4 KB pages.
  *
  *   bench_memory
  */
@@ -66,9 +67,9 @@ int main(void)
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 1);
   printf("bench_memory: ns per dependent load (1 chain) and per load with c chains in flight\n");
-  const size_t sizes[] = {4, 64};
+  const size_t sizes[] = {4, 16, 64, 512}; /* 512 MB: the mesh of 10^6 cells */
   const int chains[] = {1, 4, 8, 16};
-  for (int s = 0; s < 2; s++)
+  for (int s = 0; s < 4; s++)
     for (int huge = 1; huge >= 0; huge--) {
       printf("  %3zu MB, %s pages:", sizes[s], huge ? "2 MB" : "4 KB");
       for (int c = 0; c < 4; c++) printf("  %2d chain%s %6.1f", chains[c], chains[c] > 1 ? "s" : " ",
