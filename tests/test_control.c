@@ -10,6 +10,10 @@
  *    state is identical (bit for bit, wall clock aside) to a batch run that got no requests,
  *    and no PARAMS revision other than 0 appears.  A checkpoint requested mid-run and
  *    resumed gives the live run's final state bit for bit.
+ * C. Ending an anneal live (`set run.anneal_cycles 0` at cycle 200 of a 400-cycle
+ *    schedule) is the same change as resuming a cycle-200 checkpoint with --set
+ *    run.anneal_cycles=0: the states after 200 are identical bit for bit, and differ from
+ *    those of the schedule left alone.
  */
 #include <math.h>
 #include <stdint.h>
@@ -331,6 +335,64 @@ static void part_b(void)
   release(&R);
 }
 
+static void part_c(void)
+{
+  char live[300], err[300], out[4096], ck[300], cutp[300], keptp[300], cut[400], kept[400];
+  snprintf(live, sizeof live, "%s/c_live.lcmlog", T);
+  snprintf(err, sizeof err, "%s/c_sim.err", T);
+  snprintf(ck, sizeof ck, "%s/c_mid.ckpt", T);
+  snprintf(cutp, sizeof cutp, "%s/c_cut.lcmlog", T);
+  snprintf(keptp, sizeof keptp, "%s/c_kept.lcmlog", T);
+  snprintf(cut, sizeof cut, "file://%s?mode=w", cutp);
+  snprintf(kept, sizeof kept, "file://%s?mode=w", keptp);
+  char cfg[300], sim[300];
+  snprintf(cfg, sizeof cfg, "%s/config/confluent.yaml", S);
+  snprintf(sim, sizeof sim, "%s/sim_node", B);
+  char *argv[] = {sim, cfg, "--set", "scene.nx=8", "--set", "scene.ny=8", "--seed", "3",
+                  "--cycles", "600", "--set", "run.publish_every=20", "--set",
+                  "run.anneal_cycles=400", "--set", "run.anneal_chi=0.05", "--set",
+                  "run.id=ANN", "--quiet", "--paused", NULL};
+  pid_t logger = start_logger(live);
+  pid_t simp = netns_spawn(argv, err);
+  CHECK(wait_up("ANN"), "live run C answers");
+  CHECK(simctl("ANN", "step 200", out, sizeof out) == 0, "step 200: %s", out);
+  CHECK(wait_paused_at("ANN", 200), "paused at cycle 200");
+  char a[400];
+  snprintf(a, sizeof a, "checkpoint %s", ck);
+  CHECK(simctl("ANN", a, out, sizeof out) == 0, "checkpoint at cycle 200: %s", out);
+  CHECK(simctl("ANN", "set run.anneal_cycles 0", out, sizeof out) == 0 && strstr(out, "revision 1"),
+        "set run.anneal_cycles 0 accepted: %s", out);
+  CHECK(simctl("ANN", "resume", out, sizeof out) == 0, "resume: %s", out);
+  CHECK(netns_wait(simp, 60) == 0, "live run C finishes with status 0");
+  usleep(300000);
+  stop(logger, SIGINT);
+
+  char *cargv[] = {sim, "--resume", ck, "--set", "run.anneal_cycles=0", "--quiet", "--lcm-url",
+                   cut, NULL};
+  CHECK(netns_wait(netns_spawn(cargv, NULL), 60) == 0, "resume with --set run.anneal_cycles=0");
+  char *kargv[] = {sim, "--resume", ck, "--quiet", "--lcm-url", kept, NULL};
+  CHECK(netns_wait(netns_spawn(kargv, NULL), 60) == 0, "resume with the schedule unchanged");
+  states L, C, K;
+  load(live, &L, NULL);
+  load(cutp, &C, NULL);
+  load(keptp, &K, NULL);
+  testlib_note("part C: %d live states, %d and %d resumed", L.n, C.n, K.n);
+  /* live: cycles 0, 20, ..., 600 (31 states); resumed: 220 .. 600 (20 states) */
+  int ok_n = L.n == 31 && C.n == 20 && K.n == 20;
+  CHECK(ok_n, "31 live states, 20 after the checkpoint in each resumed run (%d, %d, %d)", L.n,
+        C.n, K.n);
+  int same = ok_n, differs = 0;
+  for (int i = 0; ok_n && i < C.n; i++) {
+    same &= same_state(&C, i, &L, 11 + i);
+    differs |= !same_state(&K, i, &L, 11 + i);
+  }
+  CHECK(same, "ending the anneal live = resuming with --set run.anneal_cycles=0 (bit for bit)");
+  CHECK(differs, "and differs from the run that kept annealing");
+  release(&L);
+  release(&C);
+  release(&K);
+}
+
 int main(int argc, char **argv)
 {
   B = getenv("EPI_BUILD_DIR");
@@ -344,6 +406,7 @@ int main(int argc, char **argv)
   mkdir(T, 0777);
   part_a();
   part_b();
+  part_c();
   if (!testlib_failures()) {
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", T);
