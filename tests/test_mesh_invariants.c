@@ -1,7 +1,8 @@
 /* test_mesh_invariants - after 10^5 accepted moves the mesh is still a valid polygon mesh:
  * convex cells with >= 3 sides, symmetric adjacency, vertex fans, cached geometry equal to
  * recomputed geometry, and the periodic box area conserved.  Also on an open island and a
- * stripe.  The checker itself is shown to catch a broken mesh. */
+ * stripe, and through whole MC cycles (the pipelined epi_mc_cycle) on a periodic and an open
+ * tissue.  The checker itself is shown to catch a broken mesh. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -11,7 +12,10 @@
 #include "scene.h"
 #include "testlib.h"
 
-static void run(const char *name, epi_scene *sc, double K, double chi, long want_accepted)
+/* by_cycles: whole MC cycles (epi_mc_cycle, which draws its attempts ahead and meets
+ * vertices removed in between) instead of single attempts. */
+static void run(const char *name, epi_scene *sc, double K, double chi, long want_accepted,
+                int by_cycles)
 {
   epi_params p;
   epi_params_set_defaults(&p);
@@ -29,8 +33,15 @@ static void run(const char *name, epi_scene *sc, double K, double chi, long want
   memset(&st, 0, sizeof st);
   long accepted = 0, checks = 0, attempts = 0;
   while (accepted < want_accepted) {
-    accepted += epi_mc_attempt(m, &p, &o, rng, &st);
-    if (++attempts % 10000 == 0) {
+    if (by_cycles) {
+      epi_mc_cycle(m, &p, &o, rng, &st);
+      accepted = (long)(st.accepted[0] + st.accepted[1] + st.accepted[2]);
+      attempts += 10000; /* check after every cycle */
+    } else {
+      accepted += epi_mc_attempt(m, &p, &o, rng, &st);
+      ++attempts;
+    }
+    if (attempts % 10000 == 0) {
       checks++;
       if (!CHECK(epi_mesh_check(m, msg, sizeof msg) == 0, "%s: after %ld accepted moves: %s",
                  name, accepted, msg))
@@ -75,17 +86,21 @@ int main(void)
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_CONFLUENT;
   sc.nx = sc.ny = 12;
-  run("periodic", &sc, 0.45, 0.01, 100000);
+  run("periodic", &sc, 0.45, 0.01, 100000, 0);
   sc.zeta = 1.2;
-  run("periodic zeta=1.2, soft K=0.2", &sc, 0.2, 0.02, 100000);
+  run("periodic zeta=1.2, soft K=0.2", &sc, 0.2, 0.02, 100000, 0);
+  run("periodic zeta=1.2, soft K=0.2, MC cycles", &sc, 0.2, 0.02, 100000, 1);
+  sc.zeta = 1.0;
+  run("periodic liquid (chi = 0.1), MC cycles", &sc, 0.5, 0.1, 300000, 1);
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_ISLAND;
   sc.radius = 5;
-  run("island", &sc, 0.45, 0.01, 100000);
+  run("island", &sc, 0.45, 0.01, 100000, 0);
+  run("island, soft K=0.2, MC cycles", &sc, 0.2, 0.02, 100000, 1);
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_STRIPE;
   sc.nx = 10;
   sc.width = 5;
-  run("stripe", &sc, 0.45, 0.01, 100000);
+  run("stripe", &sc, 0.45, 0.01, 100000, 0);
   return testlib_summary();
 }
