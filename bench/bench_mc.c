@@ -6,7 +6,8 @@
  * validity checks, no move mix, no statistics); peak memory per cell.
  *
  * Also the cost of displacement proposals at vertices taken in memory order against uniformly
- * random ones (the memory-access share of an attempt).
+ * random ones (the memory-access share of an attempt), and the number of distinct cache
+ * lines an attempt reads.
  *
  * Goals (issue 2): ns/attempt flat within 20% from 10^3 to 10^5 and at most 2x the 10^3 figure
  * at 10^6; displacement within 2x of the reference kernel; under 1 KB per cell.
@@ -18,6 +19,7 @@
  *   bench_mc [max_cells]     (default 1100000: all four sizes)
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -164,6 +166,57 @@ static epi_mesh *tiled_tissue(const epi_mesh *base, int k, const epi_params *p)
   return m;
 }
 
+/* Distinct 64-byte lines an attempt at v reads from the mesh arrays: its position and cell
+ * list, its cells' records and first ring lines, their ring vertices' positions; for a
+ * junction removal also those of the other end (the memory traffic that the prefetching
+ * in model/mc.c has to hide).  Averaged over uniformly random vertices. */
+typedef struct {
+  uintptr_t line[256];
+  int n;
+} line_set;
+
+static void line_touch(line_set *s, const void *p)
+{
+  const uintptr_t l = (uintptr_t)p >> 6;
+  for (int i = 0; i < s->n; i++)
+    if (s->line[i] == l) return;
+  if (s->n < 256) s->line[s->n++] = l;
+}
+
+static void line_touch_vertex(line_set *s, const epi_mesh *m, int32_t v)
+{
+  line_touch(s, &m->vxy[2 * v]);
+  line_touch(s, &m->vcells[v]);
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) {
+    const int32_t c = vc->cell[q];
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    line_touch(s, &m->cell[c]);
+    for (int k = 0; k < m->cell[c].n; k++) {
+      line_touch(s, &r[k]);
+      line_touch(s, &m->vxy[2 * r[k].v]);
+    }
+  }
+}
+
+static void lines_per_attempt(const epi_mesh *m, gsl_rng *rng, double *displace, double *removal)
+{
+  const int n = 20000;
+  double d = 0.0, r = 0.0;
+  line_set s;
+  for (int i = 0; i < n; i++) {
+    int32_t v = (int32_t)gsl_rng_uniform_int(rng, m->nv), nb[EPI_MAX_VCELLS + 1];
+    s.n = 0;
+    line_touch_vertex(&s, m, v);
+    d += s.n;
+    int deg = epi_mesh_vertex_neighbours(m, v, nb);
+    if (deg > 0) line_touch_vertex(&s, m, nb[gsl_rng_uniform_int(rng, (unsigned long)deg)]);
+    r += s.n;
+  }
+  *displace = d / n;
+  *removal = r / n;
+}
+
 /* This host's speed changes by up to 2x within minutes (other tenants), so the flatness
  * figures are measured against the 10^3 tissue in NPAIR alternating pairs of blocks: the
  * median of the pairs' ratios, and the ratio of the two series' minima (each the speed of
@@ -238,6 +291,9 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
     if (valid == 0) printf(" (none valid!)");
   }
   if (small) printf("  mix / mix at 10^3, interleaved: median %.2f, of minima %.2f", flat, flat_min);
+  double lines_d, lines_r;
+  lines_per_attempt(m, rng, &lines_d, &lines_r);
+  printf("  lines read: displacement %.1f, removal %.1f", lines_d, lines_r);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   printf("  mesh %4.0f B/cell  peak RSS %6.1f MB (%4.0f B/cell)\n",
