@@ -295,6 +295,7 @@ int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *su
   stats_of(&A->bulk_tension, &sum->bulk_tension, &sum->bulk_tension_sem, NULL);
   stats_of(&A->positive, &sum->positive_fraction, &sum->positive_fraction_sem, NULL);
   sum->hexagon_fraction = epi_polygon_stats_fraction(&A->poly, 6);
+  epi_polygon_stats_shape(&A->poly, &sum->shape_index, &sum->shape_index_sd);
   epi_polygon_stats_lewis(&A->poly, ANALYSIS_LEWIS_MIN_COUNT, &sum->lewis);
   sum->edge_traction = nr ? prof->traction[0] : NAN;
   /* centre: the innermost row that had cells */

@@ -68,6 +68,7 @@ typedef struct {
   double bulk_tension, bulk_tension_sem;
   double positive_fraction, positive_fraction_sem;
   double hexagon_fraction;
+  double shape_index, shape_index_sd; /* P / sqrt(A) over cells: mean and spread */
   epi_lewis_fit lewis;
   double edge_traction, center_traction, center_traction_sem;
   double center_stress, center_stress_sem, center_tension, center_tension_sem;

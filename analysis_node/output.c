@@ -179,6 +179,8 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
       y_num(&w, k, epi_polygon_stats_area_ratio(&A->poly, n));
     }
   y_map(&w, 0);
+  y_num(&w, "shape_index", s->shape_index);
+  y_num(&w, "shape_index_sd", s->shape_index_sd);
   y_num(&w, "lewis_slope", s->lewis.slope);
   y_num(&w, "lewis_slope_err", s->lewis.slope_err);
   y_num(&w, "lewis_intercept", s->lewis.intercept);

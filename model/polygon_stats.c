@@ -1,3 +1,4 @@
+/* polygon_stats.c - polygon classes, areas and shapes of the cells (see polygon_stats.h). */
 #include "polygon_stats.h"
 
 #include <gsl/gsl_fit.h>
@@ -16,9 +17,33 @@ int epi_polygon_stats_add(epi_polygon_stats *s, int n, double area)
   return EPI_OK;
 }
 
+int epi_polygon_stats_add_shape(epi_polygon_stats *s, double area, double perimeter)
+{
+  if (!(area > 0.0) || !isfinite(perimeter)) return EPI_EINVAL;
+  const double q = perimeter / sqrt(area);
+  s->shape_n++;
+  s->shape_sum += q;
+  s->shape_sq += q * q;
+  return EPI_OK;
+}
+
 void epi_polygon_stats_add_mesh(epi_polygon_stats *s, const epi_mesh *m)
 {
-  for (size_t c = 0; c < m->nc; c++) epi_polygon_stats_add(s, m->cell[c].n, m->cell[c].area);
+  for (size_t c = 0; c < m->nc; c++) {
+    epi_polygon_stats_add(s, m->cell[c].n, m->cell[c].area);
+    epi_polygon_stats_add_shape(s, m->cell[c].area, m->cell[c].perim);
+  }
+}
+
+void epi_polygon_stats_shape(const epi_polygon_stats *s, double *mean, double *sd)
+{
+  if (s->shape_n == 0) {
+    *mean = *sd = NAN;
+    return;
+  }
+  const double n = (double)s->shape_n, mu = s->shape_sum / n;
+  *mean = mu;
+  *sd = sqrt(fmax(0.0, s->shape_sq / n - mu * mu));
 }
 
 double epi_polygon_stats_fraction(const epi_polygon_stats *s, int n)

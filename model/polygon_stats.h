@@ -1,6 +1,10 @@
 /* polygon_stats.h - topology of the apical layer: polygon distribution, <a_n>/<a> against n
  * (Fig. 3b, the "Lewis law" plot) and its fitted slope, hexagon fraction.
  *
+ * Also the shape index p = P / sqrt(A) of the cells (regular hexagon 3.722, square 4):
+ * its mean and spread separate the regular packing of the hard regime from the irregular
+ * one of the soft regime (Fig. 2b).
+ *
  * A cell's polygon class n is its ring length (number of sides, equal to the number of
  * neighbours across edges for cells with no free edge).  Counts and areas are pooled over
  * every state added, so fractions and ratios are ensemble averages weighted by cell.
@@ -18,18 +22,25 @@ typedef struct {
   double area_sum[EPI_MAX_SIDES + 1]; /* sum of their areas */
   uint64_t total;
   double area_total;
+  uint64_t shape_n;             /* cells in the shape index sums */
+  double shape_sum, shape_sq;   /* sum of p and of p^2 */
 } epi_polygon_stats;
 
 void epi_polygon_stats_init(epi_polygon_stats *s);
 /* Add one cell; returns EPI_EINVAL when n is outside 0..EPI_MAX_SIDES (not counted). */
 int epi_polygon_stats_add(epi_polygon_stats *s, int n, double area);
-/* Add every cell of the mesh (from its cached areas). */
+/* Add one cell's shape index P / sqrt(A); returns EPI_EINVAL (not counted) unless A > 0. */
+int epi_polygon_stats_add_shape(epi_polygon_stats *s, double area, double perimeter);
+/* Add every cell of the mesh: class, area and shape (from its cached area and perimeter). */
 void epi_polygon_stats_add_mesh(epi_polygon_stats *s, const epi_mesh *m);
 
 /* Fraction of cells with n sides (NaN when nothing was added). */
 double epi_polygon_stats_fraction(const epi_polygon_stats *s, int n);
 /* <a_n> / <a>; NaN when no cell has n sides. */
 double epi_polygon_stats_area_ratio(const epi_polygon_stats *s, int n);
+/* Mean and standard deviation (over cells, pooled over states) of the shape index; NaN
+ * when nothing was added. */
+void epi_polygon_stats_shape(const epi_polygon_stats *s, double *mean, double *sd);
 
 typedef struct {
   double slope, intercept; /* <a_n>/<a> = intercept + slope n */

@@ -1,4 +1,5 @@
-/* test_analysis_stats.c - blocking analysis, autocorrelation time and polygon statistics.
+/* test_analysis_stats.c - blocking analysis, autocorrelation time and polygon statistics
+ * (classes, area ratios, Lewis fit, shape index).
  *
  * Known answers:
  *  - AR(1) x_t = phi x_{t-1} + e_t (unit normal e): var x = 1/(1-phi^2), integrated
@@ -16,6 +17,7 @@
 #include "blocking.h"
 #include "polygon_stats.h"
 #include "testlib.h"
+#include "tissue.h"
 
 static void ar1(gsl_rng *rng, double phi, double *x, size_t n)
 {
@@ -101,6 +103,32 @@ static void test_polygons(void)
   epi_polygon_stats_init(&s);
   epi_polygon_stats_add(&s, 6, 1.0);
   CHECK(epi_polygon_stats_lewis(&s, 1, &f) != 0 && isnan(f.slope), "one class: no fit");
+
+  /* shape index P / sqrt(A) of the regular mesh a scene's square lattice is, then of
+   * regular hexagons and squares of any size, mixed */
+  double mu, sd;
+  epi_polygon_stats_init(&s);
+  epi_polygon_stats_shape(&s, &mu, &sd);
+  CHECK(isnan(mu) && isnan(sd), "no cells: NaN shape index");
+  const double hex = 2.0 * sqrt(2.0 * sqrt(3.0)); /* 6 l / sqrt(3 sqrt(3) l^2 / 2) = 3.722 */
+  for (int i = 0; i < 30; i++) {
+    double a = 0.5 + 0.1 * i; /* the index does not depend on the size */
+    epi_polygon_stats_add_shape(&s, a, hex * sqrt(a));
+    epi_polygon_stats_add_shape(&s, a, 4.0 * sqrt(a));
+  }
+  CHECK(epi_polygon_stats_add_shape(&s, 0.0, 1.0) != 0, "zero area refused");
+  epi_polygon_stats_shape(&s, &mu, &sd);
+  CHECK_CLOSE(mu, 0.5 * (hex + 4.0), 1e-12, "mean of hexagons (%.4f) and squares: %.6f", hex, mu);
+  CHECK_CLOSE(sd, 0.5 * (4.0 - hex), 1e-9, "spread of the two values: %.6f", sd);
+  epi_params p;
+  epi_params_set_defaults(&p);
+  epi_mesh *m = test_tissue(EPI_SCENE_CONFLUENT, 4, &p);
+  epi_polygon_stats_init(&s);
+  epi_polygon_stats_add_mesh(&s, m);
+  epi_polygon_stats_shape(&s, &mu, &sd);
+  CHECK_CLOSE(mu, 4.0, 1e-12, "the square lattice: index 4 (%.12f)", mu);
+  CHECK(sd < 1e-6, "and no spread (%.3g)", sd);
+  epi_mesh_free(m);
 }
 
 int main(void)
