@@ -32,10 +32,13 @@
 #include "scene.h"
 #include "substrate.h"
 
-/* Version 2: the mesh records are its record arrays (mesh.h) as they are in memory:
- * "VXY " positions, "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot.
- * Version 1 (one record per struct-of-arrays field) is refused. */
-#define EPI_CHECKPOINT_VERSION 2
+/* The mesh records are its record arrays (mesh.h) as they are in memory: "VXY " positions,
+ * "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot.
+ * Version 3: epi_vertex_cells of 32 B (EPI_MAX_VCELLS 7), and the MC cycle that draws its
+ * attempts five ahead (a run resumed from an older checkpoint would not continue its
+ * trajectory).  Versions 1 (one record per struct-of-arrays field) and 2 (64-byte
+ * epi_vertex_cells) are refused. */
+#define EPI_CHECKPOINT_VERSION 3
 
 typedef struct {
   char *config_yaml;               /* the effective configuration */

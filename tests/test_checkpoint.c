@@ -4,7 +4,7 @@
  *    back, has every array, counter and the generator state equal bit for bit, and writing
  *    the read copy gives the same bytes.
  * 2. Damage is refused with a message naming the file: truncation, one flipped byte,
- *    wrong magic, a missing file.
+ *    wrong magic, a missing file, a checkpoint of an older format version.
  * 3. sim_node: one run to n versus a run to k, --checkpoint-out, --resume --cycles n, for an
  *    island with its substrate layer, a confluent monolayer and an expanding island whose
  *    confinement is released between k and n: the final checkpoints agree in every field
@@ -158,6 +158,21 @@ static void round_trip(void)
       CHECK_STR(err, p, "%s: message names the file", cases[i].what);
       CHECK(bad.mesh == NULL && bad.rng == NULL, "%s: nothing left allocated", cases[i].what);
     }
+    /* a checkpoint of an older format (version 2: 64-byte vertex cell lists) */
+    uint32_t ver = 2, cur;
+    memcpy(&cur, data + 8, 4);
+    memcpy(data + 8, &ver, 4);
+    char p[300], want[80];
+    snprintf(p, sizeof p, "%s/old.ckpt", T);
+    FILE *g = fopen(p, "wb");
+    fwrite(data, 1, n, g);
+    fclose(g);
+    memcpy(data + 8, &cur, 4);
+    epi_checkpoint old;
+    snprintf(want, sizeof want, "checkpoint version 2, this program reads version %d",
+             EPI_CHECKPOINT_VERSION);
+    CHECK(epi_checkpoint_read(p, &old, err, sizeof err) != 0, "version 2 checkpoint refused");
+    CHECK_STR(err, want, "version 2: message");
   } else if (f) {
     fclose(f);
   }
