@@ -12,6 +12,9 @@
  * Goals (issue 2): ns/attempt flat within 20% from 10^3 to 10^5 and at most 2x the 10^3 figure
  * at 10^6; displacement within 2x of the reference kernel; under 1 KB per cell.
  *
+ * The move mix is also timed in blocked order (run.mc_order: blocked, mc.h), an order of
+ * attempts that keeps them within cache-sized blocks of the tissue.
+ *
  * Every size is k x k copies of one relaxed 32 x 32 tissue (relaxed_base below).  The
  * ratio to 10^3 is measured in alternating blocks (interleaved_ratio): this host's speed
  * drifts by tens of percent within minutes.
@@ -222,12 +225,13 @@ static void lines_per_attempt(const epi_mesh *m, gsl_rng *rng, double *displace,
  * median of the pairs' ratios, and the ratio of the two series' minima (each the speed of
  * the calmest moment it saw). */
 #define NPAIR 7
-static void interleaved_ratio(epi_mesh *m, epi_mesh *small, const epi_params *p,
-                              const epi_mc_opts *o, gsl_rng *rng, double *median, double *of_min)
+static void interleaved_ratio(epi_mesh *m, const epi_mc_opts *o, epi_mesh *small,
+                              const epi_mc_opts *o_small, const epi_params *p, gsl_rng *rng,
+                              double *median, double *of_min)
 {
   double q[NPAIR], a_min = INFINITY, b_min = INFINITY;
   for (int i = 0; i < NPAIR; i++) {
-    double a = time_mix(small, p, o, rng, 1000000), b = time_mix(m, p, o, rng, 1000000);
+    double a = time_mix(small, p, o_small, rng, 1000000), b = time_mix(m, p, o, rng, 1000000);
     q[i] = b / a;
     a_min = fmin(a_min, a);
     b_min = fmin(b_min, b);
@@ -257,7 +261,14 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
   const long att_disp = target;
   /* before the reference kernel, which leaves the mesh's cached energies stale */
   double flat = 1.0, flat_min = 1.0;
-  if (small) interleaved_ratio(m, small, &p, &o, rng, &flat, &flat_min);
+  if (small) interleaved_ratio(m, &o, small, &o, &p, rng, &flat, &flat_min);
+  /* the same move mix in blocked order (epi_mc_order), against the 10^3 tissue in the
+   * model's uniform order */
+  epi_mc_opts ob = o;
+  ob.order = EPI_MC_ORDER_BLOCKED;
+  const double ns_blocked = time_mix(m, &p, &ob, rng, target);
+  double flat_b = 1.0, flat_b_min = 1.0;
+  if (small) interleaved_ratio(m, &ob, small, &o, &p, rng, &flat_b, &flat_b_min);
   printf("%9zu cells %9zu vertices: mix %7.1f ns/attempt (%5.2f M/s)  displacement %7.1f ns",
          m->nc, m->nv, ns_mix, 1e3 / ns_mix, ns_disp);
   if (with_ref) {
@@ -291,6 +302,8 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
     if (valid == 0) printf(" (none valid!)");
   }
   if (small) printf("  mix / mix at 10^3, interleaved: median %.2f, of minima %.2f", flat, flat_min);
+  printf("  blocked order: mix %7.1f ns", ns_blocked);
+  if (small) printf(" (/ mix at 10^3: median %.2f, of minima %.2f)", flat_b, flat_b_min);
   double lines_d, lines_r;
   lines_per_attempt(m, rng, &lines_d, &lines_r);
   printf("  lines read: displacement %.1f, removal %.1f", lines_d, lines_r);

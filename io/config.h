@@ -26,6 +26,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "mc.h"
 #include "params.h"
 #include "scene.h"
 #include "substrate.h"
@@ -51,6 +52,8 @@ typedef struct {
     long params_every;    /* PARAMS republished every this many cycles (0: only at start) */
     double progress_every; /* seconds of wall time between progress lines (0: off) */
     long anneal_cycles;   /* chi falls from anneal_chi to params.chi over these cycles (0: off) */
+    epi_mc_order mc_order; /* order of the attempts in a cycle (mc.h) */
+    long mc_block;        /* vertices per block of the blocked order */
     double anneal_chi;    /* chi at cycle 0 of an annealed run */
     char id[EPI_CONFIG_ID_LEN]; /* "" = derived (epi_config_run_id) */
   } run;

@@ -14,9 +14,11 @@
 
 _Static_assert(sizeof(epi_scene_kind) == sizeof(int), "enums are stored as int");
 _Static_assert(sizeof(epi_integrator) == sizeof(int), "enums are stored as int");
+_Static_assert(sizeof(epi_mc_order) == sizeof(int), "enums are stored as int");
 
 static const char *scene_kind_choice(int k) { return epi_scene_kind_name((epi_scene_kind)k); }
 static const char *integrator_choice(int k) { return epi_integrator_name((epi_integrator)k); }
+static const char *mc_order_choice(int k) { return epi_mc_order_name((epi_mc_order)k); }
 
 #define OFF(field) offsetof(epi_config, field)
 #define BIG 1e15 /* "no upper limit" for counts of cycles */
@@ -79,6 +81,12 @@ static const epi_config_key keys[] = {
       "from cycle 0 (0: no annealing)"),
     {"run.anneal_chi", EPI_CFG_DOUBLE, OFF(run.anneal_chi), 0, 0, 10, 1, 0, 0, NULL, "0.07", 1,
      "anneal: chi at cycle 0 (used when run.anneal_cycles > 0)", NULL},
+    {"run.mc_order", EPI_CFG_ENUM, OFF(run.mc_order), 0, 0, 0, 0, 0, 2, mc_order_choice,
+     "uniform", 1, "order of a cycle's attempts: uniform (MODEL.md: every vertex drawn from the "
+     "whole tissue) or blocked (random blocks of run.mc_block vertex ids, for large tissues: "
+     "same equilibrium, docs/model.md)", NULL},
+    L("run.mc_block", run.mc_block, 1, 1e9, "4096", 1,
+      "blocked order: vertices per block (about 2 per cell)"),
     {"run.progress_every", EPI_CFG_DOUBLE, OFF(run.progress_every), 0, 0, 1e6, 0, 0, 0, NULL,
      "5", 1, "seconds of wall time between progress lines on stderr (0: none)", NULL},
     {"run.id", EPI_CFG_STRING, OFF(run.id), EPI_CONFIG_ID_LEN, 0, 0, 0, 0, 0, NULL, "", 0,

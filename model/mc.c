@@ -2,11 +2,18 @@
 #include "mc.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mc_internal.h"
 
 static const char *const move_names[EPI_NMOVES] = {"displace", "split", "collapse"};
+static const char *const order_names[] = {"uniform", "blocked"};
+
+const char *epi_mc_order_name(epi_mc_order k)
+{
+  return (k == EPI_MC_ORDER_UNIFORM || k == EPI_MC_ORDER_BLOCKED) ? order_names[k] : "?";
+}
 
 const char *epi_move_name(epi_move_kind k) { return (k >= 0 && k < EPI_NMOVES) ? move_names[k] : "?"; }
 
@@ -15,6 +22,8 @@ void epi_mc_opts_set_defaults(epi_mc_opts *o)
   for (int k = 0; k < EPI_NMOVES; k++) o->weight[k] = 1.0;
   o->confined = 0;
   o->box_x0 = o->box_y0 = o->box_x1 = o->box_y1 = 0.0;
+  o->order = EPI_MC_ORDER_UNIFORM;
+  o->block_size = EPI_MC_BLOCK_DEFAULT;
 }
 
 int epi_mc_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
@@ -99,10 +108,10 @@ typedef struct {
   double u_edge;
 } attempt_draw;
 
-static attempt_draw draw_attempt(const epi_mesh *m, const epi_mc_opts *o, gsl_rng *rng)
+static attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, gsl_rng *rng)
 {
   attempt_draw d;
-  d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+  d.v = v;
   const double wsum = o->weight[0] + o->weight[1] + o->weight[2];
   const double u = gsl_rng_uniform(rng) * wsum;
   d.kind = (u < o->weight[0]) ? EPI_MOVE_DISPLACE
@@ -136,7 +145,7 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
                    epi_mc_stats *st)
 {
   if (m->nv == 0) return 0;
-  const attempt_draw d = draw_attempt(m, o, rng);
+  const attempt_draw d = draw_attempt((int32_t)gsl_rng_uniform_int(rng, m->nv), o, rng);
   return attempt(m, p, o, rng, st, &d);
 }
 
@@ -183,17 +192,78 @@ typedef struct {
 
 #define EPI_MC_AHEAD 5
 
+/* Where the vertices of a cycle's attempts come from (epi_mc_order). */
+typedef struct {
+  epi_mc_order order;
+  size_t block_size, nblocks;
+  size_t *perm;       /* blocked: the blocks in the order they are visited */
+  size_t next;        /* index into perm of the block after the current one */
+  size_t cur, lo;     /* the current block and its first id */
+  size_t left;        /* attempts left in it */
+} vertex_source;
+
+static int vertex_source_init(vertex_source *s, const epi_mesh *m, const epi_mc_opts *o,
+                              gsl_rng *rng)
+{
+  memset(s, 0, sizeof *s);
+  s->order = o->order;
+  if (s->order != EPI_MC_ORDER_BLOCKED) return EPI_OK;
+  s->block_size = o->block_size ? o->block_size : 1;
+  s->nblocks = (m->nv + s->block_size - 1) / s->block_size;
+  s->perm = malloc(s->nblocks * sizeof *s->perm);
+  if (!s->perm) return EPI_ENOMEM;
+  for (size_t b = 0; b < s->nblocks; b++) s->perm[b] = b;
+  for (size_t b = s->nblocks; b > 1; b--) { /* Fisher-Yates */
+    size_t j = gsl_rng_uniform_int(rng, b), t = s->perm[b - 1];
+    s->perm[b - 1] = s->perm[j];
+    s->perm[j] = t;
+  }
+  return EPI_OK;
+}
+
+/* One past the last id of block b now: the last block also takes the ids splits append. */
+static size_t block_end(const vertex_source *s, size_t b, size_t nv)
+{
+  size_t hi = (b + 1 == s->nblocks) ? nv : (b + 1) * s->block_size;
+  return hi < nv ? hi : nv;
+}
+
+/* The next attempt's vertex.  blocked: uniform among the ids of the current block that
+ * exist now; as many attempts per block as it had vertices when it was entered; a block
+ * that removals emptied is passed over (block 0 never is: ids are dense from 0). */
+static int32_t vertex_source_next(vertex_source *s, const epi_mesh *m, gsl_rng *rng)
+{
+  if (s->order != EPI_MC_ORDER_BLOCKED) return (int32_t)gsl_rng_uniform_int(rng, m->nv);
+  for (;;) {
+    if (s->left > 0) {
+      const size_t hi = block_end(s, s->cur, m->nv);
+      if (s->lo < hi) {
+        s->left--;
+        return (int32_t)(s->lo + gsl_rng_uniform_int(rng, hi - s->lo));
+      }
+    }
+    if (s->next == s->nblocks) s->next = 0; /* the draws ahead run past the last block */
+    s->cur = s->perm[s->next++];
+    s->lo = s->cur * s->block_size;
+    const size_t hi = block_end(s, s->cur, m->nv);
+    s->left = s->lo < hi ? hi - s->lo : 0;
+  }
+}
+
 void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
                   epi_mc_stats *st)
 {
   const size_t n = m->nv;
   if (n == 0) return;
-  /* Attempts are drawn EPI_MC_AHEAD attempts ahead, each vertex uniformly among the
-   * vertices there are when it is drawn; one whose id no longer exists (removed by a
-   * junction removal in between) is drawn again.  Slot q holds attempt k + q. */
+  /* Attempts are drawn EPI_MC_AHEAD attempts ahead, each vertex (uniform: among all the
+   * vertices there are when it is drawn; blocked: among those of the current block) by
+   * vertex_source_next; one whose id no longer exists (removed by a junction removal in
+   * between) is drawn again uniformly.  Slot q holds attempt k + q. */
+  vertex_source src;
+  if (vertex_source_init(&src, m, o, rng) != EPI_OK) src.order = EPI_MC_ORDER_UNIFORM;
   pipeline_slot ahead[EPI_MC_AHEAD];
   for (int t = 0; t < EPI_MC_AHEAD; t++) {
-    ahead[t].d = draw_attempt(m, o, rng);
+    ahead[t].d = draw_attempt(vertex_source_next(&src, m, rng), o, rng);
     ahead[t].w = -1;
     ahead[t].skip = 0;
     prefetch_vertex(m, ahead[t].d.v);
@@ -202,7 +272,7 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     attempt_draw d = ahead[0].d;
     memmove(ahead, ahead + 1, (EPI_MC_AHEAD - 1) * sizeof ahead[0]);
     pipeline_slot *s = &ahead[EPI_MC_AHEAD - 1];
-    s->d = draw_attempt(m, o, rng);
+    s->d = draw_attempt(vertex_source_next(&src, m, rng), o, rng);
     s->w = -1;
     s->skip = 0;
     prefetch_vertex(m, s->d.v);                                 /* k + 5 */
@@ -227,4 +297,5 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
     attempt(m, p, o, rng, st, &d);
   }
+  free(src.perm);
 }

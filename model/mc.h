@@ -6,6 +6,15 @@
  * (collapse one of its edges to the midpoint).  Invalid meshes are refused; the rest are
  * accepted with min(1, exp(-dE/chi)).  dE comes from the few cells the move touches.
  * One cycle = as many attempts as there are vertices.
+ *
+ * Order of the attempts within a cycle (epi_mc_order): MODEL.md's is "uniform", every
+ * attempt at a vertex drawn uniformly from the whole tissue.  "blocked" splits the vertex
+ * ids (which are in spatial order, epi_mesh_reorder_vertices) into blocks of block_size,
+ * visits the blocks in a random order and makes as many attempts in each, at vertices drawn
+ * uniformly within it, as it has vertices.  Every attempt is still a Metropolis update with
+ * a symmetric proposal, so the stationary distribution is the same Boltzmann distribution;
+ * only the sequence of attempts differs (docs/model.md, "Order of attempts").  It keeps an
+ * attempt's data in the caches in tissues far larger than them (docs/performance.md).
  */
 #ifndef EPI_MC_H
 #define EPI_MC_H
@@ -27,11 +36,19 @@ typedef struct {
   uint64_t accepted[EPI_NMOVES];
 } epi_mc_stats;
 
+typedef enum { EPI_MC_ORDER_UNIFORM = 0, EPI_MC_ORDER_BLOCKED = 1 } epi_mc_order;
+
+const char *epi_mc_order_name(epi_mc_order k);
+
 typedef struct {
   double weight[EPI_NMOVES]; /* relative move probabilities; the model uses 1, 1, 1 */
   int confined;              /* expanding island before release: vertices stay in the box */
   double box_x0, box_y0, box_x1, box_y1;
+  epi_mc_order order;        /* default EPI_MC_ORDER_UNIFORM */
+  size_t block_size;         /* vertices per block of EPI_MC_ORDER_BLOCKED (>= 1) */
 } epi_mc_opts;
+
+#define EPI_MC_BLOCK_DEFAULT 4096 /* ~2000 cells: their records fit in a 1 MB L2 */
 
 void epi_mc_opts_set_defaults(epi_mc_opts *o);
 

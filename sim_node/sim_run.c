@@ -124,6 +124,8 @@ int sim_run_step(sim_run *r, char *err, size_t errlen)
 {
   epi_params mc_params = r->cfg.params; /* params.chi, or the annealing schedule's chi */
   mc_params.chi = sim_run_chi(r);
+  r->mc_opts.order = r->cfg.run.mc_order; /* live keys: read every cycle */
+  r->mc_opts.block_size = (size_t)r->cfg.run.mc_block;
   epi_mc_cycle(r->mesh, &mc_params, &r->mc_opts, r->rng, &r->stats);
   if (r->sub) {
     int rc = epi_substrate_step(r->sub, r->mesh, &r->cfg.params, r->cfg.substrate.integrator,

@@ -5,7 +5,9 @@
  * pipelined cycle that draws its attempts ahead); a wrong acceptance rule (e.g. exp(-dE /
  * (2 chi)) doubles the ratio), a dE that is not the change of E, or a proposal that is not
  * symmetric would change it.  Hard regime (K = 0.45), a relaxed 6 x 6 tissue, no
- * topological moves.  Measured: 0.997 and 1.006. */
+ * topological moves.  Measured: 0.997 and 1.006.  The same with the attempts in blocked
+ * order (epi_mc_order: blocks of 16 vertices visited in random order), which must sample the
+ * same distribution. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -15,10 +17,14 @@
 #include "testlib.h"
 #include "tissue.h"
 
+static epi_mc_order order = EPI_MC_ORDER_UNIFORM;
+
 static void cycles(epi_mesh *m, const epi_params *p, gsl_rng *rng, long n, double *mean)
 {
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
+  o.order = order;
+  o.block_size = 16; /* 72 vertices: five blocks */
   o.weight[EPI_MOVE_SPLIT] = o.weight[EPI_MOVE_COLLAPSE] = 0.0;
   epi_mc_stats st;
   memset(&st, 0, sizeof st);
@@ -30,7 +36,7 @@ static void cycles(epi_mesh *m, const epi_params *p, gsl_rng *rng, long n, doubl
   if (mean) *mean = sum / (double)n;
 }
 
-int main(void)
+static void check_at_two_noises(const char *name)
 {
   epi_params p;
   epi_params_set_defaults(&p);
@@ -47,7 +53,7 @@ int main(void)
   }
   const double e_min = epi_mesh_energy_cached(m);
   const double dof = (double)m->nv - 1.0; /* (2 nv - 2) / 2 */
-  testlib_note("%zu vertices, E_min = %.10f", m->nv, e_min);
+  testlib_note("%s: %zu vertices, E_min = %.10f", name, m->nv, e_min);
   const double chis[2] = {5e-5, 2e-4};
   for (int i = 0; i < 2; i++) {
     epi_params t = p;
@@ -57,11 +63,19 @@ int main(void)
     double mean;
     cycles(m, &t, rng, 40000, &mean);
     double ratio = (mean - e_min) / (dof * t.chi);
-    testlib_note("chi = %g: ratio %.4f", t.chi, ratio);
-    CHECK(fabs(ratio - 1.0) < 0.08, "chi = %g: <E> - E_min = %.4g = %.3f x (nv - 1) chi (1 for "
-          "Boltzmann sampling of a harmonic well)", t.chi, mean - e_min, ratio);
+    testlib_note("%s, chi = %g: ratio %.4f", name, t.chi, ratio);
+    CHECK(fabs(ratio - 1.0) < 0.08, "%s, chi = %g: <E> - E_min = %.4g = %.3f x (nv - 1) chi (1 "
+          "for Boltzmann sampling of a harmonic well)", name, t.chi, mean - e_min, ratio);
   }
   gsl_rng_free(rng);
   epi_mesh_free(m);
+}
+
+int main(void)
+{
+  order = EPI_MC_ORDER_UNIFORM;
+  check_at_two_noises("uniform order");
+  order = EPI_MC_ORDER_BLOCKED;
+  check_at_two_noises("blocked order");
   return testlib_summary();
 }

@@ -12,8 +12,9 @@
 #include "scene.h"
 #include "testlib.h"
 
-/* by_cycles: whole MC cycles (epi_mc_cycle, which draws its attempts ahead and meets
- * vertices removed in between) instead of single attempts. */
+/* by_cycles: 0 single attempts; 1 whole MC cycles (epi_mc_cycle, which draws its attempts
+ * ahead and meets vertices removed in between); 2 whole cycles in blocked order (blocks of
+ * 32 vertices, which removals shrink and splits extend). */
 static void run(const char *name, epi_scene *sc, double K, double chi, long want_accepted,
                 int by_cycles)
 {
@@ -29,6 +30,10 @@ static void run(const char *name, epi_scene *sc, double K, double chi, long want
   gsl_rng_set(rng, 7);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
+  if (by_cycles == 2) {
+    o.order = EPI_MC_ORDER_BLOCKED;
+    o.block_size = 32;
+  }
   epi_mc_stats st;
   memset(&st, 0, sizeof st);
   long accepted = 0, checks = 0, attempts = 0;
@@ -92,11 +97,13 @@ int main(void)
   run("periodic zeta=1.2, soft K=0.2, MC cycles", &sc, 0.2, 0.02, 100000, 1);
   sc.zeta = 1.0;
   run("periodic liquid (chi = 0.1), MC cycles", &sc, 0.5, 0.1, 300000, 1);
+  run("periodic liquid (chi = 0.1), MC cycles in blocked order", &sc, 0.5, 0.1, 300000, 2);
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_ISLAND;
   sc.radius = 5;
   run("island", &sc, 0.45, 0.01, 100000, 0);
   run("island, soft K=0.2, MC cycles", &sc, 0.2, 0.02, 100000, 1);
+  run("island, soft K=0.2, MC cycles in blocked order", &sc, 0.2, 0.02, 100000, 2);
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_STRIPE;
   sc.nx = 10;
