@@ -91,6 +91,10 @@ echo "$chis" | awk 'NR == 1 { first = $1 } { last = $1; n++; if (NR > 1 && $1 > 
   END { exit !(n >= 2 && !up && first <= 0.1 && last < first && last > 0.005) }' ||
   { echo "FAIL: annealing chi on the progress lines does not fall from <= 0.1 towards 0.005:" $chis; fails=$((fails + 1)); }
 
+# the order of attempts
+expect 2 "key 'run.mc_order': value 'random'" "uniform|blocked" -- "$CFG/confluent.yaml" --set run.mc_order=random
+expect 2 "key 'run.mc_block': value '0' out of range" -- "$CFG/confluent.yaml" --set run.mc_block=0
+
 # SIGTERM: stops at a cycle boundary, publishes the last state, exits 1
 checks=$((checks + 1))
 "$SIM" "$CFG/confluent.yaml" --cycles 100000000 --quiet --lcm-url "file://$T/sig.lcmlog?mode=w" 2>"$T/sigerr" &

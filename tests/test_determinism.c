@@ -306,6 +306,9 @@ int main(int argc, char **argv)
       {"stripe", {"scene.nx=8", "scene.width=4", "substrate.integrator=euler", NULL}, 20, 4, 100,
        0},
       {"expanding_island", {"scene.nx=5", "scene.release_cycle=10", NULL}, 20, 5, 100, 0},
+      /* the blocked order of attempts (run.mc_order) is as reproducible */
+      {"confluent", {"scene.nx=8", "scene.ny=8", "run.mc_order=blocked", "run.mc_block=32", NULL},
+       25, 10, 25, 0},
   };
   for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) run_scenario(sim, src, dir, &sc[i]);
   rmdir(dir);
