@@ -7,7 +7,8 @@
  * symmetric would change it.  Hard regime (K = 0.45), a relaxed 6 x 6 tissue, no
  * topological moves.  Measured: 0.997 and 1.006.  The same with the attempts in blocked
  * order (epi_mc_order: blocks of 16 vertices visited in random order), which must sample the
- * same distribution. */
+ * same distribution, and with one block (a tissue of at most block_size vertices) is the
+ * uniform order draw for draw. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -71,8 +72,45 @@ static void check_at_two_noises(const char *name)
   epi_mesh_free(m);
 }
 
+/* A tissue of at most block_size vertices is one block: the blocked order is then the
+ * uniform order, draw for draw (docs/model.md). */
+static void one_block_is_uniform(void)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
+  p.chi = 0.02;
+  epi_mesh *a = test_tissue(EPI_SCENE_CONFLUENT, 8, &p), *b = epi_mesh_clone(a);
+  gsl_rng *ra = test_rng(9), *rb = test_rng(9);
+  epi_mc_opts ou, ob;
+  epi_mc_opts_set_defaults(&ou);
+  epi_mc_opts_set_defaults(&ob);
+  ob.order = EPI_MC_ORDER_BLOCKED;
+  ob.block_size = 4096;
+  epi_mc_stats su, sb;
+  memset(&su, 0, sizeof su);
+  memset(&sb, 0, sizeof sb);
+  for (int k = 0; k < 300; k++) {
+    epi_mc_cycle(a, &p, &ou, ra, &su);
+    epi_mc_cycle(b, &p, &ob, rb, &sb);
+  }
+  CHECK(a->nv == b->nv && !memcmp(a->vxy, b->vxy, 2 * a->nv * sizeof *a->vxy) &&
+            !memcmp(&su, &sb, sizeof su),
+        "one block: the same trajectory as the uniform order (%zu vertices, %llu splits)", a->nv,
+        (unsigned long long)su.accepted[EPI_MOVE_SPLIT]);
+  ob.block_size = 16; /* several blocks: another sequence */
+  epi_mc_cycle(b, &p, &ob, rb, &sb);
+  epi_mc_cycle(a, &p, &ou, ra, &su);
+  CHECK(memcmp(a->vxy, b->vxy, 2 * a->nv * sizeof *a->vxy) != 0,
+        "several blocks: another trajectory");
+  gsl_rng_free(ra);
+  gsl_rng_free(rb);
+  epi_mesh_free(a);
+  epi_mesh_free(b);
+}
+
 int main(void)
 {
+  one_block_is_uniform();
   order = EPI_MC_ORDER_UNIFORM;
   check_at_two_noises("uniform order");
   order = EPI_MC_ORDER_BLOCKED;
