@@ -2,7 +2,6 @@
 #include "mc.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "mc_internal.h"
@@ -192,33 +191,43 @@ typedef struct {
 
 #define EPI_MC_AHEAD 5
 
-/* Where the vertices of a cycle's attempts come from (epi_mc_order). */
+/* Where the vertices of a cycle's attempts come from (epi_mc_order).  blocked: the j-th
+ * block visited is (a j + c) mod nblocks, with c and a (coprime to nblocks) drawn once per
+ * cycle: a random order of the blocks without storing one (any order that does not look at
+ * the state keeps the Boltzmann distribution, docs/model.md). */
 typedef struct {
   epi_mc_order order;
   size_t block_size, nblocks;
-  size_t *perm;       /* blocked: the blocks in the order they are visited */
-  size_t next;        /* index into perm of the block after the current one */
+  size_t a, c;        /* blocked: the order of the blocks */
+  size_t visited;     /* blocks entered so far */
   size_t cur, lo;     /* the current block and its first id */
   size_t left;        /* attempts left in it */
 } vertex_source;
 
-static int vertex_source_init(vertex_source *s, const epi_mesh *m, const epi_mc_opts *o,
-                              gsl_rng *rng)
+static size_t gcd(size_t x, size_t y)
+{
+  while (y) {
+    size_t t = x % y;
+    x = y;
+    y = t;
+  }
+  return x;
+}
+
+static void vertex_source_init(vertex_source *s, const epi_mesh *m, const epi_mc_opts *o,
+                               gsl_rng *rng)
 {
   memset(s, 0, sizeof *s);
   s->order = o->order;
-  if (s->order != EPI_MC_ORDER_BLOCKED) return EPI_OK;
+  if (s->order != EPI_MC_ORDER_BLOCKED) return;
   s->block_size = o->block_size ? o->block_size : 1;
   s->nblocks = (m->nv + s->block_size - 1) / s->block_size;
-  s->perm = malloc(s->nblocks * sizeof *s->perm);
-  if (!s->perm) return EPI_ENOMEM;
-  for (size_t b = 0; b < s->nblocks; b++) s->perm[b] = b;
-  for (size_t b = s->nblocks; b > 1; b--) { /* Fisher-Yates */
-    size_t j = gsl_rng_uniform_int(rng, b), t = s->perm[b - 1];
-    s->perm[b - 1] = s->perm[j];
-    s->perm[j] = t;
+  s->a = 1;
+  if (s->nblocks > 1) { /* one block draws nothing: it is then the uniform order exactly */
+    s->c = gsl_rng_uniform_int(rng, s->nblocks);
+    do s->a = gsl_rng_uniform_int(rng, s->nblocks);
+    while (gcd(s->a, s->nblocks) != 1);
   }
-  return EPI_OK;
 }
 
 /* One past the last id of block b now: the last block also takes the ids splits append. */
@@ -242,8 +251,8 @@ static int32_t vertex_source_next(vertex_source *s, const epi_mesh *m, gsl_rng *
         return (int32_t)(s->lo + gsl_rng_uniform_int(rng, hi - s->lo));
       }
     }
-    if (s->next == s->nblocks) s->next = 0; /* the draws ahead run past the last block */
-    s->cur = s->perm[s->next++];
+    /* past the last block (the draws ahead run over the end of the cycle) the order repeats */
+    s->cur = (s->a * (s->visited++ % s->nblocks) + s->c) % s->nblocks;
     s->lo = s->cur * s->block_size;
     const size_t hi = block_end(s, s->cur, m->nv);
     s->left = s->lo < hi ? hi - s->lo : 0;
@@ -260,7 +269,7 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
    * vertex_source_next; one whose id no longer exists (removed by a junction removal in
    * between) is drawn again uniformly.  Slot q holds attempt k + q. */
   vertex_source src;
-  if (vertex_source_init(&src, m, o, rng) != EPI_OK) src.order = EPI_MC_ORDER_UNIFORM;
+  vertex_source_init(&src, m, o, rng);
   pipeline_slot ahead[EPI_MC_AHEAD];
   for (int t = 0; t < EPI_MC_AHEAD; t++) {
     ahead[t].d = draw_attempt(vertex_source_next(&src, m, rng), o, rng);
@@ -297,5 +306,4 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
     attempt(m, p, o, rng, st, &d);
   }
-  free(src.perm);
 }
