@@ -245,14 +245,22 @@ int epi_config_set_scalar(epi_config *cfg, const epi_config_key *k, const char *
 
 /* ---- unknown keys ------------------------------------------------------------------- */
 
-static const char *const sections[] = {"scene", "params", "substrate", "run", "lcm"};
-#define NSECTIONS (sizeof sections / sizeof sections[0])
+static const char *const sections[EPI_CONFIG_NSECTIONS] = {"scene", "params", "substrate", "run",
+                                                           "lcm"};
 
-int epi_config_section_known(const char *name)
+int epi_config_section_index(const char *name)
 {
-  for (size_t i = 0; i < NSECTIONS; i++)
-    if (!strcmp(name, sections[i])) return 1;
-  return 0;
+  for (int i = 0; i < EPI_CONFIG_NSECTIONS; i++)
+    if (!strcmp(name, sections[i])) return i;
+  return -1;
+}
+
+void epi_config_section_list(char *buf, size_t len)
+{
+  size_t l = 0;
+  if (len) buf[0] = 0;
+  for (int i = 0; i < EPI_CONFIG_NSECTIONS && l < len; i++)
+    l += (size_t)snprintf(buf + l, len - l, "%s%s", i ? ", " : "", sections[i]);
 }
 
 void epi_config_unknown_key(const char *path, char *err, size_t errlen)
@@ -262,12 +270,11 @@ void epi_config_unknown_key(const char *path, char *err, size_t errlen)
   char sec[64];
   snprintf(sec, sizeof sec, "%.*s", (int)(slen < sizeof sec ? slen : sizeof sec - 1), path);
   size_t l;
-  if (!epi_config_section_known(sec)) {
-    epi_config_errf(err, errlen, "unknown %s '%s', known sections:", dot ? "key" : "section",
-                    path);
-    l = strlen(err);
-    for (size_t i = 0; i < NSECTIONS && l < errlen; i++)
-      l += (size_t)snprintf(err + l, errlen - l, "%s %s", i ? "," : "", sections[i]);
+  if (epi_config_section_index(sec) < 0) {
+    char list[128];
+    epi_config_section_list(list, sizeof list);
+    epi_config_errf(err, errlen, "unknown %s '%s', known sections: %s", dot ? "key" : "section",
+                    path, list);
     return;
   }
   epi_config_errf(err, errlen, "unknown key '%s', known in %s:", path, sec);

@@ -16,7 +16,11 @@ int epi_config_check_number(const char *path, const epi_config_key *range, const
 int epi_config_parse_bool(const char *t, int *b);
 void epi_config_format_double(double v, char *buf, size_t len);
 
-int epi_config_section_known(const char *name);
+#define EPI_CONFIG_NSECTIONS 5 /* scene, params, substrate, run, lcm */
+/* Index of a section name in that order, or -1 when it is not one. */
+int epi_config_section_index(const char *name);
+/* The section names as "scene, params, substrate, run, lcm". */
+void epi_config_section_list(char *buf, size_t len);
 /* "unknown key 'x.y', known in x: ..." / "unknown section ..." */
 void epi_config_unknown_key(const char *path, char *err, size_t errlen);
 /* Record that key k was set from src (for messages between keys). */

@@ -261,24 +261,24 @@ static int load_document(loader *L, yaml_node_t *root)
   if (!root) return EPI_OK; /* empty file: all defaults */
   if (is_null(root)) return EPI_OK;
   if (root->type != YAML_MAPPING_NODE) {
-    snprintf(msg, sizeof msg, "expected a mapping of sections (scene, params, substrate, run, "
-             "lcm), got %s", node_kind(root));
+    char list[128];
+    epi_config_section_list(list, sizeof list);
+    snprintf(msg, sizeof msg, "expected a mapping of sections (%s), got %s", list,
+             node_kind(root));
     return fail_at(L, root, msg);
   }
-  unsigned long sec_seen[8] = {0};
-  static const char *const secs[] = {"scene", "params", "substrate", "run", "lcm"};
+  unsigned long sec_seen[EPI_CONFIG_NSECTIONS] = {0}; /* line where each was given */
   for (yaml_node_pair_t *pr = root->data.mapping.pairs.start; pr < root->data.mapping.pairs.top;
        pr++) {
     yaml_node_t *kn = yaml_document_get_node(L->doc, pr->key);
     yaml_node_t *vn = yaml_document_get_node(L->doc, pr->value);
     if (kn->type != YAML_SCALAR_NODE) return fail_at(L, kn, "expected a section name");
     const char *sec = scalar(kn);
-    if (!epi_config_section_known(sec)) {
+    const int s = epi_config_section_index(sec);
+    if (s < 0) {
       epi_config_unknown_key(sec, msg, sizeof msg);
       return fail_at(L, kn, msg);
     }
-    int s = 0;
-    while (strcmp(secs[s], sec)) s++;
     if (sec_seen[s]) {
       snprintf(msg, sizeof msg, "section '%s' given twice (first at line %lu)", sec,
                sec_seen[s]);
