@@ -6,6 +6,8 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "yaml_out.h"
+
 /* %.12g keeps the files readable; identical inputs still give identical text. */
 static void fmt_num(char *buf, size_t len, double v)
 {
@@ -61,67 +63,36 @@ int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *e
 
 /* ---- YAML through the libyaml emitter ------------------------------------------------- */
 
-typedef struct {
-  yaml_emitter_t em;
-  int ok;
-} ymlw;
-
 static int y_write(void *data, unsigned char *buffer, size_t size)
 {
   return fwrite(buffer, 1, size, (FILE *)data) == size;
 }
 
-static void y_scalar(ymlw *w, const char *s, int plain)
+/* key: value pairs of summary.yaml: keys plain, strings double-quoted, numbers plain */
+static void y_key(epi_yaml_out *w, const char *key)
 {
-  yaml_event_t ev;
-  if (!w->ok) return;
-  yaml_scalar_event_initialize(&ev, NULL, NULL, (yaml_char_t *)s, (int)strlen(s), plain, !plain,
-                               plain ? YAML_PLAIN_SCALAR_STYLE : YAML_DOUBLE_QUOTED_SCALAR_STYLE);
-  w->ok = yaml_emitter_emit(&w->em, &ev);
+  epi_yaml_out_scalar(w, key, YAML_PLAIN_SCALAR_STYLE);
 }
-static void y_str(ymlw *w, const char *key, const char *val)
+static void y_str(epi_yaml_out *w, const char *key, const char *val)
 {
-  y_scalar(w, key, 1);
-  y_scalar(w, val ? val : "", 0);
+  y_key(w, key);
+  epi_yaml_out_scalar(w, val ? val : "", YAML_DOUBLE_QUOTED_SCALAR_STYLE);
 }
-static void y_num(ymlw *w, const char *key, double v)
+static void y_num(epi_yaml_out *w, const char *key, double v)
 {
   char b[40];
   if (isnan(v)) snprintf(b, sizeof b, ".nan");
   else if (isinf(v)) snprintf(b, sizeof b, v > 0 ? ".inf" : "-.inf");
   else snprintf(b, sizeof b, "%.12g", v);
-  y_scalar(w, key, 1);
-  y_scalar(w, b, 1);
+  y_key(w, key);
+  epi_yaml_out_scalar(w, b, YAML_PLAIN_SCALAR_STYLE);
 }
-static void y_int(ymlw *w, const char *key, long long v)
+static void y_int(epi_yaml_out *w, const char *key, long long v)
 {
   char b[32];
   snprintf(b, sizeof b, "%lld", v);
-  y_scalar(w, key, 1);
-  y_scalar(w, b, 1);
-}
-static void y_map(ymlw *w, int start)
-{
-  yaml_event_t ev;
-  if (!w->ok) return;
-  if (start) yaml_mapping_start_event_initialize(&ev, NULL, NULL, 1, YAML_BLOCK_MAPPING_STYLE);
-  else yaml_mapping_end_event_initialize(&ev);
-  w->ok = yaml_emitter_emit(&w->em, &ev);
-}
-static void y_doc(ymlw *w, int start)
-{
-  yaml_event_t ev;
-  if (!w->ok) return;
-  if (start) {
-    yaml_stream_start_event_initialize(&ev, YAML_UTF8_ENCODING);
-    w->ok = yaml_emitter_emit(&w->em, &ev);
-    yaml_document_start_event_initialize(&ev, NULL, NULL, NULL, 1);
-  } else {
-    yaml_document_end_event_initialize(&ev, 1);
-    w->ok = w->ok && yaml_emitter_emit(&w->em, &ev);
-    yaml_stream_end_event_initialize(&ev);
-  }
-  w->ok = w->ok && yaml_emitter_emit(&w->em, &ev);
+  y_key(w, key);
+  epi_yaml_out_scalar(w, b, YAML_PLAIN_SCALAR_STYLE);
 }
 
 int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
@@ -131,12 +102,14 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   char tmp[4096], final[4096];
   FILE *f = open_tmp(dir, "summary.yaml", tmp, final, sizeof tmp, err, errlen);
   if (!f) return -1;
-  ymlw w;
-  w.ok = yaml_emitter_initialize(&w.em);
-  yaml_emitter_set_output(&w.em, y_write, f);
-  yaml_emitter_set_width(&w.em, 100);
-  y_doc(&w, 1);
-  y_map(&w, 1);
+  yaml_emitter_t em;
+  epi_yaml_out w = {&em, yaml_emitter_initialize(&em)};
+  if (w.ok) {
+    yaml_emitter_set_output(&em, y_write, f);
+    yaml_emitter_set_width(&em, 100);
+  }
+  epi_yaml_out_doc(&w, 1);
+  epi_yaml_out_map(&w, 1, 0);
   y_str(&w, "scene", meta->scene);
   y_str(&w, "run_id", meta->run_id);
   y_int(&w, "cycles_analyzed", A->states);
@@ -161,24 +134,24 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_int(&w, "tension_fd_junctions", (long long)s->fd_n);
   y_int(&w, "tension_fd_unconverged", (long long)s->fd_unconverged);
   y_num(&w, "hexagon_fraction", s->hexagon_fraction);
-  y_scalar(&w, "polygon_fraction", 1);
-  y_map(&w, 1);
+  y_key(&w, "polygon_fraction");
+  epi_yaml_out_map(&w, 1, 0);
   for (int n = 0; n <= EPI_MAX_SIDES; n++)
     if (A->poly.count[n]) {
       char k[8];
       snprintf(k, sizeof k, "%d", n);
       y_num(&w, k, epi_polygon_stats_fraction(&A->poly, n));
     }
-  y_map(&w, 0);
-  y_scalar(&w, "area_ratio", 1);
-  y_map(&w, 1);
+  epi_yaml_out_map(&w, 0, 0);
+  y_key(&w, "area_ratio");
+  epi_yaml_out_map(&w, 1, 0);
   for (int n = 0; n <= EPI_MAX_SIDES; n++)
     if (A->poly.count[n]) {
       char k[8];
       snprintf(k, sizeof k, "%d", n);
       y_num(&w, k, epi_polygon_stats_area_ratio(&A->poly, n));
     }
-  y_map(&w, 0);
+  epi_yaml_out_map(&w, 0, 0);
   y_num(&w, "shape_index", s->shape_index);
   y_num(&w, "shape_index_sd", s->shape_index_sd);
   y_num(&w, "lewis_slope", s->lewis.slope);
@@ -193,11 +166,11 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_num(&w, "center_stress_sem", s->center_stress_sem);
   y_num(&w, "center_tension", s->center_tension);
   y_num(&w, "center_tension_sem", s->center_tension_sem);
-  y_map(&w, 0);
-  y_doc(&w, 0);
+  epi_yaml_out_map(&w, 0, 0);
+  epi_yaml_out_doc(&w, 0);
   int ok = w.ok;
-  if (!ok) snprintf(err, errlen, "%s: YAML emitter: %s", tmp, w.em.problem ? w.em.problem : "error");
-  yaml_emitter_delete(&w.em);
+  if (!ok) snprintf(err, errlen, "%s: YAML emitter: %s", tmp, em.problem ? em.problem : "error");
+  yaml_emitter_delete(&em);
   if (!ok) {
     fclose(f);
     return -1;

@@ -10,110 +10,87 @@
 #include <yaml.h>
 
 #include "config_internal.h"
+#include "yaml_out.h"
 
-static int scalar(yaml_emitter_t *e, const char *text, int plain)
+static void scalar(epi_yaml_out *w, const char *text, int plain)
 {
-  yaml_event_t ev;
-  yaml_scalar_event_initialize(&ev, NULL, NULL, (yaml_char_t *)text, (int)strlen(text), 1, 1,
-                               plain ? YAML_PLAIN_SCALAR_STYLE : YAML_ANY_SCALAR_STYLE);
-  return yaml_emitter_emit(e, &ev);
+  epi_yaml_out_scalar(w, text, plain ? YAML_PLAIN_SCALAR_STYLE : YAML_ANY_SCALAR_STYLE);
 }
 
-static int map_start(yaml_emitter_t *e, int flow)
-{
-  yaml_event_t ev;
-  yaml_mapping_start_event_initialize(&ev, NULL, NULL, 1,
-                                      flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE);
-  return yaml_emitter_emit(e, &ev);
-}
-
-static int map_end(yaml_emitter_t *e)
-{
-  yaml_event_t ev;
-  yaml_mapping_end_event_initialize(&ev);
-  return yaml_emitter_emit(e, &ev);
-}
-
-static int seq_start(yaml_emitter_t *e, int flow)
-{
-  yaml_event_t ev;
-  yaml_sequence_start_event_initialize(&ev, NULL, NULL, 1,
-                                       flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE);
-  return yaml_emitter_emit(e, &ev);
-}
-
-static int seq_end(yaml_emitter_t *e)
-{
-  yaml_event_t ev;
-  yaml_sequence_end_event_initialize(&ev);
-  return yaml_emitter_emit(e, &ev);
-}
-
-static int number(yaml_emitter_t *e, double v)
+static void number(epi_yaml_out *w, double v)
 {
   char buf[40];
   epi_config_format_double(v, buf, sizeof buf);
-  return scalar(e, buf, 1);
+  scalar(w, buf, 1);
 }
 
-static int emit_override(yaml_emitter_t *e, const epi_override *o)
+static void emit_override(epi_yaml_out *w, const epi_override *o)
 {
   char buf[32];
-  int ok = map_start(e, 0);
+  epi_yaml_out_map(w, 1, 0);
   if (o->center > 0) {
     snprintf(buf, sizeof buf, "%d", o->center);
-    ok = ok && scalar(e, "center", 1) && scalar(e, buf, 1);
+    scalar(w, "center", 1);
+    scalar(w, buf, 1);
   } else {
-    ok = ok && scalar(e, "ids", 1) && seq_start(e, 1);
-    for (int i = 0; ok && i < o->n_ids; i++) {
+    scalar(w, "ids", 1);
+    epi_yaml_out_seq(w, 1, 1);
+    for (int i = 0; i < o->n_ids; i++) {
       snprintf(buf, sizeof buf, "%d", o->ids[i]);
-      ok = scalar(e, buf, 1);
+      scalar(w, buf, 1);
     }
-    ok = ok && seq_end(e);
+    epi_yaml_out_seq(w, 0, 1);
   }
-  if (o->has_J) ok = ok && scalar(e, "J", 1) && number(e, o->J);
-  if (o->has_J_scale) ok = ok && scalar(e, "J_scale", 1) && number(e, o->J_scale);
-  if (o->has_K) ok = ok && scalar(e, "K", 1) && number(e, o->K);
-  if (o->has_K_scale) ok = ok && scalar(e, "K_scale", 1) && number(e, o->K_scale);
-  return ok && map_end(e);
+  const struct {
+    int has;
+    const char *name;
+    double v;
+  } f[] = {{o->has_J, "J", o->J},
+           {o->has_J_scale, "J_scale", o->J_scale},
+           {o->has_K, "K", o->K},
+           {o->has_K_scale, "K_scale", o->K_scale}};
+  for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+    if (f[i].has) {
+      scalar(w, f[i].name, 1);
+      number(w, f[i].v);
+    }
+  epi_yaml_out_map(w, 0, 0);
 }
 
 static int emit_all(yaml_emitter_t *e, const epi_config *cfg)
 {
-  yaml_event_t ev;
-  yaml_stream_start_event_initialize(&ev, YAML_UTF8_ENCODING);
-  int ok = yaml_emitter_emit(e, &ev);
-  yaml_document_start_event_initialize(&ev, NULL, NULL, NULL, 1);
-  ok = ok && yaml_emitter_emit(e, &ev) && map_start(e, 0);
-
+  epi_yaml_out w = {e, 1};
+  epi_yaml_out_doc(&w, 1);
+  epi_yaml_out_map(&w, 1, 0);
   char sec[32] = "";
-  for (size_t i = 0; ok && i < epi_config_nkeys(); i++) {
+  for (size_t i = 0; w.ok && i < epi_config_nkeys(); i++) {
     const epi_config_key *k = epi_config_key_at(i);
     const char *dot = strchr(k->path, '.');
     size_t sl = (size_t)(dot - k->path);
     if (strlen(sec) != sl || strncmp(sec, k->path, sl)) {
-      if (sec[0]) ok = ok && map_end(e);
+      if (sec[0]) epi_yaml_out_map(&w, 0, 0);
       snprintf(sec, sizeof sec, "%.*s", (int)sl, k->path);
-      ok = ok && scalar(e, sec, 1) && map_start(e, 0);
+      scalar(&w, sec, 1);
+      epi_yaml_out_map(&w, 1, 0);
     }
     if (k->type == EPI_CFG_STRING && !strcmp(k->path, "run.id") && !cfg->run.id[0]) continue;
     char text[EPI_CONFIG_URL_LEN + 8];
     epi_config_key_text(cfg, k, text, sizeof text);
-    ok = ok && scalar(e, dot + 1, 1) && scalar(e, text, k->type != EPI_CFG_STRING);
+    scalar(&w, dot + 1, 1);
+    scalar(&w, text, k->type != EPI_CFG_STRING);
     /* scene.overrides right after the last scene key */
     const epi_config_key *nk = epi_config_key_at(i + 1);
-    if (ok && !strcmp(sec, "scene") && (!nk || strncmp(nk->path, "scene.", 6))) {
-      ok = scalar(e, "overrides", 1) && seq_start(e, cfg->scene.n_overrides == 0);
-      for (int o = 0; ok && o < cfg->scene.n_overrides; o++)
-        ok = emit_override(e, &cfg->scene.overrides[o]);
-      ok = ok && seq_end(e);
+    if (!strcmp(sec, "scene") && (!nk || strncmp(nk->path, "scene.", 6))) {
+      scalar(&w, "overrides", 1);
+      epi_yaml_out_seq(&w, 1, cfg->scene.n_overrides == 0);
+      for (int o = 0; o < cfg->scene.n_overrides; o++) emit_override(&w, &cfg->scene.overrides[o]);
+      epi_yaml_out_seq(&w, 0, 0);
     }
   }
-  ok = ok && map_end(e) && map_end(e);
-  yaml_document_end_event_initialize(&ev, 1);
-  ok = ok && yaml_emitter_emit(e, &ev);
-  yaml_stream_end_event_initialize(&ev);
-  return ok && yaml_emitter_emit(e, &ev);
+  epi_yaml_out_map(&w, 0, 0);
+  epi_yaml_out_map(&w, 0, 0);
+  epi_yaml_out_doc(&w, 0);
+  return w.ok;
 }
 
 static int run_emitter(yaml_emitter_t *e, const epi_config *cfg, char *err, size_t errlen)
