@@ -144,6 +144,17 @@ static void stop(pid_t p, int sig)
   netns_wait(p, 10);
 }
 
+/* dst = common[0..n-1] followed by the extra arguments up to NULL, NULL-terminated
+ * (dst has room for 32). */
+static void args_with(char **dst, char *const *common, size_t n, char *extra1, char *extra2)
+{
+  size_t k = 0;
+  for (size_t i = 0; i < n && k < 29; i++) dst[k++] = common[i];
+  if (extra1) dst[k++] = extra1;
+  if (extra1 && extra2) dst[k++] = extra2;
+  dst[k] = NULL;
+}
+
 static void part_a(void)
 {
   char live[300], batch[300], err[300], out[4096];
@@ -159,18 +170,11 @@ static void part_a(void)
                     "--cycles", "1200", "--set", "run.publish_every=20", "--set", "run.id=LIVE",
                     "--quiet"};
   char *bargv[32], *largv[32];
-  int n = 0;
-  for (size_t i = 0; i < sizeof common / sizeof *common; i++) bargv[n++] = common[i];
-  bargv[n++] = "--lcm-url";
-  bargv[n++] = burl;
-  bargv[n] = NULL;
+  args_with(bargv, common, sizeof common / sizeof *common, "--lcm-url", burl);
   CHECK(netns_wait(netns_spawn(bargv, NULL), 60) == 0, "batch run A");
 
   pid_t logger = start_logger(live);
-  n = 0;
-  for (size_t i = 0; i < sizeof common / sizeof *common; i++) largv[n++] = common[i];
-  largv[n++] = "--paused";
-  largv[n] = NULL;
+  args_with(largv, common, sizeof common / sizeof *common, "--paused", NULL);
   pid_t simp = netns_spawn(largv, err);
   CHECK(wait_up("LIVE"), "live run A answers");
   CHECK(simctl("LIVE", "step 400", out, sizeof out) == 0, "step 400 accepted: %s", out);
@@ -245,18 +249,11 @@ static void part_b(void)
                     "--set", "run.publish_every=10", "--set", "substrate.integrator=euler",
                     "--set", "run.id=REF", "--quiet"};
   char *argv[32];
-  int n = 0;
-  for (size_t i = 0; i < sizeof common / sizeof *common; i++) argv[n++] = common[i];
-  argv[n++] = "--lcm-url";
-  argv[n++] = burl;
-  argv[n] = NULL;
+  args_with(argv, common, sizeof common / sizeof *common, "--lcm-url", burl);
   CHECK(netns_wait(netns_spawn(argv, NULL), 60) == 0, "batch run B");
 
   pid_t logger = start_logger(live);
-  n = 0;
-  for (size_t i = 0; i < sizeof common / sizeof *common; i++) argv[n++] = common[i];
-  argv[n++] = "--paused";
-  argv[n] = NULL;
+  args_with(argv, common, sizeof common / sizeof *common, "--paused", NULL);
   pid_t simp = netns_spawn(argv, err);
   CHECK(wait_up("REF"), "live run B answers");
   static const struct {
