@@ -325,11 +325,6 @@ int main(void)
   CHECK(netns_run(cmd, out, sizeof out) == 2 && strstr(out, "checksum"),
         "--resume of a damaged file refused: %s", out);
 
-  if (!testlib_failures()) {
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", T);
-    if (system(cmd)) {}
-  } else {
-    testlib_note("files kept in %s", T);
-  }
+  testlib_scratch_done(T);
   return testlib_summary();
 }

@@ -404,12 +404,6 @@ int main(int argc, char **argv)
   part_a();
   part_b();
   part_c();
-  if (!testlib_failures()) {
-    char cmd[300];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", T);
-    if (system(cmd)) {}
-  } else {
-    testlib_note("files kept in %s", T);
-  }
+  testlib_scratch_done(T);
   return testlib_summary();
 }

@@ -205,11 +205,6 @@ int main(int argc, char **argv)
   if (f) fclose(f);
   CHECK_EQ_INT(analyzed, 2001, "analysis_node analysed every state of the run");
   lcm_destroy(lcm);
-  if (!testlib_failures()) {
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", T);
-    if (system(cmd)) {}
-  } else {
-    testlib_note("files kept in %s", T);
-  }
+  testlib_scratch_done(T);
   return testlib_summary();
 }

@@ -1,6 +1,9 @@
+/* nftw (testlib_scratch_done) is an X/Open interface */
+#define _XOPEN_SOURCE 700
 /* testlib.c - see testlib.h. */
 #include "testlib.h"
 
+#include <ftw.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -134,4 +137,22 @@ void testlib_note(const char *fmt, ...)
   vfprintf(stderr, fmt, ap);
   fputc('\n', stderr);
   va_end(ap);
+}
+
+static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
+{
+  (void)sb;
+  (void)flag;
+  (void)ftw;
+  return remove(path);
+}
+
+void testlib_scratch_done(const char *dir)
+{
+  if (testlib_failures()) {
+    testlib_note("files kept in %s", dir);
+    return;
+  }
+  if (nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS) != 0)
+    testlib_note("could not remove all of %s", dir);
 }

@@ -34,6 +34,9 @@ int testlib_summary(void);
 int testlib_failures(void);
 /* Print a note (not a check), prefixed with the program name. */
 void testlib_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* At the end of a test: remove the scratch directory dir (and what is in it) if no check
+ * failed so far, else keep it and note where it is. */
+void testlib_scratch_done(const char *dir);
 
 #define CHECK(cond, ...) testlib_check(!!(cond), __FILE__, __LINE__, __VA_ARGS__)
 #define CHECK_CLOSE(a, b, tol, ...) \
