@@ -7,6 +7,7 @@
 #   netns_lo                                   # first thing inside it
 #   wait_for FILE TEXT                         # up to 5 s for TEXT to appear in FILE
 #   ok "what held"; fail "what did not"        # counted in $fails
+#   check "what must hold" 'shell condition'   # ok or fail by the condition
 #   key DIR NAME                               # a top-level value of DIR/summary.yaml
 B=${EPI_BUILD_DIR:?set EPI_BUILD_DIR}
 S=${EPI_SOURCE_DIR:?set EPI_SOURCE_DIR}
@@ -18,6 +19,7 @@ export B S T
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 ok() { echo "ok: $*"; }
+check() { if eval "$2"; then ok "$1"; else fail "$1"; fi; }
 key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
 netns_available() {
   unshare -n true 2>/dev/null || { echo "FAIL: cannot create a network namespace (unshare -n)"; exit 1; }

@@ -3,17 +3,12 @@
 # namespace) gives an identical profile.csv; the live run stops on SIGTERM with exit 0, saw
 # no drops, and published <prefix>PROFILE (captured with lcm-logger).
 set -u
-B=${EPI_BUILD_DIR:?}
-S=${EPI_SOURCE_DIR:?}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C
 if ! command -v lcm-logplayer >/dev/null || ! command -v lcm-logger >/dev/null; then
   echo "FAIL: lcm-logplayer / lcm-logger not installed"; exit 1
 fi
-if ! unshare -n true 2>/dev/null; then
-  echo "FAIL: cannot create a network namespace (unshare -n)"; exit 1
-fi
+netns_available
 
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 300 --set run.publish_every=5 \
   --seed 5 --quiet --lcm-url "file://$T/run.lcmlog?mode=w" || { echo "FAIL: sim_node"; exit 1; }
@@ -21,16 +16,16 @@ mkdir -p "$T/file" "$T/live"
 "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?speed=0" --out "$T/file" 2>"$T/file.err" ||
   { echo "FAIL: file analysis"; cat "$T/file.err"; exit 1; }
 
-export B T
 unshare -n bash -c '
   set -u
-  ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-  URL="udpm://239.255.76.67:7667?ttl=0"
+  . "$S/tests/lib.sh"
+  netns_lo
+  URL=$LCM_DEFAULT_URL
   lcm-logger --lcm-url="$URL" -c "EPI_PROFILE" -q "$T/profiles.lcmlog" >/dev/null 2>&1 &
   logger=$!
   "$B/analysis_node" --lcm-url "$URL" --out "$T/live" --publish-every 5 --status-every 1 2>"$T/live.err" &
   an=$!
-  for i in $(seq 100); do grep -q "listening on" "$T/live.err" && break; sleep 0.05; done
+  wait_for "$T/live.err" "listening on"
   sleep 0.3   # the logger subscribes too
   lcm-logplayer --lcm-url="$URL" -s 1 "$T/run.lcmlog"
   sleep 1     # let the last datagrams be handled (the states are checked below)
@@ -39,10 +34,6 @@ unshare -n bash -c '
   kill -INT $logger; wait $logger 2>/dev/null
   true
 '
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-ok() { echo "ok: $*"; }
-key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
 [ "$(cat "$T/live.rc" 2>/dev/null)" = 0 ] && ok "live analysis exits 0 on SIGTERM" ||
   { fail "live analysis exit $(cat "$T/live.rc" 2>/dev/null)"; cat "$T/live.err"; }
 [ "$(key "$T/live" dropped)" = 0 ] && ok "no dropped messages" || fail "dropped $(key "$T/live" dropped)"

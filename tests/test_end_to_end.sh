@@ -7,16 +7,9 @@
 # outputs are written, the log holds the change (PARAMS revision 1) and the reply.
 set -u
 set -m # job control: a background launch must not ignore SIGINT
-B=${EPI_BUILD_DIR:?}
-S=${EPI_SOURCE_DIR:?}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C EPI_BUILD_DIR="$B"
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-ok() { echo "ok: $*"; }
-key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
-unshare -n true 2>/dev/null || { echo "FAIL: cannot create a network namespace (unshare -n)"; exit 1; }
+netns_available
 
 # 1. a run that ends by itself
 "$S/scripts/launch" "$S/config/island.yaml" --out "$T/run" --set scene.radius=4 --cycles 1500 \

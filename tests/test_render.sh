@@ -2,11 +2,9 @@
 # test_render - epi_render draws a state from a sim_node log as a PNG of the asked size,
 # picks the requested cycle, and refuses bad input with a clear message.
 set -u
-B="${EPI_BUILD_DIR:?}" S="${EPI_SOURCE_DIR:?}"
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL: $1"; fi; }
-[ -x "$B/epi_render" ] || { echo "epi_render not built (no cairo)"; echo "0 passed, 1 failed"; exit 1; }
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+tmp=$T
+[ -x "$B/epi_render" ] || { echo "epi_render not built (no cairo)"; exit 1; }
 
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --set substrate.contours=true \
   --cycles 40 --set run.publish_every=20 --quiet --lcm-url "file://$tmp/run.lcmlog?mode=w"
@@ -29,5 +27,5 @@ check "a cycle past the log is refused" '[ $rc -eq 1 ] && grep -q "no EPI_STATE 
 check "a bad colour is refused" '[ $rc -eq 2 ] && grep -q "not one of row, aspect, sides" "$tmp/err"'
 "$B/epi_render" "$tmp/missing.lcmlog" "$tmp/x.png" 2>"$tmp/err"; rc=$?
 check "a missing log is refused" '[ $rc -eq 1 ] && grep -q "cannot open log" "$tmp/err"'
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+echo "test_render: $fails failed"
+[ "$fails" = 0 ]

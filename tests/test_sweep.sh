@@ -2,10 +2,8 @@
 # test_sweep - scripts/sweep runs one batch run per value (GNU parallel), analyses each, and
 # tabulates the summaries; a bad value is refused before anything starts.
 set -u
-B="${EPI_BUILD_DIR:?}" S="${EPI_SOURCE_DIR:?}"
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass+1)); else fail=$((fail+1)); echo "FAIL: $1"; fi; }
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+tmp=$T
 export EPI_BUILD_DIR="$B"
 "$S/scripts/sweep" "$S/config/island.yaml" scene.radius 2 4 --out "$tmp/sw" --jobs 2 \
   --set run.cycles=300 --set run.publish_every=10 >"$tmp/out" 2>&1; rc=$?
@@ -18,5 +16,5 @@ check "the larger island has the larger centre stress (Fig. 5a)" 'awk -v a="$r2"
 "$S/scripts/sweep" "$S/config/island.yaml" scene.radius 3 -2 --out "$tmp/bad" >"$tmp/err" 2>&1; rc=$?
 check "a bad value is refused (rc $rc)" '[ $rc -ne 0 ] && grep -q "scene.radius" "$tmp/err"'
 check "nothing ran for the refused sweep" '[ ! -e "$tmp/bad/scene.radius=3/run.lcmlog" ]'
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+echo "test_sweep: $fails failed"
+[ "$fails" = 0 ]
