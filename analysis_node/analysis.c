@@ -53,6 +53,8 @@ void analysis_free(analysis *A)
   free(A->mean_tension.v);
   free(A->bulk_tension.v);
   free(A->positive.v);
+  free(A->hexagons.v);
+  free(A->cycle.v);
   epi_rows_free(A->rows);
   free(A);
 }
@@ -79,7 +81,7 @@ static int ensure_rows(analysis *A, int nrows)
 
 /* Per-cell quantities of one state. */
 typedef struct {
-  double *tr, *off, *offn, *offp, *cos2, *absc;
+  double *tr, *off, *offn, *offp, *cos2, *absc, *asp;
 } cell_arrays;
 
 static void cell_quantities(const epi_mesh *m, const epi_rows *rows, const epi_state_t *msg,
@@ -102,8 +104,9 @@ static void cell_quantities(const epi_mesh *m, const epi_rows *rows, const epi_s
     int n = epi_mesh_cell_unwrap(m, c, x, y);
     if (rx == 0.0 && ry == 0.0) {
       ca->cos2[c] = ca->absc[c] = NAN; /* no direction (periodic box, or the very centre) */
+      epi_polygon_long_axis(x, y, n, &ca->asp[c]); /* the aspect ratio needs none */
     } else {
-      epi_polygon_orientation(x, y, n, rx, ry, &ca->cos2[c], &ca->absc[c]);
+      ca->asp[c] = epi_polygon_orientation(x, y, n, rx, ry, &ca->cos2[c], &ca->absc[c]);
     }
   }
 }
@@ -127,8 +130,8 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
     goto out;
   }
   const int nr = A->nrows;
-  /* one buffer: 6 per-cell arrays, then per-row sums */
-  buf = malloc((6 * nc + 4 * (size_t)(nr ? nr : 1)) * sizeof *buf);
+  /* one buffer: 7 per-cell arrays, then per-row sums */
+  buf = malloc((7 * nc + 4 * (size_t)(nr ? nr : 1)) * sizeof *buf);
   size_t nj = epi_mesh_junctions(m, NULL, 0);
   js = malloc((nj ? nj : 1) * sizeof *js);
   int *cnt = malloc((size_t)(nr ? nr : 1) * sizeof *cnt);
@@ -139,16 +142,18 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   }
   epi_mesh_junctions(m, js, nj);
 
-  cell_arrays ca = {buf, buf + nc, buf + 2 * nc, buf + 3 * nc, buf + 4 * nc, buf + 5 * nc};
+  cell_arrays ca = {buf,          buf + nc,     buf + 2 * nc, buf + 3 * nc,
+                    buf + 4 * nc, buf + 5 * nc, buf + 6 * nc};
   cell_quantities(m, rows, msg, &ca);
-  double *rowmean = buf + 6 * nc, *sigma = rowmean + nr, *tsum = sigma + nr, *tcnt = tsum + nr;
+  double *rowmean = buf + 7 * nc, *sigma = rowmean + nr, *tsum = sigma + nr, *tcnt = tsum + nr;
 
   /* Row means of the per-cell quantities; rows this state lacks get NaN (count 0). */
   struct {
     int q;
     const double *v;
   } per_cell[] = {{AQ_TRACTION, ca.tr},   {AQ_OFFSET, ca.off}, {AQ_OFFSET_NORMAL, ca.offn},
-                  {AQ_OFFSET_PARALLEL, ca.offp}, {AQ_COS2, ca.cos2}, {AQ_ABSCOS, ca.absc}};
+                  {AQ_OFFSET_PARALLEL, ca.offp}, {AQ_COS2, ca.cos2}, {AQ_ABSCOS, ca.absc},
+                  {AQ_ASPECT, ca.asp}};
   for (size_t i = 0; i < sizeof per_cell / sizeof per_cell[0]; i++) {
     for (int r = 0; r < nr; r++) rowmean[r] = NAN, cnt[r] = 0;
     epi_rows_mean(rows, per_cell[i].v, rowmean, cnt);
@@ -201,7 +206,12 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   series_push(&A->bulk_tension, nbulk ? bulk / (double)nbulk : NAN);
   free(cnt);
 
+  uint64_t hex0 = A->poly.count[6], tot0 = A->poly.total;
   epi_polygon_stats_add_mesh(&A->poly, m);
+  series_push(&A->hexagons, A->poly.total > tot0 ? (double)(A->poly.count[6] - hex0) /
+                                                       (double)(A->poly.total - tot0)
+                                                 : NAN);
+  series_push(&A->cycle, (double)msg->cycle);
   if (A->first_cycle < 0) A->first_cycle = msg->cycle;
   A->last_cycle = msg->cycle;
   A->boundary = msg->boundary;
@@ -229,6 +239,11 @@ static void stats_of(const analysis_series *s, double *mean, double *sem, double
   if (mean) *mean = b.mean;
   if (sem) *sem = b.sem;
   if (tau) *tau = b.tau_int;
+}
+
+void analysis_series_stats(const analysis_series *s, double *mean, double *sem, double *tau)
+{
+  stats_of(s, mean, sem, tau);
 }
 
 void analysis_profile_release(epi_profile_t *prof)
@@ -317,5 +332,38 @@ int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *su
   prof->tension_positive_fraction = sum->positive_fraction;
   prof->hexagon_fraction = sum->hexagon_fraction;
   prof->lewis_slope = sum->lewis.slope;
+  return 0;
+}
+
+void analysis_shape_release(analysis_shape_profile *sp)
+{
+  free(sp->cos2);
+  free(sp->cos2_sem);
+  free(sp->abscos);
+  free(sp->abscos_sem);
+  free(sp->aspect);
+  free(sp->aspect_sem);
+  memset(sp, 0, sizeof *sp);
+}
+
+int analysis_shape_finish(const analysis *A, analysis_shape_profile *sp)
+{
+  memset(sp, 0, sizeof *sp);
+  const int nr = A->nrows;
+  const size_t sz = (size_t)(nr ? nr : 1);
+  double **d[] = {&sp->cos2, &sp->cos2_sem, &sp->abscos, &sp->abscos_sem, &sp->aspect,
+                  &sp->aspect_sem};
+  int fail = 0;
+  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) fail |= !(*d[i] = calloc(sz, sizeof(double)));
+  if (fail) {
+    analysis_shape_release(sp);
+    return -1;
+  }
+  sp->nrows = nr;
+  for (int r = 0; r < nr; r++) {
+    stats_of(&A->row[AQ_COS2][r], &sp->cos2[r], &sp->cos2_sem[r], NULL);
+    stats_of(&A->row[AQ_ABSCOS][r], &sp->abscos[r], &sp->abscos_sem[r], NULL);
+    stats_of(&A->row[AQ_ASPECT][r], &sp->aspect[r], &sp->aspect_sem[r], NULL);
+  }
   return 0;
 }

@@ -28,6 +28,7 @@ enum {
   AQ_OFFSET_PARALLEL,
   AQ_COS2,
   AQ_ABSCOS,
+  AQ_ASPECT,
   AQ_TENSION,
   AQ_NCELLS,
   AQ_NJUNCTIONS,
@@ -45,6 +46,8 @@ typedef struct {
   analysis_series mean_tension;    /* per state: mean over all cell-cell junctions */
   analysis_series bulk_tension;    /* per state: junctions of rows > 1 */
   analysis_series positive;        /* per state: fraction of junctions with T > 0 */
+  analysis_series hexagons;        /* per state: fraction of cells with 6 sides */
+  analysis_series cycle;           /* per state: its cycle */
   epi_polygon_stats poly;
   /* analytic vs refined finite-difference tension */
   double fd_max_diff, fd_sum_diff;
@@ -81,6 +84,21 @@ typedef struct {
  * analysis_profile_release) and the tissue-wide numbers into sum. */
 int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *sum);
 void analysis_profile_release(epi_profile_t *prof);
+
+/* Mean, blocked standard error and tau_int (in states) of the non-NaN entries of a series;
+ * any output may be NULL. */
+void analysis_series_stats(const analysis_series *s, double *mean, double *sem, double *tau);
+
+/* Fig. 4e per row (docs/analysis.md): <cos 2 theta>, <|cos theta|> and the aspect ratio of
+ * the cells, each with its blocked standard error.  Arrays of nrows entries, malloc'ed by
+ * analysis_shape_finish (returns 0, or -1 out of memory); release with
+ * analysis_shape_release. */
+typedef struct {
+  int nrows;
+  double *cos2, *cos2_sem, *abscos, *abscos_sem, *aspect, *aspect_sem;
+} analysis_shape_profile;
+int analysis_shape_finish(const analysis *A, analysis_shape_profile *sp);
+void analysis_shape_release(analysis_shape_profile *sp);
 
 /* Polygon classes with at least this many cells (pooled) enter the Lewis fit. */
 #define ANALYSIS_LEWIS_MIN_COUNT 10

@@ -13,6 +13,7 @@
  */
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <pthread.h>
 #include <lcm/lcm.h>
 #include <signal.h>
@@ -30,6 +31,7 @@
 #include "epi_state_t.h"
 #include "logscan.h"
 #include "output.h"
+#include "summary_extra.h"
 #include "wire_check.h"
 #include "params_msg.h"
 
@@ -39,6 +41,7 @@ typedef struct {
   int32_t revision;
   epi_params params;
   epi_scene_kind kind;
+  double zeta; /* the scene's confluence, for Eq. 24 */
 } param_rev;
 
 typedef struct {
@@ -159,6 +162,7 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
         nr[N->nrevs].revision = msg.revision;
         nr[N->nrevs].params = cfg->params;
         nr[N->nrevs].kind = cfg->scene.kind;
+        nr[N->nrevs].zeta = cfg->scene.zeta;
         N->nrevs++;
       }
     }
@@ -328,13 +332,24 @@ static int write_outputs(node *N, const char *scene)
     return -1;
   }
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
-                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error};
+                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
+                      NULL,        NULL,           NAN,           NAN};
+  const param_rev *last = N->nrevs ? &N->revs[N->nrevs - 1] : NULL;
+  summary_extra ex;
+  if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
+                            &meta) != 0) {
+    fprintf(stderr, "analysis_node: out of memory\n");
+    analysis_profile_release(&prof);
+    return -1;
+  }
+  summary_extra_print_warnings(&ex, stderr);
   int rc = 0;
-  if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
+  if (output_write_profile_csv(N->out, &prof, &ex.shape, err, sizeof err) ||
       output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {
     fprintf(stderr, "analysis_node: %s\n", err);
     rc = -1;
   }
+  summary_extra_release(&ex);
   analysis_profile_release(&prof);
   return rc;
 }

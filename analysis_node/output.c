@@ -39,7 +39,8 @@ static int close_rename(FILE *f, const char *tmp, const char *final, char *err, 
   return 0;
 }
 
-int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *err, size_t errlen)
+int output_write_profile_csv(const char *dir, const epi_profile_t *prof,
+                             const analysis_shape_profile *sp, char *err, size_t errlen)
 {
   char tmp[4096], final[4096];
   FILE *f = open_tmp(dir, "profile.csv", tmp, final, sizeof tmp, err, errlen);
@@ -56,7 +57,14 @@ int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *e
       fmt_num(b, sizeof b, v[i]);
       fprintf(f, ",%s", b);
     }
-    fprintf(f, ",%d\n", prof->n_junctions[r]);
+    fprintf(f, ",%d", prof->n_junctions[r]);
+    const double o[] = {sp->cos2_sem[r], sp->abscos_sem[r], sp->aspect[r], sp->aspect_sem[r]};
+    for (size_t i = 0; i < sizeof o / sizeof o[0]; i++) {
+      char b[40];
+      fmt_num(b, sizeof b, r < sp->nrows ? o[i] : NAN);
+      fprintf(f, ",%s", b);
+    }
+    fputc('\n', f);
   }
   return close_rename(f, tmp, final, err, errlen);
 }
@@ -93,6 +101,45 @@ static void y_int(epi_yaml_out *w, const char *key, long long v)
   snprintf(b, sizeof b, "%lld", v);
   y_key(w, key);
   epi_yaml_out_scalar(w, b, YAML_PLAIN_SCALAR_STYLE);
+}
+
+/* Row-1 orientation, Eq. 24 against the packing, the headline estimates' window checks, warnings. */
+static void write_summary_extra(epi_yaml_out *w, const output_meta *meta)
+{
+  const analysis_shape_profile *sp = meta->shape;
+  if (sp && sp->nrows > 0) { /* Fig. 4e, row 1 */
+    y_num(w, "edge_cos2theta", sp->cos2[0]);
+    y_num(w, "edge_cos2theta_sem", sp->cos2_sem[0]);
+    y_num(w, "edge_abscos", sp->abscos[0]);
+    y_num(w, "edge_abscos_sem", sp->abscos_sem[0]);
+    y_num(w, "edge_aspect", sp->aspect[0]);
+    y_num(w, "edge_aspect_sem", sp->aspect_sem[0]);
+  }
+  y_num(w, "k0_hexagon", meta->k0_hexagon);
+  y_num(w, "k0_effective", meta->k0_effective);
+  const analysis_window *win = meta->window;
+  if (!win) return;
+  y_num(w, "cycles_per_state", win->cycles_per_state);
+  for (int i = 0; i < AH_N; i++) {
+    const analysis_headline *h = &win->h[i];
+    if (h->n == 0) continue;
+    char k[96];
+#define KEY(suffix) (snprintf(k, sizeof k, "%s_%s", h->name, suffix), k)
+    if (i == AH_HEXAGON_FRACTION) y_num(w, KEY("sem"), h->sem); /* per-state fractions */
+    y_num(w, KEY("tau_int_states"), h->tau_int);
+    y_num(w, KEY("tau_int_cycles"), h->tau_cycles);
+    y_int(w, KEY("burn_in_states"), (long long)h->burn_in_states);
+    y_int(w, KEY("burn_in_cycle"), (long long)h->burn_in_cycle);
+    y_num(w, KEY("burn_in_z"), h->burn_in_z);
+    y_num(w, KEY("stationarity_z"), h->stationarity_z);
+#undef KEY
+  }
+  y_int(w, "suggested_from_cycle", (long long)win->suggested_from_cycle);
+  y_key(w, "warnings");
+  epi_yaml_out_seq(w, 1, 0);
+  for (int i = 0; i < win->nwarnings; i++)
+    epi_yaml_out_scalar(w, win->warnings[i], YAML_DOUBLE_QUOTED_SCALAR_STYLE);
+  epi_yaml_out_seq(w, 0, 0);
 }
 
 int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
@@ -166,6 +213,7 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_num(&w, "center_stress_sem", s->center_stress_sem);
   y_num(&w, "center_tension", s->center_tension);
   y_num(&w, "center_tension_sem", s->center_tension_sem);
+  write_summary_extra(&w, meta);
   epi_yaml_out_map(&w, 0, 0);
   epi_yaml_out_doc(&w, 0);
   int ok = w.ok;

@@ -22,7 +22,7 @@ an() { # an OUTDIR URL-or-path [args...] ; sets rc, stderr in OUTDIR.err
 # ---- a good log ----------------------------------------------------------------------------
 an "$T/a" "$T/run.lcmlog"
 [ "$rc" = 0 ] && ok "clean log: exit 0" || { fail "clean log: exit $rc"; cat "$T/a.err"; }
-hdr='row,n_cells,traction,traction_sem,stress,stress_sem,offset,offset_normal,offset_parallel,cos2theta,abscos,tension,tension_sem,n_junctions'
+hdr='row,n_cells,traction,traction_sem,stress,stress_sem,offset,offset_normal,offset_parallel,cos2theta,abscos,tension,tension_sem,n_junctions,cos2theta_sem,abscos_sem,aspect,aspect_sem'
 [ "$(head -1 "$T/a/profile.csv")" = "$hdr" ] && ok "profile.csv header" || fail "profile.csv header: $(head -1 "$T/a/profile.csv")"
 nrows=$(($(wc -l <"$T/a/profile.csv") - 1))
 [ "$nrows" -ge 2 ] && ok "$nrows rows" || fail "expected >= 2 rows, got $nrows"

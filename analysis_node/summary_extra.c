@@ -1,0 +1,34 @@
+#include "summary_extra.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "theory.h"
+
+int summary_extra_compute(summary_extra *ex, const analysis *A, const analysis_summary *sum,
+                          const epi_params *p, double zeta, output_meta *meta)
+{
+  memset(ex, 0, sizeof *ex);
+  if (analysis_shape_finish(A, &ex->shape) != 0) return -1;
+  if (analysis_window_check(A, sum->center_row, &ex->window) != 0) {
+    analysis_shape_release(&ex->shape);
+    return -1;
+  }
+  meta->shape = &ex->shape;
+  meta->window = &ex->window;
+  meta->k0_hexagon = p ? epi_theory_k0_hexagon(p->J, p->lambda, p->a0, zeta) : NAN;
+  meta->k0_effective =
+      p ? epi_theory_k0_effective(sum->shape_index, p->J, p->lambda, p->a0, zeta) : NAN;
+  return 0;
+}
+
+void summary_extra_print_warnings(const summary_extra *ex, FILE *f)
+{
+  for (int i = 0; i < ex->window.nwarnings; i++)
+    fprintf(f, "analysis_node: warning: %s\n", ex->window.warnings[i]);
+}
+
+void summary_extra_release(summary_extra *ex)
+{
+  analysis_shape_release(&ex->shape);
+}

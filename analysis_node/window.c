@@ -1,0 +1,104 @@
+#include "window.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "blocking.h"
+#include "equilibration.h"
+
+static void warn(analysis_window *w, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void warn(analysis_window *w, const char *fmt, ...)
+{
+  if (w->nwarnings >= ANALYSIS_WINDOW_MAX_WARNINGS) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(w->warnings[w->nwarnings++], sizeof w->warnings[0], fmt, ap);
+  va_end(ap);
+}
+
+/* One estimate: its series (NaN entries, states that lacked the row, left out) and checks. */
+static int check_one(analysis_window *w, analysis_headline *h, const analysis_series *s,
+                     const analysis_series *cycle)
+{
+  h->mean = h->sem = h->tau_int = h->tau_cycles = h->burn_in_z = h->stationarity_z = NAN;
+  h->burn_in_cycle = -1;
+  if (!s) return 0;
+  double *x = malloc((s->n ? s->n : 1) * sizeof *x);
+  double *c = malloc((s->n ? s->n : 1) * sizeof *c);
+  if (!x || !c) {
+    free(x);
+    free(c);
+    return -1;
+  }
+  size_t n = 0;
+  for (size_t i = 0; i < s->n && i < cycle->n; i++)
+    if (!isnan(s->v[i])) x[n] = s->v[i], c[n++] = cycle->v[i];
+  h->n = n;
+  if (n == 0) goto done;
+  epi_blocking_result b;
+  epi_blocking_analyse(x, n, &b);
+  h->mean = b.mean;
+  h->sem = b.sem;
+  h->tau_int = b.tau_int;
+  h->tau_cycles = b.tau_int * w->cycles_per_state;
+  epi_mser_result m;
+  if (epi_mser(x, n, ANALYSIS_WINDOW_MSER_BATCH, &m) != 0) {
+    warn(w, "%s: %zu states are too few to check the burn-in (MSER-%d needs %d)", h->name, n,
+         ANALYSIS_WINDOW_MSER_BATCH, 4 * ANALYSIS_WINDOW_MSER_BATCH);
+    goto done;
+  }
+  h->burn_in_states = m.truncate;
+  h->burn_in_cycle = (int64_t)c[m.truncate < n ? m.truncate : n - 1];
+  h->burn_in_z = m.z;
+  h->burn_in_at_limit = m.at_limit;
+  h->stationarity_z = epi_stationarity_z(x, n, 0.1, 0.5);
+  if (!(n >= ANALYSIS_WINDOW_MIN_TAU * b.tau_int))
+    warn(w, "%s: window of %zu states is shorter than %g autocorrelation times (tau_int %.3g "
+         "states = %.3g cycles)", h->name, n, ANALYSIS_WINDOW_MIN_TAU, b.tau_int, h->tau_cycles);
+  if (m.at_limit) {
+    warn(w, "%s: MSER-5 finds no stationary part (its minimum is at half the window); run "
+         "longer", h->name);
+  } else if (fabs(m.z) > ANALYSIS_WINDOW_Z) {
+    warn(w, "%s: window starts before the detected burn-in: MSER-5 drops the first %zu states "
+         "(to cycle %lld; head %.4g vs rest %.4g, z = %.1f)", h->name, m.truncate,
+         (long long)h->burn_in_cycle, m.mean_head, m.mean_tail, m.z);
+    if (h->burn_in_cycle > w->suggested_from_cycle) w->suggested_from_cycle = h->burn_in_cycle;
+  }
+  if (fabs(h->stationarity_z) > ANALYSIS_WINDOW_Z)
+    warn(w, "%s: not stationary: the first 10%% of the window differs from the last 50%% "
+         "(z = %.1f)", h->name, h->stationarity_z);
+done:
+  free(x);
+  free(c);
+  return 0;
+}
+
+int analysis_window_check(const analysis *A, int center_row, analysis_window *w)
+{
+  memset(w, 0, sizeof *w);
+  w->suggested_from_cycle = -1;
+  w->cycles_per_state = A->states > 1 ? (double)(A->last_cycle - A->first_cycle) /
+                                            (double)(A->states - 1)
+                                      : NAN;
+  const int nr = A->nrows, cr = center_row;
+  const int traction = A->has_traction;
+  const struct {
+    const char *name;
+    const analysis_series *s;
+  } est[AH_N] = {
+      [AH_MEAN_TENSION] = {"mean_tension", &A->mean_tension},
+      [AH_EDGE_TRACTION] = {"edge_traction", nr && traction ? &A->row[AQ_TRACTION][0] : NULL},
+      [AH_CENTER_STRESS] = {"center_stress", cr && traction ? &A->row[AQ_STRESS][cr - 1] : NULL},
+      [AH_CENTER_TENSION] = {"center_tension", cr ? &A->row[AQ_TENSION][cr - 1] : NULL},
+      [AH_HEXAGON_FRACTION] = {"hexagon_fraction", &A->hexagons},
+      [AH_EDGE_ABSCOS] = {"edge_abscos", nr ? &A->row[AQ_ABSCOS][0] : NULL},
+  };
+  for (int i = 0; i < AH_N; i++) {
+    w->h[i].name = est[i].name;
+    if (check_one(w, &w->h[i], est[i].s, &A->cycle)) return -1;
+  }
+  return 0;
+}
