@@ -1,0 +1,47 @@
+scene: "island"
+run_id: "island-1-6979"
+cycles_analyzed: 11
+first_cycle: 0
+last_cycle: 200
+from_cycle: 0
+burn_in_states: 0
+dropped: 0
+rejected: 0
+other_run_messages: 0
+rows: 3
+mean_tension: 0.384877024436
+mean_tension_sem: 0.0510851006335
+mean_tension_tau_int: 0.366318917638
+bulk_tension: 0.405023383996
+bulk_tension_sem: 0.0602432928887
+tension_positive_fraction: 0.966060606061
+tension_positive_fraction_sem: 0.0298567691375
+tension_fd_max_abs_diff: 1.10034269904e-07
+tension_fd_mean_abs_diff: 5.91452045167e-08
+tension_fd_junctions: 802
+tension_fd_unconverged: 0
+hexagon_fraction: 0.3125
+polygon_fraction:
+  4: 0.289772727273
+  5: 0.255681818182
+  6: 0.3125
+  7: 0.142045454545
+area_ratio:
+  4: 0.731833453106
+  5: 0.891754427994
+  6: 1.14724937351
+  7: 1.41795316356
+shape_index: 3.96579201713
+shape_index_sd: 0.18094933121
+lewis_slope: 0.231385407688
+lewis_slope_err: 0.0184150365423
+lewis_intercept: -0.225422137742
+lewis_classes: 4
+edge_traction: 0.00253975176744
+center_row: 3
+center_traction: 0.000227742656907
+center_traction_sem: 8.8594692371e-05
+center_stress: 0.00349050497534
+center_stress_sem: 0.000357465341672
+center_tension: 0.425388970444
+center_tension_sem: 0.0597302307272
