@@ -31,7 +31,10 @@ find_program(LCM_LOGGER lcm-logger)
 find_program(LCM_LOGPLAYER lcm-logplayer)
 
 # --- message types: lcm-gen -c at build time, nothing generated is committed -------------
-file(GLOB EPI_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/*.lcm)
+# lcmtypes/legacy/ keeps earlier versions of the types, so that old logs still decode
+# (io/msg_decode.h).
+file(GLOB EPI_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/*.lcm
+  ${CMAKE_SOURCE_DIR}/lcmtypes/legacy/*.lcm)
 set(EPI_LCM_OUT ${CMAKE_BINARY_DIR}/lcmtypes)
 set(EPI_LCM_SOURCES)
 foreach(f ${EPI_LCM_FILES})

@@ -30,7 +30,7 @@
 #include "epi_state_t.h"
 #include "logscan.h"
 #include "output.h"
-#include "wire_check.h"
+#include "msg_decode.h"
 #include "params_msg.h"
 
 #define MAX_REPORTED 10 /* per-message problems printed in full; the rest are counted */
@@ -116,18 +116,13 @@ static const param_rev *find_rev(const node *N, int32_t rev)
   return NULL;
 }
 
-/* LCM's generated decoders trust the lengths they read: the bytes are checked against the
- * type's layout first (io/wire_check.h).  0 if they may be decoded, else the problem is
- * reported (with the checker's reason) and counted. */
-static int wire_ok(node *N, const lcm_recv_buf_t *rbuf, const char *at, int64_t hash,
-                   const char *layout, const char *type)
+/* A message that io/msg_decode.h refused (damaged, or not the type): reported and counted.
+ * (Those decoders check the bytes against the type's layout before LCM's generated
+ * decoder, which trusts the lengths it reads, and read version-1 logs too.) */
+static void undecodable(node *N, const char *at, const char *why)
 {
-  char why[200];
-  if (epi_wire_check(rbuf->data, rbuf->data_size, hash, layout, why, sizeof why) == 0) return 0;
-  input_problem(N, "%s: %u bytes that are not a valid %s: %s", at, (unsigned)rbuf->data_size,
-                type, why);
+  input_problem(N, "%s: %s", at, why);
   N->rejected++;
-  return -1;
 }
 
 static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
@@ -136,12 +131,9 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
   char at[200];
   where(N, channel, at, sizeof at);
   epi_params_t msg;
-  if (wire_ok(N, rbuf, at, __epi_params_t_get_hash(), epi_wire_layout_params, "epi.params_t"))
-    return;
-  if (epi_params_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
-    input_problem(N, "%s: %u bytes that are not a valid epi.params_t (corrupt message?)", at,
-                  (unsigned)rbuf->data_size);
-    N->rejected++;
+  char why[300];
+  if (epi_msg_decode_params(rbuf->data, rbuf->data_size, &msg, NULL, why, sizeof why)) {
+    undecodable(N, at, why);
     return;
   }
   if (follow(N, msg.run_id)) {
@@ -189,12 +181,9 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
   char at[200];
   where(N, channel, at, sizeof at);
   epi_state_t msg;
-  if (wire_ok(N, rbuf, at, __epi_state_t_get_hash(), epi_wire_layout_state, "epi.state_t"))
-    return;
-  if (epi_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &msg) < 0) {
-    input_problem(N, "%s: %u bytes that are not a valid epi.state_t (corrupt message?)", at,
-                  (unsigned)rbuf->data_size);
-    N->rejected++;
+  char why[300];
+  if (epi_msg_decode_state(rbuf->data, rbuf->data_size, &msg, NULL, why, sizeof why)) {
+    undecodable(N, at, why);
     return;
   }
   if (!follow(N, msg.run_id)) goto done;

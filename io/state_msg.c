@@ -13,6 +13,7 @@ int epi_state_msg_fill(epi_state_t *msg, const epi_mesh *m, const epi_substrate 
 {
   memset(msg, 0, sizeof *msg);
   msg->run_id = (char *)run_id;
+  msg->instance = (char *)""; /* the publisher sets its own */
   msg->seq = seq;
   msg->cycle = cycle;
   msg->param_revision = param_revision;
@@ -111,8 +112,42 @@ void epi_state_msg_release(epi_state_t *msg)
   free(msg->traction_x);
   free(msg->traction_y);
   free(msg->contour);
+  free(msg->counter_name); /* the names themselves are static (mc_stats.c) */
+  free(msg->counter);
   msg->run_id = NULL;
   memset(msg, 0, sizeof *msg);
+}
+
+int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st)
+{
+  free(msg->counter_name);
+  free(msg->counter);
+  msg->ncounter = 0;
+  msg->counter_name = malloc(EPI_MC_NCOUNTERS * sizeof *msg->counter_name);
+  msg->counter = malloc(EPI_MC_NCOUNTERS * sizeof *msg->counter);
+  if (!msg->counter_name || !msg->counter) {
+    free(msg->counter_name);
+    free(msg->counter);
+    msg->counter_name = NULL;
+    msg->counter = NULL;
+    return EPI_ENOMEM;
+  }
+  for (int i = 0; i < EPI_MC_NCOUNTERS; i++) {
+    msg->counter_name[i] = (char *)epi_mc_stats_counter_name(i);
+    msg->counter[i] = (int64_t)epi_mc_stats_counter(st, i);
+  }
+  msg->ncounter = EPI_MC_NCOUNTERS;
+  return EPI_OK;
+}
+
+int epi_state_msg_counter(const epi_state_t *msg, const char *name, int64_t *value)
+{
+  for (int32_t i = 0; i < msg->ncounter; i++)
+    if (msg->counter_name[i] && strcmp(msg->counter_name[i], name) == 0) {
+      *value = msg->counter[i];
+      return 0;
+    }
+  return -1;
 }
 
 epi_mesh *epi_state_msg_to_mesh(const epi_state_t *msg, const epi_params *p, char *err,

@@ -3,6 +3,7 @@
 #define EPI_STATE_MSG_H
 
 #include "epi_state_t.h"
+#include "mc.h"
 #include "mesh.h"
 #include "params.h"
 #include "substrate.h"
@@ -14,6 +15,13 @@ int epi_state_msg_fill(epi_state_t *msg, const epi_mesh *m, const epi_substrate 
                        int with_contours, const char *run_id, int64_t seq, int64_t cycle,
                        int32_t param_revision, double energy);
 void epi_state_msg_release(epi_state_t *msg);
+
+/* Set msg's named counters (types v2) to the MC statistics st (mc.h): the arrays are
+ * malloc'ed, released by epi_state_msg_release.  EPI_OK or EPI_ENOMEM. */
+int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st);
+/* The counter `name` of msg: 0 with *value, or -1 when msg has none of that name (a
+ * v1 message has no counters at all). */
+int epi_state_msg_counter(const epi_state_t *msg, const char *name, int64_t *value);
 
 /* Rebuild a mesh from a state message (cells, rings, per-cell J, K, basal centres when
  * present), linked and with its cache computed with p.  Returns NULL and a message when

@@ -9,13 +9,29 @@
 #include <stdio.h>
 #include <string.h>
 
+/* types v2: `instance` after run_id; state_t ends with the named Monte Carlo counters */
 const char *const epi_wire_layout_control =
-    "i64 str i64 i64 str str str str i64 str";
+    "i64 str str i64 i64 str str str str i64 str";
 const char *const epi_wire_layout_reply =
-    "i64 str i64 i64 str bool str i32 i64 bool i32:n str[n] f64[n]";
+    "i64 str str i64 i64 str bool str i32 i64 bool i32:n str[n] f64[n]";
 const char *const epi_wire_layout_params =
-    "i64 str i64 i64 i32 i32:n str[n] f64[n] str";
+    "i64 str str i64 i64 i32 i32:n str[n] f64[n] str";
 const char *const epi_wire_layout_state =
+    "i64 str str i64 i64 i32 i8 f64 f64 f64 f64 "
+    "i32:nv f64[nv] f64[nv] "
+    "i32:nc i32:rl i16[nc] i32[nc] i32[rl] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] "
+    "i32:nb f64[nb] f64[nb] f64[nb] f64[nb] "
+    "i32 i32:nk f32[nk] "
+    "i32:nn str[nn] i64[nn]";
+
+/* types v1 (lcmtypes/legacy/): what logs written before types v2 hold */
+const char *const epi_wire_layout_control_v1 =
+    "i64 str i64 i64 str str str str i64 str";
+const char *const epi_wire_layout_reply_v1 =
+    "i64 str i64 i64 str bool str i32 i64 bool i32:n str[n] f64[n]";
+const char *const epi_wire_layout_params_v1 =
+    "i64 str i64 i64 i32 i32:n str[n] f64[n] str";
+const char *const epi_wire_layout_state_v1 =
     "i64 str i64 i64 i32 i8 f64 f64 f64 f64 "
     "i32:nv f64[nv] f64[nv] "
     "i32:nc i32:rl i16[nc] i32[nc] i32[rl] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] "
@@ -45,8 +61,14 @@ static int64_t be_int(const unsigned char *p, int n)
   return (int64_t)v;
 }
 
-int epi_wire_check(const void *vbuf, size_t len, int64_t hash, const char *layout, char *err,
+int epi_wire_check(const void *buf, size_t len, int64_t hash, const char *layout, char *err,
                    size_t errlen)
+{
+  return epi_wire_measure(buf, len, hash, layout, NULL, err, errlen);
+}
+
+int epi_wire_measure(const void *vbuf, size_t len, int64_t hash, const char *layout,
+                     size_t *used, char *err, size_t errlen)
 {
   const unsigned char *buf = vbuf;
   if (len < 8) return fail(err, errlen, "%zu bytes, shorter than a fingerprint", len);
@@ -122,5 +144,6 @@ int epi_wire_check(const void *vbuf, size_t len, int64_t hash, const char *layou
       pos += (size_t)sl;
     }
   }
+  if (used) *used = pos;
   return 0;
 }

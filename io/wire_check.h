@@ -25,6 +25,11 @@ extern const char *const epi_wire_layout_control;
 extern const char *const epi_wire_layout_reply;
 extern const char *const epi_wire_layout_params;
 extern const char *const epi_wire_layout_state;
+/* ... and of their version 1 (lcmtypes/legacy/, X_v1_t.lcm), for logs written before v2 */
+extern const char *const epi_wire_layout_control_v1;
+extern const char *const epi_wire_layout_reply_v1;
+extern const char *const epi_wire_layout_params_v1;
+extern const char *const epi_wire_layout_state_v1;
 
 /* 0 if buf[0..len) starts with the fingerprint `hash` (as lcm-gen's __X_get_hash()
  * returns it) followed by a valid encoding of `layout`; -1 with a one-line reason
@@ -32,5 +37,9 @@ extern const char *const epi_wire_layout_state;
  * decoders ignore them too). */
 int epi_wire_check(const void *buf, size_t len, int64_t hash, const char *layout, char *err,
                    size_t errlen);
+/* The same check; on success *used (if not NULL) is the length of the encoding,
+ * fingerprint included (trailing bytes excluded). */
+int epi_wire_measure(const void *buf, size_t len, int64_t hash, const char *layout,
+                     size_t *used, char *err, size_t errlen);
 
 #endif

@@ -36,6 +36,13 @@ typedef struct {
   uint64_t accepted[EPI_NMOVES];
 } epi_mc_stats;
 
+/* The statistics as named counters (mc_stats.c): "mc.attempted.<move>",
+ * "mc.invalid.<move>", "mc.accepted.<move>" for move = displace, split, collapse.  Name i
+ * (NULL outside 0 .. EPI_MC_NCOUNTERS-1) and its value in st. */
+#define EPI_MC_NCOUNTERS (3 * EPI_NMOVES)
+const char *epi_mc_stats_counter_name(int i);
+uint64_t epi_mc_stats_counter(const epi_mc_stats *st, int i);
+
 typedef enum { EPI_MC_ORDER_UNIFORM = 0, EPI_MC_ORDER_BLOCKED = 1 } epi_mc_order;
 
 const char *epi_mc_order_name(epi_mc_order k);

@@ -17,6 +17,7 @@
 #include "cli.h"
 #include "epi_state_t.h"
 #include "geometry.h"
+#include "msg_decode.h"
 #include "rows.h"
 #include "state_msg.h"
 
@@ -54,9 +55,10 @@ static int read_state(const char *path, const char *channel, long want_cycle, ep
   while ((ev = lcm_eventlog_read_next_event(log)) != NULL) {
     if (strcmp(ev->channel, channel) == 0) {
       epi_state_t s;
-      if (epi_state_t_decode(ev->data, 0, ev->datalen, &s) < 0) {
-        fprintf(stderr, "epi_render: %s: event %ld on %s does not decode as epi_state_t\n", path,
-                index, channel);
+      char why[300];
+      /* checked structurally; a log from before types v2 reads too (io/msg_decode.h) */
+      if (epi_msg_decode_state(ev->data, (size_t)ev->datalen, &s, NULL, why, sizeof why)) {
+        fprintf(stderr, "epi_render: %s: event %ld on %s: %s\n", path, index, channel, why);
       } else if (want_cycle < 0 || (!have && s.cycle >= want_cycle)) {
         if (have) epi_state_t_decode_cleanup(out);
         *out = s;

@@ -10,7 +10,7 @@
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
 #include "sim_checkpoint.h"
-#include "wire_check.h"
+#include "msg_decode.h"
 
 struct sim_control {
   sim_run *r;
@@ -72,6 +72,7 @@ static void send_reply(sim_control *c, const epi_control_t *req, const answer *a
   memset(&rep, 0, sizeof rep);
   rep.utime = wall_utime();
   rep.run_id = c->r->run_id;
+  rep.instance = c->r->instance;
   rep.seq = c->seq_reply;
   rep.request_id = req->request_id;
   rep.client = req->client;
@@ -352,13 +353,9 @@ static void handle(sim_control *c, const epi_control_t *q)
 static void on_control(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
   sim_control *c = user;
-  if (epi_wire_check(rbuf->data, rbuf->data_size, __epi_control_t_get_hash(),
-                     epi_wire_layout_control, NULL, 0)) {
-    c->n.undecodable++;
-    return;
-  }
+  /* checked structurally, v1 requests (an older simctl) read as v2 */
   epi_control_t q;
-  if (epi_control_t_decode(rbuf->data, 0, (int)rbuf->data_size, &q) < 0) {
+  if (epi_msg_decode_control(rbuf->data, rbuf->data_size, &q, NULL, NULL, 0)) {
     c->n.undecodable++;
     return;
   }

@@ -33,6 +33,12 @@ int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
     return rc;
   }
   msg.utime = wall_utime();
+  msg.instance = r->instance;
+  if ((rc = epi_state_msg_set_counters(&msg, &r->stats)) != 0) {
+    epi_state_msg_release(&msg);
+    snprintf(err, errlen, "cycle %lld: out of memory for the counters", (long long)r->cycle);
+    return rc;
+  }
   rc = epi_state_t_publish(r->lcm, r->chan_state, &msg);
   epi_state_msg_release(&msg);
   if (rc) {
@@ -94,6 +100,7 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
   }
   msg.utime = wall_utime();
   msg.run_id = r->run_id;
+  msg.instance = r->instance;
   msg.seq = r->seq_params;
   msg.cycle = r->cycle;
   msg.revision = r->revision;

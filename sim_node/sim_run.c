@@ -52,6 +52,10 @@ sim_run *sim_run_new(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen
   r->cfg = *cfg;
   r->lcm = lcm;
   epi_config_run_id(cfg, r->run_id, sizeof r->run_id);
+  if (epi_instance_new(r->instance, sizeof r->instance, err, errlen)) {
+    free(r);
+    return NULL;
+  }
   snprintf(r->chan_state, sizeof r->chan_state, "%sSTATE", cfg->lcm.prefix);
   snprintf(r->chan_params, sizeof r->chan_params, "%sPARAMS", cfg->lcm.prefix);
   return r;

@@ -18,6 +18,7 @@
 #include <stdint.h>
 
 #include "config.h"
+#include "instance.h"
 #include "mc.h"
 #include "mesh.h"
 #include "substrate.h"
@@ -32,6 +33,7 @@ typedef struct sim_run {
   int64_t cycle;      /* MC cycles completed */
   int32_t revision;   /* parameter revision: bumped by every accepted live change */
   char run_id[EPI_CONFIG_ID_LEN];
+  char instance[EPI_INSTANCE_LEN]; /* this process (io/instance.h); new on every start */
   /* The cells each scene override chose when the scene was built: `center` overrides pick
    * by position, which changes as cells move, so a live change of params.J / params.K
    * re-applies the overrides to these cells, not to a new selection. */

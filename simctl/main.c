@@ -22,7 +22,8 @@
 #include "cli.h"
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
-#include "wire_check.h"
+#include "instance.h"
+#include "msg_decode.h"
 
 #define MAX_RUNS 16
 #define REPLY_QUEUE 1000 /* replies to other clients arrive too; they are skipped */
@@ -49,13 +50,9 @@ static double now_s(void)
 static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
   ctx *c = user;
-  if (epi_wire_check(rbuf->data, rbuf->data_size, __epi_reply_t_get_hash(),
-                     epi_wire_layout_reply, NULL, 0)) {
-    c->malformed++;
-    return;
-  }
+  /* checked structurally; a v1 reply (an older sim_node) reads as v2 */
   epi_reply_t r;
-  if (epi_reply_t_decode(rbuf->data, 0, (int)rbuf->data_size, &r) < 0) {
+  if (epi_msg_decode_reply(rbuf->data, rbuf->data_size, &r, NULL, NULL, 0)) {
     c->malformed++;
     return;
   }
@@ -264,6 +261,14 @@ int main(int argc, char **argv)
   lcm_subscription_t *s = lcm_subscribe(c.lcm, c.chan_reply, on_reply, &c);
   lcm_subscription_set_queue_capacity(s, REPLY_QUEUE);
   q.client = c.client;
+  char instance[EPI_INSTANCE_LEN];
+  if (epi_instance_new(instance, sizeof instance, err, sizeof err)) {
+    fprintf(stderr, "simctl: %s\n", err);
+    lcm_destroy(c.lcm);
+    free(pos);
+    return 3;
+  }
+  q.instance = instance;
   q.utime = (int64_t)time(NULL) * 1000000;
 
   int rc = 3;

@@ -186,9 +186,11 @@ static void round_trip(void)
   gsl_rng_free(rng);
 }
 
-/* STATE events of a log, re-encoded with utime = 0 (the only wall-clock field). */
+/* STATE events of a log, re-encoded with utime = 0 (the only wall-clock field) and
+ * instance = "" (the process: a resumed run is a new one; kept in inst). */
 typedef struct {
   int n;
+  char inst[64];
   int64_t cycle[1024];
   unsigned char *bytes[1024];
   int len[1024];
@@ -200,6 +202,8 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
   epi_state_t m;
   if (s->n >= 1024 || epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0) return;
   m.utime = 0;
+  if (!s->n) snprintf(s->inst, sizeof s->inst, "%s", m.instance);
+  m.instance[0] = 0;
   int i = s->n++;
   s->cycle[i] = m.cycle;
   s->len[i] = epi_state_t_encoded_size(&m);
@@ -282,6 +286,8 @@ static void split_run(const char *name, const char *config, const char *sets, in
     same = F.len[off + i] == R.len[i] && !memcmp(F.bytes[off + i], R.bytes[i], (size_t)R.len[i]);
   CHECK(same, "%s: the %d states after cycle %d identical to the single run's (seq included)",
         name, R.n, k);
+  CHECK(strlen(R.inst) == 16 && strcmp(F.inst, R.inst) != 0,
+        "%s: the resumed process has a new instance (%s, single run %s)", name, R.inst, F.inst);
   for (int i = 0; i < F.n; i++) free(F.bytes[i]);
   for (int i = 0; i < R.n; i++) free(R.bytes[i]);
 }

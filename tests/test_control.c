@@ -31,7 +31,7 @@ typedef struct {
   int64_t cycle[512], seq[512];
   int32_t rev[512];
   double energy[512], perim[512];
-  unsigned char *bytes[512]; /* encoding with utime = 0 */
+  unsigned char *bytes[512]; /* encoding with utime = 0, instance = "" */
   int len[512];
 } states;
 
@@ -50,6 +50,7 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
   s->perim[i] = p / m.nc;
   m.utime = 0;
   m.seq = 0;
+  m.instance[0] = 0; /* the process, not the trajectory (in place: cleanup frees it) */
   s->len[i] = epi_state_t_encoded_size(&m);
   s->bytes[i] = malloc((size_t)s->len[i]);
   epi_state_t_encode(s->bytes[i], 0, s->len[i], &m);

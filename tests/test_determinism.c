@@ -29,8 +29,9 @@ typedef struct {
   int is_state;
   int64_t seq, cycle;
   char run_id[128];
+  char instance[64];
   size_t len;
-  unsigned char *bytes; /* re-encoded with utime = 0 and run_id = "" */
+  unsigned char *bytes; /* re-encoded with utime = 0, run_id = "" and instance = "" */
   /* PARAMS only */
   char *config_yaml;
   int n_cells_K;    /* "cells.<id>.K" entries */
@@ -84,8 +85,10 @@ static int read_log(const char *path, logfile *out)
         m->seq = s.seq;
         m->cycle = s.cycle;
         snprintf(m->run_id, sizeof m->run_id, "%s", s.run_id);
+        snprintf(m->instance, sizeof m->instance, "%s", s.instance);
         s.utime = 0;
         s.run_id[0] = 0; /* in place: decode_cleanup frees the buffer */
+        s.instance[0] = 0;
         m->len = (size_t)epi_state_t_encoded_size(&s);
         m->bytes = malloc(m->len);
         epi_state_t_encode(m->bytes, 0, (int)m->len, &s);
@@ -100,6 +103,7 @@ static int read_log(const char *path, logfile *out)
         m->seq = p.seq;
         m->cycle = p.cycle;
         snprintf(m->run_id, sizeof m->run_id, "%s", p.run_id);
+        snprintf(m->instance, sizeof m->instance, "%s", p.instance);
         m->config_yaml = strdup(p.config_yaml);
         for (int i = 0; i < p.n; i++) {
           if (!strncmp(p.name[i], "cells.", 6) && ends_with(p.name[i], ".K"))
@@ -108,6 +112,7 @@ static int read_log(const char *path, logfile *out)
         }
         p.utime = 0;
         p.run_id[0] = 0;
+        p.instance[0] = 0;
         m->len = (size_t)epi_params_t_encoded_size(&p);
         m->bytes = malloc(m->len);
         epi_params_t_encode(m->bytes, 0, (int)m->len, &p);
@@ -259,6 +264,14 @@ static void run_scenario(const char *sim, const char *src, const char *dir, cons
   /* different processes: different derived run ids, yet identical normalized logs */
   CHECK(l[0].n && l[1].n && strcmp(l[0].m[0].run_id, l[1].m[0].run_id) != 0,
         "%s: the two runs have their own run ids", s->name);
+  /* types v2: every message of a process carries its instance, 16 hex digits of its own */
+  int inst_ok = l[0].n && l[1].n && strlen(l[0].m[0].instance) == 16 &&
+                strspn(l[0].m[0].instance, "0123456789abcdef") == 16 &&
+                strcmp(l[0].m[0].instance, l[1].m[0].instance) != 0;
+  for (int k = 0; k < 2; k++)
+    for (size_t i = 0; i < l[k].n; i++) inst_ok &= !strcmp(l[k].m[i].instance, l[k].m[0].instance);
+  CHECK(inst_ok, "%s: each process has its own instance id (%s, %s), in all its messages",
+        s->name, l[0].n ? l[0].m[0].instance : "-", l[1].n ? l[1].m[0].instance : "-");
   CHECK_EQ_INT(compare_logs(&l[0], &l[1], 0, 1), 0, "%s: same seed, same log", s->name);
   /* another seed: the same cycle-0 state (the lattice), different states afterwards */
   long d = compare_logs(&l[0], &l[2], 1, 0);
@@ -280,7 +293,7 @@ static int compare_mode(const char *a, const char *b)
   }
   long d = compare_logs(&la, &lb, 0, 1);
   printf("%s: %zu messages, %s: %zu messages: %s\n", a, la.n, b, lb.n,
-         d == 0 ? "identical apart from utime and run_id" : "DIFFERENT");
+         d == 0 ? "identical apart from utime, run_id and instance" : "DIFFERENT");
   log_free(&la);
   log_free(&lb);
   return d == 0 ? 0 : 1;

@@ -20,6 +20,7 @@
 #include "epi_state_t.h"
 #include "netns_util.h"
 #include "testlib.h"
+#include "epi_control_v1_t.h"
 #include "wire_check.h"
 
 #define NMSG 10000
@@ -97,13 +98,14 @@ int main(int argc, char **argv)
   if (!CHECK(lcm != NULL, "lcm_create")) return testlib_summary();
   /* a real request to mutate (addressed to another run: if a mutation still decodes, it is
    * ignored or refused, never a change of the run) */
-  epi_control_t base = {0, "OTHER", 1, 7, "fuzz", "set", "params.K", "0.3", 0, ""};
+  epi_control_t base = {0, "OTHER", "", 1, 7, "fuzz", "set", "params.K", "0.3", 0, ""};
   unsigned char enc[512];
   int elen = epi_control_t_encode(enc, 0, sizeof enc, &base);
   const char *chans[] = {"EPI_CONTROL", "EPI_CONTROL", "EPI_CONTROL", "EPI_CONTROL",
                          "EPI_STATE", "EPI_PARAMS", "EPI_REPLY"};
+  /* v1 control bytes are read too (io/msg_decode.h): fuzz that path as well */
   const int64_t hashes[] = {__epi_control_t_get_hash(), __epi_control_t_get_hash(),
-                            __epi_control_t_get_hash(), __epi_control_t_get_hash(),
+                            __epi_control_t_get_hash(), __epi_control_v1_t_get_hash(),
                             __epi_state_t_get_hash(), __epi_params_t_get_hash(),
                             __epi_reply_t_get_hash()};
   int sent = 0;

@@ -1,7 +1,8 @@
 /* test_wire_check.c - io/wire_check layouts agree with the lcm-gen encodings of every
  * project type (a type changed in lcmtypes/ without its layout fails here), and damaged
  * encodings are refused: every truncation, a negative or huge string length, a string
- * without its NUL, a negative array length, the wrong fingerprint. */
+ * without its NUL, a negative array length, the wrong fingerprint.  The same for the v1
+ * types that old logs hold (lcmtypes/legacy/). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -9,6 +10,10 @@
 #include "epi_params_t.h"
 #include "epi_reply_t.h"
 #include "epi_state_t.h"
+#include "epi_control_v1_t.h"
+#include "epi_params_v1_t.h"
+#include "epi_reply_v1_t.h"
+#include "epi_state_v1_t.h"
 #include "testlib.h"
 #include "wire_check.h"
 
@@ -45,26 +50,32 @@ static void check_type(const char *what, unsigned char *buf, int len, int64_t ha
   CHECK(epi_wire_check(buf, (size_t)len, hash, layout, NULL, 0) == 0, "%s: valid again", what);
 }
 
+/* The v2 types (instance after run_id; state_t's counters) and their v1 ancestors
+ * (lcmtypes/legacy/), each against its own layout. */
 int main(void)
 {
   unsigned char buf[4096];
-  /* run_id is the first string everywhere: fingerprint (8) + utime (8) */
-  epi_control_t c = {1, "run", 2, 3, "cli", "set", "params.K", "0.3", 4, "/tmp/x"};
-  int len = epi_control_t_encode(buf, 0, sizeof buf, &c);
-  check_type("control_t", buf, len, __epi_control_t_get_hash(), epi_wire_layout_control, 16, -1);
-
   char *names[] = {"a", "params.K"};
   double vals[] = {1, 2};
-  epi_reply_t r = {1, "run", 2, 3, "cli", 1, "ok", 4, 5, 0, 2, names, vals};
+  /* v2: run_id is the first string everywhere: fingerprint (8) + utime (8); then instance */
+  epi_control_t c = {1, "run", "0123456789abcdef", 2, 3, "cli", "set", "params.K", "0.3", 4,
+                     "/tmp/x"};
+  int len = epi_control_t_encode(buf, 0, sizeof buf, &c);
+  check_type("control_t", buf, len, __epi_control_t_get_hash(), epi_wire_layout_control, 16, -1);
+  check_type("control_t instance", buf, len, __epi_control_t_get_hash(),
+             epi_wire_layout_control, 24, -1);
+
+  epi_reply_t r = {1, "run", "abc", 2, 3, "cli", 1, "ok", 4, 5, 0, 2, names, vals};
   len = epi_reply_t_encode(buf, 0, sizeof buf, &r);
-  /* n: after utime, run_id(4+4), seq, request_id, client(4+4), ok, reason(4+3), revision, cycle, paused */
-  int n_at = 8 + 8 + 8 + 8 + 8 + 8 + 1 + 7 + 4 + 8 + 1;
+  /* n: after utime, run_id(4+4), instance(4+4), seq, request_id, client(4+4), ok,
+   * reason(4+3), revision, cycle, paused */
+  int n_at = 8 + 8 + 8 + 8 + 8 + 8 + 8 + 1 + 7 + 4 + 8 + 1;
   check_type("reply_t", buf, len, __epi_reply_t_get_hash(), epi_wire_layout_reply, 16, n_at);
 
-  epi_params_t p = {1, "run", 2, 3, 4, 2, names, vals, "scene: {}\n"};
+  epi_params_t p = {1, "run", "abc", 2, 3, 4, 2, names, vals, "scene: {}\n"};
   len = epi_params_t_encode(buf, 0, sizeof buf, &p);
   check_type("params_t", buf, len, __epi_params_t_get_hash(), epi_wire_layout_params, 16,
-             8 + 8 + 8 + 8 + 8 + 4);
+             8 + 8 + 8 + 8 + 8 + 8 + 4);
 
   epi_state_t s;
   memset(&s, 0, sizeof s);
@@ -72,14 +83,60 @@ int main(void)
   int16_t cn[1] = {3};
   int32_t off[1] = {0}, ring[3] = {0, 1, 2};
   float contour[3] = {1, 2, 3};
+  char *cnames[2] = {"mc.accepted.split", "mc.t1"};
+  int64_t cvals[2] = {7, 3};
   s.run_id = "run";
+  s.instance = "abc";
   s.nv = 3, s.vx = vx, s.vy = vy;
   s.nc = 1, s.ring_len = 3, s.cell_nv = cn, s.ring_offset = off, s.ring = ring;
   s.apical_x = s.apical_y = s.area = s.perimeter = s.cell_energy = s.J = s.K = d1;
   s.nb = 1, s.basal_x = s.basal_y = s.traction_x = s.traction_y = d1;
   s.m = 3, s.ncontour = 3, s.contour = contour;
+  s.ncounter = 2, s.counter_name = cnames, s.counter = cvals;
   len = epi_state_t_encode(buf, 0, sizeof buf, &s);
   check_type("state_t", buf, len, __epi_state_t_get_hash(), epi_wire_layout_state, 16,
+             8 + 8 + 8 + 8 + 8 + 8 + 4 + 1 + 32);
+  /* the counters at the end: ncounter (4), the names (4 + 18, 4 + 6 bytes), the values
+   * (2 x 8): the first name's length and ncounter */
+  check_type("state_t counters", buf, len, __epi_state_t_get_hash(), epi_wire_layout_state,
+             len - 16 - 10 - 22, len - 16 - 10 - 22 - 4);
+
+  /* v1 */
+  epi_control_v1_t c1 = {1, "run", 2, 3, "cli", "set", "params.K", "0.3", 4, "/tmp/x"};
+  len = epi_control_v1_t_encode(buf, 0, sizeof buf, &c1);
+  check_type("control_v1_t", buf, len, __epi_control_v1_t_get_hash(),
+             epi_wire_layout_control_v1, 16, -1);
+  epi_reply_v1_t r1 = {1, "run", 2, 3, "cli", 1, "ok", 4, 5, 0, 2, names, vals};
+  len = epi_reply_v1_t_encode(buf, 0, sizeof buf, &r1);
+  check_type("reply_v1_t", buf, len, __epi_reply_v1_t_get_hash(), epi_wire_layout_reply_v1, 16,
+             n_at - 8);
+  epi_params_v1_t p1 = {1, "run", 2, 3, 4, 2, names, vals, "scene: {}\n"};
+  len = epi_params_v1_t_encode(buf, 0, sizeof buf, &p1);
+  check_type("params_v1_t", buf, len, __epi_params_v1_t_get_hash(), epi_wire_layout_params_v1,
+             16, 8 + 8 + 8 + 8 + 8 + 4);
+  epi_state_v1_t s1;
+  memset(&s1, 0, sizeof s1);
+  s1.run_id = "run";
+  s1.nv = 3, s1.vx = vx, s1.vy = vy;
+  s1.nc = 1, s1.ring_len = 3, s1.cell_nv = cn, s1.ring_offset = off, s1.ring = ring;
+  s1.apical_x = s1.apical_y = s1.area = s1.perimeter = s1.cell_energy = s1.J = s1.K = d1;
+  s1.nb = 1, s1.basal_x = s1.basal_y = s1.traction_x = s1.traction_y = d1;
+  s1.m = 3, s1.ncontour = 3, s1.contour = contour;
+  len = epi_state_v1_t_encode(buf, 0, sizeof buf, &s1);
+  check_type("state_v1_t", buf, len, __epi_state_v1_t_get_hash(), epi_wire_layout_state_v1, 16,
              8 + 8 + 8 + 8 + 8 + 4 + 1 + 32);
+
+  /* the fingerprints the committed v1 log holds (tests/data/README.md): the legacy
+   * structs keep them, and v2 has new ones */
+  CHECK(__epi_state_v1_t_get_hash() == (int64_t)0x858c19acfee98ce6ULL,
+        "state_v1_t fingerprint 0x%016llx is v1's", (unsigned long long)__epi_state_v1_t_get_hash());
+  CHECK(__epi_params_v1_t_get_hash() == (int64_t)0xc4377dbb55f03ee4ULL,
+        "params_v1_t fingerprint 0x%016llx is v1's",
+        (unsigned long long)__epi_params_v1_t_get_hash());
+  CHECK(__epi_state_t_get_hash() != __epi_state_v1_t_get_hash() &&
+            __epi_params_t_get_hash() != __epi_params_v1_t_get_hash() &&
+            __epi_control_t_get_hash() != __epi_control_v1_t_get_hash() &&
+            __epi_reply_t_get_hash() != __epi_reply_v1_t_get_hash(),
+        "v2 fingerprints differ from v1's");
   return testlib_summary();
 }

@@ -1,0 +1,27 @@
+/* mc_stats.c - the Monte Carlo statistics as named cumulative counters (mc.h).
+ *
+ * STATE messages carry them by name (types v2), so the analysis computes acceptance and
+ * remodelling rates over any window from the difference between two states, and a new
+ * counter is a new name, not a format change. */
+#include "mc.h"
+
+#include <stddef.h>
+
+static const char *const counter_names[EPI_MC_NCOUNTERS] = {
+    "mc.attempted.displace", "mc.attempted.split", "mc.attempted.collapse",
+    "mc.invalid.displace",   "mc.invalid.split",   "mc.invalid.collapse",
+    "mc.accepted.displace",  "mc.accepted.split",  "mc.accepted.collapse",
+};
+
+const char *epi_mc_stats_counter_name(int i)
+{
+  return (i >= 0 && i < EPI_MC_NCOUNTERS) ? counter_names[i] : NULL;
+}
+
+uint64_t epi_mc_stats_counter(const epi_mc_stats *st, int i)
+{
+  if (i < 0 || i >= EPI_MC_NCOUNTERS) return 0;
+  const uint64_t *group[3] = {st->attempted, st->invalid, st->accepted};
+  if (i < 3 * EPI_NMOVES) return group[i / EPI_NMOVES][i % EPI_NMOVES];
+  return 0;
+}
