@@ -261,6 +261,10 @@ void analysis_profile_release(epi_profile_t *prof)
   free(prof->tension);
   free(prof->tension_sem);
   free(prof->n_junctions);
+  free(prof->cos2theta_sem);
+  free(prof->abscos_sem);
+  free(prof->aspect);
+  free(prof->aspect_sem);
   memset(prof, 0, sizeof *prof);
 }
 
@@ -270,14 +274,15 @@ int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *su
   memset(sum, 0, sizeof *sum);
   const int nr = A->nrows;
   const size_t sz = (size_t)(nr ? nr : 1);
-  prof->nrows = nr;
+  prof->nrows = prof->nshape = nr;
   prof->states = (int32_t)A->states;
   prof->cycle = A->last_cycle;
   prof->n_cells = calloc(sz, sizeof(int32_t));
   prof->n_junctions = calloc(sz, sizeof(int32_t));
   double **d[] = {&prof->traction, &prof->traction_sem, &prof->stress,       &prof->stress_sem,
                   &prof->offset,   &prof->offset_normal, &prof->offset_parallel,
-                  &prof->cos2theta, &prof->abscos,      &prof->tension,      &prof->tension_sem};
+                  &prof->cos2theta, &prof->abscos,      &prof->tension,      &prof->tension_sem,
+                  &prof->cos2theta_sem, &prof->abscos_sem, &prof->aspect,    &prof->aspect_sem};
   int fail = !prof->n_cells || !prof->n_junctions;
   for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
     *d[i] = calloc(sz, sizeof(double));
@@ -298,8 +303,9 @@ int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *su
     stats_of(&A->row[AQ_OFFSET][r], &prof->offset[r], NULL, NULL);
     stats_of(&A->row[AQ_OFFSET_NORMAL][r], &prof->offset_normal[r], NULL, NULL);
     stats_of(&A->row[AQ_OFFSET_PARALLEL][r], &prof->offset_parallel[r], NULL, NULL);
-    stats_of(&A->row[AQ_COS2][r], &prof->cos2theta[r], NULL, NULL);
-    stats_of(&A->row[AQ_ABSCOS][r], &prof->abscos[r], NULL, NULL);
+    stats_of(&A->row[AQ_COS2][r], &prof->cos2theta[r], &prof->cos2theta_sem[r], NULL);
+    stats_of(&A->row[AQ_ABSCOS][r], &prof->abscos[r], &prof->abscos_sem[r], NULL);
+    stats_of(&A->row[AQ_ASPECT][r], &prof->aspect[r], &prof->aspect_sem[r], NULL);
     stats_of(&A->row[AQ_TENSION][r], &prof->tension[r], &prof->tension_sem[r], NULL);
   }
   /* Eq. 26 on the averaged profile, so that stress is exactly the cumulative sum of the
@@ -335,35 +341,3 @@ int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *su
   return 0;
 }
 
-void analysis_shape_release(analysis_shape_profile *sp)
-{
-  free(sp->cos2);
-  free(sp->cos2_sem);
-  free(sp->abscos);
-  free(sp->abscos_sem);
-  free(sp->aspect);
-  free(sp->aspect_sem);
-  memset(sp, 0, sizeof *sp);
-}
-
-int analysis_shape_finish(const analysis *A, analysis_shape_profile *sp)
-{
-  memset(sp, 0, sizeof *sp);
-  const int nr = A->nrows;
-  const size_t sz = (size_t)(nr ? nr : 1);
-  double **d[] = {&sp->cos2, &sp->cos2_sem, &sp->abscos, &sp->abscos_sem, &sp->aspect,
-                  &sp->aspect_sem};
-  int fail = 0;
-  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) fail |= !(*d[i] = calloc(sz, sizeof(double)));
-  if (fail) {
-    analysis_shape_release(sp);
-    return -1;
-  }
-  sp->nrows = nr;
-  for (int r = 0; r < nr; r++) {
-    stats_of(&A->row[AQ_COS2][r], &sp->cos2[r], &sp->cos2_sem[r], NULL);
-    stats_of(&A->row[AQ_ABSCOS][r], &sp->abscos[r], &sp->abscos_sem[r], NULL);
-    stats_of(&A->row[AQ_ASPECT][r], &sp->aspect[r], &sp->aspect_sem[r], NULL);
-  }
-  return 0;
-}

@@ -89,17 +89,6 @@ void analysis_profile_release(epi_profile_t *prof);
  * any output may be NULL. */
 void analysis_series_stats(const analysis_series *s, double *mean, double *sem, double *tau);
 
-/* Fig. 4e per row (docs/analysis.md): <cos 2 theta>, <|cos theta|> and the aspect ratio of
- * the cells, each with its blocked standard error.  Arrays of nrows entries, malloc'ed by
- * analysis_shape_finish (returns 0, or -1 out of memory); release with
- * analysis_shape_release. */
-typedef struct {
-  int nrows;
-  double *cos2, *cos2_sem, *abscos, *abscos_sem, *aspect, *aspect_sem;
-} analysis_shape_profile;
-int analysis_shape_finish(const analysis *A, analysis_shape_profile *sp);
-void analysis_shape_release(analysis_shape_profile *sp);
-
 /* Polygon classes with at least this many cells (pooled) enter the Lewis fit. */
 #define ANALYSIS_LEWIS_MIN_COUNT 10
 

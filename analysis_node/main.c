@@ -29,6 +29,7 @@
 #include "epi_params_t.h"
 #include "epi_profile_t.h"
 #include "epi_state_t.h"
+#include "instance.h"
 #include "logscan.h"
 #include "output.h"
 #include "msg_decode.h"
@@ -65,6 +66,7 @@ typedef struct {
   int64_t profiles_published;
   int reported;
   char input_error[600];
+  char instance[EPI_INSTANCE_LEN]; /* this process, in the PROFILE it publishes */
   analysis *A;
 } node;
 
@@ -172,6 +174,7 @@ static void publish_profile(node *N)
   if (analysis_finish(N->A, &prof, &sum) != 0) return;
   prof.utime = now_us();
   prof.run_id = N->run_id;
+  prof.instance = N->instance;
   prof.seq = N->profiles_published++;
   prof.dropped = N->dropped;
   if (epi_profile_t_publish(out, N->ch_profile, &prof) != 0)
@@ -322,7 +325,7 @@ static int write_outputs(node *N, const char *scene)
   }
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
                       N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
-                      NULL,        NULL,           NAN,           NAN};
+                      NULL,        NAN,            NAN};
   const param_rev *last = N->nrevs ? &N->revs[N->nrevs - 1] : NULL;
   summary_extra ex;
   if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
@@ -333,12 +336,11 @@ static int write_outputs(node *N, const char *scene)
   }
   summary_extra_print_warnings(&ex, stderr);
   int rc = 0;
-  if (output_write_profile_csv(N->out, &prof, &ex.shape, err, sizeof err) ||
+  if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
       output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {
     fprintf(stderr, "analysis_node: %s\n", err);
     rc = -1;
   }
-  summary_extra_release(&ex);
   analysis_profile_release(&prof);
   return rc;
 }
@@ -393,6 +395,11 @@ int main(int argc, char **argv)
               N.out, strerror(errno));
       return 2;
     }
+  }
+  char ierr[200];
+  if (epi_instance_new(N.instance, sizeof N.instance, ierr, sizeof ierr) != 0) {
+    fprintf(stderr, "analysis_node: %s\n", ierr);
+    return 1;
   }
   N.A = analysis_alloc();
   if (!N.A) return 1;

@@ -39,8 +39,7 @@ static int close_rename(FILE *f, const char *tmp, const char *final, char *err, 
   return 0;
 }
 
-int output_write_profile_csv(const char *dir, const epi_profile_t *prof,
-                             const analysis_shape_profile *sp, char *err, size_t errlen)
+int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *err, size_t errlen)
 {
   char tmp[4096], final[4096];
   FILE *f = open_tmp(dir, "profile.csv", tmp, final, sizeof tmp, err, errlen);
@@ -58,10 +57,11 @@ int output_write_profile_csv(const char *dir, const epi_profile_t *prof,
       fprintf(f, ",%s", b);
     }
     fprintf(f, ",%d", prof->n_junctions[r]);
-    const double o[] = {sp->cos2_sem[r], sp->abscos_sem[r], sp->aspect[r], sp->aspect_sem[r]};
+    const double o[] = {prof->cos2theta_sem[r], prof->abscos_sem[r], prof->aspect[r],
+                        prof->aspect_sem[r]};
     for (size_t i = 0; i < sizeof o / sizeof o[0]; i++) {
       char b[40];
-      fmt_num(b, sizeof b, r < sp->nrows ? o[i] : NAN);
+      fmt_num(b, sizeof b, r < prof->nshape ? o[i] : NAN);
       fprintf(f, ",%s", b);
     }
     fputc('\n', f);
@@ -104,16 +104,16 @@ static void y_int(epi_yaml_out *w, const char *key, long long v)
 }
 
 /* Row-1 orientation, Eq. 24 against the packing, the headline estimates' window checks, warnings. */
-static void write_summary_extra(epi_yaml_out *w, const output_meta *meta)
+static void write_summary_extra(epi_yaml_out *w, const epi_profile_t *prof,
+                                const output_meta *meta)
 {
-  const analysis_shape_profile *sp = meta->shape;
-  if (sp && sp->nrows > 0) { /* Fig. 4e, row 1 */
-    y_num(w, "edge_cos2theta", sp->cos2[0]);
-    y_num(w, "edge_cos2theta_sem", sp->cos2_sem[0]);
-    y_num(w, "edge_abscos", sp->abscos[0]);
-    y_num(w, "edge_abscos_sem", sp->abscos_sem[0]);
-    y_num(w, "edge_aspect", sp->aspect[0]);
-    y_num(w, "edge_aspect_sem", sp->aspect_sem[0]);
+  if (prof->nshape > 0) { /* Fig. 4e, row 1 */
+    y_num(w, "edge_cos2theta", prof->cos2theta[0]);
+    y_num(w, "edge_cos2theta_sem", prof->cos2theta_sem[0]);
+    y_num(w, "edge_abscos", prof->abscos[0]);
+    y_num(w, "edge_abscos_sem", prof->abscos_sem[0]);
+    y_num(w, "edge_aspect", prof->aspect[0]);
+    y_num(w, "edge_aspect_sem", prof->aspect_sem[0]);
   }
   y_num(w, "k0_hexagon", meta->k0_hexagon);
   y_num(w, "k0_effective", meta->k0_effective);
@@ -213,7 +213,7 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_num(&w, "center_stress_sem", s->center_stress_sem);
   y_num(&w, "center_tension", s->center_tension);
   y_num(&w, "center_tension_sem", s->center_tension_sem);
-  write_summary_extra(&w, meta);
+  write_summary_extra(&w, prof, meta);
   epi_yaml_out_map(&w, 0, 0);
   epi_yaml_out_doc(&w, 0);
   int ok = w.ok;

@@ -19,7 +19,6 @@ typedef struct {
   int64_t other_run;      /* messages of other run ids (ignored) */
   int64_t from_cycle;
   const char *input_error; /* first problem with the input ("" or NULL: none) */
-  const analysis_shape_profile *shape; /* Fig. 4e per row (NULL: none) */
   const analysis_window *window; /* headline estimates' checks and warnings (NULL: none) */
   double k0_hexagon, k0_effective; /* Eq. 24 (model/theory.h) at the run's parameters */
 } output_meta;
@@ -30,11 +29,10 @@ typedef struct {
   "cos2theta,abscos,tension,tension_sem,n_junctions,cos2theta_sem,abscos_sem,aspect,aspect_sem"
 
 /* Write DIR/profile.csv (one line per row; NaN as "nan"; the Fig. 4e errors and aspect
- * ratio from sp, appended after the columns of issue 4) and DIR/summary.yaml (libyaml
+ * ratio appended after the columns of issue 4) and DIR/summary.yaml (libyaml
  * emitter).  Files are written to a temporary name and renamed, so a reader never sees a
  * half-written file.  Returns 0 or -1 with a message. */
-int output_write_profile_csv(const char *dir, const epi_profile_t *prof,
-                             const analysis_shape_profile *sp, char *err, size_t errlen);
+int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *err, size_t errlen);
 int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
                          const analysis_summary *sum, const output_meta *meta, char *err,
                          size_t errlen);

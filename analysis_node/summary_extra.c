@@ -9,12 +9,7 @@ int summary_extra_compute(summary_extra *ex, const analysis *A, const analysis_s
                           const epi_params *p, double zeta, output_meta *meta)
 {
   memset(ex, 0, sizeof *ex);
-  if (analysis_shape_finish(A, &ex->shape) != 0) return -1;
-  if (analysis_window_check(A, sum->center_row, &ex->window) != 0) {
-    analysis_shape_release(&ex->shape);
-    return -1;
-  }
-  meta->shape = &ex->shape;
+  if (analysis_window_check(A, sum->center_row, &ex->window) != 0) return -1;
   meta->window = &ex->window;
   meta->k0_hexagon = p ? epi_theory_k0_hexagon(p->J, p->lambda, p->a0, zeta) : NAN;
   meta->k0_effective =
@@ -28,7 +23,3 @@ void summary_extra_print_warnings(const summary_extra *ex, FILE *f)
     fprintf(f, "analysis_node: warning: %s\n", ex->window.warnings[i]);
 }
 
-void summary_extra_release(summary_extra *ex)
-{
-  analysis_shape_release(&ex->shape);
-}

@@ -10,6 +10,7 @@
 
 #include "epi_control_v1_t.h"
 #include "epi_params_v1_t.h"
+#include "epi_profile_v1_t.h"
 #include "epi_reply_v1_t.h"
 #include "epi_state_v1_t.h"
 #include "wire_check.h"
@@ -117,3 +118,4 @@ EPI_MSG_DECODER(state, epi_state, 1)
 EPI_MSG_DECODER(params, epi_params, 0)
 EPI_MSG_DECODER(control, epi_control, 0)
 EPI_MSG_DECODER(reply, epi_reply, 0)
+EPI_MSG_DECODER(profile, epi_profile, 1)

@@ -22,6 +22,7 @@
 
 #include "epi_control_t.h"
 #include "epi_params_t.h"
+#include "epi_profile_t.h"
 #include "epi_reply_t.h"
 #include "epi_state_t.h"
 
@@ -33,5 +34,9 @@ int epi_msg_decode_control(const void *buf, size_t len, epi_control_t *msg, int 
                            char *err, size_t errlen);
 int epi_msg_decode_reply(const void *buf, size_t len, epi_reply_t *msg, int *version,
                          char *err, size_t errlen);
+/* PROFILE went to version 2 with `instance` after run_id and the Fig. 4e arrays at the end
+ * (nshape = 0 when read from version 1). */
+int epi_msg_decode_profile(const void *buf, size_t len, epi_profile_t *msg, int *version,
+                           char *err, size_t errlen);
 
 #endif

@@ -23,6 +23,13 @@ const char *const epi_wire_layout_state =
     "i32:nb f64[nb] f64[nb] f64[nb] f64[nb] "
     "i32 i32:nk f32[nk] "
     "i32:nn str[nn] i64[nn]";
+/* profile_t v2: instance after run_id; nshape and the Fig. 4e arrays at the end */
+const char *const epi_wire_layout_profile =
+    "i64 str str i64 i64 i32 "
+    "i32:nr i32[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] "
+    "f64[nr] f64[nr] i32[nr] "
+    "f64 f64 f64 f64 f64 i64 "
+    "i32:ns f64[ns] f64[ns] f64[ns] f64[ns]";
 
 /* types v1 (lcmtypes/legacy/): what logs written before types v2 hold */
 const char *const epi_wire_layout_control_v1 =
@@ -37,6 +44,11 @@ const char *const epi_wire_layout_state_v1 =
     "i32:nc i32:rl i16[nc] i32[nc] i32[rl] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] "
     "i32:nb f64[nb] f64[nb] f64[nb] f64[nb] "
     "i32 i32:nk f32[nk]";
+const char *const epi_wire_layout_profile_v1 =
+    "i64 str i64 i64 i32 "
+    "i32:nr i32[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] "
+    "f64[nr] f64[nr] i32[nr] "
+    "f64 f64 f64 f64 f64 i64";
 
 #define MAX_NAMES 8
 

@@ -25,11 +25,13 @@ extern const char *const epi_wire_layout_control;
 extern const char *const epi_wire_layout_reply;
 extern const char *const epi_wire_layout_params;
 extern const char *const epi_wire_layout_state;
+extern const char *const epi_wire_layout_profile;
 /* ... and of their version 1 (lcmtypes/legacy/, X_v1_t.lcm), for logs written before v2 */
 extern const char *const epi_wire_layout_control_v1;
 extern const char *const epi_wire_layout_reply_v1;
 extern const char *const epi_wire_layout_params_v1;
 extern const char *const epi_wire_layout_state_v1;
+extern const char *const epi_wire_layout_profile_v1;
 
 /* 0 if buf[0..len) starts with the fingerprint `hash` (as lcm-gen's __X_get_hash()
  * returns it) followed by a valid encoding of `layout`; -1 with a one-line reason

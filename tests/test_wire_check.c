@@ -8,6 +8,8 @@
 
 #include "epi_control_t.h"
 #include "epi_params_t.h"
+#include "epi_profile_t.h"
+#include "epi_profile_v1_t.h"
 #include "epi_reply_t.h"
 #include "epi_state_t.h"
 #include "epi_control_v1_t.h"
@@ -125,6 +127,28 @@ int main(void)
   len = epi_state_v1_t_encode(buf, 0, sizeof buf, &s1);
   check_type("state_v1_t", buf, len, __epi_state_v1_t_get_hash(), epi_wire_layout_state_v1, 16,
              8 + 8 + 8 + 8 + 8 + 4 + 1 + 32);
+
+  /* profile_t: v2 (instance; nshape and the Fig. 4e arrays at the end) and v1 */
+  {
+    int32_t pn[2] = {5, 3};
+    double pa[2] = {1, 2};
+    epi_profile_t pr = {1, "run", "abc", 2, 3, 4, 2, pn, pa, pa, pa, pa, pa, pa, pa, pa, pa, pa,
+                        pa, pn, 0.1, 0.2, 0.3, 0.4, 0.5, 6, 2, pa, pa, pa, pa};
+    len = epi_profile_t_encode(buf, 0, sizeof buf, &pr);
+    /* nrows after utime, run_id (4+4), instance (4+4), seq, cycle, states */
+    check_type("profile_t", buf, len, __epi_profile_t_get_hash(), epi_wire_layout_profile, 16,
+               8 + 8 + 8 + 8 + 8 + 8 + 4);
+    /* nshape: the last 4 arrays of 2 doubles and their length */
+    check_type("profile_t nshape", buf, len, __epi_profile_t_get_hash(), epi_wire_layout_profile,
+               16, len - 4 * 16 - 4);
+    epi_profile_v1_t pr1 = {1, "run", 2, 3, 4, 2, pn, pa, pa, pa, pa, pa, pa, pa, pa, pa, pa,
+                            pa, pn, 0.1, 0.2, 0.3, 0.4, 0.5, 6};
+    len = epi_profile_v1_t_encode(buf, 0, sizeof buf, &pr1);
+    check_type("profile_v1_t", buf, len, __epi_profile_v1_t_get_hash(),
+               epi_wire_layout_profile_v1, 16, 8 + 8 + 8 + 8 + 8 + 4);
+    CHECK(__epi_profile_t_get_hash() != __epi_profile_v1_t_get_hash(),
+          "profile_t v2 fingerprint differs from v1's");
+  }
 
   /* the fingerprints the committed v1 log holds (tests/data/README.md): the legacy
    * structs keep them, and v2 has new ones */
