@@ -1,6 +1,7 @@
 /* analysis_node - profiles and summaries of a tissue run from its STATE/PARAMS messages.
  *
- *   analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--prefix P] [--run-id ID]
+ *   analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--to-cycle N] [--prefix P]
+ *                 [--run-id ID] [--series PATH]
  *                 [--publish-every N] [--profile-url URL] [--status-every S]
  *
  * Subscribes to <prefix>STATE and <prefix>PARAMS on any LCM URL.  A file:// log opened for
@@ -48,7 +49,8 @@ typedef struct {
 typedef struct {
   /* options */
   const char *url, *out, *prefix, *run_id_opt, *profile_url;
-  long from_cycle, publish_every;
+  const char *series; /* --series PATH: the headline estimates' per-state values */
+  long from_cycle, to_cycle, publish_every; /* to_cycle < 0: no end */
   double status_every; /* seconds between live status lines (live URLs only; 0: none) */
   /* channels */
   char ch_state[128], ch_params[128], ch_profile[128];
@@ -63,6 +65,7 @@ typedef struct {
   int nrevs;
   /* counters */
   int64_t events, dropped, rejected, burn_in, other_run, out_of_order, no_params;
+  int64_t after_window; /* states after --to-cycle */
   int64_t profiles_published;
   int reported;
   char input_error[600];
@@ -202,6 +205,10 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
   if (N->have_seq && msg.seq > N->last_seq + 1) N->dropped += msg.seq - N->last_seq - 1;
   N->last_seq = msg.seq;
   N->have_seq = 1;
+  if (N->to_cycle >= 0 && msg.cycle > N->to_cycle) {
+    N->after_window++;
+    goto done;
+  }
   if (msg.cycle < N->from_cycle) {
     N->burn_in++;
     goto done;
@@ -246,13 +253,16 @@ static char *file_read_path(const char *url, int *write_mode)
 static void usage(FILE *f)
 {
   fprintf(f,
-          "usage: analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--prefix P]\n"
+          "usage: analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--to-cycle N]\n"
+          "                     [--prefix P]\n"
           "                     [--run-id ID] [--publish-every N] [--profile-url URL]\n"
           "                     [--status-every S]\n"
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
           "  --from-cycle N      average only states with cycle >= N (default 0)\n"
+          "  --to-cycle N        ... and cycle <= N (default: no end)\n"
+          "  --series PATH       also write the headline estimates per state to PATH (CSV)\n"
           "  --prefix P          channel prefix (default EPI_)\n"
           "  --run-id ID         follow this run (default: the first run id seen)\n"
           "  --publish-every N   publish <prefix>PROFILE every N analysed states (default 10;\n"
@@ -286,7 +296,14 @@ static int parse_args(node *N, int argc, char **argv)
     OPT("--prefix", N->prefix);
     OPT("--run-id", N->run_id_opt);
     OPT("--profile-url", N->profile_url);
+    OPT("--series", N->series);
 #undef OPT
+    if ((r = epi_cli_option(argc, argv, &i, "--to-cycle", &v, err, sizeof err)) != 0) {
+      if (r < 0 ||
+          epi_cli_parse_long("--to-cycle", v, 0, LONG_MAX, &N->to_cycle, err, sizeof err))
+        goto bad;
+      continue;
+    }
     if ((r = epi_cli_option(argc, argv, &i, "--from-cycle", &v, err, sizeof err)) != 0) {
       if (r < 0 || epi_cli_parse_long("--from-cycle", v, 0, LONG_MAX,
                                       &N->from_cycle, err, sizeof err))
@@ -336,6 +353,10 @@ static int write_outputs(node *N, const char *scene)
   }
   summary_extra_print_warnings(&ex, stderr);
   int rc = 0;
+  if (N->series && analysis_window_write_series(N->A, sum.center_row, N->series, err, sizeof err)) {
+    fprintf(stderr, "analysis_node: %s\n", err);
+    rc = -1;
+  }
   if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
       output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {
     fprintf(stderr, "analysis_node: %s\n", err);
@@ -382,8 +403,14 @@ int main(int argc, char **argv)
   N.out = ".";
   N.prefix = "EPI_";
   N.publish_every = 10;
+  N.to_cycle = -1;
   N.status_every = 2.0;
   if (parse_args(&N, argc, argv)) return 2;
+  if (N.to_cycle >= 0 && N.to_cycle < N.from_cycle) {
+    fprintf(stderr, "analysis_node: --to-cycle %ld is before --from-cycle %ld: the window would be empty\n",
+            N.to_cycle, N.from_cycle);
+    return 2;
+  }
   N.url = epi_cli_lcm_url(N.url);
   snprintf(N.ch_state, sizeof N.ch_state, "%sSTATE", N.prefix);
   snprintf(N.ch_params, sizeof N.ch_params, "%sPARAMS", N.prefix);

@@ -125,7 +125,8 @@ static void write_summary_extra(epi_yaml_out *w, const epi_profile_t *prof,
     if (h->n == 0) continue;
     char k[96];
 #define KEY(suffix) (snprintf(k, sizeof k, "%s_%s", h->name, suffix), k)
-    if (i == AH_HEXAGON_FRACTION) y_num(w, KEY("sem"), h->sem); /* per-state fractions */
+    /* the other estimates have their _sem among the profile's numbers */
+    if (i == AH_HEXAGON_FRACTION || i == AH_EDGE_TRACTION) y_num(w, KEY("sem"), h->sem);
     y_num(w, KEY("tau_int_states"), h->tau_int);
     y_num(w, KEY("tau_int_cycles"), h->tau_cycles);
     y_int(w, KEY("burn_in_states"), (long long)h->burn_in_states);

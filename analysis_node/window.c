@@ -1,5 +1,6 @@
 #include "window.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -76,6 +77,24 @@ done:
   return 0;
 }
 
+/* The series behind each headline estimate (NULL where it does not apply). */
+static void headline_series(const analysis *A, int center_row, const analysis_series *s[AH_N])
+{
+  const int nr = A->nrows, cr = center_row, traction = A->has_traction;
+  s[AH_MEAN_TENSION] = &A->mean_tension;
+  s[AH_EDGE_TRACTION] = nr && traction ? &A->row[AQ_TRACTION][0] : NULL;
+  s[AH_CENTER_STRESS] = cr && traction ? &A->row[AQ_STRESS][cr - 1] : NULL;
+  s[AH_CENTER_TENSION] = cr ? &A->row[AQ_TENSION][cr - 1] : NULL;
+  s[AH_HEXAGON_FRACTION] = &A->hexagons;
+  s[AH_EDGE_ABSCOS] = nr ? &A->row[AQ_ABSCOS][0] : NULL;
+}
+
+const char *const analysis_headline_names[AH_N] = {
+    [AH_MEAN_TENSION] = "mean_tension",         [AH_EDGE_TRACTION] = "edge_traction",
+    [AH_CENTER_STRESS] = "center_stress",       [AH_CENTER_TENSION] = "center_tension",
+    [AH_HEXAGON_FRACTION] = "hexagon_fraction", [AH_EDGE_ABSCOS] = "edge_abscos",
+};
+
 int analysis_window_check(const analysis *A, int center_row, analysis_window *w)
 {
   memset(w, 0, sizeof *w);
@@ -83,22 +102,41 @@ int analysis_window_check(const analysis *A, int center_row, analysis_window *w)
   w->cycles_per_state = A->states > 1 ? (double)(A->last_cycle - A->first_cycle) /
                                             (double)(A->states - 1)
                                       : NAN;
-  const int nr = A->nrows, cr = center_row;
-  const int traction = A->has_traction;
-  const struct {
-    const char *name;
-    const analysis_series *s;
-  } est[AH_N] = {
-      [AH_MEAN_TENSION] = {"mean_tension", &A->mean_tension},
-      [AH_EDGE_TRACTION] = {"edge_traction", nr && traction ? &A->row[AQ_TRACTION][0] : NULL},
-      [AH_CENTER_STRESS] = {"center_stress", cr && traction ? &A->row[AQ_STRESS][cr - 1] : NULL},
-      [AH_CENTER_TENSION] = {"center_tension", cr ? &A->row[AQ_TENSION][cr - 1] : NULL},
-      [AH_HEXAGON_FRACTION] = {"hexagon_fraction", &A->hexagons},
-      [AH_EDGE_ABSCOS] = {"edge_abscos", nr ? &A->row[AQ_ABSCOS][0] : NULL},
-  };
+  const analysis_series *s[AH_N];
+  headline_series(A, center_row, s);
   for (int i = 0; i < AH_N; i++) {
-    w->h[i].name = est[i].name;
-    if (check_one(w, &w->h[i], est[i].s, &A->cycle)) return -1;
+    w->h[i].name = analysis_headline_names[i];
+    if (check_one(w, &w->h[i], s[i], &A->cycle)) return -1;
+  }
+  return 0;
+}
+
+int analysis_window_write_series(const analysis *A, int center_row, const char *path, char *err,
+                                 size_t errlen)
+{
+  FILE *f = fopen(path, "w");
+  if (!f) {
+    snprintf(err, errlen, "--series %s: cannot write: %s", path, strerror(errno));
+    return -1;
+  }
+  const analysis_series *s[AH_N];
+  headline_series(A, center_row, s);
+  fprintf(f, "cycle");
+  for (int i = 0; i < AH_N; i++) fprintf(f, ",%s", analysis_headline_names[i]);
+  fputc('\n', f);
+  for (size_t k = 0; k < A->cycle.n; k++) {
+    fprintf(f, "%.0f", A->cycle.v[k]);
+    for (int i = 0; i < AH_N; i++) {
+      double v = s[i] && k < s[i]->n ? s[i]->v[k] : NAN;
+      if (isnan(v)) fprintf(f, ",nan");
+      else fprintf(f, ",%.12g", v);
+    }
+    fputc('\n', f);
+  }
+  int bad = ferror(f);
+  if (fclose(f) != 0 || bad) {
+    snprintf(err, errlen, "--series %s: write error: %s", path, strerror(errno));
+    return -1;
   }
   return 0;
 }

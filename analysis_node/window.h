@@ -56,8 +56,17 @@ typedef struct {
   char warnings[ANALYSIS_WINDOW_MAX_WARNINGS][240];
 } analysis_window;
 
+/* The estimates' names, as in summary.yaml and the --series file. */
+extern const char *const analysis_headline_names[AH_N];
+
 /* Check the window of A; center_row as analysis_finish found it (0: none).  Returns 0, or -1
  * when out of memory. */
 int analysis_window_check(const analysis *A, int center_row, analysis_window *w);
+
+/* The per-state series of the headline estimates, as CSV (cycle, then one column per
+ * estimate in enum order; nan where a state lacks the value), for bench/bench_errors.c.
+ * Returns 0, or -1 with a message. */
+int analysis_window_write_series(const analysis *A, int center_row, const char *path, char *err,
+                                 size_t errlen);
 
 #endif
