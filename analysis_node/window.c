@@ -45,6 +45,11 @@ static int check_one(analysis_window *w, analysis_headline *h, const analysis_se
   h->sem = b.sem;
   h->tau_int = b.tau_int;
   h->tau_cycles = b.tau_int * w->cycles_per_state;
+  /* A short window underestimates its own tau_int; blocking without a plateau says so too. */
+  if (!(n >= ANALYSIS_WINDOW_MIN_TAU * b.tau_int) || !b.converged)
+    warn(w, "%s: window of %zu states is shorter than %g autocorrelation times (tau_int %.3g "
+         "states = %.3g cycles%s)", h->name, n, ANALYSIS_WINDOW_MIN_TAU, b.tau_int, h->tau_cycles,
+         b.converged ? "" : "; blocking finds no plateau");
   epi_mser_result m;
   if (epi_mser(x, n, ANALYSIS_WINDOW_MSER_BATCH, &m) != 0) {
     warn(w, "%s: %zu states are too few to check the burn-in (MSER-%d needs %d)", h->name, n,
@@ -56,16 +61,17 @@ static int check_one(analysis_window *w, analysis_headline *h, const analysis_se
   h->burn_in_z = m.z;
   h->burn_in_at_limit = m.at_limit;
   h->stationarity_z = epi_stationarity_z(x, n, 0.1, 0.5);
-  if (!(n >= ANALYSIS_WINDOW_MIN_TAU * b.tau_int))
-    warn(w, "%s: window of %zu states is shorter than %g autocorrelation times (tau_int %.3g "
-         "states = %.3g cycles)", h->name, n, ANALYSIS_WINDOW_MIN_TAU, b.tau_int, h->tau_cycles);
-  if (m.at_limit) {
-    warn(w, "%s: MSER-5 finds no stationary part (its minimum is at half the window); run "
-         "longer", h->name);
-  } else if (fabs(m.z) > ANALYSIS_WINDOW_Z) {
-    warn(w, "%s: window starts before the detected burn-in: MSER-5 drops the first %zu states "
-         "(to cycle %lld; head %.4g vs rest %.4g, z = %.1f)", h->name, m.truncate,
-         (long long)h->burn_in_cycle, m.mean_head, m.mean_tail, m.z);
+  /* MSER's minimum falls at the end of its search now and then on short stationary
+   * windows too; only a cut whose head differs significantly counts. */
+  if (fabs(m.z) > ANALYSIS_WINDOW_Z) {
+    if (m.at_limit) {
+      warn(w, "%s: no stationary part: MSER-5 would drop half the window (%zu states, to cycle "
+           "%lld; z = %.1f); run longer", h->name, m.truncate, (long long)h->burn_in_cycle, m.z);
+    } else {
+      warn(w, "%s: window starts before the detected burn-in: MSER-5 drops the first %zu "
+           "states (to cycle %lld; head %.4g vs rest %.4g, z = %.1f)", h->name, m.truncate,
+           (long long)h->burn_in_cycle, m.mean_head, m.mean_tail, m.z);
+    }
     if (h->burn_in_cycle > w->suggested_from_cycle) w->suggested_from_cycle = h->burn_in_cycle;
   }
   if (fabs(h->stationarity_z) > ANALYSIS_WINDOW_Z)

@@ -5,9 +5,10 @@
  * integrated autocorrelation time (Sokal, model/blocking.h), the burn-in that MSER-5 detects
  * with the significance of what it would drop, and the first-10%-against-last-50%
  * stationarity check (model/equilibration.h).  Warnings, one line each:
- *  - the window holds fewer than ANALYSIS_WINDOW_MIN_TAU autocorrelation times;
- *  - MSER-5 finds a transient at the start (|z| > ANALYSIS_WINDOW_Z), or none at all (its
- *    minimum at half the window);
+ *  - the window holds fewer than ANALYSIS_WINDOW_MIN_TAU autocorrelation times (or blocking
+ *    finds no plateau);
+ *  - MSER-5 finds a transient at the start (what it drops differs by |z| >
+ *    ANALYSIS_WINDOW_Z), or would drop half the window (no stationary part);
  *  - the first and last parts differ (|z| > ANALYSIS_WINDOW_Z).
  * docs/numerics.md has the measurements behind the thresholds.
  */
