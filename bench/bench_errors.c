@@ -13,13 +13,19 @@
  *  3. cost: CPU seconds = (burn + L) x the simulation's CPU per cycle + the states of the
  *     window x the analysis's CPU per state (both measured by the script, passed in).
  *  4. cycles for 5% and 1% relative error, extrapolated from the longest window as
- *     L (e / target)^2 (e = relative spread over seeds; also from the blocked error).
+ *     L (e / target)^2 (e = relative spread over seeds; also from the blocked error).  That
+ *     extrapolation assumes e ~ L^-1/2.  The slope of log(spread) against log(L) over the
+ *     windows tests it: where it is flatter than -1/4 the runs do not converge to one
+ *     answer (each seed keeps its own frozen state), running longer does not help, and the
+ *     table gives the number of independent runs (seeds) of the shortest window instead,
+ *     (e_shortest / target)^2, whose mean has that error.
  *
  * usage: bench_errors [--label NAME] [--sim-cpu S] [--analysis-cpu S] [--min-states N]
  *                     [--csv PATH] SERIES.csv ...
  * Prints the burn-in and a markdown table; --csv appends one line per estimate and window:
  *   label,estimate,cycles,cpu_s,mean,sem,tau_cycles,spread,rel_sem,rel_spread,seeds
  */
+#include <gsl/gsl_fit.h>
 #include <gsl/gsl_statistics_double.h>
 #include <math.h>
 #include <stdio.h>
@@ -187,9 +193,12 @@ int main(int argc, char **argv)
   }
   printf("| estimate | cycles | CPU s | mean | blocked sem | spread over seeds | tau_int (cycles) |"
          " rel. error (spread) |\n|---|---|---|---|---|---|---|---|\n");
-  double need5[MAX_EST], need1[MAX_EST], need5b[MAX_EST], need1b[MAX_EST];
+  double need5[MAX_EST], need1[MAX_EST], need5b[MAX_EST], need1b[MAX_EST], slope[MAX_EST];
+  double seeds5[MAX_EST], seeds1[MAX_EST], cost_short = 0.0;
   for (int e = 0; e < nest; e++) {
-    need5[e] = need1[e] = need5b[e] = need1b[e] = NAN;
+    double logl[32], logs[32];
+    int nfit = 0;
+    need5[e] = need1[e] = need5b[e] = need1b[e] = slope[e] = seeds5[e] = seeds1[e] = NAN;
     if (!usable[e]) continue;
     for (int w = nwin - 1; w >= 0; w--) {
       double means[MAX_SEEDS], sems[MAX_SEEDS], taus[MAX_SEEDS];
@@ -212,19 +221,37 @@ int main(int argc, char **argv)
       if (out)
         fprintf(out, "%s,%s,%.0f,%.4g,%.8g,%.4g,%.4g,%.4g,%.4g,%.4g,%d\n", label, est_name[e], L[w],
                 cpu, mu, sem, tau, spread, rb, rs, ns);
+      if (spread > 0.0) logl[nfit] = log(L[w]), logs[nfit++] = log(spread);
+      if (w == nwin - 1) {
+        seeds5[e] = ceil(pow(rs / 0.05, 2)), seeds1[e] = ceil(pow(rs / 0.01, 2));
+        cost_short = cpu;
+      }
       if (w == 0) {
         need5[e] = L[w] * pow(rs / 0.05, 2), need1[e] = L[w] * pow(rs / 0.01, 2);
         need5b[e] = L[w] * pow(rb / 0.05, 2), need1b[e] = L[w] * pow(rb / 0.01, 2);
       }
     }
+    if (nfit >= 3) {
+      double c0, c1, cov00, cov01, cov11, sumsq;
+      gsl_fit_linear(logl, 1, logs, 1, (size_t)nfit, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+      slope[e] = c1;
+    }
   }
   printf("\nCycles (after the burn-in) for a relative error of 5%% and 1%%, extrapolated from the "
-         "longest window as L (e / target)^2:\n\n| estimate | 5%% (seed spread) | 1%% (seed spread) "
-         "| 5%% (blocked sem) | 1%% (blocked sem) |\n|---|---|---|---|---|\n");
-  for (int e = 0; e < nest; e++)
-    if (usable[e])
-      printf("| %s | %.3g | %.3g | %.3g | %.3g |\n", est_name[e], need5[e], need1[e], need5b[e],
-             need1b[e]);
+         "longest window as L (e / target)^2, where the spread over seeds falls with L (slope of "
+         "log spread against log L below -1/4); otherwise independent runs (seeds) of the "
+         "shortest window (%.1f CPU s each):\n\n| estimate | slope | 5%% (seed spread) | "
+         "1%% (seed spread) | 5%% (blocked sem) | 1%% (blocked sem) |\n|---|---|---|---|---|---|\n",
+         cost_short);
+  for (int e = 0; e < nest; e++) {
+    if (!usable[e]) continue;
+    if (slope[e] < -0.25)
+      printf("| %s | %.2f | %.3g cycles | %.3g cycles | %.3g | %.3g |\n", est_name[e], slope[e],
+             need5[e], need1[e], need5b[e], need1b[e]);
+    else
+      printf("| %s | %.2f | %.0f runs | %.0f runs | (%.3g) | (%.3g) |\n", est_name[e], slope[e],
+             seeds5[e], seeds1[e], need5b[e], need1b[e]);
+  }
   printf("\n");
   if (out) fclose(out);
   free(x);
