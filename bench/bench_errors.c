@@ -152,12 +152,14 @@ int main(int argc, char **argv)
   /* 1. burn-in */
   printf("## %s: %d seeds, cycles %.0f..%.0f, a state every %.0f cycles\n\n", label, ns, first,
          last, interval);
-  printf("Burn-in (MSER-5 on each whole run; a cut counts when |z| > %.0f):\n\n", BURN_Z);
-  printf("| estimate | significant cuts | latest cut (cycle) | largest |z| |\n|---|---|---|---|\n");
+  printf("Burn-in (MSER-5 on each whole run; a cut counts when |z| > %.0f; a significant cut at "
+         "half the run means the run has no stationary part):\n\n", BURN_Z);
+  printf("| estimate | significant cuts | no stationary part | latest cut (cycle) | largest |z| |\n"
+         "|---|---|---|---|---|\n");
   double burn = first;
   int usable[MAX_EST];
   for (int e = 0; e < nest; e++) {
-    int nsig = 0, nseen = 0;
+    int nsig = 0, nseen = 0, nlimit = 0;
     double latest = first, zmax = 0.0;
     for (int k = 0; k < ns; k++) {
       size_t n = take(&S[k], e, first, last, x, c);
@@ -165,6 +167,7 @@ int main(int argc, char **argv)
       if (epi_mser(x, n, MSER_BATCH, &m) != 0) continue;
       nseen++;
       if (fabs(m.z) > zmax) zmax = fabs(m.z);
+      if (fabs(m.z) > BURN_Z && m.at_limit) nlimit++;
       if (fabs(m.z) > BURN_Z && !m.at_limit) {
         nsig++;
         latest = fmax(latest, c[m.truncate]);
@@ -172,10 +175,11 @@ int main(int argc, char **argv)
     }
     usable[e] = nseen == ns;
     if (!usable[e]) {
-      printf("| %s | (no values) | | |\n", est_name[e]);
+      printf("| %s | (no values) | | | |\n", est_name[e]);
       continue;
     }
-    printf("| %s | %d of %d | %.0f | %.1f |\n", est_name[e], nsig, ns, latest, zmax);
+    printf("| %s | %d of %d | %d of %d | %.0f | %.1f |\n", est_name[e], nsig, ns, nlimit, ns, latest,
+           zmax);
     burn = fmax(burn, latest);
   }
   printf("\nBurn-in used: %.0f cycles.\n\n", burn);
