@@ -32,6 +32,10 @@ static const char *mc_order_choice(int k) { return epi_mc_order_name((epi_mc_ord
 #define L(path, field, lo, hi, def, live, help) \
   { path, EPI_CFG_LONG, OFF(field), 0, lo, hi, 0, 0, 0, NULL, def, live, help, NULL }
 
+/* A row params.<name> from an energy term's parameter list (model/terms/) */
+#define TERM_KEY(name, scope, def, lo, hi, lo_open, live, help) \
+  D("params." #name, params.name, lo, hi, lo_open, live, help),
+
 static const epi_config_key keys[] = {
     /* scene: the initial tissue; fixed for a run */
     {"scene.type", EPI_CFG_ENUM, OFF(scene.kind), 0, 0, 0, 0, 0, 4, scene_kind_choice, NULL, 0,
@@ -46,14 +50,12 @@ static const epi_config_key keys[] = {
       "expanding_island: cycle at which the confinement is removed"),
 
     /* params: MODEL.md's table (defaults from epi_params_set_defaults) */
-    D("params.J", params.J, 0, 10, 0, 1, "cell-cell adhesion (default for every cell)"),
-    D("params.K", params.K, 0, 10, 0, 1, "junctional contractility (default for every cell)"),
-    D("params.lambda", params.lambda, 0, 100, 0, 1, "area elasticity"),
-    D("params.a0", params.a0, 0, 100, 1, 1, "preferred apical area"),
+    /* the energy terms' parameters, declared by the terms (model/terms/registry.h): the
+     * apical terms', then chi and dr, then the coupling terms' */
+    EPI_TERMS_APICAL_PARAMS(TERM_KEY)
     D("params.chi", params.chi, 0, 10, 1, 1, "Metropolis noise (temperature)"),
     D("params.dr", params.dr, 0, 10, 1, 1, "largest vertex displacement and new junction"),
-    D("params.c", params.c, 0, 1e6, 0, 1, "apical spring scale (Eq. 7)"),
-    D("params.s", params.s, 0, 100, 0, 1, "intracellular stiffness (Eq. 6, 7)"),
+    EPI_TERMS_COUPLING_PARAMS(TERM_KEY)
     D("params.gamma", params.gamma, 0, 100, 0, 1, "protrusion regrowth rate (Eq. 3)"),
     D("params.rho", params.rho, 0, 10, 0, 1, "protrusion noise intensity (Eq. 3, 4)"),
     D("params.h0", params.h0, 0, 10, 0, 1, "cell-substrate adhesion / motility (Eq. 5)"),

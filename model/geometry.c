@@ -115,3 +115,47 @@ int epi_point_in_convex(const double *x, const double *y, int n, double px, doub
     if (orient(x[j], y[j], x[i], y[i], px, py) <= 0.0) return 0;
   return 1;
 }
+
+double epi_centroid_gradient(const double *x, const double *y, int n, double *dcx_dx,
+                             double *dcx_dy, double *dcy_dx, double *dcy_dy)
+{
+  /* C = S / (6 a) with S_x = sum (x_i + x_{i+1}) w_i, S_y = sum (y_i + y_{i+1}) w_i,
+   * w_i = x_i y_{i+1} - x_{i+1} y_i, a = sum w_i / 2.  Coordinates are shifted to the first
+   * vertex (translation leaves dC/dr unchanged) to keep the products small. */
+  const double x0 = x[0], y0 = y[0];
+#define X(i) (x[(i)] - x0)
+#define Y(i) (y[(i)] - y0)
+  double a = 0.0, sx = 0.0, sy = 0.0;
+  for (int i = 0; i < n; i++) {
+    int j = (i + 1) % n;
+    double w = X(i) * Y(j) - X(j) * Y(i);
+    a += w;
+    sx += (X(i) + X(j)) * w;
+    sy += (Y(i) + Y(j)) * w;
+  }
+  a *= 0.5;
+  if (a == 0.0) {
+    for (int k = 0; k < n; k++) dcx_dx[k] = dcx_dy[k] = dcy_dx[k] = dcy_dy[k] = 0.0;
+    return 0.0;
+  }
+  double cx = sx / (6.0 * a), cy = sy / (6.0 * a); /* shifted frame */
+  for (int k = 0; k < n; k++) {
+    int kp = (k + 1) % n, km = (k + n - 1) % n;
+    double xk = X(k), yk = Y(k), xp = X(kp), yp = Y(kp), xm = X(km), ym = Y(km);
+    double wk = xk * yp - xp * yk;  /* w_k   (edge k -> k+1) */
+    double wm = xm * yk - xk * ym;  /* w_{k-1} (edge k-1 -> k) */
+    double dsx_dx = wk + (xk + xp) * yp + wm - (xm + xk) * ym;
+    double dsx_dy = -(xk + xp) * xp + (xm + xk) * xm;
+    double dsy_dx = (yk + yp) * yp - (ym + yk) * ym;
+    double dsy_dy = wk - (yk + yp) * xp + wm + (ym + yk) * xm;
+    double da_dx = 0.5 * (yp - ym), da_dy = 0.5 * (xm - xp);
+    /* dC/dr = (dS/dr - 6 C da/dr) / (6 a) */
+    dcx_dx[k] = (dsx_dx - 6.0 * cx * da_dx) / (6.0 * a);
+    dcx_dy[k] = (dsx_dy - 6.0 * cx * da_dy) / (6.0 * a);
+    dcy_dx[k] = (dsy_dx - 6.0 * cy * da_dx) / (6.0 * a);
+    dcy_dy[k] = (dsy_dy - 6.0 * cy * da_dy) / (6.0 * a);
+  }
+#undef X
+#undef Y
+  return a;
+}

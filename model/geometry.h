@@ -9,6 +9,11 @@ double epi_polygon_perimeter(const double *x, const double *y, int n);
 /* Area-weighted centroid; returns the signed area. */
 double epi_polygon_centroid(const double *x, const double *y, int n, double *cx, double *cy);
 
+/* Gradient of the centroid: dcx/dx_k, dcx/dy_k, dcy/dx_k, dcy/dy_k into the four arrays
+ * (each of length n).  Returns the signed area. */
+double epi_centroid_gradient(const double *x, const double *y, int n, double *dcx_dx,
+                             double *dcx_dy, double *dcy_dx, double *dcy_dy);
+
 /* Second-moment (inertia) tensor of the polygon area about its centroid, per unit area:
  * ixx = <(x-cx)^2>, iyy = <(y-cy)^2>, ixy = <(x-cx)(y-cy)>. */
 void epi_polygon_moments(const double *x, const double *y, int n, double *ixx, double *iyy,

@@ -5,14 +5,12 @@
 
 void epi_params_set_defaults(epi_params *p)
 {
-  p->J = 0.375;
-  p->K = 0.45;
-  p->lambda = 0.5;
-  p->a0 = 1.0;
+  /* the energy terms' parameters: their own defaults (model/terms/) */
+#define SET_DEFAULT(name, scope, def, lo, hi, lo_open, live, help) p->name = (def);
+  EPI_TERMS_PARAMS(SET_DEFAULT)
+#undef SET_DEFAULT
   p->chi = 0.005; /* calibrated, docs/calibration.md */
   p->dr = 0.1;
-  p->c = 400.0;
-  p->s = 0.001;
   p->gamma = 0.1; /* calibrated, docs/calibration.md */
   p->rho = 0.05;  /* calibrated, docs/calibration.md */
   p->h0 = 0.01;

@@ -1,19 +1,23 @@
 /* params.h - the model's numbers (MODEL.md's table).  Names match the YAML keys
- * params.<name>; the parameter table in io/config_schema.c gives their ranges. */
+ * params.<name>; the parameter table in io/config_schema.c gives their ranges.
+ *
+ * The energy terms' parameters are declared by the terms themselves (model/terms/, their
+ * EPI_TERM_PARAMS_<name> lists: range, default, help) and become fields here in the order of
+ * the registry: J, K, lambda, a0 (apical terms), c, s (the apical-basal spring). */
 #ifndef EPI_PARAMS_H
 #define EPI_PARAMS_H
 
+#include "terms/registry.h"
+
+#define EPI_PARAMS_FIELD(name, scope, def, lo, hi, lo_open, live, help) double name;
+
 typedef struct {
-  /* apical vertex model, Eq. 1/7 */
-  double J;      /* cell-cell adhesion (default per-cell value) */
-  double K;      /* junctional contractility (default per-cell value) */
-  double lambda; /* area elasticity */
-  double a0;     /* preferred apical area */
+  /* apical vertex model, Eq. 1/7: J, K (defaults of the per-cell values), lambda, a0 */
+  EPI_TERMS_APICAL_PARAMS(EPI_PARAMS_FIELD)
   double chi;    /* Metropolis noise */
   double dr;     /* largest vertex displacement, also the largest new junction */
-  /* apical-basal coupling, Eq. 6/7 */
-  double c; /* apical spring scale */
-  double s; /* intracellular stiffness */
+  /* apical-basal coupling, Eq. 6/7: c (apical spring scale), s (intracellular stiffness) */
+  EPI_TERMS_COUPLING_PARAMS(EPI_PARAMS_FIELD)
   /* basal protrusions, Eq. 2-5 */
   double gamma; /* regrowth rate */
   double rho;   /* noise intensity */

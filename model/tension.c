@@ -4,138 +4,23 @@
 #include <string.h>
 
 #include "energy.h"
+#include "energy_terms.h"
 #include "geometry.h"
 
-/* ---- per-term energies and gradients -------------------------------------------------- */
-
-double epi_term_adhesion(const double *x, const double *y, const epi_ring_slot *ring, int n, double J,
-                         double *gx, double *gy)
-{
-  double e = 0.0;
-  for (int k = 0; k < n; k++) {
-    if (ring[k].nbr == EPI_FREE) continue;
-    int k1 = (k + 1) % n;
-    double dx = x[k1] - x[k], dy = y[k1] - y[k];
-    double l = hypot(dx, dy);
-    e -= J * l;
-    if (gx && l > 0.0) {
-      /* d(-J l)/d r_{k+1} = -J u,  d/d r_k = +J u */
-      double ux = dx / l, uy = dy / l;
-      gx[k1] -= J * ux;
-      gy[k1] -= J * uy;
-      gx[k] += J * ux;
-      gy[k] += J * uy;
-    }
-  }
-  return e;
-}
-
-double epi_term_contractility(const double *x, const double *y, int n, double K, double *gx,
-                              double *gy)
-{
-  double e = 0.0;
-  for (int k = 0; k < n; k++) {
-    int k1 = (k + 1) % n;
-    double dx = x[k1] - x[k], dy = y[k1] - y[k];
-    e += K * (dx * dx + dy * dy);
-    if (gx) {
-      gx[k1] += 2.0 * K * dx;
-      gy[k1] += 2.0 * K * dy;
-      gx[k] -= 2.0 * K * dx;
-      gy[k] -= 2.0 * K * dy;
-    }
-  }
-  return e;
-}
-
-double epi_term_area(const double *x, const double *y, int n, double lambda, double a0,
-                     double *gx, double *gy)
-{
-  double a = epi_polygon_area(x, y, n);
-  double d = a - a0;
-  if (gx) {
-    /* da/dx_k = (y_{k+1} - y_{k-1}) / 2,  da/dy_k = (x_{k-1} - x_{k+1}) / 2 */
-    double f = lambda * d; /* 2 lambda d * 1/2 */
-    for (int k = 0; k < n; k++) {
-      int kp = (k + 1) % n, km = (k + n - 1) % n;
-      gx[k] += f * (y[kp] - y[km]);
-      gy[k] += f * (x[km] - x[kp]);
-    }
-  }
-  return lambda * d * d;
-}
-
-double epi_centroid_gradient(const double *x, const double *y, int n, double *dcx_dx,
-                             double *dcx_dy, double *dcy_dx, double *dcy_dy)
-{
-  /* C = S / (6 a) with S_x = sum (x_i + x_{i+1}) w_i, S_y = sum (y_i + y_{i+1}) w_i,
-   * w_i = x_i y_{i+1} - x_{i+1} y_i, a = sum w_i / 2.  Coordinates are shifted to the first
-   * vertex (translation leaves dC/dr unchanged) to keep the products small. */
-  const double x0 = x[0], y0 = y[0];
-#define X(i) (x[(i)] - x0)
-#define Y(i) (y[(i)] - y0)
-  double a = 0.0, sx = 0.0, sy = 0.0;
-  for (int i = 0; i < n; i++) {
-    int j = (i + 1) % n;
-    double w = X(i) * Y(j) - X(j) * Y(i);
-    a += w;
-    sx += (X(i) + X(j)) * w;
-    sy += (Y(i) + Y(j)) * w;
-  }
-  a *= 0.5;
-  if (a == 0.0) {
-    for (int k = 0; k < n; k++) dcx_dx[k] = dcx_dy[k] = dcy_dx[k] = dcy_dy[k] = 0.0;
-    return 0.0;
-  }
-  double cx = sx / (6.0 * a), cy = sy / (6.0 * a); /* shifted frame */
-  for (int k = 0; k < n; k++) {
-    int kp = (k + 1) % n, km = (k + n - 1) % n;
-    double xk = X(k), yk = Y(k), xp = X(kp), yp = Y(kp), xm = X(km), ym = Y(km);
-    double wk = xk * yp - xp * yk;  /* w_k   (edge k -> k+1) */
-    double wm = xm * yk - xk * ym;  /* w_{k-1} (edge k-1 -> k) */
-    double dsx_dx = wk + (xk + xp) * yp + wm - (xm + xk) * ym;
-    double dsx_dy = -(xk + xp) * xp + (xm + xk) * xm;
-    double dsy_dx = (yk + yp) * yp - (ym + yk) * ym;
-    double dsy_dy = wk - (yk + yp) * xp + wm + (ym + yk) * xm;
-    double da_dx = 0.5 * (yp - ym), da_dy = 0.5 * (xm - xp);
-    /* dC/dr = (dS/dr - 6 C da/dr) / (6 a) */
-    dcx_dx[k] = (dsx_dx - 6.0 * cx * da_dx) / (6.0 * a);
-    dcx_dy[k] = (dsx_dy - 6.0 * cx * da_dy) / (6.0 * a);
-    dcy_dx[k] = (dsy_dx - 6.0 * cy * da_dx) / (6.0 * a);
-    dcy_dy[k] = (dsy_dy - 6.0 * cy * da_dy) / (6.0 * a);
-  }
-#undef X
-#undef Y
-  return a;
-}
-
-double epi_term_spring(const double *x, const double *y, int n, double cs, double bx,
-                       double by, const epi_box *box, double *gx, double *gy)
-{
-  double cx, cy;
-  epi_polygon_centroid(x, y, n, &cx, &cy);
-  double dx = cx - bx, dy = cy - by;
-  epi_box_minimg(box, &dx, &dy);
-  if (gx) {
-    double dxx[EPI_MAX_SIDES], dxy[EPI_MAX_SIDES], dyx[EPI_MAX_SIDES], dyy[EPI_MAX_SIDES];
-    epi_centroid_gradient(x, y, n, dxx, dxy, dyx, dyy);
-    for (int k = 0; k < n; k++) {
-      gx[k] += 2.0 * cs * (dx * dxx[k] + dy * dyx[k]);
-      gy[k] += 2.0 * cs * (dx * dxy[k] + dy * dyy[k]);
-    }
-  }
-  return cs * (dx * dx + dy * dy);
-}
+/* ---- the gradient of E_i: the registered terms' (energy_terms.h) ---------------------- */
 
 double epi_cell_energy_gradient(const double *x, const double *y, const epi_ring_slot *ring, int n,
                                 double J, double K, const epi_params *p, const epi_box *box,
                                 int has_basal, double bx, double by, double *gx, double *gy)
 {
-  double e = epi_term_adhesion(x, y, ring, n, J, gx, gy);
-  e += epi_term_contractility(x, y, n, K, gx, gy);
-  e += epi_term_area(x, y, n, p->lambda, p->a0, gx, gy);
-  if (has_basal) e += epi_term_spring(x, y, n, p->c * p->s, bx, by, box, gx, gy);
-  return e;
+  epi_ring_measures mz;
+  epi_ring_measure(x, y, ring, n, &mz);
+  const epi_term_cell tc = {J, K, box, bx, by};
+  if (gx) {
+    const epi_ring_view r = {x, y, ring, n};
+    epi_terms_gradient(&r, &tc, p, has_basal, gx, gy);
+  }
+  return epi_terms_energy(&mz, &tc, p, has_basal);
 }
 
 /* ---- junctions ------------------------------------------------------------------------- */
@@ -191,11 +76,22 @@ double epi_junction_length(const epi_mesh *m, const epi_junction *j)
   return junction_dir(m, j, &ux, &uy);
 }
 
-double epi_junction_line_tension(const epi_mesh *m, const epi_junction *j)
+/* What the terms read of cell c (the basal centre only when the mesh has one). */
+static epi_term_cell term_cell(const epi_mesh *m, size_t c)
+{
+  const int has_basal = m->bx != NULL;
+  const epi_term_cell tc = {m->cell[c].J, m->cell[c].K, &m->box, has_basal ? m->bx[c] : 0.0,
+                            has_basal ? m->by[c] : 0.0};
+  return tc;
+}
+
+double epi_junction_line_tension(const epi_mesh *m, const epi_params *p, const epi_junction *j)
 {
   double l = epi_junction_length(m, j);
-  const epi_cell *c1 = &m->cell[j->c1], *c2 = &m->cell[j->c2];
-  return (-c1->J + 2.0 * c1->K * l) + (-c2->J + 2.0 * c2->K * l);
+  const int has_basal = m->bx != NULL;
+  const epi_term_cell t1 = term_cell(m, (size_t)j->c1), t2 = term_cell(m, (size_t)j->c2);
+  return epi_terms_edge_tension(l, 1, &t1, p, has_basal) +
+         epi_terms_edge_tension(l, 1, &t2, p, has_basal);
 }
 
 /* The distinct cells around a or b (at most 2 EPI_MAX_VCELLS). */
@@ -247,7 +143,7 @@ int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junct
   }
   if (dEdl) *dEdl = d;
   /* E_rest = E_T - own terms: dE_rest/dl = dE_T/dl - sum_i (-J_i + 2 K_i l). */
-  *T = epi_junction_line_tension(m, j) - d;
+  *T = epi_junction_line_tension(m, p, j) - d;
   return EPI_OK;
 }
 
@@ -300,8 +196,9 @@ int epi_tension_fd(const epi_mesh *m, const epi_params *p, const epi_junction *j
       int k2 = (ks + 1) % n;
       double l0 = hypot(x0[k2] - x0[ks], y0[k2] - y0[ks]);
       double l1 = hypot(x1[k2] - x1[ks], y1[k2] - y1[ks]);
-      own0 = -J * l0 + K * l0 * l0;
-      own1 = -J * l1 + K * l1 * l1;
+      const epi_term_cell tc = term_cell(m, c);
+      own0 = epi_terms_edge(l0, 1, &tc, p, has_basal);
+      own1 = epi_terms_edge(l1, 1, &tc, p, has_basal);
     }
     /* difference per cell first: the big per-cell energies cancel before summing */
     dE += (e1.energy - e0.energy) - (own1 - own0);

@@ -17,9 +17,9 @@
  * The finite difference has a truncation error O(dl) and a round-off error O(eps E / dl):
  * its error against the analytic value is V-shaped in dl with the minimum near 1e-8.
  *
- * Per-term energies and gradients (tyssue-style "effectors") act on one cell's unwrapped
- * CCW ring x[0..n-1], y[0..n-1]; each returns the term's energy and, when gx, gy are not
- * NULL, ADDS the term's gradient with respect to each ring vertex into gx[k], gy[k].
+ * The energy terms (tyssue-style "effectors", one file each in model/terms/) give the
+ * gradients and say which part of the energy an edge owns (e's "own terms" and its own line
+ * tension); this file sums them over the registry (energy_terms.h).
  */
 #ifndef EPI_TENSION_H
 #define EPI_TENSION_H
@@ -31,27 +31,8 @@
 #include "mesh.h"
 #include "params.h"
 
-/* -J sum over shared edges (ring[k].nbr != EPI_FREE, edge k -> k+1) of l_k. */
-double epi_term_adhesion(const double *x, const double *y, const epi_ring_slot *ring, int n, double J,
-                         double *gx, double *gy);
-/* K sum over all edges of l_k^2. */
-double epi_term_contractility(const double *x, const double *y, int n, double K, double *gx,
-                              double *gy);
-/* lambda (a - a0)^2 with a the shoelace area. */
-double epi_term_area(const double *x, const double *y, int n, double lambda, double a0,
-                     double *gx, double *gy);
-/* cs |r_a - r_b|^2 with r_a the area-weighted centroid of the ring and r_a - r_b taken as a
- * minimum-image vector in box (r_b = (bx, by), same frame up to box periods); cs = c s. */
-double epi_term_spring(const double *x, const double *y, int n, double cs, double bx,
-                       double by, const epi_box *box, double *gx, double *gy);
-
-/* Gradient of the centroid: dcx/dx_k, dcx/dy_k, dcy/dx_k, dcy/dy_k into the four arrays
- * (each of length n).  Returns the signed area. */
-double epi_centroid_gradient(const double *x, const double *y, int n, double *dcx_dx,
-                             double *dcx_dy, double *dcy_dx, double *dcy_dy);
-
-/* Sum of the four terms (the spring only when has_basal) = E_i of Eq. 7; gradient added
- * into gx, gy when not NULL. */
+/* E_i of Eq. 7, the sum of the registered terms (model/terms/; coupling terms only when
+ * has_basal); their gradient added into gx, gy when not NULL. */
 double epi_cell_energy_gradient(const double *x, const double *y, const epi_ring_slot *ring, int n,
                                 double J, double K, const epi_params *p, const epi_box *box,
                                 int has_basal, double bx, double by, double *gx, double *gy);
@@ -75,8 +56,10 @@ int epi_junction_at(const epi_mesh *m, size_t c, int k, epi_junction *j);
 /* Length of the junction (minimum image). */
 double epi_junction_length(const epi_mesh *m, const epi_junction *j);
 
-/* e's own line tension sum_i (-J_i + 2 K_i l_e): the equilibrium value of T_e. */
-double epi_junction_line_tension(const epi_mesh *m, const epi_junction *j);
+/* e's own line tension: the sum over its two cells of the d/dl of the part of the energy the
+ * edge owns in each (epi_terms_edge_tension), sum_i (-J_i + 2 K_i l_e) with the terms of
+ * Eq. 7: the equilibrium value of T_e. */
+double epi_junction_line_tension(const epi_mesh *m, const epi_params *p, const epi_junction *j);
 
 /* Analytic T_e.  If dEdl is not NULL it receives dE_T/dl along the pull (0 in equilibrium).
  * Returns 0 or an error code. */

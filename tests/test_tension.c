@@ -1,8 +1,7 @@
 /* test_tension.c - junctional tension (model/tension.h) against known answers.
  *
- *  1. each energy term's analytic gradient and the centroid gradient agree with central
- *     finite differences on an irregular convex polygon, and the terms sum to the model's
- *     per-cell energy (epi_cell_evaluate);
+ *  1. the centroid gradient agrees with central finite differences on an irregular convex
+ *     polygon (each energy term's gradient is checked by tests/test_terms.c);
  *  2. in a regular hexagonal tiling (mechanical equilibrium by symmetry) every junction has
  *     T = 2 (-J + 2 K l), for a tiling at a = a0 and one compressed away from it (area term
  *     nonzero), and the refined finite difference agrees;
@@ -21,62 +20,7 @@
 #include "test_tension_meshes.h"
 #include "testlib.h"
 
-typedef double (*term_fn)(const double *x, const double *y, int n, void *ctx, double *gx,
-                          double *gy);
-
-typedef struct {
-  const epi_ring_slot *ring;
-  double J, K, lambda, a0, cs, bx, by;
-  epi_box box;
-} term_ctx;
-
-static double t_adh(const double *x, const double *y, int n, void *c, double *gx, double *gy)
-{
-  term_ctx *t = c;
-  return epi_term_adhesion(x, y, t->ring, n, t->J, gx, gy);
-}
-static double t_con(const double *x, const double *y, int n, void *c, double *gx, double *gy)
-{
-  return epi_term_contractility(x, y, n, ((term_ctx *)c)->K, gx, gy);
-}
-static double t_area(const double *x, const double *y, int n, void *c, double *gx, double *gy)
-{
-  term_ctx *t = c;
-  return epi_term_area(x, y, n, t->lambda, t->a0, gx, gy);
-}
-static double t_spring(const double *x, const double *y, int n, void *c, double *gx, double *gy)
-{
-  term_ctx *t = c;
-  return epi_term_spring(x, y, n, t->cs, t->bx, t->by, &t->box, gx, gy);
-}
-
-/* Largest |analytic - central difference| over all coordinates, relative to the largest
- * gradient component. */
-static double gradient_error(term_fn f, void *ctx, const double *x0, const double *y0, int n)
-{
-  double gx[EPI_MAX_SIDES] = {0}, gy[EPI_MAX_SIDES] = {0}, x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
-  memcpy(x, x0, sizeof(double) * n);
-  memcpy(y, y0, sizeof(double) * n);
-  f(x, y, n, ctx, gx, gy);
-  const double h = 1e-6;
-  double worst = 0.0, scale = 1e-300;
-  for (int k = 0; k < n; k++) {
-    for (int dim = 0; dim < 2; dim++) {
-      double *c = dim ? &y[k] : &x[k], save = *c;
-      *c = save + h;
-      double ep = f(x, y, n, ctx, NULL, NULL);
-      *c = save - h;
-      double em = f(x, y, n, ctx, NULL, NULL);
-      *c = save;
-      double fd = (ep - em) / (2 * h), an = dim ? gy[k] : gx[k];
-      worst = fmax(worst, fabs(fd - an));
-      scale = fmax(scale, fabs(an));
-    }
-  }
-  return worst / scale;
-}
-
-static void test_term_gradients(void)
+static void test_centroid_gradient(void)
 {
   /* an irregular convex heptagon, away from the origin, one free edge */
   const int n = 7;
@@ -87,18 +31,6 @@ static void test_term_gradients(void)
     x[k] = 3.2 + r[k] * cos(t);
     y[k] = -1.7 + 0.8 * r[k] * sin(t);
   }
-  /* vertex ids are not read by the terms; the neighbour slots mark edge 2 free */
-  const epi_ring_slot ring[7] = {{0, 1}, {1, 2}, {2, EPI_FREE}, {3, 4}, {4, 5}, {5, 6}, {6, 7}};
-  term_ctx t = {ring, 0.375, 0.45, 0.5, 1.0, 400 * 0.001, 3.35, -1.62, {EPI_BOX_OPEN, 0, 0}};
-  struct {
-    const char *name;
-    term_fn f;
-  } terms[] = {{"adhesion", t_adh}, {"contractility", t_con}, {"area", t_area}, {"spring", t_spring}};
-  for (int i = 0; i < 4; i++) {
-    double e = gradient_error(terms[i].f, &t, x, y, n);
-    CHECK(e < 1e-7, "%s gradient vs central difference: relative error %.3g", terms[i].name, e);
-  }
-
   /* centroid gradient, component by component */
   double dxx[7], dxy[7], dyx[7], dyy[7];
   epi_centroid_gradient(x, y, n, dxx, dxy, dyx, dyy);
@@ -117,16 +49,6 @@ static void test_term_gradients(void)
       worst = fmax(worst, fabs(fy - (dim ? dyy[k] : dyx[k])));
     }
   CHECK(worst < 1e-8, "centroid gradient vs central difference: %.3g", worst);
-
-  /* the four terms are the model's E_i */
-  epi_params p;
-  epi_params_set_defaults(&p);
-  p.lambda = t.lambda;
-  p.a0 = t.a0;
-  epi_cell_eval ev;
-  epi_cell_evaluate(x, y, ring, n, t.J, t.K, &p, &t.box, 1, t.bx, t.by, &ev);
-  double e = epi_cell_energy_gradient(x, y, ring, n, t.J, t.K, &p, &t.box, 1, t.bx, t.by, NULL, NULL);
-  CHECK_CLOSE(e, ev.energy, 1e-12, "sum of terms %.15g vs epi_cell_evaluate %.15g", e, ev.energy);
 }
 
 static void check_tiling(double l, const epi_params *p, const char *what)
@@ -148,7 +70,7 @@ static void check_tiling(double l, const epi_params *p, const char *what)
     CHECK(epi_tension_fd_refined(m, p, &js[i], 1e-2, 1e-8, 1e-6, &Tfd, NULL) == 0,
           "%s: refined finite difference converges (junction %zu)", what, i);
     worst_fd = fmax(worst_fd, fabs(Tfd - want));
-    CHECK_CLOSE(epi_junction_line_tension(m, &js[i]), want, 1e-12, "%s: line tension", what);
+    CHECK_CLOSE(epi_junction_line_tension(m, p, &js[i]), want, 1e-12, "%s: line tension", what);
   }
   CHECK(worst < 1e-10, "%s: analytic T = 2(-J+2Kl) = %.6f to %.3g", what, want, worst);
   CHECK(worst_dE < 1e-10, "%s: dE_T/dl vanishes in equilibrium (%.3g)", what, worst_dE);
@@ -238,7 +160,7 @@ static void test_perturbed_v_curve(void)
 
 int main(void)
 {
-  test_term_gradients();
+  test_centroid_gradient();
   test_hex_tiling();
   test_perturbed_v_curve();
   return testlib_summary();
