@@ -231,14 +231,30 @@ void epi_scene_apply_overrides(const epi_scene *s, const epi_params *p, epi_mesh
     const epi_override *o = &s->overrides[k];
     int ids[EPI_MAX_OVERRIDE_IDS];
     int n = epi_scene_override_cells(m, o, ids, EPI_MAX_OVERRIDE_IDS);
-    for (int q = 0; q < n; q++) {
-      int c = ids[q];
-      if (o->has_J) m->cell[c].J = o->J;
-      if (o->has_K) m->cell[c].K = o->K;
-      if (o->has_J_scale) m->cell[c].J *= o->J_scale;
-      if (o->has_K_scale) m->cell[c].K *= o->K_scale;
-    }
+    for (int q = 0; q < n; q++) epi_override_apply(o, &m->cell[ids[q]].J, &m->cell[ids[q]].K);
   }
+}
+
+void epi_override_apply(const epi_override *o, double *J, double *K)
+{
+  if (o->has_J) *J = o->J;
+  if (o->has_K) *K = o->K;
+  if (o->has_J_scale) *J *= o->J_scale;
+  if (o->has_K_scale) *K *= o->K_scale;
+}
+
+void epi_scene_cells_set_JK(const epi_scene *s, const epi_params *p, const int *n,
+                            const int (*cells)[EPI_MAX_OVERRIDE_IDS], epi_mesh *m)
+{
+  for (size_t c = 0; c < m->nc; c++) {
+    m->cell[c].J = p->J;
+    m->cell[c].K = p->K;
+  }
+  for (int k = 0; k < s->n_overrides; k++)
+    for (int q = 0; q < n[k]; q++) {
+      epi_cell *cell = &m->cell[cells[k][q]];
+      epi_override_apply(&s->overrides[k], &cell->J, &cell->K);
+    }
 }
 
 void epi_scene_confinement(const epi_scene *s, const epi_params *p, double *x0, double *y0,

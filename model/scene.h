@@ -58,6 +58,16 @@ int epi_scene_override_cells(const epi_mesh *m, const epi_override *o, int *ids,
  * defaults p->J, p->K). */
 void epi_scene_apply_overrides(const epi_scene *s, const epi_params *p, epi_mesh *m);
 
+/* The rule that combines the overrides, in one place: override o on top of a cell's (J, K):
+ * absolute values replace, then the scales multiply.  A cell's values are the defaults
+ * p->J, p->K with every override that chose it applied in the order of the list (the scene
+ * builder, a live change of params.J / params.K, and a live cells.<id>.J all use it). */
+void epi_override_apply(const epi_override *o, double *J, double *K);
+/* Every cell's J, K from the defaults and the overrides, override k applied to the cells it
+ * chose, cells[k][0 .. n[k]-1] (as recorded when the scene was built). */
+void epi_scene_cells_set_JK(const epi_scene *s, const epi_params *p, const int *n,
+                            const int (*cells)[EPI_MAX_OVERRIDE_IDS], epi_mesh *m);
+
 /* Confinement box of the expanding island: [x0, x1] x [y0, y1]. */
 void epi_scene_confinement(const epi_scene *s, const epi_params *p, double *x0, double *y0,
                            double *x1, double *y1);

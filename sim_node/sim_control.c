@@ -113,19 +113,15 @@ static int parse_cell_key(const char *key, long *id, char *which)
   return 1;
 }
 
-/* The J, K of cell `cell` from the defaults and the overrides in order, as sim_run_set
- * and the scene builder compute them. */
+/* The J, K of cell `cell` from the defaults and the overrides in order (the rule of
+ * epi_override_apply, as sim_run_set and the scene builder). */
 static void cell_recompute(sim_run *r, int cell)
 {
   double J = r->cfg.params.J, K = r->cfg.params.K;
   for (int k = 0; k < r->cfg.scene.n_overrides; k++) {
     const epi_override *o = &r->cfg.scene.overrides[k];
     for (int q = 0; q < r->override_n[k]; q++) {
-      if (r->override_cells[k][q] != cell) continue;
-      if (o->has_J) J = o->J;
-      if (o->has_K) K = o->K;
-      if (o->has_J_scale) J *= o->J_scale;
-      if (o->has_K_scale) K *= o->K_scale;
+      if (r->override_cells[k][q] == cell) epi_override_apply(o, &J, &K);
     }
   }
   r->mesh->cell[cell].J = J;

@@ -169,22 +169,9 @@ int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_
   }
   /* A new default J or K reaches every cell, with the scene's overrides re-applied on top
    * in their order, to the cells they chose at the start (as epi_scene_apply_overrides). */
-  if (next->params.J != r->cfg.params.J || next->params.K != r->cfg.params.K) {
-    for (size_t c = 0; c < r->mesh->nc; c++) {
-      r->mesh->cell[c].J = next->params.J;
-      r->mesh->cell[c].K = next->params.K;
-    }
-    for (int k = 0; k < next->scene.n_overrides; k++) {
-      const epi_override *o = &next->scene.overrides[k];
-      for (int q = 0; q < r->override_n[k]; q++) {
-        int c = r->override_cells[k][q];
-        if (o->has_J) r->mesh->cell[c].J = o->J;
-        if (o->has_K) r->mesh->cell[c].K = o->K;
-        if (o->has_J_scale) r->mesh->cell[c].J *= o->J_scale;
-        if (o->has_K_scale) r->mesh->cell[c].K *= o->K_scale;
-      }
-    }
-  }
+  if (next->params.J != r->cfg.params.J || next->params.K != r->cfg.params.K)
+    epi_scene_cells_set_JK(&next->scene, &next->params, r->override_n,
+                           (const int(*)[EPI_MAX_OVERRIDE_IDS])r->override_cells, r->mesh);
   r->cfg = *next;
   free(next);
   epi_mesh_cache_refresh(r->mesh, &r->cfg.params); /* energies depend on the parameters */
