@@ -18,6 +18,8 @@ int epi_cell_evaluate(const double *x, const double *y, const epi_ring_slot *rin
   epi_box_wrap(box, &cx, &cy);
   out->area = mz.area;
   out->perim = mz.perim;
+  out->shared_len = mz.shared_len;
+  out->sum_l2 = mz.sum_l2;
   out->cx = cx;
   out->cy = cy;
   return convex;
@@ -57,4 +59,27 @@ void epi_mesh_cache_refresh(epi_mesh *m, const epi_params *p)
     epi_mesh_cell_evaluate(m, p, c, &ev);
     epi_cell_store_eval(&m->cell[c], &ev);
   }
+}
+
+static double rel_diff(double a, double b, double scale) { return fabs(a - b) / fmax(1.0, scale); }
+
+double epi_mesh_cache_resync(epi_mesh *m, const epi_params *p)
+{
+  double worst = 0.0;
+  for (size_t c = 0; c < m->nc; c++) {
+    epi_cell_eval ev;
+    epi_mesh_cell_evaluate(m, p, c, &ev);
+    const epi_cell *e = &m->cell[c];
+    double dx = e->ax - ev.cx, dy = e->ay - ev.cy;
+    epi_box_minimg(&m->box, &dx, &dy);
+    const double d[] = {rel_diff(e->area, ev.area, fabs(ev.area)),
+                        rel_diff(hypot(dx, dy), 0.0, sqrt(fabs(ev.area))),
+                        rel_diff(e->perim, ev.perim, ev.perim),
+                        rel_diff(e->shared_len, ev.shared_len, ev.shared_len),
+                        rel_diff(e->sum_l2, ev.sum_l2, ev.sum_l2),
+                        rel_diff(e->energy, ev.energy, fabs(ev.energy))};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) worst = fmax(worst, d[i]);
+    epi_cell_store_eval(&m->cell[c], &ev);
+  }
+  return worst;
 }

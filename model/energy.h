@@ -13,6 +13,7 @@
 
 typedef struct {
   double area, perim, cx, cy, energy;
+  double shared_len, sum_l2; /* the measures a displacement updates (epi_cell) */
 } epi_cell_eval;
 
 /* Write an evaluation into a cell's cache fields. */
@@ -23,6 +24,8 @@ static inline void epi_cell_store_eval(epi_cell *cell, const epi_cell_eval *e)
   cell->ax = e->cx;
   cell->ay = e->cy;
   cell->energy = e->energy;
+  cell->shared_len = e->shared_len;
+  cell->sum_l2 = e->sum_l2;
 }
 
 /* Geometry and energy of one cell from its unwrapped ring x,y (n vertices) and its ring
@@ -41,8 +44,16 @@ void epi_mesh_cell_evaluate(const epi_mesh *m, const epi_params *p, size_t c, ep
 double epi_mesh_energy_total(const epi_mesh *m, const epi_params *p);
 /* Sum of the cached per-cell energies. */
 double epi_mesh_energy_cached(const epi_mesh *m);
-/* Rebuild the per-cell cache (area, perimeter, r_a, E_i) from scratch: after a parameter
- * change or a basal-centre update. */
+/* Rebuild the per-cell cache (area, perimeter, r_a, shared length, sum of l^2, E_i) from
+ * scratch: after a parameter change or a basal-centre update. */
 void epi_mesh_cache_refresh(epi_mesh *m, const epi_params *p);
+/* The same, returning the largest drift it corrected: the largest relative difference
+ * between a cached measure and its fresh value (lengths and areas relative to max(1, value),
+ * the centroid to max(1, sqrt(area))).  Displacements update the cache incrementally
+ * (mc_displace.c), so it drifts by rounding; a run resyncs on a schedule
+ * (EPI_MESH_RESYNC_EVERY) and reports this. */
+double epi_mesh_cache_resync(epi_mesh *m, const epi_params *p);
+/* How often (in MC cycles) sim_node resyncs the cache; part of the trajectory, so fixed. */
+#define EPI_MESH_RESYNC_EVERY 100
 
 #endif

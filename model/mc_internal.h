@@ -60,6 +60,13 @@ static inline int epi_confined_ok(const epi_mc_opts *o, double x, double y)
 
 int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                          int32_t v, gsl_rng *rng, epi_proposal *prop);
+/* The displacement of v to (nx, ny) evaluated from the cells' cached measures (O(1), the
+ * MC's) and by the full evaluation of every cell around v (the oracle; also the fallback of
+ * the first).  Same returns as epi_mc_propose. */
+int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+                      double nx, double ny, epi_proposal *prop);
+int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, double nx, double ny, epi_proposal *prop);
 int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
                       gsl_rng *rng, epi_proposal *prop);
 /* 1 when v's degree is < 4 (no split possible) by its cell count alone: an interior vertex

@@ -14,8 +14,8 @@
  * needs are therefore grouped by what is touched together, one record per vertex or cell:
  *   vxy[]     positions, 16 B per vertex (dense: a cell's ring vertices share lines);
  *   vcells[]  the cells around a vertex and their count, 32 B per vertex (two per line);
- *   cell[]    a cell's hot scalars (ring length, J, K, cached energy and geometry), one
- *             64-byte line per cell;
+ *   cell[]    a cell's hot scalars (ring length, J, K, cached energy and measures), a
+ *             128-byte pair of lines per cell;
  *   ring[]    a cell's ring slots, vertex id and cell across interleaved, EPI_MAX_SIDES
  *             slots of 8 B per cell: a ring of up to 8 sides is one 64-byte line.
  * Every record array is 64-byte aligned, so no record straddles two lines.
@@ -44,17 +44,23 @@ typedef struct {
   uint8_t n;                                 /* how many */
 } epi_vertex_cells;
 
-/* The per-cell scalars an MC attempt reads and writes (one cache line). */
+/* The per-cell scalars an MC attempt reads and writes (two adjacent cache lines, one
+ * 128-byte pair: the hardware's adjacent-line prefetch brings both).  The cache holds the
+ * ring's measures that the energy terms read (ring_measure.h), so that a displacement
+ * updates them from the moved vertex's two edges (mc_displace.c) instead of walking the
+ * ring; epi_mesh_cache_refresh recomputes them. */
 typedef struct {
   _Alignas(64) double energy; /* E_i of Eq. 7 (cache) */
   double J, K;                /* adhesion and contractility */
   double area, perim;         /* cache */
   double ax, ay;              /* cache: apical centre r_a, area-weighted centroid, wrapped */
   uint8_t n;                  /* ring length */
+  double shared_len;          /* cache: length of the edges with a cell across */
+  double sum_l2;              /* cache: sum of l^2 over all edges */
 } epi_cell;
 
 _Static_assert(sizeof(epi_vertex_cells) == 32, "epi_vertex_cells is half a cache line");
-_Static_assert(sizeof(epi_cell) == 64, "epi_cell is one cache line");
+_Static_assert(sizeof(epi_cell) == 128, "epi_cell is one 128-byte pair of cache lines");
 
 typedef struct {
   epi_box box;

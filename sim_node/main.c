@@ -297,6 +297,9 @@ int main(int argc, char **argv)
             (long long)r->cycle, r->revision);
   rc = run_loop(r, ctl, o.resume != NULL, &prog, err, sizeof err);
   if (!o.quiet) sim_progress_final(&prog, r);
+  if (!o.quiet)
+    fprintf(stderr, "sim_node: cached cell measures resynced every %d cycles, largest drift "
+            "corrected %.3g (relative)\n", EPI_MESH_RESYNC_EVERY, r->cache_drift);
   if (rc) fprintf(stderr, "sim_node: %s\n", err);
   if (o.checkpoint_out) {
     char cerr[1024];

@@ -137,6 +137,12 @@ int sim_run_step(sim_run *r, char *err, size_t errlen)
     }
   }
   r->cycle++;
+  /* displacements update the cached measures incrementally: recompute them on a fixed
+   * schedule (part of the trajectory) and keep the largest drift found for the report */
+  if (r->cycle % EPI_MESH_RESYNC_EVERY == 0) {
+    const double drift = epi_mesh_cache_resync(r->mesh, &r->cfg.params);
+    if (drift > r->cache_drift) r->cache_drift = drift;
+  }
   /* keep each cell's vertices close in memory (topological moves append new ones) */
   if (r->cycle % EPI_MESH_REORDER_EVERY == 0 && epi_mesh_reorder_vertices(r->mesh) != EPI_OK) {
     snprintf(err, errlen, "cycle %lld: out of memory reordering vertices", (long long)r->cycle);

@@ -42,6 +42,7 @@ typedef struct sim_run {
   char chan_state[EPI_CONFIG_PREFIX_LEN + 16];
   char chan_params[EPI_CONFIG_PREFIX_LEN + 16];
   int64_t seq_state, seq_params; /* next sequence number per channel */
+  double cache_drift; /* largest drift the scheduled cache resyncs corrected (this process) */
 } sim_run;
 
 /* Build the scene (with its overrides), the basal layer if enabled and the generator.

@@ -1,0 +1,138 @@
+/* test_mc_incremental.c - the O(1) displacement (mc_displace.c: cached measures updated from
+ * the moved vertex's two edges, convexity at three vertices) against the full evaluation it
+ * replaced, its oracle:
+ *  - 10^6 random proposals in all (5 x 10^5 on a periodic monolayer, 5 x 10^5 on an island
+ *    with basal centres), every move kind, accepted by Metropolis at a noise where about
+ *    half the displacements and some junction formations and removals are accepted;
+ *  - every displacement is evaluated both ways: the same verdict (valid or not) and the same
+ *    dE within 1e-12 (energies of order 1);
+ *  - after every accepted move (of any kind) the cached measures of the cells it touched
+ *    (area, centroid, perimeter, shared length, sum of l^2, energy) equal a fresh evaluation
+ *    within 1e-12 relative, and every 2000 proposals those of every cell do;
+ *  - epi_mesh_cache_resync reports the drift it corrects, below 1e-12.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_randist.h>
+
+#include "energy.h"
+#include "mc.h"
+#include "mc_internal.h"
+#include "scene.h"
+#include "testlib.h"
+
+/* Largest relative difference between the cache of cell c and a fresh evaluation. */
+static double cell_drift(const epi_mesh *m, const epi_params *p, size_t c)
+{
+  epi_cell_eval ev;
+  epi_mesh_cell_evaluate(m, p, c, &ev);
+  const epi_cell *e = &m->cell[c];
+  double dx = e->ax - ev.cx, dy = e->ay - ev.cy;
+  epi_box_minimg(&m->box, &dx, &dy);
+  const double d[] = {fabs(e->area - ev.area) / fmax(1.0, fabs(ev.area)),
+                      hypot(dx, dy) / fmax(1.0, sqrt(fabs(ev.area))),
+                      fabs(e->perim - ev.perim) / fmax(1.0, ev.perim),
+                      fabs(e->shared_len - ev.shared_len) / fmax(1.0, ev.shared_len),
+                      fabs(e->sum_l2 - ev.sum_l2) / fmax(1.0, ev.sum_l2),
+                      fabs(e->energy - ev.energy) / fmax(1.0, fabs(ev.energy))};
+  double w = 0.0;
+  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) w = fmax(w, d[i]);
+  return w;
+}
+
+static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
+  p.chi = 0.1; /* hot enough that junctions form and are removed */
+  char err[256];
+  epi_mesh *m = epi_scene_build(sc, &p, err, sizeof err);
+  if (!CHECK(m != NULL, "%s: scene builds: %s", name, err)) return;
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 4242);
+  epi_mc_opts o;
+  epi_mc_opts_set_defaults(&o);
+  epi_mc_stats st;
+  memset(&st, 0, sizeof st);
+  for (int k = 0; k < 20; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  if (basal) {
+    epi_mesh_basal_alloc(m);
+    for (size_t c = 0; c < m->nc; c++) {
+      m->bx[c] += 0.3 * gsl_ran_gaussian_ziggurat(rng, 1.0);
+      m->by[c] += 0.3 * gsl_ran_gaussian_ziggurat(rng, 1.0);
+    }
+    epi_mesh_cache_refresh(m, &p);
+  }
+  long tried[EPI_NMOVES] = {0}, accepted[EPI_NMOVES] = {0}, verdict_differs = 0;
+  long disp_valid = 0;
+  double worst_dE = 0.0, worst_touched = 0.0, worst_all = 0.0;
+  for (long t = 0; t < nprop; t++) {
+    const int32_t v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    const epi_move_kind kind = (epi_move_kind)gsl_rng_uniform_int(rng, EPI_NMOVES);
+    tried[kind]++;
+    epi_proposal prop;
+    int rc;
+    if (kind == EPI_MOVE_DISPLACE) {
+      const double r = p.dr * gsl_rng_uniform(rng), th = 2.0 * M_PI * gsl_rng_uniform(rng);
+      const double nx = m->vxy[2 * v] + r * cos(th), ny = m->vxy[2 * v + 1] + r * sin(th);
+      epi_proposal full;
+      rc = epi_displace_eval(m, &p, &o, v, nx, ny, &prop);
+      const int rc_full = epi_displace_eval_full(m, &p, &o, v, nx, ny, &full);
+      if ((rc == EPI_OK) != (rc_full == EPI_OK)) {
+        if (verdict_differs++ < 5)
+          testlib_note("%s: proposal %ld at vertex %d: O(1) says %d, full %d", name, t, v, rc,
+                       rc_full);
+      } else if (rc == EPI_OK) {
+        disp_valid++;
+        worst_dE = fmax(worst_dE, fabs(prop.dE - full.dE));
+      }
+    } else {
+      rc = epi_mc_propose(m, &p, &o, kind, v, rng, &prop);
+    }
+    if (rc == EPI_OK && (prop.dE <= 0.0 || gsl_rng_uniform(rng) < exp(-prop.dE / p.chi))) {
+      epi_mc_apply(m, &prop);
+      accepted[kind]++;
+      for (int q = 0; q < prop.ncell; q++)
+        worst_touched = fmax(worst_touched, cell_drift(m, &p, (size_t)prop.cell[q]));
+    }
+    if (t % 2000 == 1999)
+      for (size_t c = 0; c < m->nc; c++) worst_all = fmax(worst_all, cell_drift(m, &p, c));
+  }
+  testlib_note("%s: %ld proposals: displace %ld/%ld accepted, split %ld/%ld, collapse %ld/%ld",
+               name, nprop, accepted[0], tried[0], accepted[1], tried[1], accepted[2], tried[2]);
+  CHECK(accepted[0] > tried[0] / 10 && accepted[1] > 0 && accepted[2] > 0,
+        "%s: every move kind is accepted (%ld, %ld, %ld)", name, accepted[0], accepted[1],
+        accepted[2]);
+  CHECK(disp_valid > tried[0] / 4, "%s: %ld valid displacements", name, disp_valid);
+  CHECK(verdict_differs == 0, "%s: O(1) and full evaluation give the same verdict (%ld differ)",
+        name, verdict_differs);
+  CHECK(worst_dE < 1e-12, "%s: dE O(1) vs full: worst %.3g", name, worst_dE);
+  CHECK(worst_touched < 1e-12, "%s: caches of the touched cells vs fresh: worst relative %.3g",
+        name, worst_touched);
+  CHECK(worst_all < 1e-12, "%s: caches of all cells vs fresh: worst relative %.3g", name,
+        worst_all);
+  const double drift = epi_mesh_cache_resync(m, &p);
+  testlib_note("%s: drift corrected by the resync: %.3g", name, drift);
+  CHECK(drift < 1e-12, "%s: resync drift %.3g", name, drift);
+  CHECK(epi_mesh_cache_resync(m, &p) == 0.0, "%s: a second resync finds nothing", name);
+  char msg[256];
+  CHECK(epi_mesh_check(m, msg, sizeof msg) == 0, "%s: mesh valid at the end: %s", name, msg);
+  gsl_rng_free(rng);
+  epi_mesh_free(m);
+}
+
+int main(void)
+{
+  epi_scene sc;
+  epi_scene_set_defaults(&sc);
+  sc.kind = EPI_SCENE_CONFLUENT;
+  sc.nx = sc.ny = 8;
+  run_case("periodic", &sc, 0, 500000);
+  epi_scene_set_defaults(&sc);
+  sc.kind = EPI_SCENE_ISLAND;
+  sc.radius = 4;
+  run_case("island", &sc, 1, 500000);
+  return testlib_summary();
+}
