@@ -8,6 +8,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "safe_file.h"
+
 static const char MAGIC[8] = {'E', 'P', 'I', 'C', 'K', 'P', 'T', '\n'};
 static const char END_MARK[4] = {'E', 'N', 'D', '\n'};
 #define BYTE_ORDER_MARK 0x01020304u
@@ -73,8 +75,9 @@ typedef struct {
   double box[4];
 } mcop_rec;
 
-int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *bytes, char *err,
-                         size_t errlen)
+/* The whole file in memory (malloc'ed into *out, *n bytes); `what` names it in messages. */
+static int encode(const epi_checkpoint *ck, const char *what, unsigned char **out, size_t *nout,
+                  char *err, size_t errlen)
 {
   const epi_mesh *m = ck->mesh;
   head_rec h;
@@ -94,7 +97,7 @@ int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *byt
   h.m = ck->sub ? epi_substrate_m(ck->sub) : 0;
   h.n_overrides = ck->n_overrides;
   if (ck->sub && epi_substrate_ncells(ck->sub) != m->nc) {
-    snprintf(err, errlen, "%s: substrate has %zu cells, the mesh %zu", path,
+    snprintf(err, errlen, "%s: substrate has %zu cells, the mesh %zu", what,
              epi_substrate_ncells(ck->sub), m->nc);
     return EPI_EINVAL;
   }
@@ -162,39 +165,40 @@ int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *byt
   put_u64(&b, sum);
   if (b.oom) {
     free(b.p);
-    snprintf(err, errlen, "%s: out of memory building the checkpoint", path);
+    snprintf(err, errlen, "%s: out of memory building the checkpoint", what);
     return EPI_ENOMEM;
   }
 
-  /* temporary file + rename: a crash mid-write never leaves a half checkpoint at path */
-  size_t plen = strlen(path) + 32;
-  char *tmp = malloc(plen);
-  if (!tmp) {
-    free(b.p);
-    snprintf(err, errlen, "%s: out of memory", path);
-    return EPI_ENOMEM;
-  }
-  snprintf(tmp, plen, "%s.tmp.%ld", path, (long)getpid());
-  FILE *f = fopen(tmp, "wb");
-  int rc = EPI_OK;
-  if (!f) {
-    snprintf(err, errlen, "%s: cannot create: %s", tmp, strerror(errno));
-    rc = EPI_EINVAL;
-  } else {
-    size_t w = fwrite(b.p, 1, b.n, f);
-    int close_rc = fclose(f);
-    if (w != b.n || close_rc != 0) {
-      snprintf(err, errlen, "%s: write failed: %s", tmp, strerror(errno));
-      rc = EPI_EINVAL;
-    } else if (rename(tmp, path) != 0) {
-      snprintf(err, errlen, "%s: cannot rename to %s: %s", tmp, path, strerror(errno));
-      rc = EPI_EINVAL;
-    }
-    if (rc) remove(tmp);
-  }
-  if (!rc && bytes) *bytes = b.n;
-  free(tmp);
-  free(b.p);
+  *out = b.p;
+  *nout = b.n;
+  return EPI_OK;
+}
+
+int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *bytes, char *err,
+                         size_t errlen)
+{
+  unsigned char *p;
+  size_t n;
+  int rc = encode(ck, path, &p, &n, err, errlen);
+  if (rc) return rc;
+  /* temporary file + rename: a crash or a full disk never leaves a half checkpoint */
+  if (epi_safe_file_write_path(path, p, n, EPI_SAFE_REPLACE, err, errlen)) rc = EPI_EIO;
+  else if (bytes) *bytes = n;
+  free(p);
+  return rc;
+}
+
+int epi_checkpoint_write_at(int dirfd, const char *dir, const char *name, int flags,
+                            const epi_checkpoint *ck, size_t *bytes, char *err, size_t errlen)
+{
+  unsigned char *p;
+  size_t n;
+  if (epi_safe_name_check(name, err, errlen)) return EPI_EINVAL;
+  int rc = encode(ck, name, &p, &n, err, errlen);
+  if (rc) return rc;
+  if (epi_safe_file_write_at(dirfd, dir, name, p, n, flags, err, errlen)) rc = EPI_EIO;
+  else if (bytes) *bytes = n;
+  free(p);
   return rc;
 }
 

@@ -29,6 +29,7 @@
 #include "config.h"
 #include "mc.h"
 #include "mesh.h"
+#include "safe_file.h"
 #include "scene.h"
 #include "substrate.h"
 
@@ -57,11 +58,19 @@ typedef struct {
   gsl_rng *rng;
 } epi_checkpoint;
 
-/* Write ck (all pointers borrowed) to path, atomically: a temporary file in the same
- * directory, renamed over path once complete.  Returns 0 or an error code with a message;
- * *bytes (if not NULL) is the file size. */
+/* Write ck (all pointers borrowed) to path, atomically (io/safe_file.h: a fresh temporary
+ * file in the same directory, renamed over path once complete; an existing file at path is
+ * replaced: the operator named it).  Returns 0 or an error code (EPI_EIO: a write failed,
+ * e.g. a full disk) with a message; *bytes (if not NULL) is the file size. */
 int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *bytes, char *err,
                          size_t errlen);
+
+/* Write ck as the file `name` in the directory open as dirfd (`dir`: its name, for
+ * messages), for a name that came from outside: refused (EPI_EINVAL) unless
+ * epi_safe_name_check accepts it; an existing file is only replaced when flags has
+ * EPI_SAFE_REPLACE. */
+int epi_checkpoint_write_at(int dirfd, const char *dir, const char *name, int flags,
+                            const epi_checkpoint *ck, size_t *bytes, char *err, size_t errlen);
 
 /* Read path into ck (which then owns config_yaml, mesh, sub, traction_*, rng: release with
  * epi_checkpoint_release).  Returns 0, or EPI_EINVAL (not a checkpoint, damaged, other

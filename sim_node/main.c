@@ -1,7 +1,8 @@
 /* sim_node - run a scene and publish its state over LCM.
  *
  *   sim_node CONFIG [--set key=value]... [--cycles N] [--seed S] [--lcm-url URL] [--quiet]
- *            [--checkpoint-out FILE] [--no-control]
+ *            [--checkpoint-out FILE] [--checkpoint-dir DIR [--checkpoint-overwrite]]
+ *            [--no-control]
  *   sim_node --resume FILE [--cycles N] [--set key=value]... [--lcm-url URL] ...
  *
  * Live control (docs/control.md): unless the URL is a file:// log or --no-control is given,
@@ -10,11 +11,14 @@
  * Exit status: 0 done (also after a `stop` request), 2 usage or configuration error,
  * 1 runtime failure (or interrupted by a signal).
  */
+#include <errno.h>
+#include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <lcm/lcm.h>
 
@@ -33,7 +37,8 @@ static void usage(FILE *f)
   fprintf(f,
           "usage: sim_node CONFIG [--set key=value]... [--cycles N] [--seed S]\n"
           "                [--lcm-url URL] [--quiet] [--print-config]\n"
-          "                [--checkpoint-out FILE] [--no-control] [--paused]\n"
+          "                [--checkpoint-out FILE] [--checkpoint-dir DIR]\n"
+          "                [--checkpoint-overwrite] [--no-control] [--paused]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
           "       sim_node --help | --help-config\n"
           "\n"
@@ -47,6 +52,9 @@ static void usage(FILE *f)
           "                   'file://out.lcmlog?mode=w' writes a log without any network\n"
           "  --quiet          no progress lines on stderr\n"
           "  --checkpoint-out FILE  write a checkpoint when the run ends (also on stop/signal)\n"
+          "  --checkpoint-dir DIR   `simctl checkpoint NAME` writes DIR/NAME (a bare file\n"
+          "                   name); without this option such requests are refused\n"
+          "  --checkpoint-overwrite  let `simctl checkpoint NAME` replace an existing DIR/NAME\n"
           "  --resume FILE    continue the run of a checkpoint (its configuration, state and\n"
           "                   generator); --cycles N is the new total; --set only for live\n"
           "                   keys and lcm.url, lcm.prefix, run.id\n"
@@ -60,8 +68,8 @@ static void usage(FILE *f)
 typedef struct {
   const char *config_path;
   epi_cli_sets sets;
-  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out;
-  int quiet, print_config, no_control, paused;
+  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *checkpoint_dir;
+  int quiet, print_config, no_control, paused, checkpoint_overwrite;
 } options;
 
 /* 0 ok, 2 usage error, -1 help printed (exit 0). */
@@ -90,6 +98,15 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     }
     if (!strcmp(a, "--no-control")) {
       o->no_control = 1;
+      continue;
+    }
+    if (!strcmp(a, "--checkpoint-overwrite")) {
+      o->checkpoint_overwrite = 1;
+      continue;
+    }
+    if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-dir", &o->checkpoint_dir, err,
+                             errlen))) {
+      if (rc < 0) return 2;
       continue;
     }
     if ((rc = epi_cli_option(argc, argv, &i, "--resume", &o->resume, err, errlen))) {
@@ -134,6 +151,8 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
                     "checkpoint"), 2;
   if (!o->config_path && !o->resume)
     return snprintf(err, errlen, "missing CONFIG (a YAML file) or --resume FILE"), 2;
+  if (o->checkpoint_overwrite && !o->checkpoint_dir)
+    return snprintf(err, errlen, "--checkpoint-overwrite needs --checkpoint-dir DIR"), 2;
   return 0;
 }
 
@@ -210,6 +229,18 @@ int main(int argc, char **argv)
     epi_cli_sets_free(&o.sets);
     return 2;
   }
+  /* the one directory the bus may write checkpoints into, fixed now: renaming or replacing
+   * the path later does not move where they go */
+  int ckpt_dirfd = -1;
+  if (o.checkpoint_dir) {
+    ckpt_dirfd = open(o.checkpoint_dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (ckpt_dirfd < 0) {
+      fprintf(stderr, "sim_node: --checkpoint-dir %s: %s\n", o.checkpoint_dir,
+              errno == ENOTDIR ? "not a directory" : strerror(errno));
+      epi_cli_sets_free(&o.sets);
+      return 2;
+    }
+  }
   epi_config *cfg = malloc(sizeof *cfg);
   if (!cfg) return fprintf(stderr, "sim_node: out of memory\n"), 1;
   epi_checkpoint ck;
@@ -276,6 +307,8 @@ int main(int argc, char **argv)
     ctl = sim_control_alloc(r, lcm, err, sizeof err);
     if (!ctl) fprintf(stderr, "sim_node: %s; running without live control\n", err);
     else if (o.paused) sim_control_set_paused(ctl, 1);
+    if (ctl && ckpt_dirfd >= 0)
+      sim_control_set_checkpoint_dir(ctl, ckpt_dirfd, o.checkpoint_dir, o.checkpoint_overwrite);
   }
   pthread_sigmask(SIG_SETMASK, &old, NULL);
 
@@ -315,5 +348,6 @@ int main(int argc, char **argv)
   }
   sim_run_free(r);
   lcm_destroy(lcm);
+  if (ckpt_dirfd >= 0) close(ckpt_dirfd);
   return rc;
 }

@@ -5,31 +5,50 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* ck describes r (pointers borrowed from r; config_yaml malloc'ed). */
+static int fill(const sim_run *r, epi_checkpoint *ck, const char *what, char *err, size_t errlen)
+{
+  memset(ck, 0, sizeof *ck);
+  char msg[512];
+  ck->config_yaml = epi_config_to_yaml(&r->cfg, msg, sizeof msg);
+  if (!ck->config_yaml) {
+    snprintf(err, errlen, "%s: cannot write the configuration: %s", what, msg);
+    return EPI_ENOMEM;
+  }
+  snprintf(ck->run_id, sizeof ck->run_id, "%s", r->run_id);
+  ck->cycle = r->cycle;
+  ck->revision = r->revision;
+  ck->seq_state = r->seq_state;
+  ck->seq_params = r->seq_params;
+  ck->stats = r->stats;
+  ck->mc_opts = r->mc_opts;
+  ck->n_overrides = r->cfg.scene.n_overrides;
+  memcpy(ck->override_n, r->override_n, sizeof ck->override_n);
+  memcpy(ck->override_cells, r->override_cells, sizeof ck->override_cells);
+  ck->mesh = r->mesh;
+  ck->sub = r->sub;
+  ck->rng = r->rng;
+  return EPI_OK;
+}
+
 int sim_run_checkpoint(const sim_run *r, const char *path, size_t *bytes, char *err,
                        size_t errlen)
 {
   epi_checkpoint ck;
-  memset(&ck, 0, sizeof ck);
-  char msg[512];
-  ck.config_yaml = epi_config_to_yaml(&r->cfg, msg, sizeof msg);
-  if (!ck.config_yaml) {
-    snprintf(err, errlen, "%s: cannot write the configuration: %s", path, msg);
-    return EPI_ENOMEM;
-  }
-  snprintf(ck.run_id, sizeof ck.run_id, "%s", r->run_id);
-  ck.cycle = r->cycle;
-  ck.revision = r->revision;
-  ck.seq_state = r->seq_state;
-  ck.seq_params = r->seq_params;
-  ck.stats = r->stats;
-  ck.mc_opts = r->mc_opts;
-  ck.n_overrides = r->cfg.scene.n_overrides;
-  memcpy(ck.override_n, r->override_n, sizeof ck.override_n);
-  memcpy(ck.override_cells, r->override_cells, sizeof ck.override_cells);
-  ck.mesh = r->mesh;
-  ck.sub = r->sub;
-  ck.rng = r->rng;
-  int rc = epi_checkpoint_write(path, &ck, bytes, err, errlen);
+  int rc = fill(r, &ck, path, err, errlen);
+  if (rc) return rc;
+  rc = epi_checkpoint_write(path, &ck, bytes, err, errlen);
+  free(ck.config_yaml);
+  return rc;
+}
+
+int sim_run_checkpoint_at(const sim_run *r, int dirfd, const char *dir, const char *name,
+                          int flags, size_t *bytes, char *err, size_t errlen)
+{
+  epi_checkpoint ck;
+  int rc = fill(r, &ck, name, err, errlen);
+  if (rc) return rc;
+  rc = epi_checkpoint_write_at(dirfd, dir, name, flags, &ck, bytes, err, errlen);
   free(ck.config_yaml);
   return rc;
 }

@@ -1,7 +1,8 @@
 /* sim_checkpoint.h - a run to and from a checkpoint file (io/checkpoint.h).
  *
- * sim_node --checkpoint-out FILE writes one at the end of the run, `simctl checkpoint FILE`
- * at the next cycle boundary; sim_node --resume FILE continues from one, bit for bit.
+ * sim_node --checkpoint-out FILE writes one at the end of the run, `simctl checkpoint NAME`
+ * at the next cycle boundary (as NAME in sim_node's --checkpoint-dir); sim_node --resume
+ * FILE continues from one, bit for bit.
  */
 #ifndef EPI_SIM_CHECKPOINT_H
 #define EPI_SIM_CHECKPOINT_H
@@ -10,9 +11,16 @@
 #include "cli.h"
 #include "sim_run.h"
 
-/* Write the state of r (at a cycle boundary) to path; *bytes (may be NULL) gets the size. */
+/* Write the state of r (at a cycle boundary) to path (the operator's --checkpoint-out:
+ * replaced if it exists); *bytes (may be NULL) gets the size. */
 int sim_run_checkpoint(const sim_run *r, const char *path, size_t *bytes, char *err,
                        size_t errlen);
+
+/* The same as the file `name` (a bare file name, checked: epi_safe_name_check) in the
+ * directory open as dirfd, named dir in messages: a checkpoint requested over the bus.  An
+ * existing file is replaced only with flags EPI_SAFE_REPLACE. */
+int sim_run_checkpoint_at(const sim_run *r, int dirfd, const char *dir, const char *name,
+                          int flags, size_t *bytes, char *err, size_t errlen);
 
 /* Read path into ck and build the configuration the run continues with: the stored YAML
  * and run id, then the --set arguments that may change on resume (lcm.url, lcm.prefix,

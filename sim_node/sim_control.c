@@ -23,6 +23,10 @@ struct sim_control {
   int stop;
   int64_t seq_reply;
   sim_control_counts n;
+  /* where `checkpoint NAME` writes: the operator's --checkpoint-dir (-1: nowhere) */
+  int ckpt_dirfd;
+  char ckpt_dir[1024];
+  int ckpt_flags;
 };
 
 static int64_t wall_utime(void)
@@ -287,13 +291,41 @@ static void do_get(sim_control *c, const epi_control_t *q, answer *a)
   snprintf(a->reason, sizeof a->reason, "%d values", a->n);
 }
 
+/* The bus names a file in the operator's directory; it never chooses where to write. */
+static void do_checkpoint(sim_control *c, const epi_control_t *q, answer *a)
+{
+  char err[1024];
+  size_t bytes = 0;
+  if (c->ckpt_dirfd < 0) {
+    snprintf(a->reason, sizeof a->reason, "checkpoint refused: this run has no checkpoint "
+             "directory (start sim_node with --checkpoint-dir DIR)");
+  } else if (!q->path[0]) {
+    snprintf(a->reason, sizeof a->reason, "checkpoint needs a NAME (a file name in %s)",
+             c->ckpt_dir);
+  } else if (epi_safe_name_check(q->path, err, sizeof err)) {
+    snprintf(a->reason, sizeof a->reason, "checkpoint refused: %s; it is written in the run's "
+             "checkpoint directory", err);
+  } else if (sim_run_checkpoint_at(c->r, c->ckpt_dirfd, c->ckpt_dir, q->path, c->ckpt_flags,
+                                   &bytes, err, sizeof err)) {
+    snprintf(a->reason, sizeof a->reason, "checkpoint not written: %s", err);
+  } else {
+    a->ok = 1;
+    snprintf(a->reason, sizeof a->reason, "checkpoint of cycle %lld written to %s/%s (%zu bytes)",
+             (long long)c->r->cycle, c->ckpt_dir, q->path, bytes);
+  }
+}
+
 static void handle(sim_control *c, const epi_control_t *q)
 {
   sim_run *r = c->r;
   answer a;
   memset(&a, 0, sizeof a);
   const char *cmd = q->command;
-  if (!strcmp(cmd, "set")) {
+  if (!q->run_id[0]) {
+    /* the refusal still names the run, so a client can learn the id and ask again */
+    snprintf(a.reason, sizeof a.reason, "request without a run id refused: address this run "
+             "by its id '%s' (simctl --run-id %s)", r->run_id, r->run_id);
+  } else if (!strcmp(cmd, "set")) {
     if (!q->name[0])
       snprintf(a.reason, sizeof a.reason, "set needs a NAME (e.g. params.K)");
     else
@@ -324,17 +356,7 @@ static void handle(sim_control *c, const epi_control_t *q)
                (long long)q->count, (long long)r->cycle);
     }
   } else if (!strcmp(cmd, "checkpoint")) {
-    char err[1024];
-    size_t bytes = 0;
-    if (!q->path[0]) {
-      snprintf(a.reason, sizeof a.reason, "checkpoint needs a FILE");
-    } else if (sim_run_checkpoint(r, q->path, &bytes, err, sizeof err)) {
-      snprintf(a.reason, sizeof a.reason, "checkpoint not written: %s", err);
-    } else {
-      a.ok = 1;
-      snprintf(a.reason, sizeof a.reason, "checkpoint of cycle %lld written to %s (%zu bytes)",
-               (long long)r->cycle, q->path, bytes);
-    }
+    do_checkpoint(c, q, &a);
   } else if (!strcmp(cmd, "stop")) {
     a.ok = 1;
     c->stop = 1;
@@ -380,6 +402,7 @@ sim_control *sim_control_alloc(sim_run *r, lcm_t *lcm, char *err, size_t errlen)
   }
   c->r = r;
   c->lcm = lcm;
+  c->ckpt_dirfd = -1;
   snprintf(c->chan_control, sizeof c->chan_control, "%sCONTROL", r->cfg.lcm.prefix);
   snprintf(c->chan_reply, sizeof c->chan_reply, "%sREPLY", r->cfg.lcm.prefix);
   /* raw subscription: the bytes are checked before the generated decoder sees them */
@@ -410,6 +433,13 @@ int sim_control_boundary(sim_control *c, volatile sig_atomic_t *interrupt)
   while (c->paused && c->steps_left == 0 && !c->stop && !*interrupt)
     lcm_handle_timeout(c->lcm, 100);
   return c->stop;
+}
+
+void sim_control_set_checkpoint_dir(sim_control *c, int dirfd, const char *dir, int replace)
+{
+  c->ckpt_dirfd = dirfd;
+  snprintf(c->ckpt_dir, sizeof c->ckpt_dir, "%s", dir);
+  c->ckpt_flags = replace ? EPI_SAFE_REPLACE : 0;
 }
 
 void sim_control_set_paused(sim_control *c, int paused)

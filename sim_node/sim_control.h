@@ -3,9 +3,13 @@
  *
  * Requests are only read at cycle boundaries (sim_control_boundary), so every change
  * lands between two MC cycles and the model code never sees a half-applied request.
- * Commands: set NAME VALUE, get [NAME], pause, resume, step N, checkpoint PATH, stop.
- * A request is obeyed when its run_id is this run's id or empty ("whichever run is up");
+ * Commands: set NAME VALUE, get [NAME], pause, resume, step N, checkpoint NAME, stop.
+ * A request is obeyed only when its run_id is this run's id; one with an empty run_id is
+ * refused with a reply that names the run (so a client can learn it: simctl's probe), and
  * requests for other runs are counted and left alone (no reply: the other run answers).
+ * `checkpoint NAME` writes the file NAME (a bare name, io/safe_file.h) in the directory the
+ * operator gave (sim_control_set_checkpoint_dir), never over an existing file unless the
+ * operator allowed it; without a directory it is refused (docs/security.md).
  *
  * Robustness: every message is checked structurally (io/wire_check.h) before it is
  * decoded, and at most SIM_CONTROL_MAX_PER_BOUNDARY messages are handled per boundary, so
@@ -37,6 +41,11 @@ void sim_control_free(sim_control *c);
  * set.  Returns 1 when the run should stop (a `stop` request), else 0.  A failure to
  * publish a reply is not fatal (the request was still applied); it is counted. */
 int sim_control_boundary(sim_control *c, volatile sig_atomic_t *interrupt);
+
+/* Where `checkpoint NAME` writes: the directory open as dirfd (kept open by the caller;
+ * dir is its name for replies); replace = 1 lets a checkpoint replace a file of that name.
+ * Until this is called every checkpoint request is refused. */
+void sim_control_set_checkpoint_dir(sim_control *c, int dirfd, const char *dir, int replace);
 
 /* Start paused (sim_node --paused): nothing runs until `resume` or `step N`. */
 void sim_control_set_paused(sim_control *c, int paused);

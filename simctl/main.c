@@ -1,7 +1,7 @@
 /* simctl - steer a running sim_node over LCM (docs/control.md).
  *
  *   simctl [--lcm-url URL] [--prefix P] [--run-id ID] [--timeout S] COMMAND [ARGS]
- *     set NAME VALUE | get [NAME] | pause | resume | step N | checkpoint FILE | stop
+ *     set NAME VALUE | get [NAME] | pause | resume | step N | checkpoint NAME | stop
  *
  * Sends one epi.control_t on <prefix>CONTROL, waits for the epi.reply_t with its client
  * name and request id on <prefix>REPLY, prints it.  Without --run-id, a command that
@@ -22,6 +22,7 @@
 #include "cli.h"
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
+#include "safe_file.h"
 #include "wire_check.h"
 
 #define MAX_RUNS 16
@@ -83,7 +84,8 @@ static void usage(FILE *f)
           "  get [NAME]        print one value, or all of them\n"
           "  pause | resume    stop / continue stepping (the run stays up)\n"
           "  step N            run N cycles, then pause\n"
-          "  checkpoint FILE   write a checkpoint (sim_node --resume FILE continues from it)\n"
+          "  checkpoint NAME   write a checkpoint as NAME (a file name, no '/') in the run's\n"
+          "                    --checkpoint-dir (sim_node --resume DIR/NAME continues from it)\n"
           "  stop              end the run at the next cycle boundary\n"
           "options:\n"
           "  --lcm-url URL     LCM URL (default $LCM_DEFAULT_URL, else LCM's default)\n"
@@ -200,7 +202,6 @@ int main(int argc, char **argv)
   const char *cmd = pos[0];
   int nargs = npos - 1;
   char **args = pos + 1;
-  char abs_path[PATH_MAX + 2];
   if (!strcmp(cmd, "set")) {
     if (nargs != 2) {
       snprintf(err, sizeof err, "set needs NAME VALUE");
@@ -227,17 +228,10 @@ int main(int argc, char **argv)
       snprintf(err, sizeof err, "checkpoint needs FILE");
       goto bad;
     }
-    /* sim_node writes it, in its own working directory: make the path absolute here */
-    char cwd[PATH_MAX];
-    if (args[0][0] != '/' && getcwd(cwd, sizeof cwd)) {
-      if ((size_t)snprintf(abs_path, sizeof abs_path, "%s/%s", cwd, args[0]) >= sizeof abs_path) {
-        snprintf(err, sizeof err, "checkpoint path too long");
-        goto bad;
-      }
-      q.path = abs_path;
-    } else {
-      q.path = args[0];
-    }
+    /* a name, not a path: sim_node writes it in the directory its operator gave
+     * (--checkpoint-dir) and checks the name again itself; this only fails early */
+    if (epi_safe_name_check(args[0], err, sizeof err)) goto bad;
+    q.path = args[0];
   } else if (!strcmp(cmd, "pause") || !strcmp(cmd, "resume") || !strcmp(cmd, "stop")) {
     if (nargs != 0) {
       snprintf(err, sizeof err, "%s takes no arguments", cmd);
@@ -269,8 +263,9 @@ int main(int argc, char **argv)
   int rc = 3;
   char target[256];
   snprintf(target, sizeof target, "%s", run_id);
-  if (!target[0] && strcmp(cmd, "get") != 0) {
-    /* who is up?  a harmless request to any run, then the real one to the only answer */
+  if (!target[0]) {
+    /* who is up?  sim_node refuses requests without a run id, but its refusal names the
+     * run: ask, then send the real request to the only one that answered */
     epi_control_t probe = q;
     probe.command = "get";
     probe.name = "run.id";
@@ -299,7 +294,7 @@ int main(int argc, char **argv)
   q.run_id = target;
   q.seq = 1;
   q.request_id = fresh_id();
-  int got = ask(&c, &q, timeout, target[0] ? 0 : 0.3);
+  int got = ask(&c, &q, timeout, 0);
   if (got < 0) goto done;
   if (!got) {
     fprintf(stderr, "simctl: no reply to '%s' from %s within %g s on %s (url %s)\n", cmd,

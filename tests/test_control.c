@@ -247,7 +247,7 @@ static void part_b(void)
   snprintf(sim, sizeof sim, "%s/sim_node", B);
   char *common[] = {sim, cfg, "--set", "scene.radius=4", "--seed", "11", "--cycles", "600",
                     "--set", "run.publish_every=10", "--set", "substrate.integrator=euler",
-                    "--set", "run.id=REF", "--quiet"};
+                    "--set", "run.id=REF", "--quiet", "--checkpoint-dir", T};
   char *argv[32];
   args_with(argv, common, sizeof common / sizeof *common, "--lcm-url", burl);
   CHECK(netns_wait(netns_spawn(argv, NULL), 60) == 0, "batch run B");
@@ -289,7 +289,7 @@ static void part_b(void)
       CHECK(simctl("REF", "step 100", out, sizeof out) == 0, "step 100: %s", out);
       CHECK(wait_paused_at("REF", 100), "paused at cycle 100");
       char a[400];
-      snprintf(a, sizeof a, "checkpoint %s", ck);
+      snprintf(a, sizeof a, "checkpoint %s", strrchr(ck, '/') + 1);
       CHECK(simctl("REF", a, out, sizeof out) == 0 && strstr(out, "cycle 100"),
             "checkpoint at cycle 100: %s", out);
     }
@@ -348,14 +348,14 @@ static void part_c(void)
   char *argv[] = {sim, cfg, "--set", "scene.nx=8", "--set", "scene.ny=8", "--seed", "3",
                   "--cycles", "600", "--set", "run.publish_every=20", "--set",
                   "run.anneal_cycles=400", "--set", "run.anneal_chi=0.05", "--set",
-                  "run.id=ANN", "--quiet", "--paused", NULL};
+                  "run.id=ANN", "--quiet", "--paused", "--checkpoint-dir", T, NULL};
   pid_t logger = start_logger(live);
   pid_t simp = netns_spawn(argv, err);
   CHECK(wait_up("ANN"), "live run C answers");
   CHECK(simctl("ANN", "step 200", out, sizeof out) == 0, "step 200: %s", out);
   CHECK(wait_paused_at("ANN", 200), "paused at cycle 200");
   char a[400];
-  snprintf(a, sizeof a, "checkpoint %s", ck);
+  snprintf(a, sizeof a, "checkpoint %s", strrchr(ck, '/') + 1);
   CHECK(simctl("ANN", a, out, sizeof out) == 0, "checkpoint at cycle 200: %s", out);
   CHECK(simctl("ANN", "set run.anneal_cycles 0", out, sizeof out) == 0 && strstr(out, "revision 1"),
         "set run.anneal_cycles 0 accepted: %s", out);
