@@ -6,6 +6,8 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "safe_file.h"
+
 #include "yaml_out.h"
 
 /* %.12g keeps the files readable; identical inputs still give identical text. */
@@ -15,34 +17,27 @@ static void fmt_num(char *buf, size_t len, double v)
   else snprintf(buf, len, "%.12g", v);
 }
 
-static FILE *open_tmp(const char *dir, const char *name, char *tmp, char *final, size_t len,
-                      char *err, size_t errlen)
+/* DIR/name through a fresh temporary file (io/safe_file.h): a full disk or any failed write
+ * is an error naming the file, and an earlier DIR/name is only replaced by a complete one. */
+static FILE *open_out(const char *dir, const char *name, epi_safe_file *f, char *err,
+                      size_t errlen)
 {
-  snprintf(final, len, "%s/%s", dir, name);
-  snprintf(tmp, len, "%s/.%s.tmp", dir, name);
-  FILE *f = fopen(tmp, "w");
-  if (!f) snprintf(err, errlen, "%s: cannot write: %s", tmp, strerror(errno));
-  return f;
+  char path[4096];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  return epi_safe_file_open_path(f, path, err, errlen) ? NULL : f->fp;
 }
 
-static int close_rename(FILE *f, const char *tmp, const char *final, char *err, size_t errlen)
+static int close_out(epi_safe_file *f, int ok, char *err, size_t errlen)
 {
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad) {
-    snprintf(err, errlen, "%s: write error: %s", tmp, strerror(errno));
-    return -1;
-  }
-  if (rename(tmp, final) != 0) {
-    snprintf(err, errlen, "%s: cannot rename to %s: %s", tmp, final, strerror(errno));
-    return -1;
-  }
-  return 0;
+  if (ok) return epi_safe_file_commit(f, EPI_SAFE_REPLACE, err, errlen);
+  epi_safe_file_abort(f);
+  return -1;
 }
 
 int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *err, size_t errlen)
 {
-  char tmp[4096], final[4096];
-  FILE *f = open_tmp(dir, "profile.csv", tmp, final, sizeof tmp, err, errlen);
+  epi_safe_file sf;
+  FILE *f = open_out(dir, "profile.csv", &sf, err, errlen);
   if (!f) return -1;
   fprintf(f, "%s\n", OUTPUT_CSV_HEADER);
   for (int r = 0; r < prof->nrows; r++) {
@@ -58,7 +53,7 @@ int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *e
     }
     fprintf(f, ",%d\n", prof->n_junctions[r]);
   }
-  return close_rename(f, tmp, final, err, errlen);
+  return close_out(&sf, 1, err, errlen);
 }
 
 /* ---- YAML through the libyaml emitter ------------------------------------------------- */
@@ -99,8 +94,8 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
                          const analysis_summary *s, const output_meta *meta, char *err,
                          size_t errlen)
 {
-  char tmp[4096], final[4096];
-  FILE *f = open_tmp(dir, "summary.yaml", tmp, final, sizeof tmp, err, errlen);
+  epi_safe_file sf;
+  FILE *f = open_out(dir, "summary.yaml", &sf, err, errlen);
   if (!f) return -1;
   yaml_emitter_t em;
   epi_yaml_out w = {&em, yaml_emitter_initialize(&em)};
@@ -169,11 +164,9 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   epi_yaml_out_map(&w, 0, 0);
   epi_yaml_out_doc(&w, 0);
   int ok = w.ok;
-  if (!ok) snprintf(err, errlen, "%s: YAML emitter: %s", tmp, em.problem ? em.problem : "error");
+  if (!ok)
+    snprintf(err, errlen, "%s/summary.yaml: %s", dir,
+             ferror(f) ? strerror(errno) : em.problem ? em.problem : "YAML emitter error");
   yaml_emitter_delete(&em);
-  if (!ok) {
-    fclose(f);
-    return -1;
-  }
-  return close_rename(f, tmp, final, err, errlen);
+  return close_out(&sf, ok, err, errlen);
 }

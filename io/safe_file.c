@@ -75,12 +75,20 @@ int epi_safe_file_open(epi_safe_file *f, int dirfd, const char *dir, const char 
   return 0;
 }
 
+static void release_dir(epi_safe_file *f)
+{
+  if (f->own_dirfd && f->dirfd >= 0) close(f->dirfd);
+  f->own_dirfd = 0;
+  f->dirfd = -1;
+}
+
 void epi_safe_file_abort(epi_safe_file *f)
 {
   if (f->fp) fclose(f->fp);
   f->fp = NULL;
-  if (f->tmp[0]) unlinkat(f->dirfd, f->tmp, 0);
+  if (f->tmp[0] && f->dirfd != -1) unlinkat(f->dirfd, f->tmp, 0);
   f->tmp[0] = 0;
+  release_dir(f);
 }
 
 int epi_safe_file_commit(epi_safe_file *f, int flags, char *err, size_t errlen)
@@ -119,7 +127,20 @@ int epi_safe_file_commit(epi_safe_file *f, int flags, char *err, size_t errlen)
     return -1;
   }
   f->tmp[0] = 0;
+  release_dir(f);
   return 0;
+}
+
+static int write_all(epi_safe_file *f, const void *data, size_t n, int flags, char *err,
+                     size_t errlen)
+{
+  if (n && fwrite(data, 1, n, f->fp) != n) {
+    snprintf(err, errlen, "%s/%s: write failed: %s (nothing written to %s/%s)", f->dir, f->tmp,
+             strerror(errno), f->dir, f->name);
+    epi_safe_file_abort(f);
+    return -1;
+  }
+  return epi_safe_file_commit(f, flags, err, errlen);
 }
 
 int epi_safe_file_write_at(int dirfd, const char *dir, const char *name, const void *data,
@@ -127,17 +148,10 @@ int epi_safe_file_write_at(int dirfd, const char *dir, const char *name, const v
 {
   epi_safe_file f;
   if (epi_safe_file_open(&f, dirfd, dir, name, err, errlen)) return -1;
-  if (n && fwrite(data, 1, n, f.fp) != n) {
-    snprintf(err, errlen, "%s/%s: write failed: %s (nothing written to %s/%s)", f.dir, f.tmp,
-             strerror(errno), f.dir, f.name);
-    epi_safe_file_abort(&f);
-    return -1;
-  }
-  return epi_safe_file_commit(&f, flags, err, errlen);
+  return write_all(&f, data, n, flags, err, errlen);
 }
 
-int epi_safe_file_write_path(const char *path, const void *data, size_t n, int flags, char *err,
-                             size_t errlen)
+int epi_safe_file_open_path(epi_safe_file *f, const char *path, char *err, size_t errlen)
 {
   const char *slash = strrchr(path, '/');
   char dir[1024];
@@ -158,7 +172,18 @@ int epi_safe_file_write_path(const char *path, const void *data, size_t n, int f
     snprintf(err, errlen, "%s: cannot open the directory %s: %s", path, dir, strerror(errno));
     return -1;
   }
-  int rc = epi_safe_file_write_at(dfd, dir, name, data, n, flags, err, errlen);
-  close(dfd);
-  return rc;
+  if (epi_safe_file_open(f, dfd, dir, name, err, errlen)) {
+    close(dfd);
+    return -1;
+  }
+  f->own_dirfd = 1;
+  return 0;
+}
+
+int epi_safe_file_write_path(const char *path, const void *data, size_t n, int flags, char *err,
+                             size_t errlen)
+{
+  epi_safe_file f;
+  if (epi_safe_file_open_path(&f, path, err, errlen)) return -1;
+  return write_all(&f, data, n, flags, err, errlen);
 }

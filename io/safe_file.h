@@ -30,7 +30,8 @@
 
 typedef struct {
   FILE *fp;        /* write here */
-  int dirfd;       /* borrowed */
+  int dirfd;       /* borrowed, or owned (closed by commit/abort) when own_dirfd */
+  int own_dirfd;
   char dir[1024];  /* the directory's name, for messages */
   char name[256];  /* final name in dir */
   char tmp[300];   /* temporary name in dir */
@@ -46,6 +47,10 @@ int epi_safe_name_check(const char *name, char *err, size_t errlen);
 int epi_safe_file_open(epi_safe_file *f, int dirfd, const char *dir, const char *name, char *err,
                        size_t errlen);
 
+/* The same for a whole path (its directory part, else ".", is opened here and closed by
+ * commit/abort): for files the operator named. */
+int epi_safe_file_open_path(epi_safe_file *f, const char *path, char *err, size_t errlen);
+
 /* Flush, fsync and close, then give the file its name (flags: EPI_SAFE_REPLACE or 0).
  * 0, or -1 with a message (the temporary is removed, nothing is left under `name`). */
 int epi_safe_file_commit(epi_safe_file *f, int flags, char *err, size_t errlen);
@@ -53,9 +58,8 @@ int epi_safe_file_commit(epi_safe_file *f, int flags, char *err, size_t errlen);
 /* Close and remove the temporary file (after an error of the caller's). */
 void epi_safe_file_abort(epi_safe_file *f);
 
-/* A whole path (directory part and file name): opens the directory, then as above with
- * EPI_SAFE_REPLACE semantics chosen by flags.  For files the operator named on the command
- * line.  0, or -1 with a message. */
+/* A buffer written whole as path (epi_safe_file_open_path, then commit with flags).
+ * 0, or -1 with a message. */
 int epi_safe_file_write_path(const char *path, const void *data, size_t n, int flags, char *err,
                              size_t errlen);
 

@@ -8,6 +8,7 @@
  * LOG is a file written by sim_node --lcm-url 'file://LOG?mode=w' or lcm-logger.  Without
  * --cycle the last state is drawn; with it, the first state at or after cycle N. */
 #include <cairo.h>
+#include <errno.h>
 #include <lcm/eventlog.h>
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +19,7 @@
 #include "epi_state_t.h"
 #include "geometry.h"
 #include "rows.h"
+#include "safe_file.h"
 #include "state_msg.h"
 
 /* --color sides, as in Fig. 2b: hexagons pale grey, fewer sides in blues, more in reds. */
@@ -32,6 +34,25 @@ static void sides_color(int n, double rgb[3])
   };
   int k = n <= 4 ? 0 : n >= 8 ? 4 : n - 4;
   for (int i = 0; i < 3; i++) rgb[i] = tab[k][i];
+}
+
+static cairo_status_t png_out(void *closure, const unsigned char *data, unsigned int length)
+{
+  return fwrite(data, 1, length, (FILE *)closure) == length ? CAIRO_STATUS_SUCCESS
+                                                             : CAIRO_STATUS_WRITE_ERROR;
+}
+
+/* The picture into path (replaced once complete); 0, or -1 with a message. */
+static int write_png(cairo_surface_t *surf, const char *path, char *err, size_t errlen)
+{
+  epi_safe_file f;
+  if (epi_safe_file_open_path(&f, path, err, errlen)) return -1;
+  cairo_status_t st = cairo_surface_write_to_png_stream(surf, png_out, f.fp);
+  if (st == CAIRO_STATUS_SUCCESS) return epi_safe_file_commit(&f, EPI_SAFE_REPLACE, err, errlen);
+  snprintf(err, errlen, "%s: %s%s%s", path, cairo_status_to_string(st), ferror(f.fp) ? ": " : "",
+           ferror(f.fp) ? strerror(errno) : "");
+  epi_safe_file_abort(&f);
+  return -1;
 }
 
 static void usage(void)
@@ -225,14 +246,16 @@ int main(int argc, char **argv)
   cairo_set_font_size(cr, 16);
   cairo_move_to(cr, 10, 22);
   cairo_show_text(cr, label);
-  cairo_status_t st = cairo_surface_write_to_png(surf, png);
+  /* through a checked file (io/safe_file.h): cairo's own writer does not check fclose */
+  char werr[1200];
+  int wrc = write_png(surf, png, werr, sizeof werr);
   cairo_destroy(cr);
   cairo_surface_destroy(surf);
   epi_rows_free(rows);
   epi_mesh_free(m);
   epi_state_t_decode_cleanup(&s);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    fprintf(stderr, "epi_render: %s: %s\n", png, cairo_status_to_string(st));
+  if (wrc) {
+    fprintf(stderr, "epi_render: %s\n", werr);
     return 1;
   }
   return 0;

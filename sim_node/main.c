@@ -24,6 +24,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "log_writer.h"
 #include "sim_checkpoint.h"
 #include "sim_control.h"
 #include "sim_progress.h"
@@ -272,10 +273,23 @@ int main(int argc, char **argv)
   /* --lcm-url is a transport choice of this process, so it is not written into the
    * effective configuration (a replayed config_yaml must not overwrite the same log). */
   const char *url = epi_cli_lcm_url(o.lcm_url && *o.lcm_url ? o.lcm_url : cfg->lcm.url);
-  lcm_t *lcm = lcm_create(url);
-  if (!lcm) {
-    fprintf(stderr, "sim_node: cannot open LCM URL '%s'\n", url ? url : "(LCM's default)");
+  /* A log to write: LCM's file:// provider would drop write errors (a full disk ended the
+   * log silently with exit 0), so the events go through the checked writer instead. */
+  char *log_path = epi_log_writer_url_path(url);
+  epi_log_writer *logw = NULL;
+  lcm_t *lcm = NULL;
+  if (log_path) {
+    logw = epi_log_writer_open(log_path, err, sizeof err);
+    free(log_path);
+    if (!logw) fprintf(stderr, "sim_node: %s\n", err);
+  } else {
+    lcm = lcm_create(url);
+    if (!lcm) fprintf(stderr, "sim_node: cannot open LCM URL '%s'\n", url ? url : "(LCM's default)");
+  }
+  if (!lcm && !logw) {
     epi_checkpoint_release(&ck);
+    epi_cli_sets_free(&live);
+    epi_cli_sets_free(&o.sets);
     free(cfg);
     return 1;
   }
@@ -292,9 +306,11 @@ int main(int argc, char **argv)
   epi_cli_sets_free(&o.sets);
   if (!r) {
     fprintf(stderr, "sim_node: %s\n", err);
-    lcm_destroy(lcm);
+    if (lcm) lcm_destroy(lcm);
+    epi_log_writer_close(logw, err, sizeof err);
     return config_error ? 2 : 1;
   }
+  r->log = logw;
 
   /* LCM's receive thread must not take our signals: block them while it starts. */
   sigset_t sigs, old;
@@ -347,7 +363,11 @@ int main(int argc, char **argv)
     sim_control_free(ctl);
   }
   sim_run_free(r);
-  lcm_destroy(lcm);
+  if (lcm) lcm_destroy(lcm);
+  if (epi_log_writer_close(logw, err, sizeof err)) {
+    fprintf(stderr, "sim_node: %s\n", err);
+    if (!rc) rc = 1;
+  }
   if (ckpt_dirfd >= 0) close(ckpt_dirfd);
   return rc;
 }

@@ -11,6 +11,7 @@
 
 #include "epi_params_t.h"
 #include "epi_state_t.h"
+#include "log_writer.h"
 #include "sim_run.h"
 #include "state_msg.h"
 
@@ -21,9 +22,41 @@ static int64_t wall_utime(void)
   return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
+/* One encoded message to the bus, or into the checked log writer (whose error says why). */
+static int emit(sim_run *r, const char *channel, const void *data, int n, int64_t utime,
+                char *err, size_t errlen)
+{
+  if (r->log) {
+    char msg[900];
+    if (epi_log_writer_write(r->log, channel, data, (size_t)n, utime, msg, sizeof msg) == 0)
+      return 0;
+    snprintf(err, errlen, "cycle %lld: %s", (long long)r->cycle, msg);
+    return -1;
+  }
+  if (lcm_publish(r->lcm, channel, data, (unsigned)n) == 0) return 0;
+  snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle, channel);
+  return -1;
+}
+
+/* Encode msg of LCM type T (generated T_encoded_size / T_encode) and emit it; rc gets 0 or
+ * nonzero with a message in err. */
+#define EMIT(T, r, channel, msg, rc, err, errlen)                                             \
+  do {                                                                                        \
+    int n_ = T##_encoded_size(msg);                                                           \
+    void *b_ = n_ > 0 ? malloc((size_t)n_) : NULL;                                            \
+    if (!b_ || T##_encode(b_, 0, n_, msg) != n_) {                                            \
+      snprintf(err, errlen, "cycle %lld: cannot encode the %s message", (long long)r->cycle,  \
+               channel);                                                                      \
+      rc = EPI_ENOMEM;                                                                        \
+    } else {                                                                                  \
+      rc = emit(r, channel, b_, n_, (msg)->utime, err, errlen);                               \
+    }                                                                                         \
+    free(b_);                                                                                 \
+  } while (0)
+
 int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
 {
-  if (!r->lcm) return 0;
+  if (!r->lcm && !r->log) return 0;
   epi_state_t msg;
   int rc = epi_state_msg_fill(&msg, r->mesh, r->sub, r->cfg.substrate.contours, r->run_id,
                               r->seq_state, r->cycle, r->revision, sim_run_energy(r));
@@ -33,13 +66,9 @@ int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
     return rc;
   }
   msg.utime = wall_utime();
-  rc = epi_state_t_publish(r->lcm, r->chan_state, &msg);
+  EMIT(epi_state_t, r, r->chan_state, &msg, rc, err, errlen);
   epi_state_msg_release(&msg);
-  if (rc) {
-    snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle,
-             r->chan_state);
-    return rc;
-  }
+  if (rc) return rc;
   r->seq_state++;
   return 0;
 }
@@ -55,7 +84,7 @@ static size_t count_cell_entries(const sim_run *r)
 
 int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
 {
-  if (!r->lcm) return 0;
+  if (!r->lcm && !r->log) return 0;
   size_t nkeys = 0, i = 0;
   while (epi_config_next_numeric(&i)) nkeys++;
   size_t n = nkeys + count_cell_entries(r);
@@ -98,12 +127,8 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
   msg.cycle = r->cycle;
   msg.revision = r->revision;
   msg.n = (int32_t)k;
-  if (epi_params_t_publish(r->lcm, r->chan_params, &msg)) {
-    snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle,
-             r->chan_params);
-    rc = 1;
-    goto done;
-  }
+  EMIT(epi_params_t, r, r->chan_params, &msg, rc, err, errlen);
+  if (rc) goto done;
   r->seq_params++;
 done:
   free(msg.name);
