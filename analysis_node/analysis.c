@@ -7,6 +7,7 @@
 
 #include "blocking.h"
 #include "geometry.h"
+#include "state_check.h"
 #include "state_msg.h"
 #include "tension.h"
 
@@ -57,8 +58,10 @@ void analysis_free(analysis *A)
   free(A);
 }
 
-/* Grow the per-row series to nrows; a new row's series start with NaN for the states
- * before it existed, so every series stays one entry per state. */
+/* Grow the per-row series to nrows.  A row's series only gets entries from the states that
+ * have the row (NaN entries would be skipped by the statistics anyway, and the counts per
+ * row are averaged over all states in analysis_finish), so one state with many rows costs
+ * its own rows once, not once for every state before and after it. */
 static int ensure_rows(analysis *A, int nrows)
 {
   if (nrows <= A->nrows) return 0;
@@ -66,12 +69,7 @@ static int ensure_rows(analysis *A, int nrows)
     analysis_series *nr = realloc(A->row[q], (size_t)nrows * sizeof *nr);
     if (!nr) return -1;
     A->row[q] = nr;
-    for (int r = A->nrows; r < nrows; r++) {
-      memset(&nr[r], 0, sizeof nr[r]);
-      double fill = (q == AQ_NCELLS || q == AQ_NJUNCTIONS) ? 0.0 : NAN;
-      for (int64_t s = 0; s < A->states; s++)
-        if (series_push(&nr[r], fill)) return -1;
-    }
+    for (int r = A->nrows; r < nrows; r++) memset(&nr[r], 0, sizeof nr[r]);
   }
   A->nrows = nrows;
   return 0;
@@ -122,11 +120,12 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
     goto out;
   }
   const epi_rows *rows = A->rows;
+  if (state_check_mesh(m, rows, err, errlen)) goto out;
   if (ensure_rows(A, rows->nrows)) {
     snprintf(err, errlen, "out of memory");
     goto out;
   }
-  const int nr = A->nrows;
+  const int nr = rows->nrows; /* this state's rows: series of deeper rows get no entry */
   /* one buffer: 6 per-cell arrays, then per-row sums */
   buf = malloc((6 * nc + 4 * (size_t)(nr ? nr : 1)) * sizeof *buf);
   size_t nj = epi_mesh_junctions(m, NULL, 0);
@@ -231,6 +230,14 @@ static void stats_of(const analysis_series *s, double *mean, double *sem, double
   if (tau) *tau = b.tau_int;
 }
 
+/* Mean of a count over all `states` states: the states without the row counted 0. */
+static double mean_over_states(const analysis_series *s, int64_t states)
+{
+  double sum = 0.0;
+  for (size_t i = 0; i < s->n; i++) sum += s->v[i];
+  return states > 0 ? sum / (double)states : NAN;
+}
+
 void analysis_profile_release(epi_profile_t *prof)
 {
   free(prof->n_cells);
@@ -273,11 +280,8 @@ int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *su
     return -1;
   }
   for (int r = 0; r < nr; r++) {
-    double nc_mean, nj_mean;
-    stats_of(&A->row[AQ_NCELLS][r], &nc_mean, NULL, NULL);
-    stats_of(&A->row[AQ_NJUNCTIONS][r], &nj_mean, NULL, NULL);
-    prof->n_cells[r] = (int32_t)lround(nc_mean);
-    prof->n_junctions[r] = (int32_t)lround(nj_mean);
+    prof->n_cells[r] = (int32_t)lround(mean_over_states(&A->row[AQ_NCELLS][r], A->states));
+    prof->n_junctions[r] = (int32_t)lround(mean_over_states(&A->row[AQ_NJUNCTIONS][r], A->states));
     stats_of(&A->row[AQ_TRACTION][r], &prof->traction[r], &prof->traction_sem[r], NULL);
     stats_of(&A->row[AQ_STRESS][r], NULL, &prof->stress_sem[r], NULL);
     stats_of(&A->row[AQ_OFFSET][r], &prof->offset[r], NULL, NULL);

@@ -32,14 +32,11 @@
 #include "output.h"
 #include "wire_check.h"
 #include "params_msg.h"
+#include "rev_table.h"
+#include "seq_track.h"
+#include "state_check.h"
 
 #define MAX_REPORTED 10 /* per-message problems printed in full; the rest are counted */
-
-typedef struct {
-  int32_t revision;
-  epi_params params;
-  epi_scene_kind kind;
-} param_rev;
 
 typedef struct {
   /* options */
@@ -52,13 +49,13 @@ typedef struct {
   /* the run followed */
   char run_id[256];
   int have_run;
-  int64_t last_seq;
-  int have_seq;
+  seq_track seq;
   /* parameters by revision */
-  param_rev *revs;
-  int nrevs;
+  rev_table revs;
   /* counters */
   int64_t events, dropped, rejected, burn_in, other_run, out_of_order, no_params;
+  int64_t first_rejected_cycle; /* cycle of the first STATE refused (-1: none) */
+  int64_t run_nc;               /* cells of the states analysed (constant in a run) */
   int64_t profiles_published;
   int reported;
   char input_error[600];
@@ -109,11 +106,14 @@ static int follow(node *N, const char *run_id)
   return 1;
 }
 
-static const param_rev *find_rev(const node *N, int32_t rev)
+/* A STATE that is not analysed: counted, its cycle kept if it is the first, reported. */
+static void reject_state(node *N, const char *at, const epi_state_t *msg, const char *why)
 {
-  for (int i = N->nrevs - 1; i >= 0; i--)
-    if (N->revs[i].revision == rev) return &N->revs[i];
-  return NULL;
+  seq_track_received(&N->seq);
+  input_problem(N, "%s: state seq %lld, cycle %lld rejected: %s", at, (long long)msg->seq,
+                (long long)msg->cycle, why);
+  if (N->first_rejected_cycle < 0) N->first_rejected_cycle = msg->cycle;
+  N->rejected++;
 }
 
 /* LCM's generated decoders trust the lengths they read: the bytes are checked against the
@@ -152,15 +152,9 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
     } else if (analysis_config_from_msg(&msg, cfg, err, sizeof err) != 0) {
       input_problem(N, "%s: %s", at, err);
       N->rejected++;
-    } else if (!find_rev(N, msg.revision)) {
-      param_rev *nr = realloc(N->revs, (size_t)(N->nrevs + 1) * sizeof *nr);
-      if (nr) {
-        N->revs = nr;
-        nr[N->nrevs].revision = msg.revision;
-        nr[N->nrevs].params = cfg->params;
-        nr[N->nrevs].kind = cfg->scene.kind;
-        N->nrevs++;
-      }
+    } else {
+      param_rev pr = {msg.revision, cfg->params, cfg->scene.kind};
+      if (rev_table_add(&N->revs, &pr)) input_problem(N, "%s: out of memory", at);
     }
     free(cfg);
   }
@@ -198,31 +192,50 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     return;
   }
   if (!follow(N, msg.run_id)) goto done;
+  char err[512];
+  /* nothing of a state is trusted, its sequence number included, before it is checked */
+  if (state_check_msg(&msg, err, sizeof err)) {
+    reject_state(N, at, &msg, err);
+    goto done;
+  }
   /* sequence gaps = lost messages; repeats and reordering are skipped */
-  if (N->have_seq && msg.seq <= N->last_seq) {
+  int64_t lost;
+  int sq = seq_track_next(&N->seq, msg.seq, &lost);
+  if (sq == SEQ_OLD) {
     N->out_of_order++;
     goto done;
   }
-  if (N->have_seq && msg.seq > N->last_seq + 1) N->dropped += msg.seq - N->last_seq - 1;
-  N->last_seq = msg.seq;
-  N->have_seq = 1;
+  if (sq == SEQ_STRAY) {
+    snprintf(err, sizeof err, "sequence number %lld does not follow %lld (more than %lld "
+             "apart, or negative)", (long long)msg.seq, (long long)N->seq.last,
+             (long long)SEQ_TRACK_MAX_JUMP);
+    input_problem(N, "%s: state seq %lld, cycle %lld rejected: %s", at, (long long)msg.seq,
+                  (long long)msg.cycle, err);
+    if (N->first_rejected_cycle < 0) N->first_rejected_cycle = msg.cycle;
+    N->rejected++;
+    goto done;
+  }
+  N->dropped += lost;
   if (msg.cycle < N->from_cycle) {
     N->burn_in++;
     goto done;
   }
-  const param_rev *pr = find_rev(N, msg.param_revision);
+  const param_rev *pr = rev_table_find(&N->revs, msg.param_revision);
   if (!pr) {
     if (N->no_params++ == 0)
       fprintf(stderr, "analysis_node: %s: no PARAMS revision %d seen yet; skipping such states\n",
               at, msg.param_revision);
     goto done;
   }
-  char err[512];
-  if (analysis_add_state(N->A, &msg, &pr->params, err, sizeof err) != 0) {
-    input_problem(N, "%s: %s", at, err);
-    N->rejected++;
+  if (state_check_run(&msg, pr->kind, N->A->states ? N->run_nc : 0, err, sizeof err)) {
+    reject_state(N, at, &msg, err);
     goto done;
   }
+  if (analysis_add_state(N->A, &msg, &pr->params, err, sizeof err) != 0) {
+    reject_state(N, at, &msg, err);
+    goto done;
+  }
+  N->run_nc = msg.nc;
   if (N->publish_every > 0 && N->A->states % N->publish_every == 0) publish_profile(N);
 done:
   epi_state_t_decode_cleanup(&msg);
@@ -328,7 +341,8 @@ static int write_outputs(node *N, const char *scene)
     return -1;
   }
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
-                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error};
+                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
+                      N->first_rejected_cycle};
   int rc = 0;
   if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
       output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {
@@ -358,9 +372,22 @@ static void print_status(node *N)
   analysis_profile_release(&prof);
 }
 
+/* Everything main allocated (also on the early error paths: nothing leaks). */
+static void node_release(node *N, char *path)
+{
+  if (N->lcm_pub && N->lcm_pub != N->lcm) lcm_destroy(N->lcm_pub);
+  if (N->lcm) lcm_destroy(N->lcm);
+  N->lcm = N->lcm_pub = NULL;
+  analysis_free(N->A);
+  N->A = NULL;
+  rev_table_free(&N->revs);
+  free(path);
+}
+
 static const char *scene_name(const node *N)
 {
-  if (N->nrevs > 0) return epi_scene_kind_name(N->revs[N->nrevs - 1].kind);
+  const param_rev *last = rev_table_last(&N->revs);
+  if (last) return epi_scene_kind_name(last->kind);
   if (N->A->states == 0) return "unknown";
   switch (N->A->boundary) { /* no PARAMS config: what the box says */
   case 0: return "confluent";
@@ -377,6 +404,8 @@ int main(int argc, char **argv)
   N.prefix = "EPI_";
   N.publish_every = 10;
   N.status_every = 2.0;
+  N.first_rejected_cycle = -1;
+  rev_table_init(&N.revs);
   if (parse_args(&N, argc, argv)) return 2;
   N.url = epi_cli_lcm_url(N.url);
   snprintf(N.ch_state, sizeof N.ch_state, "%sSTATE", N.prefix);
@@ -400,6 +429,7 @@ int main(int argc, char **argv)
   if (write_mode) {
     fprintf(stderr, "analysis_node: --lcm-url %s opens a log for writing; use mode=r to analyse a log\n",
             N.url);
+    node_release(&N, path);
     return 2;
   }
   int64_t valid_events = -1;
@@ -407,6 +437,7 @@ int main(int argc, char **argv)
     epi_logscan scan;
     if (epi_logscan_file(path, &scan) != 0) {
       fprintf(stderr, "analysis_node: %s: %s\n", path, scan.reason);
+      node_release(&N, path);
       return 1;
     }
     valid_events = scan.events;
@@ -426,6 +457,7 @@ int main(int argc, char **argv)
     N.lcm = lcm_create(N.url);
     if (!N.lcm) {
       fprintf(stderr, "analysis_node: cannot open LCM URL %s\n", N.url ? N.url : "(default)");
+      node_release(&N, path);
       return 1;
     }
   }
@@ -433,6 +465,7 @@ int main(int argc, char **argv)
     N.lcm_pub = lcm_create(N.profile_url);
     if (!N.lcm_pub) {
       fprintf(stderr, "analysis_node: cannot open --profile-url %s\n", N.profile_url);
+      node_release(&N, path);
       return 1;
     }
   } else if (!path) {
@@ -487,17 +520,17 @@ int main(int argc, char **argv)
     fprintf(stderr, "analysis_node: %d problems in all (first %d shown)\n", N.reported, MAX_REPORTED);
   int rc = write_outputs(&N, scene_name(&N)) ? 1 : 0;
   publish_profile(&N);
+  char first_rej[64] = "";
+  if (N.rejected > 0 && N.first_rejected_cycle >= 0)
+    snprintf(first_rej, sizeof first_rej, " (first rejected state: cycle %lld)",
+             (long long)N.first_rejected_cycle);
   fprintf(stderr,
           "analysis_node: run %s: %lld states analysed (cycles %lld..%lld), %lld dropped, "
-          "%lld rejected, %lld before --from-cycle, %lld of other runs; wrote %s/profile.csv\n",
+          "%lld rejected, %lld before --from-cycle, %lld of other runs%s; wrote %s/profile.csv\n",
           N.have_run ? N.run_id : "(none)", (long long)N.A->states, (long long)N.A->first_cycle,
           (long long)N.A->last_cycle, (long long)N.dropped, (long long)N.rejected,
-          (long long)N.burn_in, (long long)N.other_run, N.out);
-  if (N.lcm_pub && N.lcm_pub != N.lcm) lcm_destroy(N.lcm_pub);
-  if (N.lcm) lcm_destroy(N.lcm);
-  analysis_free(N.A);
-  free(N.revs);
-  free(path);
+          (long long)N.burn_in, (long long)N.other_run, first_rej, N.out);
+  node_release(&N, path);
   if (rc) return 1;
   if (g_stop) return 0;
   return N.input_error[0] ? 3 : 0;

@@ -114,6 +114,7 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_int(&w, "burn_in_states", meta->burn_in);
   y_int(&w, "dropped", meta->dropped);
   y_int(&w, "rejected", meta->rejected);
+  if (meta->rejected > 0) y_int(&w, "first_rejected_cycle", meta->first_rejected_cycle);
   y_int(&w, "other_run_messages", meta->other_run);
   if (meta->input_error && meta->input_error[0]) y_str(&w, "input_error", meta->input_error);
   y_int(&w, "rows", prof->nrows);

@@ -18,6 +18,7 @@ typedef struct {
   int64_t other_run;      /* messages of other run ids (ignored) */
   int64_t from_cycle;
   const char *input_error; /* first problem with the input ("" or NULL: none) */
+  int64_t first_rejected_cycle; /* of the first rejected state (written when rejected > 0) */
 } output_meta;
 
 /* The header line of profile.csv (the column order of issue 4). */

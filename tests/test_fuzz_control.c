@@ -10,7 +10,11 @@
  * consecutive sequence numbers (as recorded by lcm-logger), counted the malformed
  * messages, and its parameters never changed (revision 0 throughout); analysis_node, fed
  * the same garbage on STATE/PARAMS, is still alive at the end, exits with 0 or 3 (3 = "the
- * input had errors") and analysed every state of the run.
+ * input had errors") and analysed every state of the run.  The flood can overrun a socket's
+ * receive buffer under load (lcm-logger once recorded 2000 of 2001 states); a state missing
+ * from the log or from the analysis is accepted only when the kernel of the test's own
+ * network namespace counted that many dropped datagrams (/proc/net/snmp RcvbufErrors), so
+ * the test is deterministic in what it accepts and still fails on a state sim_node skipped.
  */
 #include <stdint.h>
 
@@ -43,9 +47,29 @@ static const char *words[] = {"set", "get", "step", "checkpoint", "frob", "", "p
                               "run.cycles", "\x01\x02", "OTHER"};
 
 typedef struct {
-  int n, gaps, bad_rev;
-  int64_t last_seq;
+  int n, bad_rev, back;
+  int64_t last_seq, missing;
 } seen;
+
+/* Datagrams the kernel dropped in this (private) network namespace because a socket's
+ * receive buffer was full: /proc/net/snmp, Udp RcvbufErrors.  Under load lcm-logger (or
+ * analysis_node) can fall behind the flood, and the kernel counts what it drops. */
+static long rcvbuf_errors(void)
+{
+  FILE *f = fopen("/proc/net/snmp", "r");
+  char head[1024], vals[1024];
+  long v = -1;
+  while (f && fgets(head, sizeof head, f) && fgets(vals, sizeof vals, f)) {
+    if (strncmp(head, "Udp:", 4) != 0) continue;
+    char *h = head + 4, *x = vals + 4, *hs, *xs;
+    for (char *ht = strtok_r(h, " \n", &hs), *xt = strtok_r(x, " \n", &xs); ht && xt;
+         ht = strtok_r(NULL, " \n", &hs), xt = strtok_r(NULL, " \n", &xs))
+      if (!strcmp(ht, "RcvbufErrors")) v = atol(xt);
+    break;
+  }
+  if (f) fclose(f);
+  return v;
+}
 
 static void on_state(const lcm_eventlog_event_t *ev, void *user)
 {
@@ -57,7 +81,8 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
       epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0)
     return;
   if (!strcmp(m.run_id, "FUZZ")) {
-    if (s->n && m.seq != s->last_seq + 1) s->gaps++;
+    if (s->n && m.seq > s->last_seq + 1) s->missing += m.seq - s->last_seq - 1;
+    if (s->n && m.seq <= s->last_seq) s->back++;
     s->bad_rev += m.param_revision != 0;
     s->last_seq = m.seq;
     s->n++;
@@ -90,6 +115,7 @@ int main(int argc, char **argv)
   char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "20000", "--set",
                    "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
                    "run.progress_every=0", NULL};
+  long drops0 = rcvbuf_errors();
   double t0 = netns_now();
   pid_t simp = netns_spawn(sargv, simerr);
 
@@ -178,10 +204,18 @@ int main(int argc, char **argv)
   kill(logger, SIGINT);
   netns_wait(logger, 10);
 
+  long drops = rcvbuf_errors() - drops0;
   seen s = {0};
   netns_log_each(log, "EPI_STATE", on_state, &s);
-  CHECK_EQ_INT(s.n, 2001, "states of the run recorded");
-  CHECK_EQ_INT(s.gaps, 0, "STATE sequence numbers consecutive");
+  /* sim_node published 2001 states numbered 0..2000; a state the logger did not record is
+   * only acceptable as a datagram the kernel counted as dropped (was: a flaky 2000 of 2001) */
+  testlib_note("kernel receive-buffer drops in the namespace: %ld; states missing from the log: %lld",
+               drops, (long long)s.missing);
+  CHECK_EQ_INT(s.n + s.missing, 2001, "states of the run recorded + missing in their numbering");
+  CHECK_EQ_INT(s.last_seq, 2000, "last state recorded has seq 2000");
+  CHECK_EQ_INT(s.back, 0, "STATE sequence numbers increasing");
+  CHECK(s.missing <= drops, "every state missing from the log (%lld) is a datagram the kernel "
+        "dropped (%ld)", (long long)s.missing, drops);
   CHECK_EQ_INT(s.bad_rev, 0, "parameters never changed");
 
   FILE *f = fopen(simerr, "r");
@@ -200,10 +234,16 @@ int main(int argc, char **argv)
   char sumf[300];
   snprintf(sumf, sizeof sumf, "%s/summary.yaml", outdir);
   f = fopen(sumf, "r");
-  long analyzed = -1;
-  while (f && fgets(line, sizeof line, f)) sscanf(line, "cycles_analyzed: %ld", &analyzed);
+  long analyzed = -1, dropped = -1;
+  while (f && fgets(line, sizeof line, f)) {
+    sscanf(line, "cycles_analyzed: %ld", &analyzed);
+    sscanf(line, "dropped: %ld", &dropped);
+  }
   if (f) fclose(f);
-  CHECK_EQ_INT(analyzed, 2001, "analysis_node analysed every state of the run");
+  CHECK_EQ_INT(analyzed + dropped, 2001, "analysis_node analysed every state of the run but "
+               "those it counted as dropped (%ld)", dropped);
+  CHECK(dropped >= 0 && dropped + s.missing <= drops, "what it dropped (%ld) the kernel "
+        "dropped too (%ld in all)", dropped, drops);
   lcm_destroy(lcm);
   testlib_scratch_done(T);
   return testlib_summary();
