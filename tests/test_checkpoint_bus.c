@@ -21,7 +21,7 @@
 #include "epi_reply_t.h"
 #include "netns_util.h"
 #include "testlib.h"
-#include "wire_check.h"
+#include "msg_decode.h"
 
 static const char *B, *S;
 static char T[256];
@@ -38,10 +38,7 @@ static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user
 {
   waiter *w = user;
   epi_reply_t r;
-  if (epi_wire_check(rbuf->data, rbuf->data_size, __epi_reply_t_get_hash(),
-                     epi_wire_layout_reply, NULL, 0) ||
-      epi_reply_t_decode(rbuf->data, 0, (int)rbuf->data_size, &r) < 0)
-    return;
+  if (epi_msg_decode_reply(rbuf->data, rbuf->data_size, &r, NULL, NULL, 0)) return;
   if (r.request_id == w->want && !w->have) {
     w->have = 1;
     w->ok = r.ok;
@@ -57,8 +54,8 @@ static int ask(lcm_t *lcm, waiter *w, const char *run_id, const char *command, c
                int64_t count)
 {
   static int64_t id = 1000;
-  epi_control_t q = {0, (char *)run_id, 1, ++id, "test_checkpoint_bus", (char *)command, "", "",
-                     count, (char *)path};
+  epi_control_t q = {0, (char *)run_id, "", 1, ++id, "test_checkpoint_bus", (char *)command, "",
+                     "", count, (char *)path};
   memset(w, 0, sizeof *w);
   w->want = id;
   epi_control_t_publish(lcm, "EPI_CONTROL", &q);
@@ -71,7 +68,8 @@ static int wait_up(lcm_t *lcm, waiter *w, const char *run)
 {
   for (int i = 0; i < 100; i++) {
     static int64_t id = 1;
-    epi_control_t q = {0, (char *)run, 1, ++id, "test_checkpoint_bus", "get", "run.id", "", 0, ""};
+    epi_control_t q = {0, (char *)run, "", 1, ++id, "test_checkpoint_bus", "get", "run.id", "", 0,
+                       ""};
     memset(w, 0, sizeof *w);
     w->want = id;
     epi_control_t_publish(lcm, "EPI_CONTROL", &q);
