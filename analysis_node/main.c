@@ -36,6 +36,7 @@
 #include "seq_track.h"
 #include "state_check.h"
 
+#define MAX_OTHER_INSTANCES 8
 #define MAX_REPORTED 10 /* per-message problems printed in full; the rest are counted */
 
 typedef struct {
@@ -49,6 +50,12 @@ typedef struct {
   /* the run followed */
   char run_id[256];
   int have_run;
+  const char *instance_opt;
+  char instance[64];
+  int have_instance;
+  int64_t other_instance;            /* messages of the run from other instances */
+  char others[MAX_OTHER_INSTANCES][64]; /* their instance ids (the first few) */
+  int n_others;
   seq_track seq;
   /* parameters by revision */
   rev_table revs;
@@ -92,8 +99,11 @@ static void where(const node *N, const char *channel, char *buf, size_t len)
   snprintf(buf, len, "event %lld (channel %s)", (long long)N->events, channel);
 }
 
-/* Follow one run: the --run-id, else the first one seen. */
-static int follow(node *N, const char *run_id)
+/* Follow one run: the --run-id, else the first one seen; and of it one process: the
+ * --instance, else the first one seen with that run id.  Two sim_nodes given one run id,
+ * or two runs resumed from one checkpoint, are two instances: the messages of the others
+ * are counted and their instance ids listed at the end, never merged into the analysis. */
+static int follow(node *N, const char *run_id, const char *instance)
 {
   if (!N->have_run) {
     snprintf(N->run_id, sizeof N->run_id, "%s", N->run_id_opt ? N->run_id_opt : run_id);
@@ -101,6 +111,22 @@ static int follow(node *N, const char *run_id)
   }
   if (strcmp(N->run_id, run_id) != 0) {
     N->other_run++;
+    return 0;
+  }
+  if (!N->have_instance) {
+    snprintf(N->instance, sizeof N->instance, "%s", N->instance_opt ? N->instance_opt : instance);
+    N->have_instance = 1;
+  }
+  if (strcmp(N->instance, instance) != 0) {
+    N->other_instance++;
+    int known = 0;
+    for (int i = 0; i < N->n_others; i++) known |= !strcmp(N->others[i], instance);
+    if (!known && N->n_others < MAX_OTHER_INSTANCES) {
+      snprintf(N->others[N->n_others++], sizeof N->others[0], "%s", instance);
+      fprintf(stderr, "analysis_node: run %s: messages of a second process (instance %s) "
+              "ignored; following instance %s\n", run_id, instance[0] ? instance : "\"\"",
+              N->instance[0] ? N->instance : "\"\"");
+    }
     return 0;
   }
   return 1;
@@ -136,7 +162,7 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
     undecodable(N, at, why);
     return;
   }
-  if (follow(N, msg.run_id)) {
+  if (follow(N, msg.run_id, msg.instance)) {
     char err[700];
     epi_config *cfg = malloc(sizeof *cfg);
     if (!cfg) {
@@ -180,7 +206,7 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     undecodable(N, at, why);
     return;
   }
-  if (!follow(N, msg.run_id)) goto done;
+  if (!follow(N, msg.run_id, msg.instance)) goto done;
   char err[512];
   /* nothing of a state is trusted, its sequence number included, before it is checked */
   if (state_check_msg(&msg, err, sizeof err)) {
@@ -253,14 +279,17 @@ static void usage(FILE *f)
 {
   fprintf(f,
           "usage: analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--prefix P]\n"
-          "                     [--run-id ID] [--publish-every N] [--profile-url URL]\n"
-          "                     [--status-every S]\n"
+          "                     [--run-id ID] [--instance I] [--publish-every N]\n"
+          "                     [--profile-url URL] [--status-every S]\n"
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
           "  --from-cycle N      average only states with cycle >= N (default 0)\n"
           "  --prefix P          channel prefix (default EPI_)\n"
           "  --run-id ID         follow this run (default: the first run id seen)\n"
+          "  --instance I        follow this process of the run (default: the first seen; the\n"
+          "                      messages of other processes with the same run id are counted\n"
+          "                      and their instances listed, not analysed)\n"
           "  --publish-every N   publish <prefix>PROFILE every N analysed states (default 10;\n"
           "                      0: only at the end); always once at the end\n"
           "  --profile-url URL   publish PROFILE on this LCM URL instead of --lcm-url (needed\n"
@@ -291,6 +320,7 @@ static int parse_args(node *N, int argc, char **argv)
     OPT("--out", N->out);
     OPT("--prefix", N->prefix);
     OPT("--run-id", N->run_id_opt);
+    OPT("--instance", N->instance_opt);
     OPT("--profile-url", N->profile_url);
 #undef OPT
     if ((r = epi_cli_option(argc, argv, &i, "--from-cycle", &v, err, sizeof err)) != 0) {
@@ -331,7 +361,8 @@ static int write_outputs(node *N, const char *scene)
   }
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
                       N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
-                      N->first_rejected_cycle};
+                      N->first_rejected_cycle, N->instance, N->other_instance,
+                      (const char(*)[64])N->others, N->n_others};
   int rc = 0;
   if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
       output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {
@@ -509,16 +540,23 @@ int main(int argc, char **argv)
     fprintf(stderr, "analysis_node: %d problems in all (first %d shown)\n", N.reported, MAX_REPORTED);
   int rc = write_outputs(&N, scene_name(&N)) ? 1 : 0;
   publish_profile(&N);
-  char first_rej[64] = "";
+  char first_rej[64] = "", others[64 * (MAX_OTHER_INSTANCES + 1) + 100] = "";
+  if (N.other_instance) {
+    int k = snprintf(others, sizeof others, ", %lld of other instances of the run (",
+                     (long long)N.other_instance);
+    for (int i = 0; i < N.n_others && k < (int)sizeof others; i++)
+      k += snprintf(others + k, sizeof others - (size_t)k, "%s%s", i ? " " : "", N.others[i]);
+    if (k < (int)sizeof others) snprintf(others + k, sizeof others - (size_t)k, ")");
+  }
   if (N.rejected > 0 && N.first_rejected_cycle >= 0)
     snprintf(first_rej, sizeof first_rej, " (first rejected state: cycle %lld)",
              (long long)N.first_rejected_cycle);
   fprintf(stderr,
           "analysis_node: run %s: %lld states analysed (cycles %lld..%lld), %lld dropped, "
-          "%lld rejected, %lld before --from-cycle, %lld of other runs%s; wrote %s/profile.csv\n",
+          "%lld rejected, %lld before --from-cycle, %lld of other runs%s%s; wrote %s/profile.csv\n",
           N.have_run ? N.run_id : "(none)", (long long)N.A->states, (long long)N.A->first_cycle,
           (long long)N.A->last_cycle, (long long)N.dropped, (long long)N.rejected,
-          (long long)N.burn_in, (long long)N.other_run, first_rej, N.out);
+          (long long)N.burn_in, (long long)N.other_run, first_rej, others, N.out);
   node_release(&N, path);
   if (rc) return 1;
   if (g_stop) return 0;

@@ -107,6 +107,7 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   epi_yaml_out_map(&w, 1, 0);
   y_str(&w, "scene", meta->scene);
   y_str(&w, "run_id", meta->run_id);
+  if (meta->instance && meta->instance[0]) y_str(&w, "instance", meta->instance);
   y_int(&w, "cycles_analyzed", A->states);
   y_int(&w, "first_cycle", A->first_cycle);
   y_int(&w, "last_cycle", A->last_cycle);
@@ -116,6 +117,14 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_int(&w, "rejected", meta->rejected);
   if (meta->rejected > 0) y_int(&w, "first_rejected_cycle", meta->first_rejected_cycle);
   y_int(&w, "other_run_messages", meta->other_run);
+  if (meta->other_instance > 0) {
+    y_int(&w, "other_instance_messages", meta->other_instance);
+    y_key(&w, "other_instances");
+    epi_yaml_out_seq(&w, 1, 1);
+    for (int i = 0; i < meta->n_others; i++)
+      epi_yaml_out_scalar(&w, meta->others[i], YAML_DOUBLE_QUOTED_SCALAR_STYLE);
+    epi_yaml_out_seq(&w, 0, 1);
+  }
   if (meta->input_error && meta->input_error[0]) y_str(&w, "input_error", meta->input_error);
   y_int(&w, "rows", prof->nrows);
   y_num(&w, "mean_tension", s->mean_tension);

@@ -19,6 +19,10 @@ typedef struct {
   int64_t from_cycle;
   const char *input_error; /* first problem with the input ("" or NULL: none) */
   int64_t first_rejected_cycle; /* of the first rejected state (written when rejected > 0) */
+  const char *instance;         /* the process followed ("" for v1 messages) */
+  int64_t other_instance;       /* messages of the run from other processes (ignored) */
+  const char (*others)[64];     /* their instance ids, n_others of them */
+  int n_others;
 } output_meta;
 
 /* The header line of profile.csv (the column order of issue 4). */

@@ -2,7 +2,7 @@
  *
  *   sim_node CONFIG [--set key=value]... [--cycles N] [--seed S] [--lcm-url URL] [--quiet]
  *            [--checkpoint-out FILE] [--checkpoint-dir DIR [--checkpoint-overwrite]]
- *            [--no-control]
+ *            [--record FILE] [--no-control]
  *   sim_node --resume FILE [--cycles N] [--set key=value]... [--lcm-url URL] ...
  *
  * Live control (docs/control.md): unless the URL is a file:// log or --no-control is given,
@@ -56,6 +56,8 @@ static void usage(FILE *f)
           "  --checkpoint-dir DIR   `simctl checkpoint NAME` writes DIR/NAME (a bare file\n"
           "                   name); without this option such requests are refused\n"
           "  --checkpoint-overwrite  let `simctl checkpoint NAME` replace an existing DIR/NAME\n"
+          "  --record FILE    also write every message published to the event log FILE\n"
+          "                   (what was sent, whatever the network lost; writes checked)\n"
           "  --resume FILE    continue the run of a checkpoint (its configuration, state and\n"
           "                   generator); --cycles N is the new total; --set only for live\n"
           "                   keys and lcm.url, lcm.prefix, run.id\n"
@@ -69,7 +71,7 @@ static void usage(FILE *f)
 typedef struct {
   const char *config_path;
   epi_cli_sets sets;
-  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *checkpoint_dir;
+  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *checkpoint_dir, *record;
   int quiet, print_config, no_control, paused, checkpoint_overwrite;
 } options;
 
@@ -107,6 +109,10 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     }
     if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-dir", &o->checkpoint_dir, err,
                              errlen))) {
+      if (rc < 0) return 2;
+      continue;
+    }
+    if ((rc = epi_cli_option(argc, argv, &i, "--record", &o->record, err, errlen))) {
       if (rc < 0) return 2;
       continue;
     }
@@ -278,15 +284,23 @@ int main(int argc, char **argv)
   char *log_path = epi_log_writer_url_path(url);
   epi_log_writer *logw = NULL;
   lcm_t *lcm = NULL;
-  if (log_path) {
-    logw = epi_log_writer_open(log_path, err, sizeof err);
-    free(log_path);
-    if (!logw) fprintf(stderr, "sim_node: %s\n", err);
-  } else {
-    lcm = lcm_create(url);
-    if (!lcm) fprintf(stderr, "sim_node: cannot open LCM URL '%s'\n", url ? url : "(LCM's default)");
+  int open_failed = 0;
+  if (log_path && o.record) {
+    fprintf(stderr, "sim_node: --record with a file:// URL: the URL is the log already\n");
+    open_failed = 1;
+  } else if (log_path || o.record) {
+    logw = epi_log_writer_open(log_path ? log_path : o.record, err, sizeof err);
+    if (!logw) fprintf(stderr, "sim_node: %s\n", err), open_failed = 1;
   }
-  if (!lcm && !logw) {
+  if (!log_path && !open_failed) {
+    lcm = lcm_create(url);
+    if (!lcm) fprintf(stderr, "sim_node: cannot open LCM URL '%s'\n", url ? url : "(LCM's default)"),
+        open_failed = 1;
+  }
+  free(log_path);
+  if (open_failed) {
+    if (lcm) lcm_destroy(lcm);
+    epi_log_writer_close(logw, err, sizeof err);
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);
     epi_cli_sets_free(&o.sets);

@@ -381,8 +381,12 @@ static void on_control(const lcm_recv_buf_t *rbuf, const char *channel, void *us
     c->n.undecodable++;
     return;
   }
+  /* addressed by run id and, when the request names one, by instance: of two processes
+   * with one run id (a resumed run beside the old one) only the one named obeys */
   if (q.run_id[0] && strcmp(q.run_id, c->r->run_id) != 0)
     c->n.other_run++;
+  else if (q.instance[0] && strcmp(q.instance, c->r->instance) != 0)
+    c->n.other_instance++;
   else
     handle(c, &q);
   epi_control_t_decode_cleanup(&q);
@@ -455,7 +459,8 @@ sim_control_counts sim_control_get_counts(const sim_control *c) { return c->n; }
 void sim_control_print_counts(const sim_control *c, FILE *f)
 {
   fprintf(f, "sim_node: control: %lld requests (%lld refused), %lld malformed messages ignored, "
-          "%lld for other runs ignored%s\n", (long long)c->n.requests, (long long)c->n.refused,
-          (long long)c->n.undecodable, (long long)c->n.other_run,
+          "%lld for other runs ignored, %lld for other instances of this run ignored%s\n",
+          (long long)c->n.requests, (long long)c->n.refused, (long long)c->n.undecodable,
+          (long long)c->n.other_run, (long long)c->n.other_instance,
           c->n.reply_failures ? ", some replies could not be published" : "");
 }

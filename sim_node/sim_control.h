@@ -4,7 +4,9 @@
  * Requests are only read at cycle boundaries (sim_control_boundary), so every change
  * lands between two MC cycles and the model code never sees a half-applied request.
  * Commands: set NAME VALUE, get [NAME], pause, resume, step N, checkpoint NAME, stop.
- * A request is obeyed only when its run_id is this run's id; one with an empty run_id is
+ * A request is obeyed only when its run_id is this run's id and its instance is empty or
+ * this process's instance (types v2; a resumed run shares the run id of the run it
+ * continues, not its instance); one with an empty run_id is
  * refused with a reply that names the run (so a client can learn it: simctl's probe), and
  * requests for other runs are counted and left alone (no reply: the other run answers).
  * `checkpoint NAME` writes the file NAME (a bare name, io/safe_file.h) in the directory the
@@ -59,6 +61,7 @@ typedef struct {
   int64_t refused;     /* of those, refused */
   int64_t undecodable; /* malformed messages on CONTROL (ignored) */
   int64_t other_run;   /* requests for other runs (ignored) */
+  int64_t other_instance; /* for this run id but another instance (ignored) */
   int64_t reply_failures;
 } sim_control_counts;
 

@@ -22,20 +22,23 @@ static int64_t wall_utime(void)
   return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
-/* One encoded message to the bus, or into the checked log writer (whose error says why). */
+/* One encoded message into the checked log writer (a file:// URL, or --record) and/or to
+ * the bus; a failed log write is an error that says why. */
 static int emit(sim_run *r, const char *channel, const void *data, int n, int64_t utime,
                 char *err, size_t errlen)
 {
   if (r->log) {
     char msg[900];
-    if (epi_log_writer_write(r->log, channel, data, (size_t)n, utime, msg, sizeof msg) == 0)
-      return 0;
-    snprintf(err, errlen, "cycle %lld: %s", (long long)r->cycle, msg);
+    if (epi_log_writer_write(r->log, channel, data, (size_t)n, utime, msg, sizeof msg) != 0) {
+      snprintf(err, errlen, "cycle %lld: %s", (long long)r->cycle, msg);
+      return -1;
+    }
+  }
+  if (r->lcm && lcm_publish(r->lcm, channel, data, (unsigned)n) != 0) {
+    snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle, channel);
     return -1;
   }
-  if (lcm_publish(r->lcm, channel, data, (unsigned)n) == 0) return 0;
-  snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle, channel);
-  return -1;
+  return 0;
 }
 
 /* Encode msg of LCM type T (generated T_encoded_size / T_encode) and emit it; rc gets 0 or

@@ -41,8 +41,9 @@ typedef struct sim_run {
   int override_cells[EPI_MAX_OVERRIDES][EPI_MAX_OVERRIDE_IDS];
 
   lcm_t *lcm;         /* borrowed; NULL = publish nothing (unless log is set) */
-  struct epi_log_writer *log; /* borrowed: a file://...?mode=w URL is written here instead,
-                               * every write checked (io/log_writer.h) */
+  struct epi_log_writer *log; /* borrowed: a file://...?mode=w URL is written here instead
+                               * of lcm, or --record FILE beside it; every write checked
+                               * (io/log_writer.h) */
   char chan_state[EPI_CONFIG_PREFIX_LEN + 16];
   char chan_params[EPI_CONFIG_PREFIX_LEN + 16];
   int64_t seq_state, seq_params; /* next sequence number per channel */

@@ -36,7 +36,8 @@ typedef struct {
   int64_t want_id;     /* request id awaited */
   int have;            /* a matching reply arrived */
   epi_reply_t reply;   /* the first matching reply (decoded copy) */
-  char runs[MAX_RUNS][256]; /* run ids that answered want_id */
+  char runs[MAX_RUNS][256]; /* (run id, instance) pairs that answered want_id */
+  char insts[MAX_RUNS][EPI_INSTANCE_LEN + 8];
   int nruns;
   long malformed;
 } ctx;
@@ -62,8 +63,12 @@ static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     return;
   }
   int known = 0;
-  for (int i = 0; i < c->nruns; i++) known |= !strcmp(c->runs[i], r.run_id);
-  if (!known && c->nruns < MAX_RUNS) snprintf(c->runs[c->nruns++], sizeof c->runs[0], "%s", r.run_id);
+  for (int i = 0; i < c->nruns; i++)
+    known |= !strcmp(c->runs[i], r.run_id) && !strcmp(c->insts[i], r.instance);
+  if (!known && c->nruns < MAX_RUNS) {
+    snprintf(c->runs[c->nruns], sizeof c->runs[0], "%s", r.run_id);
+    snprintf(c->insts[c->nruns++], sizeof c->insts[0], "%s", r.instance);
+  }
   if (!c->have) {
     c->reply = r; /* keep it: freed at the end */
     c->have = 1;
@@ -72,10 +77,23 @@ static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user
   }
 }
 
+/* Distinct run ids among the answers. */
+static int distinct_runs(const ctx *c)
+{
+  int n = 0;
+  for (int i = 0; i < c->nruns; i++) {
+    int seen = 0;
+    for (int k = 0; k < i; k++) seen |= !strcmp(c->runs[k], c->runs[i]);
+    n += !seen;
+  }
+  return n;
+}
+
 static void usage(FILE *f)
 {
   fprintf(f,
-          "usage: simctl [--lcm-url URL] [--prefix P] [--run-id ID] [--timeout S] COMMAND\n"
+          "usage: simctl [--lcm-url URL] [--prefix P] [--run-id ID] [--instance I] [--timeout S]\n"
+          "              COMMAND\n"
           "commands:\n"
           "  set NAME VALUE    change a live parameter (params.K, run.publish_every, cells.17.K ...)\n"
           "  get [NAME]        print one value, or all of them\n"
@@ -88,6 +106,9 @@ static void usage(FILE *f)
           "  --lcm-url URL     LCM URL (default $LCM_DEFAULT_URL, else LCM's default)\n"
           "  --prefix P        channel prefix (default EPI_)\n"
           "  --run-id ID       address this run (default: the only run that is up)\n"
+          "  --instance I      address this process of the run (default: the only one; two\n"
+          "                    sim_nodes with one run id, e.g. two resumed from one\n"
+          "                    checkpoint, are refused as ambiguous and listed)\n"
           "  --timeout S       seconds to wait for the reply (default 5)\n"
           "exit: 0 accepted, 1 refused, 2 usage, 3 no reply\n");
 }
@@ -138,8 +159,9 @@ static void fmt_double(double v, char *buf, size_t len)
 static void print_reply(const epi_reply_t *r)
 {
   char num[40];
-  printf("%s: run %s, cycle %lld, revision %d%s: %s\n", r->ok ? "ok" : "refused", r->run_id,
-         (long long)r->cycle, r->revision, r->paused ? ", paused" : "", r->reason);
+  printf("%s: run %s (instance %s), cycle %lld, revision %d%s: %s\n", r->ok ? "ok" : "refused",
+         r->run_id, r->instance[0] ? r->instance : "-", (long long)r->cycle, r->revision,
+         r->paused ? ", paused" : "", r->reason);
   for (int i = 0; i < r->n; i++) {
     fmt_double(r->value[i], num, sizeof num);
     printf("%s = %s\n", r->name[i], num);
@@ -148,7 +170,7 @@ static void print_reply(const epi_reply_t *r)
 
 int main(int argc, char **argv)
 {
-  const char *url = NULL, *prefix = "EPI_", *run_id = "", *timeout_s = NULL;
+  const char *url = NULL, *prefix = "EPI_", *run_id = "", *timeout_s = NULL, *inst_opt = "";
   char err[512];
   /* options may come before or after the command; anything else is positional (so that
    * `set params.x -1` passes -1 as a value) */
@@ -171,6 +193,7 @@ int main(int argc, char **argv)
     OPT("--lcm-url", url);
     OPT("--prefix", prefix);
     OPT("--run-id", run_id);
+    OPT("--instance", inst_opt);
     OPT("--timeout", timeout_s);
 #undef OPT
     if (!strncmp(argv[i], "--", 2)) {
@@ -255,47 +278,54 @@ int main(int argc, char **argv)
   lcm_subscription_t *s = lcm_subscribe(c.lcm, c.chan_reply, on_reply, &c);
   lcm_subscription_set_queue_capacity(s, REPLY_QUEUE);
   q.client = c.client;
-  char instance[EPI_INSTANCE_LEN];
-  if (epi_instance_new(instance, sizeof instance, err, sizeof err)) {
-    fprintf(stderr, "simctl: %s\n", err);
-    lcm_destroy(c.lcm);
-    free(pos);
-    return 3;
-  }
-  q.instance = instance;
+  q.instance = (char *)inst_opt;
   q.utime = (int64_t)time(NULL) * 1000000;
 
   int rc = 3;
-  char target[256];
+  char target[256], target_inst[EPI_INSTANCE_LEN + 8];
   snprintf(target, sizeof target, "%s", run_id);
-  if (!target[0]) {
-    /* who is up?  sim_node refuses requests without a run id, but its refusal names the
-     * run: ask, then send the real request to the only one that answered */
+  snprintf(target_inst, sizeof target_inst, "%s", inst_opt);
+  if (!target_inst[0]) {
+    /* who is up?  A harmless `get run.id` to the run named (or to none: sim_node refuses a
+     * request without a run id, but its refusal names the run and the instance); the real
+     * request then goes to the one process that answered */
     epi_control_t probe = q;
     probe.command = "get";
     probe.name = "run.id";
     probe.value = probe.path = "";
     probe.request_id = fresh_id();
     probe.seq = 0;
-    probe.run_id = "";
+    probe.run_id = target;
+    probe.instance = "";
     int got = ask(&c, &probe, timeout, 0.3);
     if (got < 0) goto done;
     if (!got) {
-      fprintf(stderr, "simctl: no run answered on %s within %g s (url %s)\n", c.chan_control,
-              timeout, url ? url : "LCM's default");
+      fprintf(stderr, "simctl: no %s%s answered on %s within %g s (url %s)\n",
+              target[0] ? "process of run " : "run", target, c.chan_control, timeout,
+              url ? url : "LCM's default");
       goto done;
     }
-    if (c.nruns > 1) {
-      fprintf(stderr, "simctl: %d runs are up; give --run-id, one of:", c.nruns);
+    if (distinct_runs(&c) > 1) {
+      fprintf(stderr, "simctl: %d runs are up; give --run-id, one of:", distinct_runs(&c));
       for (int k = 0; k < c.nruns; k++) fprintf(stderr, " %s", c.runs[k]);
       fprintf(stderr, "\n");
       rc = 1;
       goto done;
     }
+    if (c.nruns > 1) {
+      fprintf(stderr, "simctl: run %s is ambiguous: %d processes answer to it; give --instance, "
+              "one of:", c.runs[0], c.nruns);
+      for (int k = 0; k < c.nruns; k++) fprintf(stderr, " %s", c.insts[k]);
+      fprintf(stderr, "\n");
+      rc = 1;
+      goto done;
+    }
     snprintf(target, sizeof target, "%s", c.reply.run_id);
+    snprintf(target_inst, sizeof target_inst, "%s", c.reply.instance);
     epi_reply_t_decode_cleanup(&c.reply);
     c.have = 0;
   }
+  q.instance = target_inst;
   q.run_id = target;
   q.seq = 1;
   q.request_id = fresh_id();
@@ -306,9 +336,9 @@ int main(int argc, char **argv)
             target[0] ? target : "any run", timeout, c.chan_reply, url ? url : "LCM's default");
     goto done;
   }
-  if (c.nruns > 1)
-    fprintf(stderr, "simctl: note: %d runs answered (give --run-id); the first was %s\n", c.nruns,
-            c.reply.run_id);
+  if (c.nruns > 1) /* --instance given: only an older sim_node, which ignores it, can do this */
+    fprintf(stderr, "simctl: note: %d processes answered; the first was run %s instance %s\n",
+            c.nruns, c.reply.run_id, c.reply.instance);
   print_reply(&c.reply);
   rc = c.reply.ok ? 0 : 1;
 done:

@@ -7,14 +7,13 @@
  * unterminated; and well-formed requests with random text (unknown commands, random keys
  * and values, other run ids) - on CONTROL mostly, and on STATE, PARAMS and REPLY too.
  * Then: sim_node still answers a request, finishes with status 0 in bounded time, published every state with
- * consecutive sequence numbers (as recorded by lcm-logger), counted the malformed
+ * consecutive sequence numbers (its --record log), counted the malformed
  * messages, and its parameters never changed (revision 0 throughout); analysis_node, fed
  * the same garbage on STATE/PARAMS, is still alive at the end, exits with 0 or 3 (3 = "the
- * input had errors") and analysed every state of the run.  The flood can overrun a socket's
- * receive buffer under load (lcm-logger once recorded 2000 of 2001 states); a state missing
- * from the log or from the analysis is accepted only when the kernel of the test's own
- * network namespace counted that many dropped datagrams (/proc/net/snmp RcvbufErrors), so
- * the test is deterministic in what it accepts and still fails on a state sim_node skipped.
+ * input had errors") and analysed every state of the run but those it counted as dropped.
+ * What sim_node published is read from its own --record log, not from lcm-logger: under
+ * load the logger lost datagrams of the flood (2000 of 2001 states; 27 once, without the
+ * kernel counting a drop), which made the test flaky although sim_node had sent them all.
  */
 #include <stdint.h>
 
@@ -52,26 +51,6 @@ typedef struct {
   int64_t last_seq, missing;
 } seen;
 
-/* Datagrams the kernel dropped in this (private) network namespace because a socket's
- * receive buffer was full: /proc/net/snmp, Udp RcvbufErrors.  Under load lcm-logger (or
- * analysis_node) can fall behind the flood, and the kernel counts what it drops. */
-static long rcvbuf_errors(void)
-{
-  FILE *f = fopen("/proc/net/snmp", "r");
-  char head[1024], vals[1024];
-  long v = -1;
-  while (f && fgets(head, sizeof head, f) && fgets(vals, sizeof vals, f)) {
-    if (strncmp(head, "Udp:", 4) != 0) continue;
-    char *h = head + 4, *x = vals + 4, *hs, *xs;
-    for (char *ht = strtok_r(h, " \n", &hs), *xt = strtok_r(x, " \n", &xs); ht && xt;
-         ht = strtok_r(NULL, " \n", &hs), xt = strtok_r(NULL, " \n", &xs))
-      if (!strcmp(ht, "RcvbufErrors")) v = atol(xt);
-    break;
-  }
-  if (f) fclose(f);
-  return v;
-}
-
 static void on_state(const lcm_eventlog_event_t *ev, void *user)
 {
   seen *s = user;
@@ -107,16 +86,13 @@ int main(int argc, char **argv)
   snprintf(sim, sizeof sim, "%s/sim_node", B);
   snprintf(an, sizeof an, "%s/analysis_node", B);
 
-  char *largv[] = {"lcm-logger", "--lcm-url=" NETNS_URL, "-q", "-f", "-c", "EPI_STATE", log, NULL};
-  pid_t logger = netns_spawn(largv, NULL);
   char *aargv[] = {an, "--run-id", "FUZZ", "--out", outdir, "--publish-every", "0", NULL};
   pid_t anp = netns_spawn(aargv, anerr);
   netns_wait_text(anerr, "listening on", 5);
   usleep(300000);
   char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "20000", "--set",
                    "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
-                   "run.progress_every=0", NULL};
-  long drops0 = rcvbuf_errors();
+                   "run.progress_every=0", "--record", log, NULL};
   double t0 = netns_now();
   pid_t simp = netns_spawn(sargv, simerr);
 
@@ -203,21 +179,13 @@ int main(int argc, char **argv)
     arc = netns_wait(anp, 20);
   }
   CHECK(arc == 0 || arc == 3, "analysis_node exits 0 or 3 (got %d; < 0: crashed or hung)", arc);
-  kill(logger, SIGINT);
-  netns_wait(logger, 10);
 
-  long drops = rcvbuf_errors() - drops0;
+  /* what sim_node published, as it published it (--record): no network in between */
   seen s = {0};
   netns_log_each(log, "EPI_STATE", on_state, &s);
-  /* sim_node published 2001 states numbered 0..2000; a state the logger did not record is
-   * only acceptable as a datagram the kernel counted as dropped (was: a flaky 2000 of 2001) */
-  testlib_note("kernel receive-buffer drops in the namespace: %ld; states missing from the log: %lld",
-               drops, (long long)s.missing);
-  CHECK_EQ_INT(s.n + s.missing, 2001, "states of the run recorded + missing in their numbering");
-  CHECK_EQ_INT(s.last_seq, 2000, "last state recorded has seq 2000");
-  CHECK_EQ_INT(s.back, 0, "STATE sequence numbers increasing");
-  CHECK(s.missing <= drops, "every state missing from the log (%lld) is a datagram the kernel "
-        "dropped (%ld)", (long long)s.missing, drops);
+  CHECK_EQ_INT(s.n, 2001, "states of the run published");
+  CHECK_EQ_INT(s.missing + s.back, 0, "STATE sequence numbers consecutive");
+  CHECK_EQ_INT(s.last_seq, 2000, "last state published has seq 2000");
   CHECK_EQ_INT(s.bad_rev, 0, "parameters never changed");
 
   FILE *f = fopen(simerr, "r");
@@ -242,10 +210,10 @@ int main(int argc, char **argv)
     sscanf(line, "dropped: %ld", &dropped);
   }
   if (f) fclose(f);
-  CHECK_EQ_INT(analyzed + dropped, 2001, "analysis_node analysed every state of the run but "
-               "those it counted as dropped (%ld)", dropped);
-  CHECK(dropped >= 0 && dropped + s.missing <= drops, "what it dropped (%ld) the kernel "
-        "dropped too (%ld in all)", dropped, drops);
+  /* over UDP under load a datagram can be lost; the analysis must then count it */
+  testlib_note("analysis_node: %ld states analysed, %ld counted as dropped", analyzed, dropped);
+  CHECK(dropped >= 0 && analyzed + dropped == 2001, "analysis_node analysed every state of the "
+        "run but those it counted as dropped (%ld + %ld)", analyzed, dropped);
   lcm_destroy(lcm);
   testlib_scratch_done(T);
   return testlib_summary();
