@@ -36,15 +36,12 @@
 #include "msg_decode.h"
 #include "summary_extra.h"
 #include "params_msg.h"
+#include "rev_table.h"
+#include "seq_track.h"
+#include "state_check.h"
 
+#define MAX_OTHER_INSTANCES 8
 #define MAX_REPORTED 10 /* per-message problems printed in full; the rest are counted */
-
-typedef struct {
-  int32_t revision;
-  epi_params params;
-  epi_scene_kind kind;
-  double zeta; /* the scene's confluence, for Eq. 24 */
-} param_rev;
 
 typedef struct {
   /* options */
@@ -58,18 +55,24 @@ typedef struct {
   /* the run followed */
   char run_id[256];
   int have_run;
-  int64_t last_seq;
-  int have_seq;
+  const char *instance_opt;
+  char instance[64];
+  int have_instance;
+  int64_t other_instance;            /* messages of the run from other instances */
+  char others[MAX_OTHER_INSTANCES][64]; /* their instance ids (the first few) */
+  int n_others;
+  seq_track seq;
   /* parameters by revision */
-  param_rev *revs;
-  int nrevs;
+  rev_table revs;
   /* counters */
   int64_t events, dropped, rejected, burn_in, other_run, out_of_order, no_params;
   int64_t after_window; /* states after --to-cycle */
+  int64_t first_rejected_cycle; /* cycle of the first STATE refused (-1: none) */
+  int64_t run_nc;               /* cells of the states analysed (constant in a run) */
   int64_t profiles_published;
   int reported;
   char input_error[600];
-  char instance[EPI_INSTANCE_LEN]; /* this process, in the PROFILE it publishes */
+  char self_instance[EPI_INSTANCE_LEN]; /* this process, in the PROFILE it publishes */
   analysis *A;
 } node;
 
@@ -103,8 +106,11 @@ static void where(const node *N, const char *channel, char *buf, size_t len)
   snprintf(buf, len, "event %lld (channel %s)", (long long)N->events, channel);
 }
 
-/* Follow one run: the --run-id, else the first one seen. */
-static int follow(node *N, const char *run_id)
+/* Follow one run: the --run-id, else the first one seen; and of it one process: the
+ * --instance, else the first one seen with that run id.  Two sim_nodes given one run id,
+ * or two runs resumed from one checkpoint, are two instances: the messages of the others
+ * are counted and their instance ids listed at the end, never merged into the analysis. */
+static int follow(node *N, const char *run_id, const char *instance)
 {
   if (!N->have_run) {
     snprintf(N->run_id, sizeof N->run_id, "%s", N->run_id_opt ? N->run_id_opt : run_id);
@@ -114,14 +120,33 @@ static int follow(node *N, const char *run_id)
     N->other_run++;
     return 0;
   }
+  if (!N->have_instance) {
+    snprintf(N->instance, sizeof N->instance, "%s", N->instance_opt ? N->instance_opt : instance);
+    N->have_instance = 1;
+  }
+  if (strcmp(N->instance, instance) != 0) {
+    N->other_instance++;
+    int known = 0;
+    for (int i = 0; i < N->n_others; i++) known |= !strcmp(N->others[i], instance);
+    if (!known && N->n_others < MAX_OTHER_INSTANCES) {
+      snprintf(N->others[N->n_others++], sizeof N->others[0], "%s", instance);
+      fprintf(stderr, "analysis_node: run %s: messages of a second process (instance %s) "
+              "ignored; following instance %s\n", run_id, instance[0] ? instance : "\"\"",
+              N->instance[0] ? N->instance : "\"\"");
+    }
+    return 0;
+  }
   return 1;
 }
 
-static const param_rev *find_rev(const node *N, int32_t rev)
+/* A STATE that is not analysed: counted, its cycle kept if it is the first, reported. */
+static void reject_state(node *N, const char *at, const epi_state_t *msg, const char *why)
 {
-  for (int i = N->nrevs - 1; i >= 0; i--)
-    if (N->revs[i].revision == rev) return &N->revs[i];
-  return NULL;
+  seq_track_received(&N->seq);
+  input_problem(N, "%s: state seq %lld, cycle %lld rejected: %s", at, (long long)msg->seq,
+                (long long)msg->cycle, why);
+  if (N->first_rejected_cycle < 0) N->first_rejected_cycle = msg->cycle;
+  N->rejected++;
 }
 
 /* A message that io/msg_decode.h refused (damaged, or not the type): reported and counted.
@@ -144,7 +169,7 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
     undecodable(N, at, why);
     return;
   }
-  if (follow(N, msg.run_id)) {
+  if (follow(N, msg.run_id, msg.instance)) {
     char err[700];
     epi_config *cfg = malloc(sizeof *cfg);
     if (!cfg) {
@@ -152,16 +177,9 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
     } else if (analysis_config_from_msg(&msg, cfg, err, sizeof err) != 0) {
       input_problem(N, "%s: %s", at, err);
       N->rejected++;
-    } else if (!find_rev(N, msg.revision)) {
-      param_rev *nr = realloc(N->revs, (size_t)(N->nrevs + 1) * sizeof *nr);
-      if (nr) {
-        N->revs = nr;
-        nr[N->nrevs].revision = msg.revision;
-        nr[N->nrevs].params = cfg->params;
-        nr[N->nrevs].kind = cfg->scene.kind;
-        nr[N->nrevs].zeta = cfg->scene.zeta;
-        N->nrevs++;
-      }
+    } else {
+      param_rev pr = {msg.revision, cfg->params, cfg->scene.kind, cfg->scene.zeta};
+      if (rev_table_add(&N->revs, &pr)) input_problem(N, "%s: out of memory", at);
     }
     free(cfg);
   }
@@ -177,7 +195,7 @@ static void publish_profile(node *N)
   if (analysis_finish(N->A, &prof, &sum) != 0) return;
   prof.utime = now_us();
   prof.run_id = N->run_id;
-  prof.instance = N->instance;
+  prof.instance = N->self_instance;
   prof.seq = N->profiles_published++;
   prof.dropped = N->dropped;
   if (epi_profile_t_publish(out, N->ch_profile, &prof) != 0)
@@ -196,15 +214,31 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     undecodable(N, at, why);
     return;
   }
-  if (!follow(N, msg.run_id)) goto done;
+  if (!follow(N, msg.run_id, msg.instance)) goto done;
+  char err[512];
+  /* nothing of a state is trusted, its sequence number included, before it is checked */
+  if (state_check_msg(&msg, err, sizeof err)) {
+    reject_state(N, at, &msg, err);
+    goto done;
+  }
   /* sequence gaps = lost messages; repeats and reordering are skipped */
-  if (N->have_seq && msg.seq <= N->last_seq) {
+  int64_t lost;
+  int sq = seq_track_next(&N->seq, msg.seq, &lost);
+  if (sq == SEQ_OLD) {
     N->out_of_order++;
     goto done;
   }
-  if (N->have_seq && msg.seq > N->last_seq + 1) N->dropped += msg.seq - N->last_seq - 1;
-  N->last_seq = msg.seq;
-  N->have_seq = 1;
+  if (sq == SEQ_STRAY) {
+    snprintf(err, sizeof err, "sequence number %lld does not follow %lld (more than %lld "
+             "apart, or negative)", (long long)msg.seq, (long long)N->seq.last,
+             (long long)SEQ_TRACK_MAX_JUMP);
+    input_problem(N, "%s: state seq %lld, cycle %lld rejected: %s", at, (long long)msg.seq,
+                  (long long)msg.cycle, err);
+    if (N->first_rejected_cycle < 0) N->first_rejected_cycle = msg.cycle;
+    N->rejected++;
+    goto done;
+  }
+  N->dropped += lost;
   if (N->to_cycle >= 0 && msg.cycle > N->to_cycle) {
     N->after_window++;
     goto done;
@@ -213,19 +247,22 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     N->burn_in++;
     goto done;
   }
-  const param_rev *pr = find_rev(N, msg.param_revision);
+  const param_rev *pr = rev_table_find(&N->revs, msg.param_revision);
   if (!pr) {
     if (N->no_params++ == 0)
       fprintf(stderr, "analysis_node: %s: no PARAMS revision %d seen yet; skipping such states\n",
               at, msg.param_revision);
     goto done;
   }
-  char err[512];
-  if (analysis_add_state(N->A, &msg, &pr->params, err, sizeof err) != 0) {
-    input_problem(N, "%s: %s", at, err);
-    N->rejected++;
+  if (state_check_run(&msg, pr->kind, N->A->states ? N->run_nc : 0, err, sizeof err)) {
+    reject_state(N, at, &msg, err);
     goto done;
   }
+  if (analysis_add_state(N->A, &msg, &pr->params, err, sizeof err) != 0) {
+    reject_state(N, at, &msg, err);
+    goto done;
+  }
+  N->run_nc = msg.nc;
   if (N->publish_every > 0 && N->A->states % N->publish_every == 0) publish_profile(N);
 done:
   epi_state_t_decode_cleanup(&msg);
@@ -254,9 +291,8 @@ static void usage(FILE *f)
 {
   fprintf(f,
           "usage: analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--to-cycle N]\n"
-          "                     [--prefix P]\n"
-          "                     [--run-id ID] [--publish-every N] [--profile-url URL]\n"
-          "                     [--status-every S]\n"
+          "                     [--prefix P] [--run-id ID] [--instance I] [--publish-every N]\n"
+          "                     [--profile-url URL] [--status-every S] [--series PATH]\n"
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
@@ -265,6 +301,9 @@ static void usage(FILE *f)
           "  --series PATH       also write the headline estimates per state to PATH (CSV)\n"
           "  --prefix P          channel prefix (default EPI_)\n"
           "  --run-id ID         follow this run (default: the first run id seen)\n"
+          "  --instance I        follow this process of the run (default: the first seen; the\n"
+          "                      messages of other processes with the same run id are counted\n"
+          "                      and their instances listed, not analysed)\n"
           "  --publish-every N   publish <prefix>PROFILE every N analysed states (default 10;\n"
           "                      0: only at the end); always once at the end\n"
           "  --profile-url URL   publish PROFILE on this LCM URL instead of --lcm-url (needed\n"
@@ -295,6 +334,7 @@ static int parse_args(node *N, int argc, char **argv)
     OPT("--out", N->out);
     OPT("--prefix", N->prefix);
     OPT("--run-id", N->run_id_opt);
+    OPT("--instance", N->instance_opt);
     OPT("--profile-url", N->profile_url);
     OPT("--series", N->series);
 #undef OPT
@@ -342,8 +382,10 @@ static int write_outputs(node *N, const char *scene)
   }
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
                       N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
-                      NULL,        NAN,            NAN};
-  const param_rev *last = N->nrevs ? &N->revs[N->nrevs - 1] : NULL;
+                      NULL,        NAN,            NAN,
+                      N->first_rejected_cycle, N->instance, N->other_instance,
+                      (const char(*)[64])N->others, N->n_others};
+  const param_rev *last = rev_table_last(&N->revs);
   summary_extra ex;
   if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
                             &meta) != 0) {
@@ -385,9 +427,22 @@ static void print_status(node *N)
   analysis_profile_release(&prof);
 }
 
+/* Everything main allocated (also on the early error paths: nothing leaks). */
+static void node_release(node *N, char *path)
+{
+  if (N->lcm_pub && N->lcm_pub != N->lcm) lcm_destroy(N->lcm_pub);
+  if (N->lcm) lcm_destroy(N->lcm);
+  N->lcm = N->lcm_pub = NULL;
+  analysis_free(N->A);
+  N->A = NULL;
+  rev_table_free(&N->revs);
+  free(path);
+}
+
 static const char *scene_name(const node *N)
 {
-  if (N->nrevs > 0) return epi_scene_kind_name(N->revs[N->nrevs - 1].kind);
+  const param_rev *last = rev_table_last(&N->revs);
+  if (last) return epi_scene_kind_name(last->kind);
   if (N->A->states == 0) return "unknown";
   switch (N->A->boundary) { /* no PARAMS config: what the box says */
   case 0: return "confluent";
@@ -405,6 +460,8 @@ int main(int argc, char **argv)
   N.publish_every = 10;
   N.to_cycle = -1;
   N.status_every = 2.0;
+  N.first_rejected_cycle = -1;
+  rev_table_init(&N.revs);
   if (parse_args(&N, argc, argv)) return 2;
   if (N.to_cycle >= 0 && N.to_cycle < N.from_cycle) {
     fprintf(stderr, "analysis_node: --to-cycle %ld is before --from-cycle %ld: the window would be empty\n",
@@ -424,7 +481,7 @@ int main(int argc, char **argv)
     }
   }
   char ierr[200];
-  if (epi_instance_new(N.instance, sizeof N.instance, ierr, sizeof ierr) != 0) {
+  if (epi_instance_new(N.self_instance, sizeof N.self_instance, ierr, sizeof ierr) != 0) {
     fprintf(stderr, "analysis_node: %s\n", ierr);
     return 1;
   }
@@ -438,6 +495,7 @@ int main(int argc, char **argv)
   if (write_mode) {
     fprintf(stderr, "analysis_node: --lcm-url %s opens a log for writing; use mode=r to analyse a log\n",
             N.url);
+    node_release(&N, path);
     return 2;
   }
   int64_t valid_events = -1;
@@ -445,6 +503,7 @@ int main(int argc, char **argv)
     epi_logscan scan;
     if (epi_logscan_file(path, &scan) != 0) {
       fprintf(stderr, "analysis_node: %s: %s\n", path, scan.reason);
+      node_release(&N, path);
       return 1;
     }
     valid_events = scan.events;
@@ -464,6 +523,7 @@ int main(int argc, char **argv)
     N.lcm = lcm_create(N.url);
     if (!N.lcm) {
       fprintf(stderr, "analysis_node: cannot open LCM URL %s\n", N.url ? N.url : "(default)");
+      node_release(&N, path);
       return 1;
     }
   }
@@ -471,6 +531,7 @@ int main(int argc, char **argv)
     N.lcm_pub = lcm_create(N.profile_url);
     if (!N.lcm_pub) {
       fprintf(stderr, "analysis_node: cannot open --profile-url %s\n", N.profile_url);
+      node_release(&N, path);
       return 1;
     }
   } else if (!path) {
@@ -525,17 +586,24 @@ int main(int argc, char **argv)
     fprintf(stderr, "analysis_node: %d problems in all (first %d shown)\n", N.reported, MAX_REPORTED);
   int rc = write_outputs(&N, scene_name(&N)) ? 1 : 0;
   publish_profile(&N);
+  char first_rej[64] = "", others[64 * (MAX_OTHER_INSTANCES + 1) + 100] = "";
+  if (N.other_instance) {
+    int k = snprintf(others, sizeof others, ", %lld of other instances of the run (",
+                     (long long)N.other_instance);
+    for (int i = 0; i < N.n_others && k < (int)sizeof others; i++)
+      k += snprintf(others + k, sizeof others - (size_t)k, "%s%s", i ? " " : "", N.others[i]);
+    if (k < (int)sizeof others) snprintf(others + k, sizeof others - (size_t)k, ")");
+  }
+  if (N.rejected > 0 && N.first_rejected_cycle >= 0)
+    snprintf(first_rej, sizeof first_rej, " (first rejected state: cycle %lld)",
+             (long long)N.first_rejected_cycle);
   fprintf(stderr,
           "analysis_node: run %s: %lld states analysed (cycles %lld..%lld), %lld dropped, "
-          "%lld rejected, %lld before --from-cycle, %lld of other runs; wrote %s/profile.csv\n",
+          "%lld rejected, %lld before --from-cycle, %lld of other runs%s%s; wrote %s/profile.csv\n",
           N.have_run ? N.run_id : "(none)", (long long)N.A->states, (long long)N.A->first_cycle,
           (long long)N.A->last_cycle, (long long)N.dropped, (long long)N.rejected,
-          (long long)N.burn_in, (long long)N.other_run, N.out);
-  if (N.lcm_pub && N.lcm_pub != N.lcm) lcm_destroy(N.lcm_pub);
-  if (N.lcm) lcm_destroy(N.lcm);
-  analysis_free(N.A);
-  free(N.revs);
-  free(path);
+          (long long)N.burn_in, (long long)N.other_run, first_rej, others, N.out);
+  node_release(&N, path);
   if (rc) return 1;
   if (g_stop) return 0;
   return N.input_error[0] ? 3 : 0;

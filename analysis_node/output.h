@@ -21,6 +21,11 @@ typedef struct {
   const char *input_error; /* first problem with the input ("" or NULL: none) */
   const analysis_window *window; /* headline estimates' checks and warnings (NULL: none) */
   double k0_hexagon, k0_effective; /* Eq. 24 (model/theory.h) at the run's parameters */
+  int64_t first_rejected_cycle; /* of the first rejected state (written when rejected > 0) */
+  const char *instance;         /* the process followed ("" for v1 messages) */
+  int64_t other_instance;       /* messages of the run from other processes (ignored) */
+  const char (*others)[64];     /* their instance ids, n_others of them */
+  int n_others;
 } output_meta;
 
 /* The header line of profile.csv (the column order of issue 4). */

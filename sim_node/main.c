@@ -1,7 +1,8 @@
 /* sim_node - run a scene and publish its state over LCM.
  *
  *   sim_node CONFIG [--set key=value]... [--cycles N] [--seed S] [--lcm-url URL] [--quiet]
- *            [--checkpoint-out FILE] [--no-control]
+ *            [--checkpoint-out FILE] [--checkpoint-dir DIR [--checkpoint-overwrite]]
+ *            [--record FILE] [--no-control]
  *   sim_node --resume FILE [--cycles N] [--set key=value]... [--lcm-url URL] ...
  *
  * Live control (docs/control.md): unless the URL is a file:// log or --no-control is given,
@@ -10,16 +11,20 @@
  * Exit status: 0 done (also after a `stop` request), 2 usage or configuration error,
  * 1 runtime failure (or interrupted by a signal).
  */
+#include <errno.h>
+#include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <lcm/lcm.h>
 
 #include "cli.h"
 #include "config.h"
+#include "log_writer.h"
 #include "sim_checkpoint.h"
 #include "sim_control.h"
 #include "sim_progress.h"
@@ -33,7 +38,8 @@ static void usage(FILE *f)
   fprintf(f,
           "usage: sim_node CONFIG [--set key=value]... [--cycles N] [--seed S]\n"
           "                [--lcm-url URL] [--quiet] [--print-config]\n"
-          "                [--checkpoint-out FILE] [--no-control] [--paused]\n"
+          "                [--checkpoint-out FILE] [--checkpoint-dir DIR]\n"
+          "                [--checkpoint-overwrite] [--no-control] [--paused]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
           "       sim_node --help | --help-config\n"
           "\n"
@@ -47,6 +53,11 @@ static void usage(FILE *f)
           "                   'file://out.lcmlog?mode=w' writes a log without any network\n"
           "  --quiet          no progress lines on stderr\n"
           "  --checkpoint-out FILE  write a checkpoint when the run ends (also on stop/signal)\n"
+          "  --checkpoint-dir DIR   `simctl checkpoint NAME` writes DIR/NAME (a bare file\n"
+          "                   name); without this option such requests are refused\n"
+          "  --checkpoint-overwrite  let `simctl checkpoint NAME` replace an existing DIR/NAME\n"
+          "  --record FILE    also write every message published to the event log FILE\n"
+          "                   (what was sent, whatever the network lost; writes checked)\n"
           "  --resume FILE    continue the run of a checkpoint (its configuration, state and\n"
           "                   generator); --cycles N is the new total; --set only for live\n"
           "                   keys and lcm.url, lcm.prefix, run.id\n"
@@ -60,8 +71,8 @@ static void usage(FILE *f)
 typedef struct {
   const char *config_path;
   epi_cli_sets sets;
-  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out;
-  int quiet, print_config, no_control, paused;
+  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *checkpoint_dir, *record;
+  int quiet, print_config, no_control, paused, checkpoint_overwrite;
 } options;
 
 /* 0 ok, 2 usage error, -1 help printed (exit 0). */
@@ -90,6 +101,19 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     }
     if (!strcmp(a, "--no-control")) {
       o->no_control = 1;
+      continue;
+    }
+    if (!strcmp(a, "--checkpoint-overwrite")) {
+      o->checkpoint_overwrite = 1;
+      continue;
+    }
+    if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-dir", &o->checkpoint_dir, err,
+                             errlen))) {
+      if (rc < 0) return 2;
+      continue;
+    }
+    if ((rc = epi_cli_option(argc, argv, &i, "--record", &o->record, err, errlen))) {
+      if (rc < 0) return 2;
       continue;
     }
     if ((rc = epi_cli_option(argc, argv, &i, "--resume", &o->resume, err, errlen))) {
@@ -134,6 +158,8 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
                     "checkpoint"), 2;
   if (!o->config_path && !o->resume)
     return snprintf(err, errlen, "missing CONFIG (a YAML file) or --resume FILE"), 2;
+  if (o->checkpoint_overwrite && !o->checkpoint_dir)
+    return snprintf(err, errlen, "--checkpoint-overwrite needs --checkpoint-dir DIR"), 2;
   return 0;
 }
 
@@ -210,6 +236,18 @@ int main(int argc, char **argv)
     epi_cli_sets_free(&o.sets);
     return 2;
   }
+  /* the one directory the bus may write checkpoints into, fixed now: renaming or replacing
+   * the path later does not move where they go */
+  int ckpt_dirfd = -1;
+  if (o.checkpoint_dir) {
+    ckpt_dirfd = open(o.checkpoint_dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (ckpt_dirfd < 0) {
+      fprintf(stderr, "sim_node: --checkpoint-dir %s: %s\n", o.checkpoint_dir,
+              errno == ENOTDIR ? "not a directory" : strerror(errno));
+      epi_cli_sets_free(&o.sets);
+      return 2;
+    }
+  }
   epi_config *cfg = malloc(sizeof *cfg);
   if (!cfg) return fprintf(stderr, "sim_node: out of memory\n"), 1;
   epi_checkpoint ck;
@@ -241,10 +279,31 @@ int main(int argc, char **argv)
   /* --lcm-url is a transport choice of this process, so it is not written into the
    * effective configuration (a replayed config_yaml must not overwrite the same log). */
   const char *url = epi_cli_lcm_url(o.lcm_url && *o.lcm_url ? o.lcm_url : cfg->lcm.url);
-  lcm_t *lcm = lcm_create(url);
-  if (!lcm) {
-    fprintf(stderr, "sim_node: cannot open LCM URL '%s'\n", url ? url : "(LCM's default)");
+  /* A log to write: LCM's file:// provider would drop write errors (a full disk ended the
+   * log silently with exit 0), so the events go through the checked writer instead. */
+  char *log_path = epi_log_writer_url_path(url);
+  epi_log_writer *logw = NULL;
+  lcm_t *lcm = NULL;
+  int open_failed = 0;
+  if (log_path && o.record) {
+    fprintf(stderr, "sim_node: --record with a file:// URL: the URL is the log already\n");
+    open_failed = 1;
+  } else if (log_path || o.record) {
+    logw = epi_log_writer_open(log_path ? log_path : o.record, err, sizeof err);
+    if (!logw) fprintf(stderr, "sim_node: %s\n", err), open_failed = 1;
+  }
+  if (!log_path && !open_failed) {
+    lcm = lcm_create(url);
+    if (!lcm) fprintf(stderr, "sim_node: cannot open LCM URL '%s'\n", url ? url : "(LCM's default)"),
+        open_failed = 1;
+  }
+  free(log_path);
+  if (open_failed) {
+    if (lcm) lcm_destroy(lcm);
+    epi_log_writer_close(logw, err, sizeof err);
     epi_checkpoint_release(&ck);
+    epi_cli_sets_free(&live);
+    epi_cli_sets_free(&o.sets);
     free(cfg);
     return 1;
   }
@@ -261,9 +320,11 @@ int main(int argc, char **argv)
   epi_cli_sets_free(&o.sets);
   if (!r) {
     fprintf(stderr, "sim_node: %s\n", err);
-    lcm_destroy(lcm);
+    if (lcm) lcm_destroy(lcm);
+    epi_log_writer_close(logw, err, sizeof err);
     return config_error ? 2 : 1;
   }
+  r->log = logw;
 
   /* LCM's receive thread must not take our signals: block them while it starts. */
   sigset_t sigs, old;
@@ -276,6 +337,8 @@ int main(int argc, char **argv)
     ctl = sim_control_alloc(r, lcm, err, sizeof err);
     if (!ctl) fprintf(stderr, "sim_node: %s; running without live control\n", err);
     else if (o.paused) sim_control_set_paused(ctl, 1);
+    if (ctl && ckpt_dirfd >= 0)
+      sim_control_set_checkpoint_dir(ctl, ckpt_dirfd, o.checkpoint_dir, o.checkpoint_overwrite);
   }
   pthread_sigmask(SIG_SETMASK, &old, NULL);
 
@@ -317,6 +380,11 @@ int main(int argc, char **argv)
     sim_control_free(ctl);
   }
   sim_run_free(r);
-  lcm_destroy(lcm);
+  if (lcm) lcm_destroy(lcm);
+  if (epi_log_writer_close(logw, err, sizeof err)) {
+    fprintf(stderr, "sim_node: %s\n", err);
+    if (!rc) rc = 1;
+  }
+  if (ckpt_dirfd >= 0) close(ckpt_dirfd);
   return rc;
 }

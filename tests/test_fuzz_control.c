@@ -7,10 +7,13 @@
  * unterminated; and well-formed requests with random text (unknown commands, random keys
  * and values, other run ids) - on CONTROL mostly, and on STATE, PARAMS and REPLY too.
  * Then: sim_node still answers a request, finishes with status 0 in bounded time, published every state with
- * consecutive sequence numbers (as recorded by lcm-logger), counted the malformed
+ * consecutive sequence numbers (its --record log), counted the malformed
  * messages, and its parameters never changed (revision 0 throughout); analysis_node, fed
  * the same garbage on STATE/PARAMS, is still alive at the end, exits with 0 or 3 (3 = "the
- * input had errors") and analysed every state of the run.
+ * input had errors") and analysed every state of the run but those it counted as dropped.
+ * What sim_node published is read from its own --record log, not from lcm-logger: under
+ * load the logger lost datagrams of the flood (2000 of 2001 states; 27 once, without the
+ * kernel counting a drop), which made the test flaky although sim_node had sent them all.
  */
 #include <stdint.h>
 
@@ -44,8 +47,8 @@ static const char *words[] = {"set", "get", "step", "checkpoint", "frob", "", "p
                               "run.cycles", "\x01\x02", "OTHER"};
 
 typedef struct {
-  int n, gaps, bad_rev;
-  int64_t last_seq;
+  int n, bad_rev, back;
+  int64_t last_seq, missing;
 } seen;
 
 static void on_state(const lcm_eventlog_event_t *ev, void *user)
@@ -58,7 +61,8 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
       epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0)
     return;
   if (!strcmp(m.run_id, "FUZZ")) {
-    if (s->n && m.seq != s->last_seq + 1) s->gaps++;
+    if (s->n && m.seq > s->last_seq + 1) s->missing += m.seq - s->last_seq - 1;
+    if (s->n && m.seq <= s->last_seq) s->back++;
     s->bad_rev += m.param_revision != 0;
     s->last_seq = m.seq;
     s->n++;
@@ -82,15 +86,13 @@ int main(int argc, char **argv)
   snprintf(sim, sizeof sim, "%s/sim_node", B);
   snprintf(an, sizeof an, "%s/analysis_node", B);
 
-  char *largv[] = {"lcm-logger", "--lcm-url=" NETNS_URL, "-q", "-f", "-c", "EPI_STATE", log, NULL};
-  pid_t logger = netns_spawn(largv, NULL);
   char *aargv[] = {an, "--run-id", "FUZZ", "--out", outdir, "--publish-every", "0", NULL};
   pid_t anp = netns_spawn(aargv, anerr);
   netns_wait_text(anerr, "listening on", 5);
   usleep(300000);
   char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "20000", "--set",
                    "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
-                   "run.progress_every=0", NULL};
+                   "run.progress_every=0", "--record", log, NULL};
   double t0 = netns_now();
   pid_t simp = netns_spawn(sargv, simerr);
 
@@ -177,13 +179,13 @@ int main(int argc, char **argv)
     arc = netns_wait(anp, 20);
   }
   CHECK(arc == 0 || arc == 3, "analysis_node exits 0 or 3 (got %d; < 0: crashed or hung)", arc);
-  kill(logger, SIGINT);
-  netns_wait(logger, 10);
 
+  /* what sim_node published, as it published it (--record): no network in between */
   seen s = {0};
   netns_log_each(log, "EPI_STATE", on_state, &s);
-  CHECK_EQ_INT(s.n, 2001, "states of the run recorded");
-  CHECK_EQ_INT(s.gaps, 0, "STATE sequence numbers consecutive");
+  CHECK_EQ_INT(s.n, 2001, "states of the run published");
+  CHECK_EQ_INT(s.missing + s.back, 0, "STATE sequence numbers consecutive");
+  CHECK_EQ_INT(s.last_seq, 2000, "last state published has seq 2000");
   CHECK_EQ_INT(s.bad_rev, 0, "parameters never changed");
 
   FILE *f = fopen(simerr, "r");
@@ -202,10 +204,16 @@ int main(int argc, char **argv)
   char sumf[300];
   snprintf(sumf, sizeof sumf, "%s/summary.yaml", outdir);
   f = fopen(sumf, "r");
-  long analyzed = -1;
-  while (f && fgets(line, sizeof line, f)) sscanf(line, "cycles_analyzed: %ld", &analyzed);
+  long analyzed = -1, dropped = -1;
+  while (f && fgets(line, sizeof line, f)) {
+    sscanf(line, "cycles_analyzed: %ld", &analyzed);
+    sscanf(line, "dropped: %ld", &dropped);
+  }
   if (f) fclose(f);
-  CHECK_EQ_INT(analyzed, 2001, "analysis_node analysed every state of the run");
+  /* over UDP under load a datagram can be lost; the analysis must then count it */
+  testlib_note("analysis_node: %ld states analysed, %ld counted as dropped", analyzed, dropped);
+  CHECK(dropped >= 0 && analyzed + dropped == 2001, "analysis_node analysed every state of the "
+        "run but those it counted as dropped (%ld + %ld)", analyzed, dropped);
   lcm_destroy(lcm);
   testlib_scratch_done(T);
   return testlib_summary();
