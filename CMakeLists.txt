@@ -98,21 +98,23 @@ if(CAIRO_FOUND)
   target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO)
 endif()
 
-# --- benchmarks (print their figures; not part of ctest) -----------------------------------
-file(GLOB EPI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.c)
-foreach(f ${EPI_BENCH_SOURCES})
-  get_filename_component(name ${f} NAME_WE)
-  add_executable(${name} ${f})
-  target_link_libraries(${name} PRIVATE epi_io)
-endforeach()
 
 # --- tests: every tests/test_*.c is a ctest, every tests/test_*.sh too ---------------------
 enable_testing()
 file(GLOB EPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.c)
 add_library(epi_testlib STATIC ${CMAKE_SOURCE_DIR}/tests/testlib/testlib.c
-  ${CMAKE_SOURCE_DIR}/tests/testlib/tissue.c)
+  ${CMAKE_SOURCE_DIR}/tests/testlib/tissue.c ${CMAKE_SOURCE_DIR}/tests/testlib/cil_reference.c)
 target_include_directories(epi_testlib PUBLIC ${CMAKE_SOURCE_DIR}/tests/testlib)
 target_link_libraries(epi_testlib PUBLIC epi_io)
+
+# --- benchmarks (print their figures; not part of ctest); they link the test library for
+# the reference routines they time against (e.g. tests/testlib/cil_reference.c) ----------
+file(GLOB EPI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.c)
+foreach(f ${EPI_BENCH_SOURCES})
+  get_filename_component(name ${f} NAME_WE)
+  add_executable(${name} ${f})
+  target_link_libraries(${name} PRIVATE epi_testlib)
+endforeach()
 foreach(f ${EPI_TEST_SOURCES})
   get_filename_component(name ${f} NAME_WE)
   add_executable(${name} ${f})

@@ -88,6 +88,8 @@ static inline int sector_of(const epi_cil *w, double dx, double dy)
 
 int epi_cil_sector(const epi_cil *w, double dx, double dy) { return sector_of(w, dx, dy); }
 
+double epi_cil_angle_guess(double x, double y) { return fast_angle(x, y); }
+
 /* Side of the outer edge tip_k -> tip_k+1 of sector k: > 0 strictly inside.  Written as
  * cross(e, d) - cross(e, w_k) with cross(e, w_k) = -P_k P_k+1 sin(dphi). */
 static inline double edge_side(const epi_cil *w, const double *P, int k, double dx, double dy)

@@ -53,6 +53,10 @@ void epi_cil_free(epi_cil *w);
  * (decided with the same cross products everywhere, so sectors tile the plane exactly). */
 int epi_cil_sector(const epi_cil *w, double dx, double dy);
 
+/* atan2(y, x) in [0, 2 pi) to ~1e-5 rad, by a polynomial (a first guess of a sector or of
+ * a cone's half-angle; exact decisions are left to cross products). */
+double epi_cil_angle_guess(double x, double y);
+
 /* 1 if the point d (relative to the contour's centre) is strictly inside the contour P[m]. */
 int epi_cil_contains(const epi_cil *w, const double *P, double dx, double dy);
 
