@@ -3,27 +3,47 @@
  * For confluent (periodic) and island meshes of ~10^2, 10^3, 10^4, 10^5 cells with the
  * model's default parameters: a few MC cycles to disorder the apical layer, a warm-up of
  * basal steps so the contours reach their steady overlap, then timed epi_substrate_step
- * calls, split by stage (relax, contact inhibition, traction + basal update, the mesh cache
- * refresh the step ends with).  Goal: flat in N and under 5 us per cell per cycle at m = 50.
+ * calls, split by stage (relax, contact inhibition, traction, basal update, the mesh cache
+ * refresh the step ends with).  Goal (issue 13): the step <= 2.0 us per cell per cycle at
+ * m = 50 with noise, from 10^2 to 10^5 cells.  Contact inhibition is also timed with the
+ * routine it replaced (the oracle), alternating, and the two outputs compared bit for bit
+ * (exit status 2 if they differ).  Each figure is the median over the timed cycles.
  *
  * usage: bench_substrate [max_cells]   (default 100000)
  */
 #include <gsl/gsl_rng.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
+#include "cil_reference.h"
 #include "energy.h"
 #include "mc.h"
 #include "scene.h"
 #include "substrate.h"
+
+/* issue 13: the whole substrate step, us per cell per cycle at m = 50 with noise */
+#define GOAL_US 2.0
 
 static double now(void)
 {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/* per-cycle timings */
+enum { T_RELAX, T_CONTACT, T_ORACLE, T_TRACTION, T_BASAL, T_CACHE, T_SUM, T_RATIO, T_STEP, NT };
+
+static double time_oracle(epi_cil *ref, const epi_mesh *m, const double *in, double *out)
+{
+  double t0 = now();
+  epi_cil_apply_reference(ref, &m->box, m->nc, m->bx, m->by, in, out);
+  return now() - t0;
 }
 
 static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
@@ -53,36 +73,71 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
     epi_substrate_step(s, m, &p, integ, rng);
   }
   /* about 2 s of work per size at ~4 us per cell and cycle */
-  int cycles = (int)(2e5 / m->nc) + 3;
-  double t[5] = {0};
+  int cycles = (int)(2e5 / m->nc) + 7;
+  /* Contact inhibition twice per cycle on the same input, the oracle (the routine before
+   * issue 13, tests/testlib/cil_reference.c) and epi_cil_apply, alternating which goes
+   * first.  Every stage is timed per cycle and reported as the median over the cycles, and
+   * the speed-up as the median of the per-cycle ratios: the host is shared, and a cycle that
+   * lost the processor to another process moves a median much less than a sum. */
+  epi_cil *ref = epi_cil_alloc(m->nc, p.m);
+  const size_t nr = m->nc * (size_t)p.m;
+  double *out_ref = malloc(nr * sizeof *out_ref), *in = malloc(nr * sizeof *in);
+  double *t[NT];
+  for (int k = 0; k < NT; k++) t[k] = malloc((size_t)cycles * sizeof *t[k]);
   size_t retracted = 0;
+  int differ = 0;
   for (int i = 0; i < cycles; i++) {
     double t0 = now();
     epi_substrate_relax(s, &p, integ, rng);
+    t[T_RELAX][i] = now() - t0;
+    memcpy(in, epi_substrate_rays(s), nr * sizeof *in); /* the oracle's input, not timed */
+    if (i % 2) t[T_ORACLE][i] = time_oracle(ref, m, in, out_ref);
     double t1 = now();
     epi_substrate_contact(s, &m->box, m->bx, m->by);
-    double t2 = now();
-    epi_substrate_traction(s, p.h0);
-    epi_substrate_basal_update(s, m, &p, integ);
+    t[T_CONTACT][i] = now() - t1;
+    if (i % 2 == 0) t[T_ORACLE][i] = time_oracle(ref, m, in, out_ref);
+    differ |= memcmp(out_ref, epi_substrate_rays(s), nr * sizeof *out_ref) != 0;
     double t3 = now();
-    epi_mesh_cache_refresh(m, &p);
+    epi_substrate_traction(s, p.h0);
     double t4 = now();
-    t[0] += t1 - t0;
-    t[1] += t2 - t1;
-    t[2] += t3 - t2;
-    t[3] += t4 - t3;
+    epi_substrate_basal_update(s, m, &p, integ);
+    double t5 = now();
+    epi_mesh_cache_refresh(m, &p);
+    double t6 = now();
+    t[T_TRACTION][i] = t4 - t3;
+    t[T_BASAL][i] = t5 - t4;
+    t[T_CACHE][i] = t6 - t5;
+    t[T_SUM][i] = t[T_RELAX][i] + t[T_CONTACT][i] + t[T_TRACTION][i] + t[T_BASAL][i] +
+                  t[T_CACHE][i];
+    t[T_RATIO][i] = t[T_CONTACT][i] / t[T_ORACLE][i];
     retracted += epi_substrate_retracted(s);
   }
   /* the real entry point, for comparison (includes parameter checks) */
-  double t5 = now();
-  for (int i = 0; i < cycles; i++) epi_substrate_step(s, m, &p, integ, rng);
-  t[4] = now() - t5;
-  double f = 1e6 / ((double)cycles * m->nc);
-  printf("%-9s %7zu cells %5d cycles | relax %.3f  contact %.3f  traction+basal %.3f  "
-         "cache %.3f | sum %.3f  step %.3f us/cell/cycle | %.1f rays retracted/cell\n",
-         epi_scene_kind_name(kind), m->nc, cycles, t[0] * f, t[1] * f, t[2] * f, t[3] * f,
-         (t[0] + t[1] + t[2] + t[3]) * f, t[4] * f, (double)retracted / cycles / m->nc);
+  for (int i = 0; i < cycles; i++) {
+    double t7 = now();
+    epi_substrate_step(s, m, &p, integ, rng);
+    t[T_STEP][i] = now() - t7;
+  }
+  double med[NT];
+  for (int k = 0; k < NT; k++) {
+    gsl_sort(t[k], 1, (size_t)cycles);
+    med[k] = gsl_stats_median_from_sorted_data(t[k], 1, (size_t)cycles);
+    free(t[k]);
+  }
+  const double f = 1e6 / m->nc;
+  const int met = med[T_SUM] * f <= GOAL_US && med[T_STEP] * f <= GOAL_US;
+  printf("%-9s %7zu cells %5d cycles | relax %.3f  contact %.3f (oracle %.3f, new/old %.2f)  "
+         "traction %.3f  basal %.3f  cache %.3f | sum %.3f  step %.3f us/cell/cycle: goal "
+         "<= %.1f %s | %.1f rays retracted/cell%s\n",
+         epi_scene_kind_name(kind), m->nc, cycles, med[T_RELAX] * f, med[T_CONTACT] * f,
+         med[T_ORACLE] * f, med[T_RATIO], med[T_TRACTION] * f, med[T_BASAL] * f,
+         med[T_CACHE] * f, med[T_SUM] * f, med[T_STEP] * f, GOAL_US, met ? "met" : "NOT met",
+         (double)retracted / cycles / m->nc, differ ? " | OUTPUT DIFFERS FROM THE ORACLE" : "");
   fflush(stdout);
+  if (differ) exit(2);
+  free(out_ref);
+  free(in);
+  epi_cil_free(ref);
   epi_substrate_free(s);
   epi_mesh_free(m);
 }

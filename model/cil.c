@@ -158,6 +158,126 @@ double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy,
   return retract_from(w, PB, Dx, Dy, j, len, sector_of(w, dx, dy));
 }
 
+/* The first guess of a sector in single precision, branch-free (fast_angle's polynomial;
+ * float division and no unpredictable branches).  Only a guess: sector_exact confirms it
+ * with the double-precision cross products, so its error (~1e-5 rad) is harmless. */
+static inline int sector_guess(float x, float y, float inv_dphi, int m)
+{
+  float ax = fabsf(x), ay = fabsf(y);
+  float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  float a = mn / (mx > 0 ? mx : 1.0f), s = a * a;
+  float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
+  r = ay > ax ? (float)M_PI_2 - r : r;
+  r = x < 0 ? (float)M_PI - r : r;
+  r = y < 0 ? 2.0f * (float)M_PI - r : r;
+  int k = (int)(r * inv_dphi);
+  return k < 0 ? 0 : (k >= m ? m - 1 : k);
+}
+
+/* The sector of d given a guess k: the guess if the cross products confirm it, else
+ * sector_of.  Both give the same sector: away from d = 0 the predicates cross(u_k, d) >= 0
+ * hold for one contiguous run of k (only the two ends of the run can be misjudged by
+ * rounding, which moves an end, never splits the run), so exactly one k has
+ * cross(u_k, d) >= 0 > cross(u_k+1, d), and the walk of sector_of ends on it from any
+ * start.  Near d = 0 (all products round to ~0) sector_of decides, as before. */
+static inline int sector_exact(const epi_cil *w, double dx, double dy, int k)
+{
+  const double *c = w->cosj, *sn = w->sinj;
+  int ok = (c[k] * dy - sn[k] * dx >= 0) & (c[k + 1] * dy - sn[k + 1] * dx < 0) &
+           (dx * dx + dy * dy > 1e-200);
+  return ok ? k : sector_of(w, dx, dy);
+}
+
+/* Grow the per-cell arrays to nc cells. */
+static int reserve(epi_cil *w, size_t nc)
+{
+  if (nc <= w->nc_cap) return EPI_OK;
+  double **arr[5] = {&w->pmax, &w->pmin, &w->sx, &w->sy, &w->sp};
+  for (int i = 0; i < 5; i++) {
+    double *pm = realloc(*arr[i], nc * sizeof *pm);
+    if (!pm) return EPI_ENOMEM;
+    *arr[i] = pm;
+  }
+  w->nc_cap = nc;
+  return EPI_OK;
+}
+
+/* Counts of one call, kept in registers while the pairs are processed. */
+typedef struct {
+  size_t pairs, inside, retracted;
+} cil_counts;
+
+/* A's rays PA (largest pa, shortest non-zero la) against B's contour PB (largest pb), with
+ * A's centre at (Dx, Dy) from B's, |D|^2 = D2 < (pa + pb)^2: shortens out[] (A's output). */
+static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
+                       const double *PB, double pb, double Dx, double Dy, double D2,
+                       double *out, cil_counts *n)
+{
+  const int m = w->m;
+  const double *cs = w->cosj, *sn = w->sinj;
+  const double pb2 = pb * pb;
+  /* Only rays within a cone about -D can end inside B's contour.  A tip at length L is
+   * within B's reach pb iff cos(angle between u and -D) > g(L) = (D^2 + L^2 - pb^2) /
+   * (2 L |D|); the cone's half-angle is acos of the smallest g over A's ray lengths
+   * [la, pa] (g is convex in L, least at L = sqrt(D^2 - pb^2) when that exists, else at
+   * la).  One ray of margin on each side absorbs the rounding of the index range. */
+  int j0 = 0, nj = m;
+  {
+    const double D = sqrt(D2);
+    double L = D2 > pb2 ? sqrt(D2 - pb2) : la;
+    L = L < la ? la : (L > pa ? pa : L);
+    double gmin = (D2 + L * L - pb2) / (2 * L * D);
+    if (gmin >= 1) return;
+    if (gmin > -1) {
+      double half = fast_angle(gmin, sqrt(1 - gmin * gmin)) * w->inv_dphi;
+      double jc = fast_angle(-Dx, -Dy) * w->inv_dphi;
+      int lo = (int)floor(jc - half) - 1, hi = (int)ceil(jc + half) + 1;
+      if (hi - lo + 1 < m) {
+        j0 = lo;
+        while (j0 < 0) j0 += m;
+        while (j0 >= m) j0 -= m;
+        nj = hi - lo + 1;
+      }
+    }
+  }
+  /* Stage 1, branch-free: the rays of the cone whose tips are within pb of B's centre (zero
+   * rays have their tips at A's centre, never strictly inside B: skip them), with their
+   * tips relative to B. */
+  int cand[EPI_CIL_MAX_M], nc2 = 0;
+  double tx[EPI_CIL_MAX_M], ty[EPI_CIL_MAX_M];
+  for (int q = 0, j = j0; q < nj; q++, j = j + 1 == m ? 0 : j + 1) {
+    double L = PA[j];
+    double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
+    cand[nc2] = j;
+    tx[nc2] = dx;
+    ty[nc2] = dy;
+    nc2 += (dx * dx + dy * dy < pb2) & (L > 0);
+  }
+  /* Stage 2: each candidate's sector (guess, confirmed) and the inside test; the tips
+   * inside are appended branch-free. */
+  int kin[EPI_CIL_MAX_M], jin[EPI_CIL_MAX_M], ni = 0;
+  const float inv_f = (float)w->inv_dphi;
+  for (int q = 0; q < nc2; q++) kin[q] = sector_guess((float)tx[q], (float)ty[q], inv_f, m);
+  for (int q = 0; q < nc2; q++) {
+    const double dx = tx[q], dy = ty[q];
+    int k = sector_exact(w, dx, dy, kin[q]); /* kin[ni <= q] is overwritten behind q */
+    jin[ni] = cand[q];
+    kin[ni] = k;
+    ni += edge_side(w, PB, k, dx, dy) > 0;
+  }
+  /* Stage 3: the retractions; a tip inside several contours keeps the shortest length. */
+  n->inside += (size_t)ni;
+  for (int q = 0; q < ni; q++) {
+    const int j = jin[q];
+    const double L = PA[j];
+    double Ln = retract_from(w, PB, Dx, Dy, j, L, kin[q]);
+    if (Ln < out[j]) {
+      n->retracted += out[j] == L;
+      out[j] = Ln;
+    }
+  }
+}
+
 int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
                   const double *cy, const double *P_in, double *P_out)
 {
@@ -165,21 +285,7 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   const size_t nr = nc * (size_t)m;
   w->n_pairs = w->n_inside = w->n_retracted = 0;
   if (P_in < P_out + nr && P_out < P_in + nr && nr > 0) return EPI_EINVAL;
-  if (nc > w->nc_cap) {
-    double *pm = realloc(w->pmax, nc * sizeof *pm);
-    if (!pm) return EPI_ENOMEM;
-    w->pmax = pm;
-    pm = realloc(w->pmin, nc * sizeof *pm);
-    if (!pm) return EPI_ENOMEM;
-    w->pmin = pm;
-    double **arr[3] = {&w->sx, &w->sy, &w->sp};
-    for (int i = 0; i < 3; i++) {
-      pm = realloc(*arr[i], nc * sizeof *pm);
-      if (!pm) return EPI_ENOMEM;
-      *arr[i] = pm;
-    }
-    w->nc_cap = nc;
-  }
+  if (reserve(w, nc)) return EPI_ENOMEM;
   double pall = 0;
   for (size_t c = 0; c < nc; c++) {
     const double *P = P_in + c * m;
@@ -198,7 +304,6 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   int rc = epi_cell_grid_build(w->grid, box, nc, cx, cy, 2.0 * pall);
   if (rc) return rc;
   const epi_cell_grid *g = w->grid;
-  const double *cs = w->cosj, *sn = w->sinj;
   /* centres and reaches in bin order, so the candidate loop reads contiguous memory */
   for (size_t t = 0; t < nc; t++) {
     int32_t c = g->item[t];
@@ -206,75 +311,37 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
     w->sy[t] = cy[c];
     w->sp[t] = w->pmax[c];
   }
+  /* Each pair of cells once, from the one earlier in bin order (the blocks are symmetric:
+   * B is in A's block iff A is in B's), both ways: A's rays against B's contour and B's
+   * against A's, with D(B, A) = -D(A, B) exactly (subtraction and the minimum image are odd
+   * functions in floating point). */
+  cil_counts n = {0, 0, 0};
   for (size_t ta = 0; ta < nc; ta++) { /* A in bin order too: neighbours stay in cache */
     const size_t a = (size_t)g->item[ta];
     const double pa = w->sp[ta];
     if (pa == 0) continue;
     const double ax = w->sx[ta], ay = w->sy[ta];
-    const double *PA = P_in + a * m;
-    double *out = P_out + a * m;
     int32_t bins[9];
     int nb = epi_cell_grid_block(g, a, bins);
     for (int q = 0; q < nb; q++) {
       for (int32_t t = g->start[bins[q]]; t < g->start[bins[q] + 1]; t++) {
         const double pb = w->sp[t];
-        if ((size_t)t == ta || pb == 0) continue;
+        if ((size_t)t <= ta || pb == 0) continue;
         double Dx = ax - w->sx[t], Dy = ay - w->sy[t];
         epi_box_minimg(box, &Dx, &Dy);
-        double reach = pa + pb;
-        if (Dx * Dx + Dy * Dy >= reach * reach) continue;
+        double reach = pa + pb, D2 = Dx * Dx + Dy * Dy;
+        if (D2 >= reach * reach) continue;
         const size_t b = (size_t)g->item[t];
-        w->n_pairs++;
-        const double *PB = P_in + b * m;
-        const double pb2 = pb * pb, D2 = Dx * Dx + Dy * Dy;
-        /* Only rays within a cone about -D can end inside B's contour.  A tip at length L
-         * is within B's reach pb iff cos(angle between u and -D) > g(L) =
-         * (D^2 + L^2 - pb^2) / (2 L |D|); the cone's half-angle is acos of the smallest g
-         * over A's ray lengths [pmin_A, pmax_A] (g is convex in L, least at
-         * L = sqrt(D^2 - pb^2) when that exists, else at pmin_A).  One ray of margin on each
-         * side absorbs the rounding of the index range. */
-        int j0 = 0, nj = m;
-        {
-          const double D = sqrt(D2), la = w->pmin[a];
-          double L = D2 > pb2 ? sqrt(D2 - pb2) : la;
-          L = L < la ? la : (L > pa ? pa : L);
-          double gmin = (D2 + L * L - pb2) / (2 * L * D);
-          if (gmin >= 1) continue;
-          if (gmin > -1) {
-            double half = fast_angle(gmin, sqrt(1 - gmin * gmin)) * w->inv_dphi;
-            double jc = fast_angle(-Dx, -Dy) * w->inv_dphi;
-            int lo = (int)floor(jc - half) - 1, hi = (int)ceil(jc + half) + 1;
-            if (hi - lo + 1 < m) {
-              j0 = ((lo % m) + m) % m;
-              nj = hi - lo + 1;
-            }
-          }
-        }
-        /* pass 1, branch-free: the rays of the cone whose tips are within pb of B's centre
-         * (zero rays have their tips at A's centre, never strictly inside B: skip them) */
-        int cand[EPI_CIL_MAX_M], nc2 = 0;
-        for (int q2 = 0, j = j0; q2 < nj; q2++, j = j + 1 == m ? 0 : j + 1) {
-          double L = PA[j];
-          double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
-          cand[nc2] = j;
-          nc2 += (dx * dx + dy * dy < pb2) & (L > 0);
-        }
-        /* pass 2: the exact inside test and the retraction */
-        for (int q2 = 0; q2 < nc2; q2++) {
-          const int j = cand[q2];
-          const double L = PA[j];
-          double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
-          int k = sector_of(w, dx, dy);
-          if (edge_side(w, PB, k, dx, dy) <= 0) continue;
-          w->n_inside++;
-          double Ln = retract_from(w, PB, Dx, Dy, j, L, k);
-          if (Ln < out[j]) {
-            if (out[j] == L) w->n_retracted++;
-            out[j] = Ln;
-          }
-        }
+        n.pairs += 2;
+        pair_apply(w, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2,
+                   P_out + a * m, &n);
+        pair_apply(w, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2,
+                   P_out + b * m, &n);
       }
     }
   }
+  w->n_pairs = n.pairs;
+  w->n_inside = n.inside;
+  w->n_retracted = n.retracted;
   return EPI_OK;
 }
