@@ -172,16 +172,23 @@ static int run_loop(sim_run *r, sim_control *ctl, int resumed, sim_progress *pro
   if (!resumed && sim_run_publish_state(r, err, errlen)) return 1;
   int64_t last_state = r->cycle;
   while (!stop_requested) {
-    if (ctl && sim_control_boundary(ctl, &stop_requested)) break;
+    double t0 = sim_now();
+    int stop = ctl && sim_control_boundary(ctl, &stop_requested);
+    prog->seconds_control += sim_now() - t0;
+    if (stop) break;
     if (stop_requested || r->cycle >= r->cfg.run.cycles) break;
     if (sim_run_step(r, err, errlen)) return 1;
+    t0 = sim_now();
     if (ctl) sim_control_cycle_done(ctl);
+    double t1 = sim_now();
+    prog->seconds_control += t1 - t0;
     if (publish_every_due(r, r->cfg.run.publish_every) || r->cycle == r->cfg.run.cycles) {
       if (sim_run_publish_state(r, err, errlen)) return 1;
       last_state = r->cycle;
     }
     if (publish_every_due(r, r->cfg.run.params_every) && r->cycle < r->cfg.run.cycles)
       if (sim_run_publish_params(r, err, errlen)) return 1;
+    prog->seconds_publish += sim_now() - t1;
     sim_progress_tick(prog, r);
   }
   /* leave the last state in the log / on the bus before going (stop, signal, or a

@@ -4,20 +4,12 @@
 
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 void sim_progress_init(sim_progress *p, const sim_run *r, double every_s)
 {
   memset(p, 0, sizeof *p);
   p->every = every_s;
-  p->t0 = p->t_last = now_s();
+  p->t0 = p->t_last = sim_now();
   p->cycle_last = r->cycle;
   p->stats_last = r->stats;
 }
@@ -45,7 +37,7 @@ static void line(sim_progress *p, const sim_run *r, double t, const char *tag)
 void sim_progress_tick(sim_progress *p, const sim_run *r)
 {
   if (p->every <= 0) return;
-  double t = now_s();
+  double t = sim_now();
   if (t - p->t_last >= p->every) line(p, r, t, "");
 }
 
@@ -55,5 +47,19 @@ void sim_progress_final(sim_progress *p, const sim_run *r)
   p->t_last = p->t0;
   p->cycle_last = 0;
   memset(&p->stats_last, 0, sizeof p->stats_last);
-  line(p, r, now_s(), "done:");
+  double t = sim_now();
+  line(p, r, t, "done:");
+  /* where the time went (wall time, so a loaded host shows up as "other" too) */
+  const double total = t - p->t0;
+  if (total <= 0) return;
+  const double part[4] = {r->seconds_mc, r->seconds_substrate, p->seconds_publish,
+                          p->seconds_control};
+  const char *name[4] = {"apical MC", "substrate", "publish", "control"};
+  double other = total;
+  fprintf(stderr, "sim_node: time %.3f s:", total);
+  for (int k = 0; k < 4; k++) {
+    fprintf(stderr, " %s %.1f%%", name[k], 100.0 * part[k] / total);
+    other -= part[k];
+  }
+  fprintf(stderr, " other %.1f%%\n", 100.0 * other / total);
 }

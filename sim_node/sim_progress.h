@@ -12,12 +12,15 @@ typedef struct {
   double t0, t_last; /* monotonic clock */
   int64_t cycle_last;
   epi_mc_stats stats_last;
+  double seconds_publish, seconds_control; /* wall time publishing and polling control */
 } sim_progress;
 
 void sim_progress_init(sim_progress *p, const sim_run *r, double every_s);
 /* Print a line if `every` seconds have passed since the last one (cheap otherwise). */
 void sim_progress_tick(sim_progress *p, const sim_run *r);
-/* The summary line of the whole run. */
+/* The summary line of the whole run, and the share of its wall time in each part: apical
+ * MC and substrate (sim_run's counters), publishing and control (this struct's, which the
+ * main loop adds to). */
 void sim_progress_final(sim_progress *p, const sim_run *r);
 
 #endif

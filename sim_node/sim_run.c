@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "energy.h"
 #include "scene.h"
@@ -120,13 +121,23 @@ double sim_run_chi(const sim_run *r)
                                (long)r->cycle);
 }
 
+double sim_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 int sim_run_step(sim_run *r, char *err, size_t errlen)
 {
+  double t0 = sim_now();
   epi_params mc_params = r->cfg.params; /* params.chi, or the annealing schedule's chi */
   mc_params.chi = sim_run_chi(r);
   r->mc_opts.order = r->cfg.run.mc_order; /* live keys: read every cycle */
   r->mc_opts.block_size = (size_t)r->cfg.run.mc_block;
   epi_mc_cycle(r->mesh, &mc_params, &r->mc_opts, r->rng, &r->stats);
+  double t1 = sim_now();
+  r->seconds_mc += t1 - t0;
   if (r->sub) {
     int rc = epi_substrate_step(r->sub, r->mesh, &r->cfg.params, r->cfg.substrate.integrator,
                                 r->rng);
@@ -135,6 +146,7 @@ int sim_run_step(sim_run *r, char *err, size_t errlen)
                (long long)r->cycle + 1, rc);
       return rc;
     }
+    r->seconds_substrate += sim_now() - t1;
   }
   r->cycle++;
   /* keep each cell's vertices close in memory (topological moves append new ones) */

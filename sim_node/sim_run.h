@@ -30,6 +30,7 @@ typedef struct sim_run {
   epi_mc_opts mc_opts;
   epi_mc_stats stats; /* since the start of the run */
   int64_t cycle;      /* MC cycles completed */
+  double seconds_mc, seconds_substrate; /* wall time in the MC and the substrate steps */
   int32_t revision;   /* parameter revision: bumped by every accepted live change */
   char run_id[EPI_CONFIG_ID_LEN];
   /* The cells each scene override chose when the scene was built: `center` overrides pick
@@ -60,6 +61,9 @@ void sim_run_free(sim_run *r);
 /* One MC cycle, then the substrate step (if any); handles the release of an expanding
  * island's confinement.  Returns 0 or an error code with a message. */
 int sim_run_step(sim_run *r, char *err, size_t errlen);
+
+/* The monotonic wall clock in seconds (progress lines and the time spent per part). */
+double sim_now(void);
 
 /* Total energy E_T (cached per-cell sum). */
 double sim_run_energy(const sim_run *r);
