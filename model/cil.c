@@ -188,6 +188,36 @@ static inline int sector_exact(const epi_cil *w, double dx, double dy, int k)
   return ok ? k : sector_of(w, dx, dy);
 }
 
+int epi_cil_cone(const epi_cil *w, double pa, double la, double pb, double Dx, double Dy,
+                 double D2, int *j0, int *nj)
+{
+  /* A tip at length L is within B's reach pb iff cos(angle between u and -D) > g(L) =
+   * (D^2 + L^2 - pb^2) / (2 L |D|); the cone's half-angle is acos of the smallest g over A's
+   * ray lengths [la, pa] (g is convex in L, least at L = sqrt(D^2 - pb^2) when that exists,
+   * else at la).  One ray of margin on each side absorbs the rounding of the index range. */
+  const int m = w->m;
+  const double pb2 = pb * pb, D = sqrt(D2);
+  *j0 = 0;
+  *nj = m;
+  double L = D2 > pb2 ? sqrt(D2 - pb2) : la;
+  L = L < la ? la : (L > pa ? pa : L);
+  double gmin = (D2 + L * L - pb2) / (2 * L * D);
+  if (gmin >= 1) return 0;
+  if (gmin > -1) {
+    double half = fast_angle(gmin, sqrt(1 - gmin * gmin)) * w->inv_dphi;
+    double jc = fast_angle(-Dx, -Dy) * w->inv_dphi;
+    int lo = (int)floor(jc - half) - 1, hi = (int)ceil(jc + half) + 1;
+    if (hi - lo + 1 < m) {
+      int j = lo;
+      while (j < 0) j += m;
+      while (j >= m) j -= m;
+      *j0 = j;
+      *nj = hi - lo + 1;
+    }
+  }
+  return 1;
+}
+
 /* Grow the per-cell arrays to nc cells. */
 static int reserve(epi_cil *w, size_t nc)
 {
@@ -199,6 +229,26 @@ static int reserve(epi_cil *w, size_t nc)
     *arr[i] = pm;
   }
   w->nc_cap = nc;
+  return EPI_OK;
+}
+
+static int cell_reaches(epi_cil *w, size_t nc, const double *P_in, double *pall)
+{
+  const int m = w->m;
+  if (reserve(w, nc)) return EPI_ENOMEM;
+  *pall = 0;
+  for (size_t c = 0; c < nc; c++) {
+    const double *P = P_in + c * m;
+    double pm = 0, pn = INFINITY;
+    for (int j = 0; j < m; j++) {
+      pm = P[j] > pm ? P[j] : pm;
+      pn = P[j] > 0 && P[j] < pn ? P[j] : pn;
+    }
+    if (!isfinite(pm)) return EPI_EINVAL;
+    w->pmax[c] = pm;
+    w->pmin[c] = pn;
+    *pall = pm > *pall ? pm : *pall;
+  }
   return EPI_OK;
 }
 
@@ -216,30 +266,8 @@ static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
   const int m = w->m;
   const double *cs = w->cosj, *sn = w->sinj;
   const double pb2 = pb * pb;
-  /* Only rays within a cone about -D can end inside B's contour.  A tip at length L is
-   * within B's reach pb iff cos(angle between u and -D) > g(L) = (D^2 + L^2 - pb^2) /
-   * (2 L |D|); the cone's half-angle is acos of the smallest g over A's ray lengths
-   * [la, pa] (g is convex in L, least at L = sqrt(D^2 - pb^2) when that exists, else at
-   * la).  One ray of margin on each side absorbs the rounding of the index range. */
-  int j0 = 0, nj = m;
-  {
-    const double D = sqrt(D2);
-    double L = D2 > pb2 ? sqrt(D2 - pb2) : la;
-    L = L < la ? la : (L > pa ? pa : L);
-    double gmin = (D2 + L * L - pb2) / (2 * L * D);
-    if (gmin >= 1) return;
-    if (gmin > -1) {
-      double half = fast_angle(gmin, sqrt(1 - gmin * gmin)) * w->inv_dphi;
-      double jc = fast_angle(-Dx, -Dy) * w->inv_dphi;
-      int lo = (int)floor(jc - half) - 1, hi = (int)ceil(jc + half) + 1;
-      if (hi - lo + 1 < m) {
-        j0 = lo;
-        while (j0 < 0) j0 += m;
-        while (j0 >= m) j0 -= m;
-        nj = hi - lo + 1;
-      }
-    }
-  }
+  int j0, nj;
+  if (!epi_cil_cone(w, pa, la, pb, Dx, Dy, D2, &j0, &nj)) return;
   /* Stage 1, branch-free: the rays of the cone whose tips are within pb of B's centre (zero
    * rays have their tips at A's centre, never strictly inside B: skip them), with their
    * tips relative to B. */
@@ -278,30 +306,20 @@ static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
   }
 }
 
-int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
-                  const double *cy, const double *P_in, double *P_out)
+int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                    const double *cy, const double *P_in, double *P_out, int *busy)
 {
   const int m = w->m;
   const size_t nr = nc * (size_t)m;
+  *busy = 0;
   w->n_pairs = w->n_inside = w->n_retracted = 0;
   if (P_in < P_out + nr && P_out < P_in + nr && nr > 0) return EPI_EINVAL;
-  if (reserve(w, nc)) return EPI_ENOMEM;
-  double pall = 0;
-  for (size_t c = 0; c < nc; c++) {
-    const double *P = P_in + c * m;
-    double pm = 0, pn = INFINITY;
-    for (int j = 0; j < m; j++) {
-      pm = P[j] > pm ? P[j] : pm;
-      pn = P[j] > 0 && P[j] < pn ? P[j] : pn;
-    }
-    if (!isfinite(pm)) return EPI_EINVAL;
-    w->pmax[c] = pm;
-    w->pmin[c] = pn;
-    pall = pm > pall ? pm : pall;
-  }
+  double pall;
+  int rc = cell_reaches(w, nc, P_in, &pall);
+  if (rc) return rc;
   memcpy(P_out, P_in, nr * sizeof *P_out);
   if (pall == 0 || nc < 2) return EPI_OK;
-  int rc = epi_cell_grid_build(w->grid, box, nc, cx, cy, 2.0 * pall);
+  rc = epi_cell_grid_build(w->grid, box, nc, cx, cy, 2.0 * pall);
   if (rc) return rc;
   const epi_cell_grid *g = w->grid;
   /* centres and reaches in bin order, so the candidate loop reads contiguous memory */
@@ -311,6 +329,17 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
     w->sy[t] = cy[c];
     w->sp[t] = w->pmax[c];
   }
+  *busy = 1;
+  return EPI_OK;
+}
+
+int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                  const double *cy, const double *P_in, double *P_out)
+{
+  const int m = w->m;
+  int busy, rc = epi_cil_prepare(w, box, nc, cx, cy, P_in, P_out, &busy);
+  if (rc || !busy) return rc;
+  const epi_cell_grid *g = w->grid;
   /* Each pair of cells once, from the one earlier in bin order (the blocks are symmetric:
    * B is in A's block iff A is in B's), both ways: A's rays against B's contour and B's
    * against A's, with D(B, A) = -D(A, B) exactly (subtraction and the minimum image are odd

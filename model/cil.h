@@ -66,6 +66,21 @@ int epi_cil_contains(const epi_cil *w, const double *P, double dx, double dy);
 double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy, int j,
                        double len);
 
+/* The pieces of epi_cil_apply that tests/testlib/cil_reference.c (the routine before issue 13,
+ * kept as the oracle) shares with it:
+ * - epi_cil_prepare: the statistics zeroed, P_in checked (no overlap with P_out, finite) and
+ *   copied to P_out, each cell's largest ray (w->pmax) and shortest non-zero one (w->pmin,
+ *   INFINITY if none), the grid built with bins of twice the largest ray, and the centres
+ *   and largest rays in the grid's order (w->sx, sy, sp).  *busy = 0 when no two contours
+ *   can overlap (nothing more to do).  EPI_OK, EPI_EINVAL or EPI_ENOMEM;
+ * - epi_cil_cone: the rays j0, j0 + 1, ... (nj of them, mod m) of a cell A (largest ray pa,
+ *   shortest non-zero la) that can end within pb of B's centre, A's centre being at D from
+ *   B's (|D|^2 = D2); returns 0 when none can. */
+int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                    const double *cy, const double *P_in, double *P_out, int *busy);
+int epi_cil_cone(const epi_cil *w, double pa, double la, double pb, double Dx, double Dy,
+                 double D2, int *j0, int *nj);
+
 /* Apply contact inhibition to nc contours with centres (cx, cy) in box: reads P_in, writes
  * P_out (both [c*m + j]; they must not overlap).  Returns EPI_OK, EPI_EINVAL (aliasing,
  * non-finite input) or EPI_ENOMEM. */

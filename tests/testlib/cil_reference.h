@@ -3,9 +3,12 @@
  *
  * Same contract as epi_cil_apply: reads P_in, writes P_out, fills w's statistics.  It uses
  * the workspace's grid with bins of twice the largest ray, a search per cell over the 3 x 3
- * block (every pair visited from both sides), the same cone of rays and the same branch-free
- * distance filter, then, per candidate, the public sector / inside test and the sector walk
- * (epi_cil_contains, epi_cil_retract).  epi_cil_apply must give the same P_out bit for bit
+ * block (every pair visited from both sides), then per ordered pair the cone of rays
+ * (epi_cil_cone) and the branch-free distance filter, then per candidate the sector search
+ * from the double-precision angle, the inside test and the sector walk (epi_cil_contains,
+ * epi_cil_retract).  What it shares with epi_cil_apply is what issue 13 left unchanged:
+ * the set-up (epi_cil_prepare: reaches, grid, bin order), the cone, the sector search and
+ * the walk.  epi_cil_apply must give the same P_out bit for bit
  * (tests/test_cil_equivalence.c; bench_substrate times the two in alternation).
  */
 #ifndef EPI_CIL_REFERENCE_H
