@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(epi_cil C)
+project(epi_cil VERSION 0.1 LANGUAGES C)
 
 # Release by default: the Monte Carlo kernel is what users wait for.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -75,7 +75,15 @@ target_link_libraries(epi_model PUBLIC PkgConfig::GSL m)
 
 # --- I/O library: YAML config, command line, messages <-> mesh, checkpoints ---------------
 file(GLOB EPI_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/io/*.c)
-add_library(epi_io STATIC ${EPI_IO_SOURCES})
+# the version (git describe), written at every build and compiled only when it changed
+set(EPI_VERSION_C ${CMAKE_BINARY_DIR}/version/epi_version.c)
+add_custom_target(epi_version_c
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${EPI_VERSION_C}
+          -DFALLBACK=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${EPI_VERSION_C}
+  COMMENT "version: git describe")
+add_library(epi_io STATIC ${EPI_IO_SOURCES} ${EPI_VERSION_C})
+add_dependencies(epi_io epi_version_c)
 target_include_directories(epi_io PUBLIC ${CMAKE_SOURCE_DIR}/io)
 target_link_libraries(epi_io PUBLIC epi_model epi_lcmtypes PkgConfig::YAML PkgConfig::LCM)
 
@@ -90,6 +98,14 @@ foreach(prog sim_node analysis_node simctl)
       target_compile_definitions(${prog} PRIVATE EPI_HAVE_CAIRO=1)
     endif()
   endif()
+endforeach()
+
+# tools/: one program per file (epi_loginfo, epi_export, ...), each linking epi_io
+file(GLOB EPI_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.c)
+foreach(f ${EPI_TOOL_SOURCES})
+  get_filename_component(name ${f} NAME_WE)
+  add_executable(${name} ${f})
+  target_link_libraries(${name} PRIVATE epi_io)
 endforeach()
 
 # epi_render: pictures of states from a log (cairo)

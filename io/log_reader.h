@@ -1,0 +1,67 @@
+/* log_reader.h - read an LCM event log with LCM's own reader (lcm/eventlog.h), but strictly.
+ *
+ * lcm_eventlog_read_next_event() skips any bytes before the next sync word and returns NULL
+ * both at the end of the file and at a damaged or truncated event, so a damaged log reads
+ * as a shorter one.  This wrapper keeps the byte offset of every event and compares it with
+ * where the previous one ended, so that skipped bytes and a short last event are reported
+ * with their offset and event index instead of passing in silence.
+ *
+ * It also tells the project's message types apart by their fingerprint (the first eight
+ * bytes of an LCM encoding), whatever the channel is called, and decodes a state after the
+ * wire check (wire_check.h) has passed.
+ *
+ *   epi_log_reader *r = epi_log_reader_open(path, err, len);
+ *   const lcm_eventlog_event_t *ev;
+ *   while ((rc = epi_log_reader_next(r, &ev, err, len)) == 1) ...
+ *   rc 0: clean end; -1: damage at epi_log_reader_offset(r) (err says what).
+ */
+#ifndef EPI_LOG_READER_H
+#define EPI_LOG_READER_H
+
+#include <lcm/eventlog.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "epi_params_t.h"
+#include "epi_state_t.h"
+
+typedef struct epi_log_reader epi_log_reader;
+
+/* NULL with a message when the file cannot be opened. */
+epi_log_reader *epi_log_reader_open(const char *path, char *err, size_t errlen);
+void epi_log_reader_close(epi_log_reader *r);
+
+/* The next event (valid until the next call): 1; 0 at a clean end of the file; -1 when
+ * the bytes at the current offset are not a whole, well-formed event ("offset N (event
+ * K): ..." in err). */
+int epi_log_reader_next(epi_log_reader *r, const lcm_eventlog_event_t **ev, char *err,
+                        size_t errlen);
+/* Byte offset of the last event returned (or of the damage after -1), events read, and
+ * the size of the file. */
+int64_t epi_log_reader_offset(const epi_log_reader *r);
+int64_t epi_log_reader_events(const epi_log_reader *r);
+int64_t epi_log_reader_size(const epi_log_reader *r);
+
+/* ---- message types ----------------------------------------------------------------------- */
+
+typedef enum {
+  EPI_MSG_UNKNOWN = 0,
+  EPI_MSG_STATE,
+  EPI_MSG_PARAMS,
+  EPI_MSG_PROFILE,
+  EPI_MSG_CONTROL,
+  EPI_MSG_REPLY
+} epi_msg_kind;
+
+/* The kind of an encoding by its fingerprint. */
+epi_msg_kind epi_msg_kind_of(const void *data, size_t len);
+/* "epi.state_t", ... ("?" for unknown). */
+const char *epi_msg_kind_name(epi_msg_kind k);
+
+/* Decode after the wire check: 0, or -1 with the reason (the message is then untouched).
+ * Release with epi_state_t_decode_cleanup / epi_params_t_decode_cleanup. */
+int epi_log_decode_state(const void *data, size_t len, epi_state_t *s, char *err, size_t errlen);
+int epi_log_decode_params(const void *data, size_t len, epi_params_t *p, char *err,
+                          size_t errlen);
+
+#endif
