@@ -32,7 +32,7 @@ static void usage(FILE *f)
 {
   fprintf(f,
           "usage: sim_node CONFIG [--set key=value]... [--cycles N] [--seed S]\n"
-          "                [--lcm-url URL] [--quiet] [--print-config]\n"
+          "                [--lcm-url URL] [--quiet] [--print-config | --get KEY]\n"
           "                [--checkpoint-out FILE] [--no-control] [--paused]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
           "       sim_node --help | --help-config\n"
@@ -54,13 +54,15 @@ static void usage(FILE *f)
           "  --paused         start paused (after publishing the first state): nothing runs\n"
           "                   until `simctl resume` or `simctl step N`\n"
           "  --print-config   print the effective configuration as YAML and exit\n"
+          "  --get KEY        print the effective value of one key (scene.type, lcm.prefix,\n"
+          "                   params.K ...) as the YAML output writes it, and exit\n"
           "  --help-config    list every configuration key with its range and default\n");
 }
 
 typedef struct {
   const char *config_path;
   epi_cli_sets sets;
-  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out;
+  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *get;
   int quiet, print_config, no_control, paused;
 } options;
 
@@ -98,6 +100,10 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     }
     if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-out", &o->checkpoint_out, err,
                              errlen))) {
+      if (rc < 0) return 2;
+      continue;
+    }
+    if ((rc = epi_cli_option(argc, argv, &i, "--get", &o->get, err, errlen))) {
       if (rc < 0) return 2;
       continue;
     }
@@ -155,6 +161,20 @@ static int build_config(const options *o, epi_config *cfg, char *err, size_t err
     }
   }
   return epi_config_finalize(cfg, err, errlen) ? 2 : 0;
+}
+
+/* --get KEY: the value as the YAML output writes it (strings unquoted), one line. */
+static int print_key(const epi_config *cfg, const char *key, char *err, size_t errlen)
+{
+  const epi_config_key *k = epi_config_key_find(key);
+  if (!k) {
+    snprintf(err, errlen, "--get %s: unknown key (sim_node --help-config lists them)", key);
+    return 1;
+  }
+  char text[EPI_CONFIG_URL_LEN + 8];
+  epi_config_key_text(cfg, k, text, sizeof text);
+  printf("%s\n", text);
+  return 0;
 }
 
 static int publish_every_due(const sim_run *r, long every)
@@ -228,14 +248,15 @@ int main(int argc, char **argv)
     free(cfg);
     return 2;
   }
-  if (o.print_config) {
-    rc = epi_config_write_yaml(cfg, stdout, err, sizeof err);
+  if (o.print_config || o.get) {
+    rc = o.get ? print_key(cfg, o.get, err, sizeof err)
+               : epi_config_write_yaml(cfg, stdout, err, sizeof err);
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);
     epi_cli_sets_free(&o.sets);
     free(cfg);
     if (rc) fprintf(stderr, "sim_node: %s\n", err);
-    return rc ? 1 : 0;
+    return rc ? (o.get ? 2 : 1) : 0;
   }
 
   /* --lcm-url is a transport choice of this process, so it is not written into the

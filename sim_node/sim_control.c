@@ -37,6 +37,7 @@ static int64_t wall_utime(void)
 typedef struct {
   int ok;
   char reason[1200];
+  char *text; /* malloc'ed; when set, the reply's reason (a `get` of everything: YAML) */
   int n, cap;
   char **name;
   double *value;
@@ -64,6 +65,7 @@ static void answer_free(answer *a)
   for (int i = 0; i < a->n; i++) free(a->name[i]);
   free(a->name);
   free(a->value);
+  free(a->text);
 }
 
 static void send_reply(sim_control *c, const epi_control_t *req, const answer *a)
@@ -76,7 +78,7 @@ static void send_reply(sim_control *c, const epi_control_t *req, const answer *a
   rep.request_id = req->request_id;
   rep.client = req->client;
   rep.ok = a->ok;
-  rep.reason = (char *)a->reason;
+  rep.reason = a->text ? a->text : (char *)a->reason;
   rep.revision = c->r->revision;
   rep.cycle = c->r->cycle;
   rep.paused = c->paused && c->steps_left == 0;
@@ -283,8 +285,15 @@ static void do_get(sim_control *c, const epi_control_t *q, answer *a)
       answer_value(a, name, r->mesh->cell[cc].K);
     }
   }
+  /* and the effective configuration as YAML, the text keys and choices by name included,
+   * so that `simctl get > p.yaml` is a configuration sim_node takes */
+  char yerr[256];
+  a->text = epi_config_to_yaml(&r->cfg, yerr, sizeof yerr);
+  if (!a->text) {
+    snprintf(a->reason, sizeof a->reason, "cannot write the configuration: %s", yerr);
+    return;
+  }
   a->ok = 1;
-  snprintf(a->reason, sizeof a->reason, "%d values", a->n);
 }
 
 static void handle(sim_control *c, const epi_control_t *q)

@@ -80,7 +80,8 @@ static void usage(FILE *f)
           "usage: simctl [--lcm-url URL] [--prefix P] [--run-id ID] [--timeout S] COMMAND\n"
           "commands:\n"
           "  set NAME VALUE    change a live parameter (params.K, run.publish_every, cells.17.K ...)\n"
-          "  get [NAME]        print one value, or all of them\n"
+          "  get [NAME]        print one value, or the whole configuration as YAML that\n"
+          "                    sim_node takes (simctl get > p.yaml; sim_node p.yaml)\n"
           "  pause | resume    stop / continue stepping (the run stays up)\n"
           "  step N            run N cycles, then pause\n"
           "  checkpoint FILE   write a checkpoint (sim_node --resume FILE continues from it)\n"
@@ -136,9 +137,17 @@ static void fmt_double(double v, char *buf, size_t len)
   }
 }
 
-static void print_reply(const epi_reply_t *r)
+static void print_reply(const epi_reply_t *r, int all)
 {
   char num[40];
+  if (all && r->ok) {
+    /* a get of everything: the reason is the effective configuration as YAML; the status
+     * line becomes a YAML comment so that the output is a configuration sim_node takes */
+    printf("# run %s, cycle %lld, revision %d%s: its effective configuration (%d numeric "
+           "values)\n%s", r->run_id, (long long)r->cycle, r->revision,
+           r->paused ? ", paused" : "", r->n, r->reason);
+    return;
+  }
   printf("%s: run %s, cycle %lld, revision %d%s: %s\n", r->ok ? "ok" : "refused", r->run_id,
          (long long)r->cycle, r->revision, r->paused ? ", paused" : "", r->reason);
   for (int i = 0; i < r->n; i++) {
@@ -309,7 +318,7 @@ int main(int argc, char **argv)
   if (c.nruns > 1)
     fprintf(stderr, "simctl: note: %d runs answered (give --run-id); the first was %s\n", c.nruns,
             c.reply.run_id);
-  print_reply(&c.reply);
+  print_reply(&c.reply, !strcmp(cmd, "get") && !q.name[0]);
   rc = c.reply.ok ? 0 : 1;
 done:
   if (c.have) epi_reply_t_decode_cleanup(&c.reply);

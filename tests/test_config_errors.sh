@@ -59,12 +59,18 @@ expect 2 "sim_node: --set scene.overrides.0." "key 'scene.overrides.0.ids': cell
 # runtime failure: an LCM URL that cannot be opened
 expect 1 "cannot open LCM URL" -- "$CFG/island.yaml" --cycles 1 --lcm-url "nosuchprovider://x"
 
-# the effective configuration round-trips through --print-config
+# the effective configuration round-trips through --print-config; --get reads one key
+# (scene.overrides is a list, not a key: grep finds its field)
 checks=$((checks + 1))
 "$SIM" "$CFG/island_hypercontractile.yaml" --set params.K=0.3 --set scene.radius=5 --print-config >"$T/a.yaml" &&
   "$SIM" "$T/a.yaml" --print-config >"$T/b.yaml" && cmp -s "$T/a.yaml" "$T/b.yaml" &&
-  grep -q "K: 0.3" "$T/a.yaml" && grep -q "radius: 5" "$T/a.yaml" && grep -q "K_scale: 1.2" "$T/a.yaml" ||
+  [ "$("$SIM" "$T/a.yaml" --get params.K)" = 0.3 ] && [ "$("$SIM" "$T/a.yaml" --get scene.radius)" = 5 ] &&
+  grep -q "K_scale: 1.2" "$T/a.yaml" ||
   { echo "FAIL: --print-config round trip"; diff "$T/a.yaml" "$T/b.yaml"; fails=$((fails + 1)); }
+
+expect 2 "--get params.nope: unknown key" -- "$CFG/island.yaml" --get params.nope
+expect 0 -- "$CFG/island.yaml" --get scene.type
+grep -qx island "$T/out" || { echo "FAIL: --get scene.type printed '$(cat "$T/out")'"; fails=$((fails + 1)); }
 
 # a good run: log written, progress lines (every 1 ms of wall time here) with rates
 expect 0 "cycles/s" "accepted: displace" "split" "collapse" "  E " "done: cycle 40/40" -- \

@@ -49,7 +49,7 @@ check "--config exits 0" '[ $rc -eq 0 ] && [ -s "$T/dump.yaml" ]'
 "$B/sim_node" "$T/dump.yaml" --print-config >"$T/again.yaml" 2>"$T/err"
 check "sim_node accepts the dump and prints it back unchanged" 'cmp -s "$T/dump.yaml" "$T/again.yaml"'
 check "the dump is the run's configuration (scene by name, text keys)" \
-  'grep -q "^  type: island$" "$T/dump.yaml" && grep -q "^  id: li$" "$T/dump.yaml" && grep -q "^  cycles: 100$" "$T/dump.yaml"'
+  '[ "$("$B/sim_node" "$T/dump.yaml" --get scene.type)" = island ] && [ "$("$B/sim_node" "$T/dump.yaml" --get run.id)" = li ] && [ "$("$B/sim_node" "$T/dump.yaml" --get run.cycles)" = 100 ]'
 run "$T/dump.yaml" --lcm-url "file://$T/rerun.lcmlog?mode=w"
 "$I" "$T/rerun.lcmlog" --config >"$T/dump2.yaml"
 check "the rerun's log carries the same configuration" 'cmp -s "$T/dump.yaml" "$T/dump2.yaml"'
