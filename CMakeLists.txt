@@ -50,6 +50,42 @@ target_link_libraries(epi_lcmtypes PUBLIC PkgConfig::LCM)
 set_target_properties(epi_lcmtypes PROPERTIES C_EXTENSIONS ON)
 target_compile_options(epi_lcmtypes PRIVATE -Wno-error -w)
 
+# Python: lcm-gen -p into build/python/epi beside the pure-Python reader (python/epi/*.py),
+# so that PYTHONPATH=build/python gives `import epi` (no LCM Python module needed).  Old
+# definitions in lcmtypes/legacy/VERSION/*.lcm, if any, go to epi/legacy/VERSION/ so that
+# logs written before a change of a type still decode.
+set(EPI_PY_OUT ${CMAKE_BINARY_DIR}/python)
+file(GLOB EPI_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/epi/*.py)
+file(GLOB EPI_LCM_LEGACY_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/legacy/*)
+set(EPI_PY_LEGACY_COMMANDS)
+set(EPI_LCM_LEGACY_FILES)
+foreach(d ${EPI_LCM_LEGACY_DIRS})
+  if(IS_DIRECTORY ${d})
+    get_filename_component(v ${d} NAME)
+    file(GLOB lf ${d}/*.lcm)
+    list(APPEND EPI_LCM_LEGACY_FILES ${lf})
+    list(APPEND EPI_PY_LEGACY_COMMANDS
+      COMMAND ${LCM_GEN} -p --ppath ${EPI_PY_OUT}/gen-${v} ${lf}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${EPI_PY_OUT}/epi/legacy/${v}
+      COMMAND sh -c "cp ${EPI_PY_OUT}/gen-${v}/*/*_t.py ${EPI_PY_OUT}/epi/legacy/${v}/"
+      COMMAND ${CMAKE_COMMAND} -E touch ${EPI_PY_OUT}/epi/legacy/__init__.py ${EPI_PY_OUT}/epi/legacy/${v}/__init__.py)
+  endif()
+endforeach()
+add_custom_command(
+  OUTPUT ${EPI_PY_OUT}/epi/state_t.py
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${EPI_PY_OUT}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${EPI_PY_OUT}/epi
+  COMMAND ${LCM_GEN} -p --ppath ${EPI_PY_OUT}/gen ${EPI_LCM_FILES}
+  COMMAND sh -c "cp ${EPI_PY_OUT}/gen/epi/*_t.py ${EPI_PY_OUT}/epi/"
+  ${EPI_PY_LEGACY_COMMANDS}
+  COMMAND ${CMAKE_COMMAND} -E copy ${EPI_PY_SOURCES} ${EPI_PY_OUT}/epi/
+  DEPENDS ${EPI_LCM_FILES} ${EPI_LCM_LEGACY_FILES} ${EPI_PY_SOURCES}
+  COMMENT "lcm-gen -p: the Python types, with the epi reader, in build/python/epi")
+add_custom_target(epi_python ALL DEPENDS ${EPI_PY_OUT}/epi/state_t.py)
+# Debian's python3 (it has python3-numpy); another python3 earlier in PATH may not
+find_program(EPI_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(EPI_PYTHON python3)
+
 # Java jar of the types for lcm-spy (needs liblcm-java and javac; optional).
 find_program(JAVAC javac)
 find_program(JAR jar)
@@ -135,12 +171,12 @@ foreach(f ${EPI_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE epi_testlib)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
-    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 endforeach()
 file(GLOB EPI_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.sh)
 foreach(f ${EPI_TEST_SCRIPTS})
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${f})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
-    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 endforeach()

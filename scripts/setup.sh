@@ -17,6 +17,9 @@ packages=(
   parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
   libjchart2d-java                            # lcm-spy's plots of numeric fields
+  python3 python3-numpy                       # the Python reader (python/epi) and its test
+  python3-matplotlib                          # python/examples/plot_profile.py --out PNG
+  libxml2-utils                               # xmllint: the VTK export's schema check
 )
 
 missing=()

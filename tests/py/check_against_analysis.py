@@ -1,0 +1,130 @@
+"""check_against_analysis.py RUN_LOG PROFILE_LOG OUT_DIR - the epi reader against analysis_node.
+
+Recomputes from the states that epi.states() gives (numpy arrays) what analysis_node wrote
+into OUT_DIR/summary.yaml and OUT_DIR/profile.csv, with definitions written out here
+independently of the C code (docs/analysis.md): the pooled polygon fractions, area ratios
+and shape index; row 1 (the cells with a free edge: an edge of its ring that no other ring
+has reversed), its cell count and its mean apical-basal offset (the mean over states of the
+per-state row mean); and that the last PROFILE message of PROFILE_LOG is profile.csv.
+Prints one line per check and exits 1 if any failed.
+"""
+import csv
+import math
+import sys
+
+import numpy as np
+
+import epi
+
+run_log, prof_log, out = sys.argv[1:4]
+fails = 0
+
+
+def check(what, ok):
+    global fails
+    print(("ok: " if ok else "FAIL: ") + what)
+    fails += not ok
+
+
+def close(a, b, rel=1e-9):
+    return abs(a - b) <= rel * max(1.0, abs(a), abs(b))
+
+
+def summary(path):
+    """The top-level scalars and one level of maps of summary.yaml (its simple layout)."""
+    top, cur = {}, None
+    for line in open(path):
+        if not line.strip() or line.startswith("#"):
+            continue
+        k, _, v = line.strip().partition(":")
+        v = v.strip().strip('"')
+        if line.startswith("  ") and cur is not None:
+            top[cur][int(k)] = float(v)
+        elif v == "":
+            cur = k
+            top[cur] = {}
+        else:
+            cur = None
+            top[k] = v
+    return top
+
+
+S = summary(out + "/summary.yaml")
+prof = list(csv.DictReader(open(out + "/profile.csv")))
+states = epi.states(run_log)
+check("%d states read, as many as analysed (%s)" % (len(states), S["cycles_analyzed"]),
+      len(states) == int(S["cycles_analyzed"]))
+check("cycles %d..%d as in the summary" % (states[0].cycle, states[-1].cycle),
+      states[0].cycle == int(S["first_cycle"]) and states[-1].cycle == int(S["last_cycle"]))
+s0 = states[0]
+check("arrays: vertices (nv, 2), basal and traction (nc, 2), rings cover ring_len",
+      s0.vertices.shape[1] == 2 and s0.basal.shape == (s0.nc, 2) and
+      s0.traction.shape == (s0.nc, 2) and int(s0.cell_nv.sum()) == len(s0.ring))
+
+# pooled polygon statistics
+sides = np.concatenate([s.cell_nv for s in states])
+area = np.concatenate([s.area for s in states])
+perim = np.concatenate([s.perimeter for s in states])
+hexf = float(np.mean(sides == 6))
+check("hexagon fraction %.12g = summary %s" % (hexf, S["hexagon_fraction"]),
+      close(hexf, float(S["hexagon_fraction"])))
+pf = {int(n): float(np.mean(sides == n)) for n in np.unique(sides)}
+check("polygon fractions %s" % {n: round(v, 6) for n, v in pf.items()},
+      set(pf) == set(S["polygon_fraction"]) and
+      all(close(pf[n], S["polygon_fraction"][n]) for n in pf))
+ar = {n: float(area[sides == n].mean() / area.mean()) for n in pf}
+check("area ratios <a_n>/<a>", all(close(ar[n], S["area_ratio"][n]) for n in pf))
+si = float(np.mean(perim / np.sqrt(area)))
+check("shape index %.12g = summary %s" % (si, S["shape_index"]), close(si, float(S["shape_index"])))
+
+
+# row 1: cells with a free edge
+def row1(s):
+    edges = set()
+    for c in range(s.nc):
+        r = s.cell(c)
+        edges.update(zip(r.tolist(), np.roll(r, -1).tolist()))
+    out = []
+    for c in range(s.nc):
+        r = s.cell(c)
+        if any((b, a) not in edges for a, b in zip(r.tolist(), np.roll(r, -1).tolist())):
+            out.append(c)
+    return np.array(out)
+
+
+counts, offsets = [], []
+for s in states:
+    c = row1(s)
+    counts.append(len(c))
+    offsets.append(float(np.mean(np.hypot(*(s.apical[c] - s.basal[c]).T))))
+n1 = int(round(np.mean(counts)))
+check("row 1 has %d cells, as profile.csv (%s)" % (n1, prof[0]["n_cells"]), n1 == int(prof[0]["n_cells"]))
+off1 = float(np.mean(offsets))
+check("row 1 mean offset %.12g = profile.csv %s" % (off1, prof[0]["offset"]),
+      close(off1, float(prof[0]["offset"])))
+check("the rows' cell counts add up to the cells of a state (%d)" % s0.nc,
+      sum(int(r["n_cells"]) for r in prof) == s0.nc)
+
+# the PROFILE message is profile.csv
+msgs = [m for m in epi.read_log(prof_log) if m.kind == "profile"]
+check("PROFILE messages in the profile log (%d)" % len(msgs), len(msgs) >= 1)
+if msgs:
+    p = msgs[-1].msg
+    same = p.nrows == len(prof) and all(
+        close(getattr(p, k)[i], float(prof[i][k])) or
+        (math.isnan(getattr(p, k)[i]) and prof[i][k] == "nan")
+        for i in range(p.nrows) for k in ("traction", "stress", "offset", "tension", "cos2theta"))
+    check("the last PROFILE (%d rows, %d states) is profile.csv" % (p.nrows, p.states), same)
+
+# damage: a truncated copy raises LogError at the offset of the cut event
+data = open(run_log, "rb").read()
+evs = list(epi.read_events(run_log))
+cut = evs[-1].offset + 40
+open(out + "/cut.lcmlog", "wb").write(data[:cut])
+try:
+    list(epi.read_events(out + "/cut.lcmlog"))
+    check("a truncated log raises LogError", False)
+except epi.LogError as e:
+    check("a truncated log raises LogError at offset %d, event %d: %s" % (e.offset, e.event, e.what),
+          e.offset == evs[-1].offset and e.event == len(evs) - 1 and "truncated" in e.what)
+sys.exit(1 if fails else 0)

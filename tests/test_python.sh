@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# test_python - the pure-Python reader (python/epi, with lcm-gen -p's types from the build)
+# reads a log made by sim_node; what it recomputes from the numpy arrays agrees with
+# analysis_node's summary.yaml and profile.csv (tests/py/check_against_analysis.py); the
+# example plots the PROFILE of a log (a gnuplot table, and a PNG with matplotlib).
+set -u
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+PY=${EPI_PYTHON:-/usr/bin/python3}
+export PYTHONPATH="$B/python"
+"$PY" -c "import numpy" 2>/dev/null || { echo "FAIL: $PY has no numpy (scripts/setup.sh installs python3-numpy)"; exit 1; }
+
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --cycles 300 --set run.publish_every=20 \
+  --quiet --lcm-url "file://$T/run.lcmlog?mode=w"
+"$B/analysis_node" --lcm-url "file://$T/run.lcmlog?mode=r&speed=0" --out "$T/a" \
+  --profile-url "file://$T/prof.lcmlog?mode=w" 2>"$T/analysis.err"
+check "analysis_node wrote profile.csv and a PROFILE log" '[ -s "$T/a/profile.csv" ] && [ -s "$T/prof.lcmlog" ]'
+"$PY" "$S/tests/py/check_against_analysis.py" "$T/run.lcmlog" "$T/prof.lcmlog" "$T/a"; rc=$?
+check "the Python reader agrees with analysis_node" '[ $rc -eq 0 ]'
+
+"$PY" "$S/python/examples/plot_profile.py" "$T/prof.lcmlog" --table "$T/p.dat"; rc=$?
+rows=$(sed -n 's/^rows: //p' "$T/a/summary.yaml")
+check "the example writes a table of $rows rows" '[ $rc -eq 0 ] && [ "$(grep -vc "^#" "$T/p.dat")" = "$rows" ]'
+t1=$(awk '!/^#/ { print $3; exit }' "$T/p.dat"); c1=$(awk -F, 'NR == 2 { print $3 }' "$T/a/profile.csv")
+check "its row 1 traction is profile.csv's ($t1, $c1)" '[ "$t1" = "$c1" ]'
+if "$PY" -c "import matplotlib" 2>/dev/null; then
+  "$PY" "$S/python/examples/plot_profile.py" "$T/prof.lcmlog" --out "$T/p.png"; rc=$?
+  sig=$(head -c 8 "$T/p.png" | od -An -tx1 | tr -d ' \n')
+  check "the example draws a PNG" '[ $rc -eq 0 ] && [ "$sig" = "89504e470d0a1a0a" ]'
+fi
+"$PY" "$S/python/examples/plot_profile.py" "$T/run.lcmlog" 2>"$T/err"; rc=$?
+check "a log without PROFILE is refused with a message" '[ $rc -ne 0 ] && grep -q "no epi.profile_t message" "$T/err"'
+echo "test_python: $fails failed"
+[ "$fails" = 0 ]
