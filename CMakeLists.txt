@@ -180,3 +180,44 @@ foreach(f ${EPI_TEST_SCRIPTS})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 endforeach()
+
+# --- install: cmake --install build --prefix PREFIX (README, "Installing") --------------------
+# PREFIX/bin the programs; PREFIX/share/epi/{scripts,config,lcmtypes,java,examples}; the C
+# headers of the types in PREFIX/include/epi with libepi_lcmtypes.a and epi.pc (pkg-config);
+# the Python reader with its generated types in PREFIX/lib/python3/dist-packages/epi.  The
+# scripts find everything relative to their own place (scripts/epi-paths.sh), so the prefix
+# can be moved as a whole.
+include(GNUInstallDirs)
+set(EPI_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/epi)
+set(EPI_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING
+    "where the Python package epi goes, relative to the prefix")
+set(EPI_PROGRAMS sim_node analysis_node simctl)
+if(CAIRO_FOUND)
+  list(APPEND EPI_PROGRAMS epi_render)
+endif()
+foreach(f ${EPI_TOOL_SOURCES})
+  get_filename_component(name ${f} NAME_WE)
+  list(APPEND EPI_PROGRAMS ${name})
+endforeach()
+install(TARGETS ${EPI_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/launch scripts/replay scripts/lcm-spy scripts/sweep scripts/demo.sh
+        DESTINATION ${EPI_INSTALL_DATADIR}/scripts)
+install(FILES scripts/epi-paths.sh DESTINATION ${EPI_INSTALL_DATADIR}/scripts)
+file(WRITE ${CMAKE_BINARY_DIR}/epi-installed.sh
+  "# written by the install: where things are, relative to the prefix (scripts/epi-paths.sh)\n"
+  "EPI_REL_BIN=${CMAKE_INSTALL_BINDIR}\nEPI_REL_DATA=${EPI_INSTALL_DATADIR}\n")
+install(FILES ${CMAKE_BINARY_DIR}/epi-installed.sh DESTINATION ${EPI_INSTALL_DATADIR}/scripts)
+install(DIRECTORY config/ DESTINATION ${EPI_INSTALL_DATADIR}/config FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY lcmtypes/ DESTINATION ${EPI_INSTALL_DATADIR}/lcmtypes FILES_MATCHING PATTERN "*.lcm")
+install(DIRECTORY ${EPI_LCM_OUT}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/epi FILES_MATCHING PATTERN "*.h")
+install(TARGETS epi_lcmtypes ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(TARGET epi_types_jar)
+  install(FILES ${CMAKE_BINARY_DIR}/epi_types.jar DESTINATION ${EPI_INSTALL_DATADIR}/java)
+endif()
+install(DIRECTORY ${EPI_PY_OUT}/epi DESTINATION ${EPI_INSTALL_PYTHONDIR}
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+install(PROGRAMS python/examples/plot_profile.py DESTINATION ${EPI_INSTALL_DATADIR}/examples)
+file(RELATIVE_PATH EPI_PC_PREFIX_REL /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p) # ../.. for lib
+string(REGEX REPLACE "/$" "" EPI_PC_PREFIX_REL "${EPI_PC_PREFIX_REL}")
+configure_file(${CMAKE_SOURCE_DIR}/cmake/epi.pc.in ${CMAKE_BINARY_DIR}/epi.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/epi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

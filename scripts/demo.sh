@@ -5,15 +5,26 @@
 #
 #   scripts/demo.sh [CONFIG] [--out DIR] [launch options...]   (default config/island.yaml, out/island)
 #
+# Installed (cmake --install), as PREFIX/share/epi/scripts/demo.sh: nothing is built, the
+# default CONFIG is PREFIX/share/epi/config/island.yaml and the default DIR ./out/island.
+#
 # Outputs: DIR/run.lcmlog (the log; replay it with scripts/replay), DIR/profile.csv and
 # DIR/summary.yaml (analysis_node), DIR/island.png (epi_render).  While it runs, steer it from
 # another terminal with DIR/simctl (e.g. DIR/simctl set params.K 0.3); Ctrl-C stops all cleanly.
 set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/setup.sh" "$here/build"
-config="$here/config/island.yaml"
+scripts="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+here="$(cd "$scripts/.." && pwd)"
+outbase="$here/out"
+if [ -f "$scripts/epi-installed.sh" ]; then
+  outbase="$PWD/out"
+else
+  "$here/scripts/setup.sh" "$here/build"
+  export EPI_BUILD_DIR="$here/build"
+fi
+. "$scripts/epi-paths.sh"
+config="$EPI_CONFIG/island.yaml"
 if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then config="$1"; shift; fi
-out="$here/out/$(basename "$config" .yaml)"
+out="$outbase/$(basename "$config" .yaml)"
 args=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -29,10 +40,9 @@ fi
 rc=0
 # 20000 cycles (~20 s for the island): time to watch the status lines and to steer; the
 # first 2000 (the basal layer's relaxation, 1/s = 1000 cycles) are left out of the averages.
-EPI_BUILD_DIR="$here/build" "$here/scripts/launch" "$config" --out "$out" --cycles 20000 \
-  --from-cycle 2000 "${args[@]}" || rc=$?
-if [ -s "$out/run.lcmlog" ]; then
-  "$here/build/epi_render" "$out/run.lcmlog" "$out/island.png" && echo "demo: picture $out/island.png"
+"$scripts/launch" "$config" --out "$out" --cycles 20000 --from-cycle 2000 "${args[@]}" || rc=$?
+if [ -s "$out/run.lcmlog" ] && [ -x "$EPI_BIN/epi_render" ]; then
+  "$EPI_BIN/epi_render" "$out/run.lcmlog" "$out/island.png" && echo "demo: picture $out/island.png"
 fi
 if [ -s "$out/summary.yaml" ]; then
   echo "demo: summary ($out/summary.yaml):"
