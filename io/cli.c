@@ -2,6 +2,7 @@
 #include "cli.h"
 
 #include <errno.h>
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,6 +32,26 @@ int epi_cli_option(int argc, char **argv, int *i, const char *name, const char *
   }
   *value = argv[++*i];
   return 1;
+}
+
+void epi_cli_getopt_error(int c, const struct option *opts, char **argv, char *err,
+                          size_t errlen)
+{
+  if (c == ':') {
+    for (const struct option *o = opts; o->name; o++)
+      if (o->val == optopt && o->has_arg != no_argument) {
+        snprintf(err, errlen, "--%s: missing value", o->name);
+        return;
+      }
+    snprintf(err, errlen, "-%c: missing value", optopt);
+    return;
+  }
+  /* a long option leaves itself at argv[optind - 1]; a short one is optopt */
+  const char *a = argv[optind - 1];
+  if (optopt && !(a[0] == '-' && a[1] == '-'))
+    snprintf(err, errlen, "unknown option '-%c'", optopt);
+  else
+    snprintf(err, errlen, "unknown option '%s'", a);
 }
 
 int epi_cli_parse_long(const char *opt, const char *text, long lo, long hi, long *v, char *err,

@@ -20,6 +20,13 @@ const char *epi_cli_lcm_url(const char *flag);
 int epi_cli_option(int argc, char **argv, int *i, const char *name, const char **value,
                    char *err, size_t errlen);
 
+/* The message for what getopt_long returned as '?' (unknown option) or ':' (missing value;
+ * the option string must start with ':'), with opterr = 0: "unknown option '--x'" or
+ * "--set: missing value". */
+struct option;
+void epi_cli_getopt_error(int c, const struct option *opts, char **argv, char *err,
+                          size_t errlen);
+
 /* Parse a whole decimal integer in [lo, hi]; 0 or -1 with a message naming the option. */
 int epi_cli_parse_long(const char *opt, const char *text, long lo, long hi, long *v, char *err,
                        size_t errlen);

@@ -15,6 +15,10 @@ set -euo pipefail
 scripts="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 here="$(cd "$scripts/.." && pwd)"
 outbase="$here/out"
+case "${1:-}" in
+  -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  --version) EPI_BUILD_DIR=${EPI_BUILD_DIR:-$here/build} . "$scripts/epi-paths.sh"; epi_script_version demo.sh; exit 0 ;;
+esac
 if [ -f "$scripts/epi-installed.sh" ]; then
   outbase="$PWD/out"
 else

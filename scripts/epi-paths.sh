@@ -30,3 +30,10 @@ EPI_BIN=$(cd "$EPI_BIN" 2>/dev/null && pwd) || {
 EPI_CONFIG=$(cd "$EPI_CONFIG" 2>/dev/null && pwd || echo "$EPI_CONFIG")
 export EPI_BIN EPI_CONFIG EPI_JAR EPI_INSTALLED
 unset _epi_here _epi_prefix
+
+# --version of a script: the version of the programs beside it (git describe at build time).
+epi_script_version() {
+  local v
+  v=$("$EPI_BIN/sim_node" --version 2>/dev/null) || v="? ?"
+  echo "$1 (epi-cil) ${v##* }"
+}

@@ -10,6 +10,7 @@
  * Exit status: 0 done (also after a `stop` request), 2 usage or configuration error,
  * 1 runtime failure (or interrupted by a signal).
  */
+#include <getopt.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
@@ -24,6 +25,7 @@
 #include "sim_control.h"
 #include "sim_progress.h"
 #include "sim_run.h"
+#include "version.h"
 
 static volatile sig_atomic_t stop_requested;
 static void on_signal(int sig) { stop_requested = sig; }
@@ -35,7 +37,7 @@ static void usage(FILE *f)
           "                [--lcm-url URL] [--quiet] [--print-config | --get KEY]\n"
           "                [--checkpoint-out FILE] [--no-control] [--paused]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
-          "       sim_node --help | --help-config\n"
+          "       sim_node --help | --help-config | --version\n"
           "\n"
           "Runs the scene of CONFIG (YAML) and publishes <prefix>STATE every run.publish_every\n"
           "cycles and <prefix>PARAMS at start and every run.params_every cycles.\n"
@@ -66,72 +68,57 @@ typedef struct {
   int quiet, print_config, no_control, paused;
 } options;
 
-/* 0 ok, 2 usage error, -1 help printed (exit 0). */
+/* 0 ok, 2 usage error, -1 help or version printed (exit 0). */
 static int parse_args(int argc, char **argv, options *o, char *err, size_t errlen)
 {
+  enum { O_HELP_CONFIG = 256, O_VERSION, O_PAUSED, O_NO_CONTROL, O_RESUME, O_CHECKPOINT_OUT,
+         O_PRINT_CONFIG, O_GET, O_SET, O_CYCLES, O_SEED, O_LCM_URL };
+  static const struct option opts[] = {
+      {"help", no_argument, NULL, 'h'},
+      {"help-config", no_argument, NULL, O_HELP_CONFIG},
+      {"version", no_argument, NULL, O_VERSION},
+      {"quiet", no_argument, NULL, 'q'},
+      {"paused", no_argument, NULL, O_PAUSED},
+      {"no-control", no_argument, NULL, O_NO_CONTROL},
+      {"resume", required_argument, NULL, O_RESUME},
+      {"checkpoint-out", required_argument, NULL, O_CHECKPOINT_OUT},
+      {"print-config", no_argument, NULL, O_PRINT_CONFIG},
+      {"get", required_argument, NULL, O_GET},
+      {"set", required_argument, NULL, O_SET},
+      {"cycles", required_argument, NULL, O_CYCLES},
+      {"seed", required_argument, NULL, O_SEED},
+      {"lcm-url", required_argument, NULL, O_LCM_URL},
+      {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   epi_cli_sets_init(&o->sets);
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i], *v;
-    int rc;
-    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-      usage(stdout);
-      return -1;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":hq", opts, NULL)) != -1) {
+    switch (c) {
+    case 'h': usage(stdout); return -1;
+    case O_HELP_CONFIG: epi_config_print_help(stdout); return -1;
+    case O_VERSION: epi_version_print(stdout, "sim_node"); return -1;
+    case 'q': o->quiet = 1; break;
+    case O_PAUSED: o->paused = 1; break;
+    case O_NO_CONTROL: o->no_control = 1; break;
+    case O_RESUME: o->resume = optarg; break;
+    case O_CHECKPOINT_OUT: o->checkpoint_out = optarg; break;
+    case O_PRINT_CONFIG: o->print_config = 1; break;
+    case O_GET: o->get = optarg; break;
+    case O_SET:
+      if (epi_cli_sets_add(&o->sets, optarg)) return snprintf(err, errlen, "out of memory"), 2;
+      break;
+    case O_CYCLES: o->cycles = optarg; break;
+    case O_SEED: o->seed = optarg; break;
+    case O_LCM_URL: o->lcm_url = optarg; break;
+    default: epi_cli_getopt_error(c, opts, argv, err, errlen); return 2;
     }
-    if (!strcmp(a, "--help-config")) {
-      epi_config_print_help(stdout);
-      return -1;
-    }
-    if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
-      o->quiet = 1;
-      continue;
-    }
-    if (!strcmp(a, "--paused")) {
-      o->paused = 1;
-      continue;
-    }
-    if (!strcmp(a, "--no-control")) {
-      o->no_control = 1;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--resume", &o->resume, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-out", &o->checkpoint_out, err,
-                             errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--get", &o->get, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if (!strcmp(a, "--print-config")) {
-      o->print_config = 1;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--set", &v, err, errlen))) {
-      if (rc < 0) return 2;
-      if (epi_cli_sets_add(&o->sets, v)) return snprintf(err, errlen, "out of memory"), 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--cycles", &o->cycles, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--seed", &o->seed, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--lcm-url", &o->lcm_url, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if (a[0] == '-' && a[1]) return snprintf(err, errlen, "unknown option '%s'", a), 2;
+  }
+  for (int i = optind; i < argc; i++) {
     if (o->config_path)
-      return snprintf(err, errlen, "more than one CONFIG ('%s' and '%s')", o->config_path, a), 2;
-    o->config_path = a;
+      return snprintf(err, errlen, "more than one CONFIG ('%s' and '%s')", o->config_path,
+                      argv[i]), 2;
+    o->config_path = argv[i];
   }
   if (o->resume && o->config_path)
     return snprintf(err, errlen, "give CONFIG or --resume FILE, not both"), 2;

@@ -11,6 +11,7 @@
  * Exit status: 0 accepted, 1 refused (or several runs up and no --run-id), 2 usage,
  * 3 no reply within the timeout (or LCM could not be opened).
  */
+#include <getopt.h>
 #include <lcm/lcm.h>
 #include <limits.h>
 #include <stdio.h>
@@ -22,6 +23,7 @@
 #include "cli.h"
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
+#include "version.h"
 #include "wire_check.h"
 
 #define MAX_RUNS 16
@@ -91,6 +93,7 @@ static void usage(FILE *f)
           "  --prefix P        channel prefix (default EPI_)\n"
           "  --run-id ID       address this run (default: the only run that is up)\n"
           "  --timeout S       seconds to wait for the reply (default 5)\n"
+          "  --help, --version\n"
           "exit: 0 accepted, 1 refused, 2 usage, 3 no reply\n");
 }
 
@@ -118,6 +121,15 @@ static int ask(ctx *c, const epi_control_t *q, double timeout, double linger)
     if (lcm_handle_timeout(c->lcm, ms > 100 ? 100 : ms) < 0) break;
   }
   return c->have;
+}
+
+/* A whole number (int or floating point), e.g. a negative value for `set`. */
+static int is_number(const char *s)
+{
+  char *end;
+  if (!*s) return 0;
+  strtod(s, &end);
+  return *end == 0;
 }
 
 static int64_t fresh_id(void)
@@ -160,34 +172,45 @@ int main(int argc, char **argv)
 {
   const char *url = NULL, *prefix = "EPI_", *run_id = "", *timeout_s = NULL;
   char err[512];
-  /* options may come before or after the command; anything else is positional (so that
-   * `set params.x -1` passes -1 as a value) */
+  /* options may come before or after the command (getopt_long in order, "+": it stops at
+   * each positional argument, which is taken here); an argument that is a number is
+   * positional even when it starts with '-' (so that `set params.x -1` passes -1 as a
+   * value), as is everything after "--" */
+  static const struct option opts[] = {{"lcm-url", required_argument, NULL, 'u'},
+                                       {"prefix", required_argument, NULL, 'p'},
+                                       {"run-id", required_argument, NULL, 'r'},
+                                       {"timeout", required_argument, NULL, 't'},
+                                       {"help", no_argument, NULL, 'h'},
+                                       {"version", no_argument, NULL, 'V'},
+                                       {NULL, 0, NULL, 0}};
   char **pos = calloc((size_t)argc + 1, sizeof *pos);
   int npos = 0;
   if (!pos) return fprintf(stderr, "simctl: out of memory\n"), 2;
-  for (int i = 1; i < argc; i++) {
-    const char *v;
-    int r;
-    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-      usage(stdout);
-      return 0;
+  opterr = 0;
+  for (;;) {
+    if (optind < argc && is_number(argv[optind])) {
+      pos[npos++] = argv[optind++];
+      continue;
     }
-#define OPT(name, dst)                                                                        \
-  if ((r = epi_cli_option(argc, argv, &i, name, &v, err, sizeof err)) != 0) {                 \
-    if (r < 0) goto bad;                                                                      \
-    dst = v;                                                                                  \
-    continue;                                                                                 \
-  }
-    OPT("--lcm-url", url);
-    OPT("--prefix", prefix);
-    OPT("--run-id", run_id);
-    OPT("--timeout", timeout_s);
-#undef OPT
-    if (!strncmp(argv[i], "--", 2)) {
-      snprintf(err, sizeof err, "unknown option '%s'", argv[i]);
-      goto bad;
+    int o = getopt_long(argc, argv, "+:h", opts, NULL);
+    if (o == -1) {
+      if (optind >= argc) break;
+      if (!strcmp(argv[optind - 1], "--")) {
+        while (optind < argc) pos[npos++] = argv[optind++];
+        break;
+      }
+      pos[npos++] = argv[optind++];
+      continue;
     }
-    pos[npos++] = argv[i];
+    switch (o) {
+    case 'u': url = optarg; break;
+    case 'p': prefix = optarg; break;
+    case 'r': run_id = optarg; break;
+    case 't': timeout_s = optarg; break;
+    case 'h': usage(stdout); free(pos); return 0;
+    case 'V': epi_version_print(stdout, "simctl"); free(pos); return 0;
+    default: epi_cli_getopt_error(o, opts, argv, err, sizeof err); goto bad;
+    }
   }
   double timeout = 5;
   if (timeout_s) {

@@ -34,6 +34,7 @@
 
 #include "config.h"
 #include "geometry.h"
+#include "cli.h"
 #include "log_reader.h"
 #include "rows.h"
 #include "state_msg.h"
@@ -277,7 +278,8 @@ int main(int argc, char **argv)
   long every = 1;
   char err[8192]; /* room for a path of PATH_MAX and its reason */
   int o;
-  while ((o = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
+  opterr = 0;
+  while ((o = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
     switch (o) {
     case 'r': want_run = optarg; break;
     case 'e': {
@@ -292,7 +294,13 @@ int main(int argc, char **argv)
     }
     case 'h': usage(stdout); return 0;
     case 'V': epi_version_print(stdout, "epi_export"); return 0;
-    default: usage(stderr); return 2;
+    default: {
+      char e[300];
+      epi_cli_getopt_error(o, opts, argv, e, sizeof e);
+      fprintf(stderr, "epi_export: %s\n", e);
+      usage(stderr);
+      return 2;
+    }
     }
   }
   if (argc - optind != 2) {

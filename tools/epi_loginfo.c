@@ -21,6 +21,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "cli.h"
 #include "log_reader.h"
 #include "version.h"
 
@@ -363,13 +364,20 @@ int main(int argc, char **argv)
                                        {NULL, 0, NULL, 0}};
   int want_config = 0, o;
   const char *only_run = NULL;
-  while ((o = getopt_long(argc, argv, "hr:", opts, NULL)) != -1) {
+  opterr = 0;
+  while ((o = getopt_long(argc, argv, ":hr:", opts, NULL)) != -1) {
     switch (o) {
     case 'c': want_config = 1; break;
     case 'r': only_run = optarg; break;
     case 'h': usage(stdout); return 0;
     case 'V': epi_version_print(stdout, "epi_loginfo"); return 0;
-    default: usage(stderr); return 2;
+    default: {
+      char e[300];
+      epi_cli_getopt_error(o, opts, argv, e, sizeof e);
+      fprintf(stderr, "epi_loginfo: %s\n", e);
+      usage(stderr);
+      return 2;
+    }
     }
   }
   if (optind != argc - 1) {
