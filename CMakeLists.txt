@@ -31,7 +31,10 @@ find_program(LCM_LOGGER lcm-logger)
 find_program(LCM_LOGPLAYER lcm-logplayer)
 
 # --- message types: lcm-gen -c at build time, nothing generated is committed -------------
-file(GLOB EPI_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/*.lcm)
+# lcmtypes/legacy/ keeps earlier versions of the types, so that old logs still decode
+# (io/msg_decode.h).
+file(GLOB EPI_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/*.lcm
+  ${CMAKE_SOURCE_DIR}/lcmtypes/legacy/*.lcm)
 set(EPI_LCM_OUT ${CMAKE_BINARY_DIR}/lcmtypes)
 set(EPI_LCM_SOURCES)
 foreach(f ${EPI_LCM_FILES})
@@ -51,35 +54,18 @@ set_target_properties(epi_lcmtypes PROPERTIES C_EXTENSIONS ON)
 target_compile_options(epi_lcmtypes PRIVATE -Wno-error -w)
 
 # Python: lcm-gen -p into build/python/epi beside the pure-Python reader (python/epi/*.py),
-# so that PYTHONPATH=build/python gives `import epi` (no LCM Python module needed).  Old
-# definitions in lcmtypes/legacy/VERSION/*.lcm, if any, go to epi/legacy/VERSION/ so that
-# logs written before a change of a type still decode.
+# so that PYTHONPATH=build/python gives `import epi` (no LCM Python module needed).  The
+# legacy types (lcmtypes/legacy/) are generated too: old logs decode by their fingerprint.
 set(EPI_PY_OUT ${CMAKE_BINARY_DIR}/python)
 file(GLOB EPI_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/epi/*.py)
-file(GLOB EPI_LCM_LEGACY_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/legacy/*)
-set(EPI_PY_LEGACY_COMMANDS)
-set(EPI_LCM_LEGACY_FILES)
-foreach(d ${EPI_LCM_LEGACY_DIRS})
-  if(IS_DIRECTORY ${d})
-    get_filename_component(v ${d} NAME)
-    file(GLOB lf ${d}/*.lcm)
-    list(APPEND EPI_LCM_LEGACY_FILES ${lf})
-    list(APPEND EPI_PY_LEGACY_COMMANDS
-      COMMAND ${LCM_GEN} -p --ppath ${EPI_PY_OUT}/gen-${v} ${lf}
-      COMMAND ${CMAKE_COMMAND} -E make_directory ${EPI_PY_OUT}/epi/legacy/${v}
-      COMMAND sh -c "cp ${EPI_PY_OUT}/gen-${v}/*/*_t.py ${EPI_PY_OUT}/epi/legacy/${v}/"
-      COMMAND ${CMAKE_COMMAND} -E touch ${EPI_PY_OUT}/epi/legacy/__init__.py ${EPI_PY_OUT}/epi/legacy/${v}/__init__.py)
-  endif()
-endforeach()
 add_custom_command(
   OUTPUT ${EPI_PY_OUT}/epi/state_t.py
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${EPI_PY_OUT}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${EPI_PY_OUT}/epi
   COMMAND ${LCM_GEN} -p --ppath ${EPI_PY_OUT}/gen ${EPI_LCM_FILES}
   COMMAND sh -c "cp ${EPI_PY_OUT}/gen/epi/*_t.py ${EPI_PY_OUT}/epi/"
-  ${EPI_PY_LEGACY_COMMANDS}
   COMMAND ${CMAKE_COMMAND} -E copy ${EPI_PY_SOURCES} ${EPI_PY_OUT}/epi/
-  DEPENDS ${EPI_LCM_FILES} ${EPI_LCM_LEGACY_FILES} ${EPI_PY_SOURCES}
+  DEPENDS ${EPI_LCM_FILES} ${EPI_PY_SOURCES}
   COMMENT "lcm-gen -p: the Python types, with the epi reader, in build/python/epi")
 add_custom_target(epi_python ALL DEPENDS ${EPI_PY_OUT}/epi/state_t.py)
 # Debian's python3 (it has python3-numpy); another python3 earlier in PATH may not
@@ -136,13 +122,9 @@ foreach(prog sim_node analysis_node simctl)
   endif()
 endforeach()
 
-# tools/: one program per file (epi_loginfo, epi_export, ...), each linking epi_io
+# tools/: one program per file (epi_loginfo, epi_export, ...), each linking epi_io (built
+# with the benchmarks below)
 file(GLOB EPI_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.c)
-foreach(f ${EPI_TOOL_SOURCES})
-  get_filename_component(name ${f} NAME_WE)
-  add_executable(${name} ${f})
-  target_link_libraries(${name} PRIVATE epi_io)
-endforeach()
 
 # epi_render: pictures of states from a log (cairo)
 if(CAIRO_FOUND)
@@ -152,7 +134,7 @@ endif()
 
 # --- benchmarks (print their figures; not part of ctest) -----------------------------------
 file(GLOB EPI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.c)
-foreach(f ${EPI_BENCH_SOURCES})
+foreach(f ${EPI_TOOL_SOURCES} ${EPI_BENCH_SOURCES})
   get_filename_component(name ${f} NAME_WE)
   add_executable(${name} ${f})
   target_link_libraries(${name} PRIVATE epi_io)

@@ -54,6 +54,13 @@ void epi_cli_getopt_error(int c, const struct option *opts, char **argv, char *e
     snprintf(err, errlen, "unknown option '%s'", a);
 }
 
+void epi_cli_getopt_report(const char *program, int c, const struct option *opts, char **argv)
+{
+  char e[300];
+  epi_cli_getopt_error(c, opts, argv, e, sizeof e);
+  fprintf(stderr, "%s: %s\n", program, e);
+}
+
 int epi_cli_parse_long(const char *opt, const char *text, long lo, long hi, long *v, char *err,
                        size_t errlen)
 {

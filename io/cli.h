@@ -26,6 +26,8 @@ int epi_cli_option(int argc, char **argv, int *i, const char *name, const char *
 struct option;
 void epi_cli_getopt_error(int c, const struct option *opts, char **argv, char *err,
                           size_t errlen);
+/* The same message on stderr as "program: message". */
+void epi_cli_getopt_report(const char *program, int c, const struct option *opts, char **argv);
 
 /* Parse a whole decimal integer in [lo, hi]; 0 or -1 with a message naming the option. */
 int epi_cli_parse_long(const char *opt, const char *text, long lo, long hi, long *v, char *err,

@@ -7,9 +7,14 @@
 #include <string.h>
 
 #include "epi_control_t.h"
+#include "epi_control_v1_t.h"
+#include "epi_params_t.h"
+#include "epi_params_v1_t.h"
 #include "epi_profile_t.h"
 #include "epi_reply_t.h"
-#include "wire_check.h"
+#include "epi_reply_v1_t.h"
+#include "epi_state_t.h"
+#include "epi_state_v1_t.h"
 
 #define EVENT_HEADER 28 /* sync word 4, event number 8, timestamp 8, channel and data length 4+4 */
 
@@ -147,15 +152,23 @@ static int64_t fingerprint(const void *data, size_t len)
   return (int64_t)v;
 }
 
-epi_msg_kind epi_msg_kind_of(const void *data, size_t len)
+epi_msg_kind epi_msg_kind_of(const void *data, size_t len, int *version)
 {
   const int64_t h = fingerprint(data, len);
+  if (version) *version = 2;
   if (!h) return EPI_MSG_UNKNOWN;
   if (h == __epi_state_t_get_hash()) return EPI_MSG_STATE;
   if (h == __epi_params_t_get_hash()) return EPI_MSG_PARAMS;
   if (h == __epi_profile_t_get_hash()) return EPI_MSG_PROFILE;
   if (h == __epi_control_t_get_hash()) return EPI_MSG_CONTROL;
   if (h == __epi_reply_t_get_hash()) return EPI_MSG_REPLY;
+  /* logs written before types v2 (lcmtypes/legacy/) */
+  if (version) *version = 1;
+  if (h == __epi_state_v1_t_get_hash()) return EPI_MSG_STATE;
+  if (h == __epi_params_v1_t_get_hash()) return EPI_MSG_PARAMS;
+  if (h == __epi_control_v1_t_get_hash()) return EPI_MSG_CONTROL;
+  if (h == __epi_reply_v1_t_get_hash()) return EPI_MSG_REPLY;
+  if (version) *version = 0;
   return EPI_MSG_UNKNOWN;
 }
 
@@ -164,27 +177,4 @@ const char *epi_msg_kind_name(epi_msg_kind k)
   static const char *const names[] = {"?", "epi.state_t", "epi.params_t", "epi.profile_t",
                                       "epi.control_t", "epi.reply_t"};
   return (unsigned)k < sizeof names / sizeof names[0] ? names[k] : "?";
-}
-
-int epi_log_decode_state(const void *data, size_t len, epi_state_t *s, char *err, size_t errlen)
-{
-  char why[256];
-  if (epi_wire_check(data, len, __epi_state_t_get_hash(), epi_wire_layout_state, why,
-                     sizeof why))
-    return snprintf(err, errlen, "not a valid epi.state_t: %s", why), -1;
-  if (epi_state_t_decode(data, 0, (int)len, s) < 0)
-    return snprintf(err, errlen, "epi.state_t does not decode"), -1;
-  return 0;
-}
-
-int epi_log_decode_params(const void *data, size_t len, epi_params_t *p, char *err,
-                          size_t errlen)
-{
-  char why[256];
-  if (epi_wire_check(data, len, __epi_params_t_get_hash(), epi_wire_layout_params, why,
-                     sizeof why))
-    return snprintf(err, errlen, "not a valid epi.params_t: %s", why), -1;
-  if (epi_params_t_decode(data, 0, (int)len, p) < 0)
-    return snprintf(err, errlen, "epi.params_t does not decode"), -1;
-  return 0;
 }

@@ -7,8 +7,8 @@
  * with their offset and event index instead of passing in silence.
  *
  * It also tells the project's message types apart by their fingerprint (the first eight
- * bytes of an LCM encoding), whatever the channel is called, and decodes a state after the
- * wire check (wire_check.h) has passed.
+ * bytes of an LCM encoding), whatever the channel is called, today's and the version-1
+ * ones of lcmtypes/legacy/ alike (io/msg_decode.h decodes both).
  *
  *   epi_log_reader *r = epi_log_reader_open(path, err, len);
  *   const lcm_eventlog_event_t *ev;
@@ -22,8 +22,6 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "epi_params_t.h"
-#include "epi_state_t.h"
 
 typedef struct epi_log_reader epi_log_reader;
 
@@ -53,15 +51,11 @@ typedef enum {
   EPI_MSG_REPLY
 } epi_msg_kind;
 
-/* The kind of an encoding by its fingerprint. */
-epi_msg_kind epi_msg_kind_of(const void *data, size_t len);
+/* The kind of an encoding by its fingerprint, and (if version is not NULL) its version: 2
+ * today's types, 1 those of lcmtypes/legacy/, 0 unknown.  Decode either with
+ * io/msg_decode.h. */
+epi_msg_kind epi_msg_kind_of(const void *data, size_t len, int *version);
 /* "epi.state_t", ... ("?" for unknown). */
 const char *epi_msg_kind_name(epi_msg_kind k);
-
-/* Decode after the wire check: 0, or -1 with the reason (the message is then untouched).
- * Release with epi_state_t_decode_cleanup / epi_params_t_decode_cleanup. */
-int epi_log_decode_state(const void *data, size_t len, epi_state_t *s, char *err, size_t errlen);
-int epi_log_decode_params(const void *data, size_t len, epi_params_t *p, char *err,
-                          size_t errlen);
 
 #endif

@@ -40,6 +40,12 @@ check "periodic: files validate" '[ $? -eq 0 ]'
 "$PY" "$S/tests/py/check_export.py" "$T/conf.lcmlog" "$T/cvtk1"; rc=$?
 check "periodic: counts and values match the log" '[ $rc -eq 0 ]'
 
+# a log written before types v2 (old fingerprints)
+"$B/epi_export" "$S/tests/data/island_r3_v1.lcmlog.v1" "$T/v1" 2>/dev/null &&
+  "$PY" "$S/tests/py/check_export.py" "$S/tests/data/island_r3_v1.lcmlog.v1" "$T/v1" \
+    "$S/tests/data/island_r3_v1/summary.yaml"
+check "a version-1 log exports, and its tensions give that commit's mean tension" '[ $? -eq 0 ]'
+
 # bad input
 "$B/epi_export" "$T/island.lcmlog" "$T/x" --every 0 2>"$T/err"; rc=$?
 check "--every 0 is a usage error" '[ $rc -eq 2 ] && grep -q "allowed a whole number >= 1" "$T/err"'

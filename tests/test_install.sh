@@ -50,12 +50,14 @@ int main(void)
 {
   char *names[] = {"params.K"};
   double values[] = {0.3};
-  epi_params_t p = {.run_id = "c", .n = 1, .name = names, .value = values, .config_yaml = ""};
+  epi_params_t p = {.run_id = "c", .instance = "0123456789abcdef", .n = 1, .name = names,
+                    .value = values, .config_yaml = ""};
   unsigned char buf[256];
   int n = epi_params_t_encode(buf, 0, sizeof buf, &p);
   epi_params_t q;
   if (n <= 0 || epi_params_t_decode(buf, 0, n, &q) != n) return 1;
-  int ok = q.n == 1 && !strcmp(q.name[0], "params.K") && q.value[0] == 0.3;
+  int ok = q.n == 1 && !strcmp(q.name[0], "params.K") && q.value[0] == 0.3 &&
+           !strcmp(q.instance, p.instance);
   epi_params_t_decode_cleanup(&q);
   printf("%s %d bytes\n", ok ? "round trip" : "mismatch", n);
   return !ok;
@@ -66,7 +68,7 @@ inc=""
 for w in $flags; do case "$w" in -I*/epi) inc=${w#-I} ;; esac; done
 check "pkg-config --cflags --libs epi points into the moved prefix ($inc)" \
   '[ $rc -eq 0 ] && [ -n "$inc" ] && [ "$(cd "$inc" && pwd -P)" = "$(cd "$P/include/epi" && pwd -P)" ]'
-cc -o "$T/client" "$T/client.c" $flags 2>"$T/cc.err" && out=$("$T/client"); rc=$?
+cc -o "$T/client" "$T/client.c" $flags 2>"$T/cc.err" && out=$("$T/client" 2>&1); rc=$?
 check "a C client builds and links against the installed types ($out)" '[ $rc -eq 0 ] && [ "${out%% *}" = round ]' ||
   cat "$T/cc.err"
 

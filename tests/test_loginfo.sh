@@ -25,6 +25,11 @@ check "revision 0 at cycle 0" 'grep -q "{revision: 0, cycle: 0}" "$T/info.yaml"'
 check "revision 1 at cycle 100 with K 0.45 -> 0.3" \
   'grep -q "{revision: 1, cycle: 100, changed: {params.K: \[0.45, 0.3\]" "$T/info.yaml"'
 check "the config of revision 0 is in the summary" 'grep -q "^    K: 0.45$" "$T/info.yaml"'
+check "two instances: the run and its resumed process" \
+  '[ "$(grep -c -- "- {instance: \"[0-9a-f]\{16\}\", states: " "$T/info.yaml")" = 2 ] && grep -q "states: 6, first_cycle: 0, last_cycle: 100}" "$T/info.yaml" && grep -q "states: 5, first_cycle: 120, last_cycle: 200}" "$T/info.yaml"'
+"$I" "$S/tests/data/island_r3_v1.lcmlog.v1" >"$T/v1.yaml"; rc=$?
+check "a version-1 log (before types v2): its types by the old fingerprints, no instances" \
+  '[ $rc -eq 0 ] && grep -q "\"EPI_STATE\": {type: epi.state_t, messages: 11, .*version: 1}" "$T/v1.yaml" && grep -q "instances: \[\]" "$T/v1.yaml" && grep -q "last_cycle: 200" "$T/v1.yaml"'
 n_events=$(sed -n 's/^events: //p' "$T/info.yaml")
 check "13 events" '[ "$n_events" = 13 ]'
 

@@ -17,6 +17,15 @@ check "analysis_node wrote profile.csv and a PROFILE log" '[ -s "$T/a/profile.cs
 "$PY" "$S/tests/py/check_against_analysis.py" "$T/run.lcmlog" "$T/prof.lcmlog" "$T/a"; rc=$?
 check "the Python reader agrees with analysis_node" '[ $rc -eq 0 ]'
 
+# a log written before types v2 (old fingerprints), against that commit's analysis
+V1=$S/tests/data/island_r3_v1.lcmlog.v1
+"$PY" "$S/tests/py/check_against_analysis.py" "$V1" - "$S/tests/data/island_r3_v1" >"$T/v1.out"; rc=$?
+cat "$T/v1.out"
+check "a version-1 log reads and agrees with the analysis made of it then" \
+  '[ $rc -eq 0 ] && grep -q "message versions in the log: \[1\]" "$T/v1.out"'
+"$PY" -c "import epi, sys; print(sorted({m.version for m in epi.read_log(sys.argv[1])}))" "$T/run.lcmlog" >"$T/v2.out"
+check "today's log is version 2" 'grep -qx "\[2\]" "$T/v2.out"'
+
 "$PY" "$S/python/examples/plot_profile.py" "$T/prof.lcmlog" --table "$T/p.dat"; rc=$?
 rows=$(sed -n 's/^rows: //p' "$T/a/summary.yaml")
 check "the example writes a table of $rows rows" '[ $rc -eq 0 ] && [ "$(grep -vc "^#" "$T/p.dat")" = "$rows" ]'

@@ -36,6 +36,7 @@
 #include "geometry.h"
 #include "cli.h"
 #include "log_reader.h"
+#include "msg_decode.h"
 #include "rows.h"
 #include "state_msg.h"
 #include "tension.h"
@@ -294,13 +295,7 @@ int main(int argc, char **argv)
     }
     case 'h': usage(stdout); return 0;
     case 'V': epi_version_print(stdout, "epi_export"); return 0;
-    default: {
-      char e[300];
-      epi_cli_getopt_error(o, opts, argv, e, sizeof e);
-      fprintf(stderr, "epi_export: %s\n", e);
-      usage(stderr);
-      return 2;
-    }
+    default: epi_cli_getopt_report("epi_export", o, opts, argv); usage(stderr); return 2;
     }
   }
   if (argc - optind != 2) {
@@ -331,10 +326,10 @@ int main(int argc, char **argv)
     goto done;
   }
   while ((r = epi_log_reader_next(lr, &ev, err, sizeof err)) == 1) {
-    epi_msg_kind kind = epi_msg_kind_of(ev->data, (size_t)ev->datalen);
+    epi_msg_kind kind = epi_msg_kind_of(ev->data, (size_t)ev->datalen, NULL);
     if (kind == EPI_MSG_PARAMS) {
       epi_params_t p;
-      if (epi_log_decode_params(ev->data, (size_t)ev->datalen, &p, err, sizeof err)) {
+      if (epi_msg_decode_params(ev->data, (size_t)ev->datalen, &p, NULL, err, sizeof err)) {
         fprintf(stderr, "epi_export: %s: event %lld: %s\n", path,
                 (long long)epi_log_reader_events(lr) - 1, err);
         rc = 1;
@@ -357,7 +352,7 @@ int main(int argc, char **argv)
     }
     if (kind != EPI_MSG_STATE) continue;
     epi_state_t s;
-    if (epi_log_decode_state(ev->data, (size_t)ev->datalen, &s, err, sizeof err)) {
+    if (epi_msg_decode_state(ev->data, (size_t)ev->datalen, &s, NULL, err, sizeof err)) {
       fprintf(stderr, "epi_export: %s: event %lld on %s: %s\n", path,
               (long long)epi_log_reader_events(lr) - 1, ev->channel, err);
       rc = 1;

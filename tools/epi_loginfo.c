@@ -3,9 +3,10 @@
  *   epi_loginfo LOG [--run ID]          summary as YAML on stdout
  *   epi_loginfo LOG --config [--run ID] the configuration of revision 0, as YAML sim_node takes
  *
- * The summary: the channels with their message type (by fingerprint), counts, rates (from
- * the events' timestamps) and bytes; for every run id, the first and last cycle of its
- * states, the gaps in their sequence numbers, and its parameter revisions with the cycle
+ * The summary: the channels with their message type (by fingerprint; version 1 for the
+ * types of lcmtypes/legacy/), counts, rates (from the events' timestamps) and bytes; for
+ * every run id, the first and last cycle of its states, the instances (the processes) that
+ * published them, the gaps in their sequence numbers, and its parameter revisions with the cycle
  * each took effect and what changed from the previous one; and the configuration of
  * revision 0 (each PARAMS message carries the full effective configuration).
  *
@@ -23,6 +24,8 @@
 
 #include "cli.h"
 #include "log_reader.h"
+#include "instance.h"
+#include "msg_decode.h"
 #include "version.h"
 
 #define MAX_CHANNELS 64
@@ -32,6 +35,7 @@
 typedef struct {
   char name[256];
   epi_msg_kind kind;
+  int version; /* of the messages: 2 today's types, 1 lcmtypes/legacy/'s, -1 mixed */
   int64_t messages, bytes, undecodable;
   int64_t first_ts, last_ts;
 } channel;
@@ -42,9 +46,18 @@ typedef struct {
   char *changes; /* YAML flow map of what changed, malloc'ed ("" for the first one) */
 } revision;
 
+#define MAX_INSTANCES 16
+
+typedef struct {
+  char id[EPI_INSTANCE_LEN + 8];
+  int64_t states, first_cycle, last_cycle;
+} instance;
+
 typedef struct {
   char id[256];
   int64_t states, first_cycle, last_cycle;
+  instance inst[MAX_INSTANCES]; /* the processes that published its states (types v2) */
+  int ninst;
   int64_t state_seq;     /* last STATE seq seen, -1 before the first */
   int64_t missing;       /* states lost in gaps */
   int ngaps;
@@ -80,7 +93,7 @@ static void usage(FILE *f)
           "exit: 0 ok, 1 damaged log (offset on stderr) or no revision 0, 2 usage\n");
 }
 
-static channel *channel_get(info *in, const char *name, epi_msg_kind kind)
+static channel *channel_get(info *in, const char *name, epi_msg_kind kind, int version)
 {
   for (int i = 0; i < in->nch; i++)
     if (!strcmp(in->ch[i].name, name)) return &in->ch[i];
@@ -89,6 +102,7 @@ static channel *channel_get(info *in, const char *name, epi_msg_kind kind)
   memset(c, 0, sizeof *c);
   snprintf(c->name, sizeof c->name, "%s", name);
   c->kind = kind;
+  c->version = version;
   return c;
 }
 
@@ -130,6 +144,19 @@ static void on_state(run *r, const epi_state_t *s)
   }
   r->state_seq = s->seq;
   r->states++;
+  if (!s->instance[0]) return; /* version-1 messages have none */
+  int k = 0;
+  while (k < r->ninst && strcmp(r->inst[k].id, s->instance)) k++;
+  if (k == r->ninst) {
+    if (k == MAX_INSTANCES) return;
+    instance *n = &r->inst[r->ninst++];
+    snprintf(n->id, sizeof n->id, "%s", s->instance);
+    n->states = 0;
+  }
+  instance *n = &r->inst[k];
+  if (!n->states || s->cycle < n->first_cycle) n->first_cycle = s->cycle;
+  if (!n->states || s->cycle > n->last_cycle) n->last_cycle = s->cycle;
+  n->states++;
 }
 
 /* Append "name: [old, new]" (or a value that appeared / went away) to a growing string. */
@@ -251,6 +278,8 @@ static void print_summary(FILE *f, const char *path, const info *in, int64_t byt
     fprintf(f, ": {type: %s, messages: %lld, bytes: %lld", epi_msg_kind_name(c->kind),
             (long long)c->messages, (long long)c->bytes);
     if (c->messages > 1 && span > 0) fprintf(f, ", rate_hz: %.4g", (double)(c->messages - 1) / span);
+    if (c->kind != EPI_MSG_UNKNOWN && c->version != 2)
+      fprintf(f, ", version: %s", c->version == 1 ? "1" : "mixed");
     if (c->undecodable) fprintf(f, ", undecodable: %lld", (long long)c->undecodable);
     fprintf(f, "}\n");
   }
@@ -268,6 +297,11 @@ static void print_summary(FILE *f, const char *path, const info *in, int64_t byt
     if (r->states)
       fprintf(f, "    first_cycle: %lld\n    last_cycle: %lld\n", (long long)r->first_cycle,
               (long long)r->last_cycle);
+    fprintf(f, "    instances:%s\n", r->ninst ? "" : " []");
+    for (int k = 0; k < r->ninst; k++)
+      fprintf(f, "      - {instance: \"%s\", states: %lld, first_cycle: %lld, last_cycle: %lld}\n",
+              r->inst[k].id, (long long)r->inst[k].states, (long long)r->inst[k].first_cycle,
+              (long long)r->inst[k].last_cycle);
     fprintf(f, "    missing_states: %lld\n    gaps:%s\n", (long long)r->missing,
             r->ngaps ? "" : " []");
     for (int g = 0; g < r->ngaps && g < MAX_GAPS_SHOWN; g++) fprintf(f, "      - %s\n", r->gaps[g]);
@@ -320,8 +354,9 @@ static int scan(epi_log_reader *lr, info *in, char *damage, size_t dlen)
     if (!in->events || ev->timestamp < in->first_ts) in->first_ts = ev->timestamp;
     if (!in->events || ev->timestamp > in->last_ts) in->last_ts = ev->timestamp;
     in->events++;
-    epi_msg_kind kind = epi_msg_kind_of(ev->data, (size_t)ev->datalen);
-    channel *c = channel_get(in, ev->channel, kind);
+    int version;
+    epi_msg_kind kind = epi_msg_kind_of(ev->data, (size_t)ev->datalen, &version);
+    channel *c = channel_get(in, ev->channel, kind, version);
     if (!c) {
       in->other_channels++;
       continue;
@@ -331,9 +366,10 @@ static int scan(epi_log_reader *lr, info *in, char *damage, size_t dlen)
     c->messages++;
     c->bytes += ev->datalen;
     if (kind != c->kind) c->kind = EPI_MSG_UNKNOWN; /* mixed types on one channel */
+    if (version != c->version) c->version = -1;
     if (kind == EPI_MSG_STATE) {
       epi_state_t s;
-      if (epi_log_decode_state(ev->data, (size_t)ev->datalen, &s, why, sizeof why)) {
+      if (epi_msg_decode_state(ev->data, (size_t)ev->datalen, &s, NULL, why, sizeof why)) {
         c->undecodable++;
         continue;
       }
@@ -342,7 +378,7 @@ static int scan(epi_log_reader *lr, info *in, char *damage, size_t dlen)
       epi_state_t_decode_cleanup(&s);
     } else if (kind == EPI_MSG_PARAMS) {
       epi_params_t p;
-      if (epi_log_decode_params(ev->data, (size_t)ev->datalen, &p, why, sizeof why)) {
+      if (epi_msg_decode_params(ev->data, (size_t)ev->datalen, &p, NULL, why, sizeof why)) {
         c->undecodable++;
         continue;
       }
@@ -371,13 +407,7 @@ int main(int argc, char **argv)
     case 'r': only_run = optarg; break;
     case 'h': usage(stdout); return 0;
     case 'V': epi_version_print(stdout, "epi_loginfo"); return 0;
-    default: {
-      char e[300];
-      epi_cli_getopt_error(o, opts, argv, e, sizeof e);
-      fprintf(stderr, "epi_loginfo: %s\n", e);
-      usage(stderr);
-      return 2;
-    }
+    default: epi_cli_getopt_report("epi_loginfo", o, opts, argv); usage(stderr); return 2;
     }
   }
   if (optind != argc - 1) {

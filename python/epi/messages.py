@@ -2,20 +2,22 @@
 LCM encoding) whatever the channel is called, and decoded with lcm-gen's Python classes.
 
 Logs written before a change of a type keep its old fingerprint: the old definitions
-(lcmtypes/legacy/, when there are any) are generated too, and a message is decoded with
-the class whose fingerprint it carries.
+(lcmtypes/legacy/X_vN_t.lcm) are generated too, and a message is decoded with the class
+whose fingerprint it carries; Message.version says which (2 today's, 1 before types v2).
+A version-1 message simply lacks the fields added since (state_t's instance and counters).
 """
 import collections
 import importlib
 import pkgutil
+import re
 
 from .eventlog import read_events
 
 Message = collections.namedtuple("Message", "channel timestamp kind version msg")
 
-# kind -> the name of the generated module and class
-_KINDS = {"state": "state_t", "params": "params_t", "profile": "profile_t",
-          "control": "control_t", "reply": "reply_t"}
+_KINDS = ("state", "params", "profile", "control", "reply")
+# generated modules: state_t (today's types, version 2) and state_v1_t (lcmtypes/legacy/)
+_MODULE = re.compile(r"^(%s)(?:_v([0-9]+))?_t$" % "|".join(_KINDS))
 
 
 class DecodeError(Exception):
@@ -23,25 +25,16 @@ class DecodeError(Exception):
 
 
 def _registry():
-    """fingerprint (8 bytes) -> (kind, version, class): today's types, then the legacy ones."""
+    """fingerprint (8 bytes) -> (kind, version, class) of every generated type here."""
     reg = {}
-    packages = [(__name__.rsplit(".", 1)[0], "current")]
-    legacy = __name__.rsplit(".", 1)[0] + ".legacy"
-    try:
-        pkg = importlib.import_module(legacy)
-        for info in pkgutil.iter_modules(pkg.__path__):
-            if info.ispkg:
-                packages.append((legacy + "." + info.name, info.name))
-    except ImportError:
-        pass
-    for package, version in packages:
-        for kind, name in _KINDS.items():
-            try:
-                cls = getattr(importlib.import_module(package + "." + name), name)
-            except (ImportError, AttributeError):
-                continue
-            reg.setdefault(cls._get_packed_fingerprint(), (kind, version, cls))
-    if not reg:
+    pkg = importlib.import_module(__name__.rsplit(".", 1)[0])
+    for info in pkgutil.iter_modules(pkg.__path__):
+        m = _MODULE.match(info.name)
+        if not m:
+            continue
+        cls = getattr(importlib.import_module(pkg.__name__ + "." + info.name), info.name)
+        reg[cls._get_packed_fingerprint()] = (m.group(1), int(m.group(2) or 2), cls)
+    if not any(k == "state" for k, _, _ in reg.values()):
         raise ImportError("epi: the generated types are missing (build the project: lcm-gen -p "
                           "writes them into build/python/epi)")
     return reg
@@ -63,8 +56,8 @@ def kind_of(data):
     return hit[0] if hit else None
 
 
-def type_for(kind, version="current"):
-    """The generated class of a kind ('state' ...) in a version ('current' or a legacy one)."""
+def type_for(kind, version=2):
+    """The generated class of a kind ('state' ...) in a version (2 today's, 1 legacy)."""
     for k, v, cls in _reg().values():
         if k == kind and v == version:
             return cls

@@ -7,13 +7,13 @@ from .messages import read_log
 
 
 class State(collections.namedtuple("State", [
-        "run_id", "seq", "cycle", "revision", "boundary", "box", "energy", "height",
+        "run_id", "instance", "seq", "cycle", "revision", "boundary", "box", "energy", "height",
         "vertices", "cell_nv", "ring_offset", "ring", "apical", "area", "perimeter",
         "cell_energy", "J", "K", "basal", "traction", "contour"])):
     """One STATE message.  vertices (nv, 2); cell c's ring (CCW vertex indices) is
     ring[ring_offset[c]:ring_offset[c] + cell_nv[c]]; apical, basal, traction (nc, 2) (basal
     and traction (0, 2) without a substrate layer); contour (nb, m) or (0, 0); box (lx, ly);
-    boundary 0 periodic, 1 stripe, 2 open (island)."""
+    boundary 0 periodic, 1 stripe, 2 open (island); instance "" in a version-1 log."""
     __slots__ = ()
 
     @property
@@ -36,10 +36,10 @@ def _xy(x, y):
 
 
 def from_message(s):
-    """A State from a decoded state_t (any version with these fields)."""
+    """A State from a decoded state_t of either version."""
     m = s.m if s.ncontour else 0
     return State(
-        s.run_id, s.seq, s.cycle, s.param_revision, s.boundary, (s.box_lx, s.box_ly),
+        s.run_id, getattr(s, "instance", ""), s.seq, s.cycle, s.param_revision, s.boundary, (s.box_lx, s.box_ly),
         s.energy, s.height, _xy(s.vx, s.vy), np.asarray(s.cell_nv, dtype=np.int64),
         np.asarray(s.ring_offset, dtype=np.int64), np.asarray(s.ring, dtype=np.int64),
         _xy(s.apical_x, s.apical_y), np.asarray(s.area), np.asarray(s.perimeter),

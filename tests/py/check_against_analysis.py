@@ -1,16 +1,19 @@
-"""check_against_analysis.py RUN_LOG PROFILE_LOG OUT_DIR - the epi reader against analysis_node.
+"""check_against_analysis.py RUN_LOG PROFILE_LOG|- OUT_DIR - the epi reader against analysis_node.
 
 Recomputes from the states that epi.states() gives (numpy arrays) what analysis_node wrote
 into OUT_DIR/summary.yaml and OUT_DIR/profile.csv, with definitions written out here
 independently of the C code (docs/analysis.md): the pooled polygon fractions, area ratios
 and shape index; row 1 (the cells with a free edge: an edge of its ring that no other ring
 has reversed), its cell count and its mean apical-basal offset (the mean over states of the
-per-state row mean); and that the last PROFILE message of PROFILE_LOG is profile.csv.
+per-state row mean); and that the last PROFILE message of PROFILE_LOG (unless "-") is
+profile.csv.  OUT_DIR is only read.
 Prints one line per check and exits 1 if any failed.
 """
 import csv
 import math
+import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -106,8 +109,9 @@ check("the rows' cell counts add up to the cells of a state (%d)" % s0.nc,
       sum(int(r["n_cells"]) for r in prof) == s0.nc)
 
 # the PROFILE message is profile.csv
-msgs = [m for m in epi.read_log(prof_log) if m.kind == "profile"]
-check("PROFILE messages in the profile log (%d)" % len(msgs), len(msgs) >= 1)
+msgs = [m for m in epi.read_log(prof_log) if m.kind == "profile"] if prof_log != "-" else []
+if prof_log != "-":
+    check("PROFILE messages in the profile log (%d)" % len(msgs), len(msgs) >= 1)
 if msgs:
     p = msgs[-1].msg
     same = p.nrows == len(prof) and all(
@@ -120,11 +124,17 @@ if msgs:
 data = open(run_log, "rb").read()
 evs = list(epi.read_events(run_log))
 cut = evs[-1].offset + 40
-open(out + "/cut.lcmlog", "wb").write(data[:cut])
+fd, cut_path = tempfile.mkstemp(suffix=".lcmlog")
+os.write(fd, data[:cut])
+os.close(fd)
 try:
-    list(epi.read_events(out + "/cut.lcmlog"))
+    list(epi.read_events(cut_path))
     check("a truncated log raises LogError", False)
 except epi.LogError as e:
     check("a truncated log raises LogError at offset %d, event %d: %s" % (e.offset, e.event, e.what),
           e.offset == evs[-1].offset and e.event == len(evs) - 1 and "truncated" in e.what)
+finally:
+    os.unlink(cut_path)
+versions = sorted({m.version for m in epi.read_log(run_log)})
+print("message versions in the log: %s" % versions)
 sys.exit(1 if fails else 0)
