@@ -146,6 +146,10 @@ double epi_config_key_number(const epi_config *cfg, const epi_config_key *k);
 int epi_config_get_text(const epi_config *cfg, const char *key, char *buf, size_t len);
 void epi_config_key_text(const epi_config *cfg, const epi_config_key *k, char *buf, size_t len);
 
+/* The shortest %g form of v that reads back to the same double (how YAML output writes
+ * numbers). */
+void epi_config_format_double(double v, char *buf, size_t len);
+
 /* Iterate over numeric keys: i = 0; while ((k = epi_config_next_numeric(&i))) ... */
 const epi_config_key *epi_config_next_numeric(size_t *i);
 

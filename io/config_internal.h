@@ -14,7 +14,6 @@ int epi_config_set_scalar(epi_config *cfg, const epi_config_key *k, const char *
 int epi_config_check_number(const char *path, const epi_config_key *range, const char *text,
                             int integer, double *v, char *err, size_t errlen);
 int epi_config_parse_bool(const char *t, int *b);
-void epi_config_format_double(double v, char *buf, size_t len);
 
 #define EPI_CONFIG_NSECTIONS 5 /* scene, params, substrate, run, lcm */
 /* Index of a section name in that order, or -1 when it is not one. */

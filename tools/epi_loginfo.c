@@ -23,6 +23,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "config.h"
 #include "log_reader.h"
 #include "instance.h"
 #include "msg_decode.h"
@@ -118,15 +119,6 @@ static run *run_get(info *in, const char *id)
   return r;
 }
 
-/* Shortest %g that reads back to the same double. */
-static void fmt_double(double v, char *buf, size_t len)
-{
-  for (int prec = 6; prec <= 17; prec++) {
-    snprintf(buf, len, "%.*g", prec, v);
-    if (strtod(buf, NULL) == v) break;
-  }
-}
-
 static void on_state(run *r, const epi_state_t *s)
 {
   if (!r->states || s->cycle < r->first_cycle) r->first_cycle = s->cycle;
@@ -190,15 +182,15 @@ static char *diff_params(const epi_params_t *a, const epi_params_t *b)
     double old;
     int had = value_of(a, b->name[i], &old);
     if (had && old == b->value[i]) continue;
-    fmt_double(b->value[i], y, sizeof y);
-    if (had) fmt_double(old, x, sizeof x);
+    epi_config_format_double(b->value[i], y, sizeof y);
+    if (had) epi_config_format_double(old, x, sizeof x);
     snprintf(item, sizeof item, "%s%s: [%s, %s]", n++ ? ", " : "", b->name[i], had ? x : "~", y);
     if (append(&s, &len, item)) return free(s), NULL;
   }
   for (int i = 0; i < a->n; i++) {
     double v;
     if (value_of(b, a->name[i], &v)) continue;
-    fmt_double(a->value[i], x, sizeof x);
+    epi_config_format_double(a->value[i], x, sizeof x);
     snprintf(item, sizeof item, "%s%s: [%s, ~]", n++ ? ", " : "", a->name[i], x);
     if (append(&s, &len, item)) return free(s), NULL;
   }
