@@ -7,6 +7,8 @@ read, so a damaged log reads as a shorter one; here anything that is not a whole
 raises LogError with its byte offset and event index instead.
 """
 import collections
+import mmap
+import os
 import struct
 
 SYNC = 0xEDA1DA01
@@ -25,9 +27,16 @@ class LogError(Exception):
 
 
 def read_events(path):
-    """Yield every Event of the log at path, in order; raise LogError at the first damage."""
+    """Yield every Event of the log at path, in order; raise LogError at the first damage.
+    The file is mapped, not read whole, so a log larger than memory can be walked."""
     with open(path, "rb") as f:
-        data = f.read()
+        if os.fstat(f.fileno()).st_size == 0:
+            return
+        with mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as data:
+            yield from _events(path, data)
+
+
+def _events(path, data):
     off, k, n = 0, 0, len(data)
     while off < n:
         if n - off < _HEADER.size:
@@ -47,5 +56,5 @@ def read_events(path):
             channel = data[start:start + clen].decode("ascii")
         except UnicodeDecodeError:
             raise LogError(path, off, k, "channel name is not ASCII") from None
-        yield Event(off, num, ts, channel, data[start + clen:end])
+        yield Event(off, num, ts, channel, bytes(data[start + clen:end]))
         off, k = end, k + 1
