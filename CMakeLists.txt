@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(epi_cil C)
+project(epi_cil VERSION 0.1 LANGUAGES C)
 
 # Release by default: the Monte Carlo kernel is what users wait for.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -53,6 +53,25 @@ target_link_libraries(epi_lcmtypes PUBLIC PkgConfig::LCM)
 set_target_properties(epi_lcmtypes PROPERTIES C_EXTENSIONS ON)
 target_compile_options(epi_lcmtypes PRIVATE -Wno-error -w)
 
+# Python: lcm-gen -p into build/python/epi beside the pure-Python reader (python/epi/*.py),
+# so that PYTHONPATH=build/python gives `import epi` (no LCM Python module needed).  The
+# legacy types (lcmtypes/legacy/) are generated too: old logs decode by their fingerprint.
+set(EPI_PY_OUT ${CMAKE_BINARY_DIR}/python)
+file(GLOB EPI_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/epi/*.py)
+add_custom_command(
+  OUTPUT ${EPI_PY_OUT}/epi/state_t.py
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${EPI_PY_OUT}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${EPI_PY_OUT}/epi
+  COMMAND ${LCM_GEN} -p --ppath ${EPI_PY_OUT}/gen ${EPI_LCM_FILES}
+  COMMAND sh -c "cp ${EPI_PY_OUT}/gen/epi/*_t.py ${EPI_PY_OUT}/epi/"
+  COMMAND ${CMAKE_COMMAND} -E copy ${EPI_PY_SOURCES} ${EPI_PY_OUT}/epi/
+  DEPENDS ${EPI_LCM_FILES} ${EPI_PY_SOURCES}
+  COMMENT "lcm-gen -p: the Python types, with the epi reader, in build/python/epi")
+add_custom_target(epi_python ALL DEPENDS ${EPI_PY_OUT}/epi/state_t.py)
+# Debian's python3 (it has python3-numpy); another python3 earlier in PATH may not
+find_program(EPI_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(EPI_PYTHON python3)
+
 # Java jar of the types for lcm-spy (needs liblcm-java and javac; optional).
 find_program(JAVAC javac)
 find_program(JAR jar)
@@ -78,7 +97,15 @@ target_link_libraries(epi_model PUBLIC PkgConfig::GSL m)
 
 # --- I/O library: YAML config, command line, messages <-> mesh, checkpoints ---------------
 file(GLOB EPI_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/io/*.c)
-add_library(epi_io STATIC ${EPI_IO_SOURCES})
+# the version (git describe), written at every build and compiled only when it changed
+set(EPI_VERSION_C ${CMAKE_BINARY_DIR}/version/epi_version.c)
+add_custom_target(epi_version_c
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${EPI_VERSION_C}
+          -DFALLBACK=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${EPI_VERSION_C}
+  COMMENT "version: git describe")
+add_library(epi_io STATIC ${EPI_IO_SOURCES} ${EPI_VERSION_C})
+add_dependencies(epi_io epi_version_c)
 target_include_directories(epi_io PUBLIC ${CMAKE_SOURCE_DIR}/io)
 target_link_libraries(epi_io PUBLIC epi_model epi_lcmtypes PkgConfig::YAML PkgConfig::LCM)
 
@@ -95,12 +122,22 @@ foreach(prog sim_node analysis_node simctl)
   endif()
 endforeach()
 
+# tools/: one program per file (epi_loginfo, epi_export, ...), each linking epi_io (built
+# just below)
+file(GLOB EPI_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.c)
+
 # epi_render: pictures of states from a log (cairo)
 if(CAIRO_FOUND)
   add_executable(epi_render ${CMAKE_SOURCE_DIR}/render/epi_render.c)
   target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO)
 endif()
 
+# tools/*.c: one program each, linking epi_io
+foreach(f ${EPI_TOOL_SOURCES})
+  get_filename_component(name ${f} NAME_WE)
+  add_executable(${name} ${f})
+  target_link_libraries(${name} PRIVATE epi_io)
+endforeach()
 
 # --- tests: every tests/test_*.c is a ctest, every tests/test_*.sh too ---------------------
 enable_testing()
@@ -124,12 +161,53 @@ foreach(f ${EPI_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE epi_testlib)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
-    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 endforeach()
 file(GLOB EPI_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.sh)
 foreach(f ${EPI_TEST_SCRIPTS})
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${f})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
-    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 endforeach()
+
+# --- install: cmake --install build --prefix PREFIX (README, "Installing") --------------------
+# PREFIX/bin the programs; PREFIX/share/epi/{scripts,config,lcmtypes,java,examples}; the C
+# headers of the types in PREFIX/include/epi with libepi_lcmtypes.a and epi.pc (pkg-config);
+# the Python reader with its generated types in PREFIX/lib/python3/dist-packages/epi.  The
+# scripts find everything relative to their own place (scripts/epi-paths.sh), so the prefix
+# can be moved as a whole.
+include(GNUInstallDirs)
+set(EPI_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/epi)
+set(EPI_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING
+    "where the Python package epi goes, relative to the prefix")
+set(EPI_PROGRAMS sim_node analysis_node simctl)
+if(CAIRO_FOUND)
+  list(APPEND EPI_PROGRAMS epi_render)
+endif()
+foreach(f ${EPI_TOOL_SOURCES})
+  get_filename_component(name ${f} NAME_WE)
+  list(APPEND EPI_PROGRAMS ${name})
+endforeach()
+install(TARGETS ${EPI_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/launch scripts/replay scripts/lcm-spy scripts/sweep scripts/demo.sh
+        DESTINATION ${EPI_INSTALL_DATADIR}/scripts)
+install(FILES scripts/epi-paths.sh DESTINATION ${EPI_INSTALL_DATADIR}/scripts)
+file(WRITE ${CMAKE_BINARY_DIR}/epi-installed.sh
+  "# written by the install: where things are, relative to the prefix (scripts/epi-paths.sh)\n"
+  "EPI_REL_BIN=${CMAKE_INSTALL_BINDIR}\nEPI_REL_DATA=${EPI_INSTALL_DATADIR}\n")
+install(FILES ${CMAKE_BINARY_DIR}/epi-installed.sh DESTINATION ${EPI_INSTALL_DATADIR}/scripts)
+install(DIRECTORY config/ DESTINATION ${EPI_INSTALL_DATADIR}/config FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY lcmtypes/ DESTINATION ${EPI_INSTALL_DATADIR}/lcmtypes FILES_MATCHING PATTERN "*.lcm")
+install(DIRECTORY ${EPI_LCM_OUT}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/epi FILES_MATCHING PATTERN "*.h")
+install(TARGETS epi_lcmtypes ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(TARGET epi_types_jar)
+  install(FILES ${CMAKE_BINARY_DIR}/epi_types.jar DESTINATION ${EPI_INSTALL_DATADIR}/java)
+endif()
+install(DIRECTORY ${EPI_PY_OUT}/epi DESTINATION ${EPI_INSTALL_PYTHONDIR}
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+install(PROGRAMS python/examples/plot_profile.py DESTINATION ${EPI_INSTALL_DATADIR}/examples)
+file(RELATIVE_PATH EPI_PC_PREFIX_REL /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p) # ../.. for lib
+string(REGEX REPLACE "/$" "" EPI_PC_PREFIX_REL "${EPI_PC_PREFIX_REL}")
+configure_file(${CMAKE_SOURCE_DIR}/cmake/epi.pc.in ${CMAKE_BINARY_DIR}/epi.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/epi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -13,6 +13,7 @@
  */
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
@@ -29,6 +30,7 @@
 #include "sim_control.h"
 #include "sim_progress.h"
 #include "sim_run.h"
+#include "version.h"
 
 static volatile sig_atomic_t stop_requested;
 static void on_signal(int sig) { stop_requested = sig; }
@@ -37,11 +39,11 @@ static void usage(FILE *f)
 {
   fprintf(f,
           "usage: sim_node CONFIG [--set key=value]... [--cycles N] [--seed S]\n"
-          "                [--lcm-url URL] [--quiet] [--print-config]\n"
+          "                [--lcm-url URL] [--quiet] [--print-config | --get KEY]\n"
           "                [--checkpoint-out FILE] [--checkpoint-dir DIR]\n"
-          "                [--checkpoint-overwrite] [--no-control] [--paused]\n"
+          "                [--checkpoint-overwrite] [--record FILE] [--no-control] [--paused]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
-          "       sim_node --help | --help-config\n"
+          "       sim_node --help | --help-config | --version\n"
           "\n"
           "Runs the scene of CONFIG (YAML) and publishes <prefix>STATE every run.publish_every\n"
           "cycles and <prefix>PARAMS at start and every run.params_every cycles.\n"
@@ -65,91 +67,76 @@ static void usage(FILE *f)
           "  --paused         start paused (after publishing the first state): nothing runs\n"
           "                   until `simctl resume` or `simctl step N`\n"
           "  --print-config   print the effective configuration as YAML and exit\n"
+          "  --get KEY        print the effective value of one key (scene.type, lcm.prefix,\n"
+          "                   params.K ...) as the YAML output writes it, and exit\n"
           "  --help-config    list every configuration key with its range and default\n");
 }
 
 typedef struct {
   const char *config_path;
   epi_cli_sets sets;
-  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *checkpoint_dir, *record;
+  const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *checkpoint_dir, *record, *get;
   int quiet, print_config, no_control, paused, checkpoint_overwrite;
 } options;
 
-/* 0 ok, 2 usage error, -1 help printed (exit 0). */
+/* 0 ok, 2 usage error, -1 help or version printed (exit 0). */
 static int parse_args(int argc, char **argv, options *o, char *err, size_t errlen)
 {
+  enum { O_HELP_CONFIG = 256, O_VERSION, O_PAUSED, O_NO_CONTROL, O_RESUME, O_CHECKPOINT_OUT,
+         O_PRINT_CONFIG, O_GET, O_SET, O_CYCLES, O_SEED, O_LCM_URL, O_CHECKPOINT_DIR,
+         O_CHECKPOINT_OVERWRITE, O_RECORD };
+  static const struct option opts[] = {
+      {"help", no_argument, NULL, 'h'},
+      {"help-config", no_argument, NULL, O_HELP_CONFIG},
+      {"version", no_argument, NULL, O_VERSION},
+      {"quiet", no_argument, NULL, 'q'},
+      {"paused", no_argument, NULL, O_PAUSED},
+      {"no-control", no_argument, NULL, O_NO_CONTROL},
+      {"resume", required_argument, NULL, O_RESUME},
+      {"checkpoint-out", required_argument, NULL, O_CHECKPOINT_OUT},
+      {"print-config", no_argument, NULL, O_PRINT_CONFIG},
+      {"get", required_argument, NULL, O_GET},
+      {"set", required_argument, NULL, O_SET},
+      {"cycles", required_argument, NULL, O_CYCLES},
+      {"seed", required_argument, NULL, O_SEED},
+      {"lcm-url", required_argument, NULL, O_LCM_URL},
+      {"checkpoint-dir", required_argument, NULL, O_CHECKPOINT_DIR},
+      {"checkpoint-overwrite", no_argument, NULL, O_CHECKPOINT_OVERWRITE},
+      {"record", required_argument, NULL, O_RECORD},
+      {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   epi_cli_sets_init(&o->sets);
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i], *v;
-    int rc;
-    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-      usage(stdout);
-      return -1;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":hq", opts, NULL)) != -1) {
+    switch (c) {
+    case 'h': usage(stdout); return -1;
+    case O_HELP_CONFIG: epi_config_print_help(stdout); return -1;
+    case O_VERSION: epi_version_print(stdout, "sim_node"); return -1;
+    case 'q': o->quiet = 1; break;
+    case O_PAUSED: o->paused = 1; break;
+    case O_NO_CONTROL: o->no_control = 1; break;
+    case O_RESUME: o->resume = optarg; break;
+    case O_CHECKPOINT_OUT: o->checkpoint_out = optarg; break;
+    case O_PRINT_CONFIG: o->print_config = 1; break;
+    case O_GET: o->get = optarg; break;
+    case O_SET:
+      if (epi_cli_sets_add(&o->sets, optarg)) return snprintf(err, errlen, "out of memory"), 2;
+      break;
+    case O_CYCLES: o->cycles = optarg; break;
+    case O_SEED: o->seed = optarg; break;
+    case O_LCM_URL: o->lcm_url = optarg; break;
+    case O_CHECKPOINT_DIR: o->checkpoint_dir = optarg; break;
+    case O_CHECKPOINT_OVERWRITE: o->checkpoint_overwrite = 1; break;
+    case O_RECORD: o->record = optarg; break;
+    default: epi_cli_getopt_error(c, opts, argv, err, errlen); return 2;
     }
-    if (!strcmp(a, "--help-config")) {
-      epi_config_print_help(stdout);
-      return -1;
-    }
-    if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
-      o->quiet = 1;
-      continue;
-    }
-    if (!strcmp(a, "--paused")) {
-      o->paused = 1;
-      continue;
-    }
-    if (!strcmp(a, "--no-control")) {
-      o->no_control = 1;
-      continue;
-    }
-    if (!strcmp(a, "--checkpoint-overwrite")) {
-      o->checkpoint_overwrite = 1;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-dir", &o->checkpoint_dir, err,
-                             errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--record", &o->record, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--resume", &o->resume, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--checkpoint-out", &o->checkpoint_out, err,
-                             errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if (!strcmp(a, "--print-config")) {
-      o->print_config = 1;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--set", &v, err, errlen))) {
-      if (rc < 0) return 2;
-      if (epi_cli_sets_add(&o->sets, v)) return snprintf(err, errlen, "out of memory"), 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--cycles", &o->cycles, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--seed", &o->seed, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if ((rc = epi_cli_option(argc, argv, &i, "--lcm-url", &o->lcm_url, err, errlen))) {
-      if (rc < 0) return 2;
-      continue;
-    }
-    if (a[0] == '-' && a[1]) return snprintf(err, errlen, "unknown option '%s'", a), 2;
+  }
+  for (int i = optind; i < argc; i++) {
     if (o->config_path)
-      return snprintf(err, errlen, "more than one CONFIG ('%s' and '%s')", o->config_path, a), 2;
-    o->config_path = a;
+      return snprintf(err, errlen, "more than one CONFIG ('%s' and '%s')", o->config_path,
+                      argv[i]), 2;
+    o->config_path = argv[i];
   }
   if (o->resume && o->config_path)
     return snprintf(err, errlen, "give CONFIG or --resume FILE, not both"), 2;
@@ -181,6 +168,20 @@ static int build_config(const options *o, epi_config *cfg, char *err, size_t err
     }
   }
   return epi_config_finalize(cfg, err, errlen) ? 2 : 0;
+}
+
+/* --get KEY: the value as the YAML output writes it (strings unquoted), one line. */
+static int print_key(const epi_config *cfg, const char *key, char *err, size_t errlen)
+{
+  const epi_config_key *k = epi_config_key_find(key);
+  if (!k) {
+    snprintf(err, errlen, "--get %s: unknown key (sim_node --help-config lists them)", key);
+    return 1;
+  }
+  char text[EPI_CONFIG_URL_LEN + 8];
+  epi_config_key_text(cfg, k, text, sizeof text);
+  printf("%s\n", text);
+  return 0;
 }
 
 static int publish_every_due(const sim_run *r, long every)
@@ -273,14 +274,15 @@ int main(int argc, char **argv)
     free(cfg);
     return 2;
   }
-  if (o.print_config) {
-    rc = epi_config_write_yaml(cfg, stdout, err, sizeof err);
+  if (o.print_config || o.get) {
+    rc = o.get ? print_key(cfg, o.get, err, sizeof err)
+               : epi_config_write_yaml(cfg, stdout, err, sizeof err);
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);
     epi_cli_sets_free(&o.sets);
     free(cfg);
     if (rc) fprintf(stderr, "sim_node: %s\n", err);
-    return rc ? 1 : 0;
+    return rc ? (o.get ? 2 : 1) : 0;
   }
 
   /* --lcm-url is a transport choice of this process, so it is not written into the

@@ -11,6 +11,7 @@
  * Exit status: 0 accepted, 1 refused (or several runs up and no --run-id), 2 usage,
  * 3 no reply within the timeout (or LCM could not be opened).
  */
+#include <getopt.h>
 #include <lcm/lcm.h>
 #include <limits.h>
 #include <stdio.h>
@@ -25,6 +26,7 @@
 #include "instance.h"
 #include "msg_decode.h"
 #include "safe_file.h"
+#include "version.h"
 
 #define MAX_RUNS 16
 #define REPLY_QUEUE 1000 /* replies to other clients arrive too; they are skipped */
@@ -96,7 +98,8 @@ static void usage(FILE *f)
           "              COMMAND\n"
           "commands:\n"
           "  set NAME VALUE    change a live parameter (params.K, run.publish_every, cells.17.K ...)\n"
-          "  get [NAME]        print one value, or all of them\n"
+          "  get [NAME]        print one value, or the whole configuration as YAML that\n"
+          "                    sim_node takes (simctl get > p.yaml; sim_node p.yaml)\n"
           "  pause | resume    stop / continue stepping (the run stays up)\n"
           "  step N            run N cycles, then pause\n"
           "  checkpoint NAME   write a checkpoint as NAME (a file name, no '/') in the run's\n"
@@ -110,6 +113,7 @@ static void usage(FILE *f)
           "                    sim_nodes with one run id, e.g. two resumed from one\n"
           "                    checkpoint, are refused as ambiguous and listed)\n"
           "  --timeout S       seconds to wait for the reply (default 5)\n"
+          "  --help, --version\n"
           "exit: 0 accepted, 1 refused, 2 usage, 3 no reply\n");
 }
 
@@ -139,6 +143,15 @@ static int ask(ctx *c, const epi_control_t *q, double timeout, double linger)
   return c->have;
 }
 
+/* A whole number (int or floating point), e.g. a negative value for `set`. */
+static int is_number(const char *s)
+{
+  char *end;
+  if (!*s) return 0;
+  strtod(s, &end);
+  return *end == 0;
+}
+
 static int64_t fresh_id(void)
 {
   struct timespec ts;
@@ -156,9 +169,17 @@ static void fmt_double(double v, char *buf, size_t len)
   }
 }
 
-static void print_reply(const epi_reply_t *r)
+static void print_reply(const epi_reply_t *r, int all)
 {
   char num[40];
+  if (all && r->ok) {
+    /* a get of everything: the reason is the effective configuration as YAML; the status
+     * line becomes a YAML comment so that the output is a configuration sim_node takes */
+    printf("# run %s (instance %s), cycle %lld, revision %d%s: its effective configuration "
+           "(%d numeric values)\n%s", r->run_id, r->instance[0] ? r->instance : "-",
+           (long long)r->cycle, r->revision, r->paused ? ", paused" : "", r->n, r->reason);
+    return;
+  }
   printf("%s: run %s (instance %s), cycle %lld, revision %d%s: %s\n", r->ok ? "ok" : "refused",
          r->run_id, r->instance[0] ? r->instance : "-", (long long)r->cycle, r->revision,
          r->paused ? ", paused" : "", r->reason);
@@ -172,35 +193,47 @@ int main(int argc, char **argv)
 {
   const char *url = NULL, *prefix = "EPI_", *run_id = "", *timeout_s = NULL, *inst_opt = "";
   char err[512];
-  /* options may come before or after the command; anything else is positional (so that
-   * `set params.x -1` passes -1 as a value) */
+  /* options may come before or after the command (getopt_long in order, "+": it stops at
+   * each positional argument, which is taken here); an argument that is a number is
+   * positional even when it starts with '-' (so that `set params.x -1` passes -1 as a
+   * value), as is everything after "--" */
+  static const struct option opts[] = {{"lcm-url", required_argument, NULL, 'u'},
+                                       {"prefix", required_argument, NULL, 'p'},
+                                       {"run-id", required_argument, NULL, 'r'},
+                                       {"instance", required_argument, NULL, 'i'},
+                                       {"timeout", required_argument, NULL, 't'},
+                                       {"help", no_argument, NULL, 'h'},
+                                       {"version", no_argument, NULL, 'V'},
+                                       {NULL, 0, NULL, 0}};
   char **pos = calloc((size_t)argc + 1, sizeof *pos);
   int npos = 0;
   if (!pos) return fprintf(stderr, "simctl: out of memory\n"), 2;
-  for (int i = 1; i < argc; i++) {
-    const char *v;
-    int r;
-    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-      usage(stdout);
-      return 0;
+  opterr = 0;
+  for (;;) {
+    if (optind < argc && is_number(argv[optind])) {
+      pos[npos++] = argv[optind++];
+      continue;
     }
-#define OPT(name, dst)                                                                        \
-  if ((r = epi_cli_option(argc, argv, &i, name, &v, err, sizeof err)) != 0) {                 \
-    if (r < 0) goto bad;                                                                      \
-    dst = v;                                                                                  \
-    continue;                                                                                 \
-  }
-    OPT("--lcm-url", url);
-    OPT("--prefix", prefix);
-    OPT("--run-id", run_id);
-    OPT("--instance", inst_opt);
-    OPT("--timeout", timeout_s);
-#undef OPT
-    if (!strncmp(argv[i], "--", 2)) {
-      snprintf(err, sizeof err, "unknown option '%s'", argv[i]);
-      goto bad;
+    int o = getopt_long(argc, argv, "+:h", opts, NULL);
+    if (o == -1) {
+      if (optind >= argc) break;
+      if (!strcmp(argv[optind - 1], "--")) {
+        while (optind < argc) pos[npos++] = argv[optind++];
+        break;
+      }
+      pos[npos++] = argv[optind++];
+      continue;
     }
-    pos[npos++] = argv[i];
+    switch (o) {
+    case 'u': url = optarg; break;
+    case 'p': prefix = optarg; break;
+    case 'r': run_id = optarg; break;
+    case 'i': inst_opt = optarg; break;
+    case 't': timeout_s = optarg; break;
+    case 'h': usage(stdout); free(pos); return 0;
+    case 'V': epi_version_print(stdout, "simctl"); free(pos); return 0;
+    default: epi_cli_getopt_error(o, opts, argv, err, sizeof err); goto bad;
+    }
   }
   double timeout = 5;
   if (timeout_s) {
@@ -339,7 +372,7 @@ int main(int argc, char **argv)
   if (c.nruns > 1) /* --instance given: only an older sim_node, which ignores it, can do this */
     fprintf(stderr, "simctl: note: %d processes answered; the first was run %s instance %s\n",
             c.nruns, c.reply.run_id, c.reply.instance);
-  print_reply(&c.reply);
+  print_reply(&c.reply, !strcmp(cmd, "get") && !q.name[0]);
   rc = c.reply.ok ? 0 : 1;
 done:
   if (c.have) epi_reply_t_decode_cleanup(&c.reply);
