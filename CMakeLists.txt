@@ -92,6 +92,11 @@ foreach(prog sim_node analysis_node simctl)
   endif()
 endforeach()
 
+# epi_sweep: sweeps of batch runs from one spec (sweep/*.c; GSL for the statistics)
+file(GLOB EPI_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sweep/*.c)
+add_executable(epi_sweep ${EPI_SWEEP_SOURCES})
+target_link_libraries(epi_sweep PRIVATE epi_io)
+
 # epi_render: pictures of states from a log (cairo)
 if(CAIRO_FOUND)
   add_executable(epi_render ${CMAKE_SOURCE_DIR}/render/epi_render.c)

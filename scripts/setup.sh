@@ -15,6 +15,9 @@ packages=(
   libcairo2-dev                               # pictures
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests
   parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
+  gnuplot-nox                                 # the figures' plots (plots/*.gp)
+  ffmpeg                                      # Movie 1 (scripts/movie)
+  slurm-wlm munge                             # the Slurm executor's one-node test cluster
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
   libjchart2d-java                            # lcm-spy's plots of numeric fields
 )

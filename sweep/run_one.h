@@ -1,0 +1,16 @@
+/* run_one.h - run one run of a sweep (run_one.c has how completion is recorded). */
+#ifndef EPI_SWEEP_RUN_ONE_H
+#define EPI_SWEEP_RUN_ONE_H
+
+#include "spec.h"
+
+/* 1 when DIR/complete matches the run's configuration now, 0 when not, -1 on error. */
+int epi_sweep_run_is_complete(const epi_sweep_spec *sp, size_t run, char *err, size_t errlen);
+
+/* Run `run` with sim_node and analysis_node from bindir, unless it is complete (*skipped = 1).
+ * Returns 0 (done or skipped), 1 when the run failed (err names the program and its log,
+ * DIR/failed holds the same), -1 when it could not be started (bad index, disk). */
+int epi_sweep_run_one(const epi_sweep_spec *sp, size_t run, const char *bindir, int *skipped,
+                      char *err, size_t errlen);
+
+#endif
