@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# test_sweep_executors - one small sweep spec (2 island sizes x 2 seeds) through the three
+# executors of scripts/sweep-run: local GNU parallel, parallel over two "hosts" with a
+# stand-in ssh, and a 4-task Slurm array on a one-node Slurm started here (in a private
+# network namespace); collect's tables must be byte for byte the same.  Then: a rerun skips
+# the complete runs and rewrites the same tables; a failed run is reported with its index
+# and its log while the others complete, and a rerun completes only it.
+set -u
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+cat >"$T/small.yaml" <<EOS
+name: small
+base: $S/config/island.yaml
+set: {run.publish_every: 10}
+grid:
+  scene.radius: [2, 3]
+seeds: [1, 2]
+cycles: 300
+analysis: {from_cycle: 100}
+EOS
+tables="runs.csv points.csv profiles.csv"
+same() { for f in $tables; do cmp -s "$1/$f" "$2/$f" || return 1; done; }
+
+"$S/scripts/sweep-run" "$T/small.yaml" --jobs 2 --out "$T/local" >"$T/local.out" 2>&1; rc=$?
+check "local: exit 0" '[ $rc -eq 0 ]'
+check "local: 4 runs done" '[ "$(grep -c "done:" "$T/local.out")" -eq 4 ]'
+check "local: joblog has 4 jobs, all exit 0" '[ "$(awk -F"\t" "NR>1 && \$7==0" "$T/local/joblog" | wc -l)" -eq 4 ]'
+check "local: runs.csv has a header and 4 rows" '[ "$(wc -l <"$T/local/runs.csv")" -eq 5 ]'
+col() { awk -F, -v k="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==k) c=i; next} {print $c}' "$1"; }
+check "points.csv: 2 points of 2 seeds" '[ "$(col "$T/local/points.csv" n_seeds | tr "\n" " ")" = "2 2 " ]'
+# the point's mean is the mean of its two runs (mean_tension of runs 0 and 1)
+m=$(col "$T/local/runs.csv" mean_tension | head -2 | awk '{s+=$1} END{printf "%.8g", s/2}')
+p=$(col "$T/local/points.csv" mean_tension | head -1)
+check "points.csv: mean over seeds ($p = $m)" 'awk -v a="$m" -v b="$p" "BEGIN{exit !((a-b)^2 < 1e-16)}"'
+check "profiles.csv: rows of both points" '[ "$(col "$T/local/profiles.csv" point | sort -u | wc -l)" -eq 2 ]'
+check "every summary key and its _sem is a column" 'head -1 "$T/local/points.csv" | grep -q ",center_stress,center_stress_sem," && head -1 "$T/local/points.csv" | grep -q ",hexagon_fraction,hexagon_fraction_sem,"'
+
+printf '1/hostA\n1/hostB\n' >"$T/logins"
+STAND_IN_SSH_LOG="$T/ssh.log" "$S/scripts/sweep-run" "$T/small.yaml" --executor ssh \
+  --sshloginfile "$T/logins" --ssh "$S/tests/stand-in-ssh" --out "$T/ssh" >"$T/ssh.out" 2>&1; rc=$?
+check "ssh: exit 0" '[ $rc -eq 0 ]'
+check "ssh: both hosts ran runs" '[ "$(sort -u "$T/ssh.log" | wc -l)" -eq 2 ]'
+check "ssh: tables equal the local run's" 'same "$T/local" "$T/ssh"'
+
+netns_available
+unshare -n bash -c '
+  . "$EPI_SOURCE_DIR/tests/lib.sh"; . "$S/tests/slurm-one-node.sh"
+  slurm_start "$T/slurmd" || { slurm_stop; exit 1; }
+  timeout 60 "$S/scripts/sweep-run" "$T/small.yaml" --executor slurm --wait --out "$T/slurm" \
+    >"$T/slurm.out" 2>&1; echo $? >"$T/slurm.rc"
+  slurm_stop' >"$T/slurmctl.out" 2>&1
+cat "$T/slurmctl.out"
+check "slurm: sweep-run --wait exit 0 ($(cat "$T/slurm.rc" 2>/dev/null))" '[ "$(cat "$T/slurm.rc" 2>/dev/null)" = 0 ]'
+check "slurm: 4 array tasks ran" '[ "$(ls "$T/slurm/slurm"/run-*.out 2>/dev/null | wc -l)" -eq 4 ]'
+check "slurm: tables equal the local run's" 'same "$T/local" "$T/slurm"'
+[ "$fails" = 0 ] || { cat "$T/slurm.out"; tail -n 5 "$T/slurm/slurm/"*.out; }
+
+cp "$T/local/points.csv" "$T/points.before"
+"$S/scripts/sweep-run" "$T/small.yaml" --jobs 2 --out "$T/local" >"$T/again.out" 2>&1; rc=$?
+check "rerun: every run skipped as complete" '[ $rc -eq 0 ] && [ "$(grep -c "already complete" "$T/again.out")" -eq 4 ]'
+check "rerun: the same tables" 'cmp -s "$T/points.before" "$T/local/points.csv"'
+
+# A sim_node that fails for seed 2: run 1 fails, the others complete.
+mkdir -p "$T/bin"
+cat >"$T/bin/sim_node" <<EOB
+#!/bin/bash
+grep -q "seed: 2" "\$1" && { echo "stand-in failure for seed 2"; exit 7; }
+exec "$B/sim_node" "\$@"
+EOB
+chmod +x "$T/bin/sim_node"; ln -s "$B/analysis_node" "$T/bin/analysis_node"
+for i in 0 1 2; do "$B/epi_sweep" run-one "$T/small.yaml" $i --out "$T/fail" --bin "$T/bin" >>"$T/fail.out" 2>&1; echo $? >>"$T/fail.rc"; done
+check "a failed run exits 1, the others 0" '[ "$(tr "\n" " " <"$T/fail.rc")" = "0 1 0 " ]'
+check "the failure names the run, the program and its log" 'grep -q "run 1 failed: sim_node exited with status 7; log .*/runs/0001/sim.log" "$T/fail.out"'
+"$B/epi_sweep" collect "$T/small.yaml" --out "$T/fail" >"$T/collect.out" 2>&1; rc=$?
+check "collect reports the failed and the missing run, exit 1" '[ $rc -eq 1 ] && grep -q "run 1 failed: sim_node exited with status 7" "$T/collect.out" && grep -q "run 3 is not complete" "$T/collect.out"'
+check "collect: n_seeds 1 where a seed is missing" '[ "$(col "$T/fail/points.csv" n_seeds | tr "\n" " ")" = "1 1 " ]'
+"$S/scripts/sweep-run" "$T/small.yaml" --jobs 2 --out "$T/fail" >"$T/resume.out" 2>&1; rc=$?
+check "resume: only runs 1 and 3 run, tables equal the local run's" '[ $rc -eq 0 ] && [ "$(grep -c "already complete" "$T/resume.out")" -eq 2 ] && same "$T/local" "$T/fail"'
+# An edited spec reruns: another cycle count invalidates every marker.
+sed 's/cycles: 300/cycles: 320/' "$T/small.yaml" >"$T/edited.yaml"
+"$B/epi_sweep" run-one "$T/edited.yaml" 0 --out "$T/local" >"$T/edit.out" 2>&1
+check "a changed configuration reruns the run" 'grep -q "run 0 done" "$T/edit.out"'
+echo "test_sweep_executors: $fails failed"
+[ "$fails" = 0 ]
