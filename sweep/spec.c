@@ -193,9 +193,10 @@ static int load_range(loader *L, const char *key, const yaml_node_t *vn, epi_swe
   return EPI_OK;
 }
 
-/* One key: a list, a range, or (allow_scalar: `set`) one value. */
+/* One key: a list, a range, or (allow_scalar: `set`) one value.  A grid key's values must
+ * differ (a repeated value would run the same point twice); a zipped key's need not. */
 static int load_axis(loader *L, const yaml_node_t *kn, const yaml_node_t *vn, int allow_scalar,
-                     epi_sweep_axis *a)
+                     int zipped, epi_sweep_axis *a)
 {
   if (kn->type != YAML_SCALAR_NODE) return fail_at(L, kn, "expected a configuration key");
   const char *key = scalar(kn);
@@ -220,7 +221,7 @@ static int load_axis(loader *L, const yaml_node_t *kn, const yaml_node_t *vn, in
   for (size_t i = 0; i < n; i++) {
     yaml_node_t *x = node(L, vn->data.sequence.items.start[i]);
     if (check_value(L, key, x)) return EPI_EINVAL;
-    for (size_t j = 0; j < i; j++)
+    for (size_t j = 0; j < i && !zipped; j++)
       if (!strcmp(a->value[j], scalar(x)))
         return fail_at(L, x, "key '%s': value '%s' is listed twice", key, scalar(x));
     snprintf(a->value[i], sizeof a->value[i], "%s", scalar(x));
@@ -264,7 +265,7 @@ static int load_set(loader *L, const yaml_node_t *vn)
       if (!strcmp(L->sp->set[i].key, scalar(kn)))
         return fail_at(L, kn, "key '%s' given twice in 'set'", scalar(kn));
     epi_sweep_axis *a = &L->sp->set[L->sp->nset];
-    if (load_axis(L, kn, node(L, p->value), 1, a)) return EPI_EINVAL;
+    if (load_axis(L, kn, node(L, p->value), 1, 0, a)) return EPI_EINVAL;
     L->sp->nset++;
     /* grid values after 'set' are checked on top of the fixed ones; every point is checked
      * whole at the end in any case (epi_sweep_spec_config) */
@@ -281,7 +282,7 @@ static int load_grid(loader *L, const yaml_node_t *vn)
     yaml_node_t *kn = node(L, p->key);
     if (kn->type == YAML_SCALAR_NODE && check_unique(L, kn)) return EPI_EINVAL;
     epi_sweep_axis *a = &sp->axis[sp->naxes];
-    if (load_axis(L, kn, node(L, p->value), 0, a)) return EPI_EINVAL;
+    if (load_axis(L, kn, node(L, p->value), 0, 0, a)) return EPI_EINVAL;
     a->factor = (int)sp->nfactors;
     sp->factor_len[sp->nfactors++] = a->n;
     sp->naxes++;
@@ -304,7 +305,7 @@ static int load_zip(loader *L, const yaml_node_t *vn)
       yaml_node_t *kn = node(L, p->key);
       if (kn->type == YAML_SCALAR_NODE && check_unique(L, kn)) return EPI_EINVAL;
       epi_sweep_axis *a = &sp->axis[sp->naxes];
-      if (load_axis(L, kn, node(L, p->value), 0, a)) return EPI_EINVAL;
+      if (load_axis(L, kn, node(L, p->value), 0, 1, a)) return EPI_EINVAL;
       if (sp->naxes > first && a->n != sp->axis[first].n)
         return fail_at(L, node(L, p->value), "zip group: key '%s' has %zu values but '%s' has "
                        "%zu; zipped keys need as many values each", a->key, a->n,

@@ -1,0 +1,14 @@
+# Figs. 4c-f: profiles from the edge of an island of radius 8 (J = 0.375, K = 0.45,
+# h0 = 0.01): traction and monolayer stress (c), apical-basal offset (d), orientation of the
+# apical long axis to the radial direction (e), junctional tension (f).
+name: fig4
+title: "Figs. 4c-f: island profiles (radius 8)"
+base: ../island.yaml
+seeds: {from: 1, count: 4}
+cycles: 8000
+analysis: {from_cycle: 2000}
+plot: ../../plots/fig4.gp
+pictures:
+  - {run: 0, color: row}
+  - {run: 0, color: aspect}
+  - {run: 0, color: tension}

@@ -1,0 +1,11 @@
+# Figs. 5a-b: centre stress and centre junctional tension against island size (radius in
+# rows), J = 0.375, K = 0.45, h0 = 0.01.
+name: fig5
+title: "Figs. 5a-b: island centre against size"
+base: ../island.yaml
+grid:
+  scene.radius: [2, 3, 4, 5, 6, 8, 10]
+seeds: {from: 1, count: 4}
+cycles: 5000
+analysis: {from_cycle: 2000}
+plot: ../../plots/fig5.gp

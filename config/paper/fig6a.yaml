@@ -1,0 +1,11 @@
+# Fig. 6a: traction, stress (i), offset (ii) and tension (iii) against row at three
+# motilities h0 (island radius 8, J = 0.375, K = 0.45, s = 0.001, c = 400).
+name: fig6a
+title: "Fig. 6a: profiles against motility h0"
+base: ../island.yaml
+grid:
+  params.h0: [0.005, 0.01, 0.02]
+seeds: {from: 1, count: 4}
+cycles: 6000
+analysis: {from_cycle: 2000}
+plot: ../../plots/fig6.gp

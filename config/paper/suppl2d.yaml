@@ -1,0 +1,13 @@
+# Suppl. Fig. 2d: junctional tension across the island before (K_scale 1) and after
+# raising the contractility of the 4 central cells by 20% (K = 0.54 there).
+name: suppl2d
+title: "Suppl. Fig. 2d: four hyper-contractile central cells"
+base: ../island_hypercontractile.yaml
+grid:
+  scene.overrides.0.K_scale: [1, 1.2]
+seeds: {from: 1, count: 4}
+cycles: 4000
+analysis: {from_cycle: 1000}
+plot: ../../plots/suppl2d.gp
+pictures:
+  - {run: 4, color: tension}
