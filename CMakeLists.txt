@@ -97,10 +97,13 @@ file(GLOB EPI_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sweep/*.c)
 add_executable(epi_sweep ${EPI_SWEEP_SOURCES})
 target_link_libraries(epi_sweep PRIVATE epi_io)
 
-# epi_render: pictures of states from a log (cairo)
+# epi_render: pictures of states from a log (cairo); reads PARAMS as analysis_node does
 if(CAIRO_FOUND)
-  add_executable(epi_render ${CMAKE_SOURCE_DIR}/render/epi_render.c)
-  target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO)
+  file(GLOB EPI_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.c)
+  add_executable(epi_render ${EPI_RENDER_SOURCES} ${CMAKE_SOURCE_DIR}/analysis_node/params_msg.c)
+  target_include_directories(epi_render PRIVATE ${CMAKE_SOURCE_DIR}/render
+    ${CMAKE_SOURCE_DIR}/analysis_node)
+  target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO m)
 endif()
 
 # --- benchmarks (print their figures; not part of ctest) -----------------------------------
