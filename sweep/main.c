@@ -4,7 +4,7 @@
  *   epi_sweep plan SPEC [--out DIR] [--yaml | --count]
  *   epi_sweep run-one SPEC INDEX [--out DIR] [--bin DIR]
  *   epi_sweep collect SPEC [--out DIR]
- *   epi_sweep get SPEC name|title|out|plot|runs|points|seeds|pictures|movie [--out DIR]
+ *   epi_sweep get SPEC name|title|out|plot|runs|points|seeds|keys|pictures|movie [--out DIR]
  *
  * plan lists the runs (index, key=value, seed, output directory); run-one runs one (sim_node
  * into DIR/runs/NNNN/run.lcmlog, then analysis_node; skipped when its marker says it is
@@ -32,7 +32,7 @@ static void usage(FILE *f)
   fputs("usage: epi_sweep plan SPEC [--out DIR] [--yaml | --count]\n"
         "       epi_sweep run-one SPEC INDEX [--out DIR] [--bin DIR]\n"
         "       epi_sweep collect SPEC [--out DIR]\n"
-        "       epi_sweep get SPEC name|title|out|plot|runs|points|seeds|pictures|movie\n"
+        "       epi_sweep get SPEC name|title|out|plot|runs|points|seeds|keys|pictures|movie\n"
         "SPEC is a sweep spec (config/paper/FIG.yaml; docs/figures.md has the format).\n",
         f);
 }
@@ -63,6 +63,8 @@ static int get_field(const epi_sweep_spec *sp, const char *field)
   else if (!strcmp(field, "runs")) printf("%zu\n", sp->nruns);
   else if (!strcmp(field, "points")) printf("%zu\n", sp->npoints);
   else if (!strcmp(field, "seeds")) printf("%zu\n", sp->nseeds);
+  else if (!strcmp(field, "keys")) /* the varied keys, one a line */
+    for (size_t a = 0; a < sp->naxes; a++) printf("%s\n", sp->axis[a].key);
   else if (!strcmp(field, "pictures")) { /* RUN CYCLE|last COLOR */
     for (size_t i = 0; i < sp->npictures; i++) {
       const epi_sweep_picture *p = &sp->picture[i];
@@ -73,7 +75,7 @@ static int get_field(const epi_sweep_spec *sp, const char *field)
     if (sp->has_movie) printf("%ld %ld %s\n", sp->movie.run, sp->movie.cycle, sp->movie.color);
   } else {
     fprintf(stderr, "epi_sweep get: unknown field '%s', allowed name, title, out, plot, runs, "
-            "points, seeds, pictures, movie\n", field);
+            "points, seeds, keys, pictures, movie\n", field);
     return 2;
   }
   return 0;
