@@ -105,8 +105,9 @@ static int resolve(loader *L, const yaml_node_t *at, const char *rel, char *buf,
   return EPI_OK;
 }
 
-/* Check one value of key against the schema, on a copy of the base. */
-static int check_value(loader *L, const char *key, const yaml_node_t *vn)
+/* Check one value of key against the schema, on a copy of the base.  at_key (may be NULL)
+ * is where an unknown key is reported. */
+static int check_value(loader *L, const char *key, const yaml_node_t *vn, const yaml_node_t *at_key)
 {
   char msg[768], src[EPI_SWEEP_SRC_LEN];
   if (vn->type != YAML_SCALAR_NODE)
@@ -125,7 +126,8 @@ static int check_value(loader *L, const char *key, const yaml_node_t *vn)
   where(L, vn, src, sizeof src);
   int rc = epi_config_set_text(c, key, scalar(vn), 0, src, msg, sizeof msg);
   free(c);
-  if (rc) return fail_at(L, vn, "%s", msg);
+  int unknown = !epi_config_key_find(key) && strncmp(key, "scene.overrides", 15);
+  if (rc) return fail_at(L, unknown && at_key ? at_key : vn, "%s", msg);
   return EPI_OK;
 }
 
@@ -143,14 +145,15 @@ static int axis_alloc(loader *L, const yaml_node_t *at, epi_sweep_axis *a, const
 
 /* {from, to, step} or {from, to, count}: the values as text, %.10g so that 0.1 steps print
  * as 0.3 and not 0.30000000000000004. */
-static int load_range(loader *L, const char *key, const yaml_node_t *vn, epi_sweep_axis *a)
+static int load_range(loader *L, const char *key, const yaml_node_t *kn, const yaml_node_t *vn,
+                      epi_sweep_axis *a)
 {
   double from = NAN, to = NAN, step = NAN;
   long count = 0;
   const yaml_node_t *fn = NULL;
   for (yaml_node_pair_t *p = vn->data.mapping.pairs.start; p < vn->data.mapping.pairs.top; p++) {
-    yaml_node_t *kn = node(L, p->key), *x = node(L, p->value);
-    const char *k = kn->type == YAML_SCALAR_NODE ? scalar(kn) : "";
+    yaml_node_t *fk = node(L, p->key), *x = node(L, p->value);
+    const char *k = fk->type == YAML_SCALAR_NODE ? scalar(fk) : "";
     char what[256];
     snprintf(what, sizeof what, "key '%s' range '%s'", key, k);
     int rc;
@@ -159,7 +162,7 @@ static int load_range(loader *L, const char *key, const yaml_node_t *vn, epi_swe
     else if (!strcmp(k, "step")) rc = get_double(L, x, what, &step);
     else if (!strcmp(k, "count")) rc = get_long(L, x, what, 1, EPI_SWEEP_MAX_VALUES, &count);
     else
-      return fail_at(L, kn, "key '%s': unknown range field '%s', allowed from, to, step | count",
+      return fail_at(L, fk, "key '%s': unknown range field '%s', allowed from, to, step | count",
                      key, k);
     if (rc) return rc;
   }
@@ -188,7 +191,7 @@ static int load_range(loader *L, const char *key, const yaml_node_t *vn, epi_swe
     /* check the generated text as if it stood where 'from' stands */
     yaml_node_t fake = *fn;
     fake.data.scalar.value = (yaml_char_t *)a->value[i];
-    if (check_value(L, key, &fake)) return EPI_EINVAL;
+    if (check_value(L, key, &fake, kn)) return EPI_EINVAL;
   }
   return EPI_OK;
 }
@@ -204,12 +207,12 @@ static int load_axis(loader *L, const yaml_node_t *kn, const yaml_node_t *vn, in
     if (!allow_scalar)
       return fail_at(L, vn, "key '%s': expected a list [v1, v2, ...] or a range {from, to, "
                      "step|count}, got a single value (fixed values go under 'set')", key);
-    if (check_value(L, key, vn) || axis_alloc(L, vn, a, key, 1)) return EPI_EINVAL;
+    if (check_value(L, key, vn, kn) || axis_alloc(L, vn, a, key, 1)) return EPI_EINVAL;
     snprintf(a->value[0], sizeof a->value[0], "%s", scalar(vn));
     where(L, vn, a->src[0], sizeof a->src[0]);
     return EPI_OK;
   }
-  if (!allow_scalar && vn->type == YAML_MAPPING_NODE) return load_range(L, key, vn, a);
+  if (!allow_scalar && vn->type == YAML_MAPPING_NODE) return load_range(L, key, kn, vn, a);
   if (vn->type != YAML_SEQUENCE_NODE || allow_scalar)
     return fail_at(L, vn, "key '%s': expected %s, got %s", key,
                    allow_scalar ? "one value" : "a list or a range", kind(vn));
@@ -220,7 +223,7 @@ static int load_axis(loader *L, const yaml_node_t *kn, const yaml_node_t *vn, in
   if (axis_alloc(L, vn, a, key, n)) return EPI_ENOMEM;
   for (size_t i = 0; i < n; i++) {
     yaml_node_t *x = node(L, vn->data.sequence.items.start[i]);
-    if (check_value(L, key, x)) return EPI_EINVAL;
+    if (check_value(L, key, x, kn)) return EPI_EINVAL;
     for (size_t j = 0; j < i && !zipped; j++)
       if (!strcmp(a->value[j], scalar(x)))
         return fail_at(L, x, "key '%s': value '%s' is listed twice", key, scalar(x));
@@ -382,25 +385,26 @@ static int check_color(loader *L, const yaml_node_t *x, const char *color)
   return fail_at(L, x, "color '%s' is not one of row, aspect, sides, tension", color);
 }
 
-/* {run: N, cycle: N, color: C} (movie: every in place of cycle). */
+/* {point: N, seed: S, cycle: N, color: C} (movie: every in place of cycle). */
 static int load_picture(loader *L, const yaml_node_t *vn, int movie, epi_sweep_picture *pic)
 {
   const char *what = movie ? "movie" : "pictures";
   if (vn->type != YAML_MAPPING_NODE)
-    return fail_at(L, vn, "%s: expected a mapping {run, %s, color}, got %s", what,
+    return fail_at(L, vn, "%s: expected a mapping {point, seed, %s, color}, got %s", what,
                    movie ? "every" : "cycle", kind(vn));
-  *pic = (epi_sweep_picture){0, movie ? 10 : -1, "row"};
+  *pic = (epi_sweep_picture){0, -1, 0, movie ? 10 : -1, "row"};
   for (yaml_node_pair_t *p = vn->data.mapping.pairs.start; p < vn->data.mapping.pairs.top; p++) {
     yaml_node_t *kn = node(L, p->key), *x = node(L, p->value);
     const char *k = kn->type == YAML_SCALAR_NODE ? scalar(kn) : "";
     int rc;
-    if (!strcmp(k, "run")) rc = get_long(L, x, "run", 0, EPI_SWEEP_MAX_RUNS - 1, &pic->run);
+    if (!strcmp(k, "point")) rc = get_long(L, x, "point", 0, EPI_SWEEP_MAX_RUNS - 1, &pic->point);
+    else if (!strcmp(k, "seed")) rc = get_long(L, x, "seed", 0, 4294967295L, &pic->seed);
     else if (!movie && !strcmp(k, "cycle")) rc = get_long(L, x, "cycle", 0, 1L << 60, &pic->cycle);
     else if (movie && !strcmp(k, "every")) rc = get_long(L, x, "every", 1, 1L << 30, &pic->cycle);
     else if (!strcmp(k, "color"))
       rc = get_text(L, x, "color", pic->color, sizeof pic->color) || check_color(L, x, pic->color);
     else
-      return fail_at(L, kn, "%s: unknown field '%s', allowed run, %s, color", what, k,
+      return fail_at(L, kn, "%s: unknown field '%s', allowed point, seed, %s, color", what, k,
                      movie ? "every" : "cycle");
     if (rc) return EPI_EINVAL;
   }
@@ -410,7 +414,8 @@ static int load_picture(loader *L, const yaml_node_t *vn, int movie, epi_sweep_p
 static int load_pictures(loader *L, const yaml_node_t *vn)
 {
   if (vn->type != YAML_SEQUENCE_NODE)
-    return fail_at(L, vn, "pictures: expected a list of {run, cycle, color}, got %s", kind(vn));
+    return fail_at(L, vn, "pictures: expected a list of {point, seed, cycle, color}, got %s",
+                   kind(vn));
   for (yaml_node_item_t *it = vn->data.sequence.items.start; it < vn->data.sequence.items.top;
        it++) {
     if (L->sp->npictures == EPI_SWEEP_MAX_PICTURES)
@@ -546,12 +551,20 @@ int epi_sweep_spec_load(epi_sweep_spec *sp, const char *path, const char *out_ov
   }
   sp->nruns = sp->npoints * sp->nseeds;
   for (size_t i = 0; i < sp->npictures + (size_t)sp->has_movie; i++) {
-    const epi_sweep_picture *p = i < sp->npictures ? &sp->picture[i] : &sp->movie;
-    if ((size_t)p->run >= sp->nruns) {
-      snprintf(err, errlen, "%s: %s: run %ld, allowed 0 .. %zu", path,
-               i < sp->npictures ? "pictures" : "movie", p->run, sp->nruns - 1);
+    epi_sweep_picture *p = i < sp->npictures ? &sp->picture[i] : &sp->movie;
+    const char *what = i < sp->npictures ? "pictures" : "movie";
+    if ((size_t)p->point >= sp->npoints) {
+      snprintf(err, errlen, "%s: %s: point %ld, allowed 0 .. %zu", path, what, p->point,
+               sp->npoints - 1);
       return EPI_EINVAL;
     }
+    size_t s = 0;
+    while (p->seed >= 0 && s < sp->nseeds && sp->seed[s] != p->seed) s++;
+    if (s == sp->nseeds) {
+      snprintf(err, errlen, "%s: %s: seed %ld is not one of the spec's seeds", path, what, p->seed);
+      return EPI_EINVAL;
+    }
+    p->run = p->point * (long)sp->nseeds + (long)s;
   }
   /* Every point as a whole: constraints between keys, in the order they will run. */
   epi_config *c = malloc(sizeof *c);
