@@ -16,8 +16,9 @@
  *   analysis: {from_cycle: 500}
  *   out: out/sweep/fig2d         # relative to the working directory (default out/sweep/NAME)
  *   plot: ../../plots/fig2d.gp   # gnuplot script, relative to the spec file (optional)
- *   pictures: [{run: 0, color: tension, cycle: 1000}]   # epi_render of runs (optional)
- *   movie: {run: 0, every: 20, color: aspect}           # scripts/movie of one run (optional)
+ *   pictures: [{point: 0, seed: 1, cycle: 1000, color: tension}]  # epi_render (optional;
+ *                                # seed: default the first, cycle: default the last state)
+ *   movie: {point: 0, every: 20, color: aspect}  # scripts/movie of one run (optional)
  *
  * Every grid value is checked against the configuration schema (io/config*.c) on the base,
  * and every grid point is finalised (constraints between keys), before anything runs.
@@ -53,7 +54,9 @@ typedef struct {
 } epi_sweep_axis;
 
 typedef struct {
-  long run;        /* run index */
+  long point;      /* grid point */
+  long seed;       /* -1: the first of the spec's seeds */
+  long run;        /* run index: point * nseeds + the seed's index (set by the loader) */
   long cycle;      /* -1: the last state */
   char color[16];  /* epi_render --color */
 } epi_sweep_picture;

@@ -12,6 +12,6 @@ seeds: {from: 1, count: 4}
 analysis: {from_cycle: 100000}
 plot: ../../plots/fig2b.gp
 pictures:
-  - {run: 0, color: sides}
-  - {run: 4, color: sides}
-  - {run: 8, color: sides}
+  - {point: 0, color: sides}
+  - {point: 1, color: sides}
+  - {point: 2, color: sides}

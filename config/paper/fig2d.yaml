@@ -16,5 +16,5 @@ cycles: 2000
 analysis: {from_cycle: 500}
 plot: ../../plots/fig2d.gp
 pictures:
-  - {run: 0, color: tension}
-  - {run: 96, color: tension}
+  - {point: 0, color: tension}
+  - {point: 24, color: tension}

@@ -12,7 +12,7 @@ cycles: 4000
 analysis: {from_cycle: 1000}
 plot: ../../plots/fig3b.gp
 pictures:
-  - {run: 0, color: sides}
-  - {run: 4, color: sides}
-  - {run: 8, color: sides}
-  - {run: 12, color: sides}
+  - {point: 0, color: sides}
+  - {point: 1, color: sides}
+  - {point: 2, color: sides}
+  - {point: 3, color: sides}

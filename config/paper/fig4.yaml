@@ -9,6 +9,6 @@ cycles: 8000
 analysis: {from_cycle: 2000}
 plot: ../../plots/fig4.gp
 pictures:
-  - {run: 0, color: row}
-  - {run: 0, color: aspect}
-  - {run: 0, color: tension}
+  - {point: 0, color: row}
+  - {point: 0, color: aspect}
+  - {point: 0, color: tension}

@@ -8,9 +8,9 @@ set: {substrate.contours: true}
 seeds: [1]
 analysis: {from_cycle: 1000}
 pictures:
-  - {run: 0, cycle: 0, color: aspect}
-  - {run: 0, cycle: 200, color: aspect}
-  - {run: 0, cycle: 400, color: aspect}
-  - {run: 0, cycle: 1000, color: aspect}
-  - {run: 0, color: aspect}
-movie: {run: 0, every: 1, color: aspect}
+  - {point: 0, cycle: 0, color: aspect}
+  - {point: 0, cycle: 200, color: aspect}
+  - {point: 0, cycle: 400, color: aspect}
+  - {point: 0, cycle: 1000, color: aspect}
+  - {point: 0, color: aspect}
+movie: {point: 0, every: 1, color: aspect}

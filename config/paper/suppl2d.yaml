@@ -10,4 +10,4 @@ cycles: 4000
 analysis: {from_cycle: 1000}
 plot: ../../plots/suppl2d.gp
 pictures:
-  - {run: 4, color: tension}
+  - {point: 1, color: tension}
