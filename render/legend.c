@@ -47,6 +47,18 @@ static void text_at(cairo_t *cr, double x, double y, const char *s, int centre)
   cairo_show_text(cr, s);
 }
 
+/* A line of the symbols' colour and width, and what it stands for. */
+static void symbol_line(cairo_t *cr, double x, double y, double r, double g, double b,
+                        double width, const char *label)
+{
+  cairo_move_to(cr, x, y - 4);
+  cairo_line_to(cr, x + 18, y - 4);
+  cairo_set_source_rgb(cr, r, g, b);
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+  text_at(cr, x + 22, y, label, 0);
+}
+
 /* A horizontal colour bar of width bw at (x, y) through rgb_of(t) for t in [lo, hi]. */
 static void colour_bar(cairo_t *cr, double x, double y, double bw, double lo, double hi,
                        void (*rgb_of)(double, double[3]))
@@ -126,12 +138,7 @@ void epi_render_legend(cairo_t *cr, double y0, double w, double scale, int has_c
   /* the symbols */
   double sx = x + 265, sy = y;
   if (o->color != EPI_RENDER_TENSION) {
-    cairo_move_to(cr, sx, sy - 4);
-    cairo_line_to(cr, sx + 18, sy - 4);
-    cairo_set_source_rgb(cr, 0.0, 0.6, 0.0);
-    cairo_set_line_width(cr, 2);
-    cairo_stroke(cr);
-    text_at(cr, sx + 22, sy, "long axis", 0);
+    symbol_line(cr, sx, sy, 0.0, 0.6, 0.0, 2, "long axis");
     sy += 16;
   }
   if (has_contours) {
@@ -141,14 +148,7 @@ void epi_render_legend(cairo_t *cr, double y0, double w, double scale, int has_c
     text_at(cr, sx + 22, sy, "basal contour", 0);
     sy += 16;
   }
-  if (has_traction) {
-    cairo_move_to(cr, sx, sy - 4);
-    cairo_line_to(cr, sx + 18, sy - 4);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
-    text_at(cr, sx + 22, sy, "basal centre, traction (0.01 = 1 unit)", 0);
-  }
+  if (has_traction) symbol_line(cr, sx, sy, 0, 0, 0, 1.5, "basal centre, traction (0.01 = 1 unit)");
   cairo_restore(cr);
 }
 

@@ -141,6 +141,26 @@ static size_t mean_columns(text *t, const epi_sweep_keys *keys, long skip, long 
   return n;
 }
 
+/* The header of a table of means: point, the varied keys, extra, then (K, K_sem) for the
+ * keys (skip left out); base[], sem[] (malloc'ed) the key pairs of its nb mean columns. */
+static int table_start(text *t, const epi_sweep_spec *sp, const char *extra,
+                       const epi_sweep_keys *keys, long skip, long **base, long **sem, size_t *nb,
+                       char *err, size_t errlen)
+{
+  *base = malloc((keys->n + 1) * sizeof **base);
+  *sem = malloc((keys->n + 1) * sizeof **sem);
+  if (!*base || !*sem) {
+    free(*base), free(*sem);
+    snprintf(err, errlen, "out of memory");
+    return -1;
+  }
+  put(t, "point");
+  put_axes_header(t, sp);
+  put(t, "%s", extra);
+  *nb = mean_columns(t, keys, skip, *base, *sem);
+  return 0;
+}
+
 static int write_table(const epi_sweep_spec *sp, const char *name, text *t, char *err,
                        size_t errlen)
 {
@@ -179,16 +199,9 @@ static int write_points(const epi_sweep_spec *sp, const run_result *R, const epi
                         char *err, size_t errlen)
 {
   text t = {0};
-  long *base = malloc((keys->n + 1) * sizeof *base), *sem = malloc((keys->n + 1) * sizeof *sem);
-  if (!base || !sem) {
-    free(base), free(sem);
-    snprintf(err, errlen, "out of memory");
-    return -1;
-  }
-  put(&t, "point");
-  put_axes_header(&t, sp);
-  put(&t, ",n_seeds");
-  size_t nb = mean_columns(&t, keys, -1, base, sem);
+  long *base, *sem;
+  size_t nb;
+  if (table_start(&t, sp, ",n_seeds", keys, -1, &base, &sem, &nb, err, errlen)) return -1;
   const epi_sweep_values *vals[EPI_SWEEP_MAX_SEEDS];
   for (size_t p = 0; p < sp->npoints; p++) {
     size_t n = 0;
@@ -209,16 +222,10 @@ static int write_profiles(const epi_sweep_spec *sp, const run_result *R,
 {
   text t = {0};
   long row_key = epi_sweep_keys_find(cols, "row");
-  long *base = malloc((cols->n + 1) * sizeof *base), *sem = malloc((cols->n + 1) * sizeof *sem);
-  if (!base || !sem) {
-    free(base), free(sem);
-    snprintf(err, errlen, "out of memory");
+  long *base, *sem;
+  size_t nb;
+  if (table_start(&t, sp, ",row,n_seeds", cols, row_key, &base, &sem, &nb, err, errlen))
     return -1;
-  }
-  put(&t, "point");
-  put_axes_header(&t, sp);
-  put(&t, ",row,n_seeds");
-  size_t nb = mean_columns(&t, cols, row_key, base, sem);
   const epi_sweep_values *vals[EPI_SWEEP_MAX_SEEDS];
   for (size_t p = 0; p < sp->npoints && row_key >= 0; p++) {
     for (size_t line = 0;; line++) { /* line i of every seed's profile is row i + 1 */
