@@ -65,7 +65,7 @@ int epi_sweep_plan_yaml(const epi_sweep_spec *sp, FILE *f, char *err, size_t err
   kv(&w, "base", sp->base);
   kv(&w, "out", sp->out);
   kv(&w, "plot", sp->plot);
-  kv_long(&w, "from_cycle", sp->from_cycle);
+  kv_long(&w, sp->from_after_anneal ? "from_cycle_after_anneal" : "from_cycle", sp->from_cycle);
   kv_long(&w, "points", (long)sp->npoints);
   kv_long(&w, "seeds", (long)sp->nseeds);
   epi_yaml_out_scalar(&w, "pictures", YAML_PLAIN_SCALAR_STYLE);

@@ -72,7 +72,7 @@ int epi_sweep_run_is_complete(const epi_sweep_spec *sp, size_t run, char *err, s
     free(cfg);
     return -1;
   }
-  char *want = marker_text(cfg, sp->from_cycle, err, errlen);
+  char *want = marker_text(cfg, epi_sweep_spec_from_cycle(sp, cfg), err, errlen);
   free(cfg);
   if (!want) return -1;
   char *have = epi_sweep_read_file(path, NULL);
@@ -128,7 +128,8 @@ int epi_sweep_run_one(const epi_sweep_spec *sp, size_t run, const char *bindir, 
     return -1;
   }
   char *yaml = epi_config_to_yaml(cfg, err, errlen);
-  char *marker = yaml ? marker_text(cfg, sp->from_cycle, err, errlen) : NULL;
+  const long from_cycle = epi_sweep_spec_from_cycle(sp, cfg);
+  char *marker = yaml ? marker_text(cfg, from_cycle, err, errlen) : NULL;
   free(cfg);
   snprintf(conf, sizeof conf, "%s/config.yaml", dir);
   if (!marker || epi_sweep_write_file(conf, yaml, err, errlen)) {
@@ -149,7 +150,7 @@ int epi_sweep_run_one(const epi_sweep_spec *sp, size_t run, const char *bindir, 
     return failed(dir, "sim_node", rc, err, errlen, simlog);
   }
   snprintf(url, sizeof url, "file://%s/run.lcmlog?mode=r&speed=0", dir);
-  snprintf(from, sizeof from, "%ld", sp->from_cycle);
+  snprintf(from, sizeof from, "%ld", from_cycle);
   char *ana_argv[] = {ana, "--lcm-url", url, "--out", dir, "--from-cycle", from, NULL};
   rc = spawn_wait(ana_argv, analog, err, errlen);
   if (rc) {

@@ -362,16 +362,36 @@ static int load_seeds(loader *L, const yaml_node_t *vn)
   return EPI_OK;
 }
 
+/* N, or {after_anneal: N} (counted from each run's run.anneal_cycles). */
+static int load_cycle_count(loader *L, const yaml_node_t *vn, const char *what, long lo,
+                            long *v, int *after_anneal)
+{
+  *after_anneal = 0;
+  if (vn->type != YAML_MAPPING_NODE) return get_long(L, vn, what, lo, 1L << 40, v);
+  for (yaml_node_pair_t *p = vn->data.mapping.pairs.start; p < vn->data.mapping.pairs.top; p++) {
+    yaml_node_t *kn = node(L, p->key);
+    const char *k = kn->type == YAML_SCALAR_NODE ? scalar(kn) : "";
+    if (strcmp(k, "after_anneal"))
+      return fail_at(L, kn, "%s: unknown field '%s', allowed a number or {after_anneal: N}", what, k);
+    if (get_long(L, node(L, p->value), what, lo, 1L << 40, v)) return EPI_EINVAL;
+    *after_anneal = 1;
+  }
+  if (!*after_anneal) return fail_at(L, vn, "%s: expected a number or {after_anneal: N}", what);
+  return EPI_OK;
+}
+
 static int load_analysis(loader *L, const yaml_node_t *vn)
 {
   if (vn->type != YAML_MAPPING_NODE)
-    return fail_at(L, vn, "analysis: expected a mapping {from_cycle: N}, got %s", kind(vn));
+    return fail_at(L, vn, "analysis: expected a mapping {from_cycle: N | {after_anneal: N}}, "
+                   "got %s", kind(vn));
   for (yaml_node_pair_t *p = vn->data.mapping.pairs.start; p < vn->data.mapping.pairs.top; p++) {
     yaml_node_t *kn = node(L, p->key);
     const char *k = kn->type == YAML_SCALAR_NODE ? scalar(kn) : "";
     if (strcmp(k, "from_cycle"))
       return fail_at(L, kn, "analysis: unknown field '%s', allowed from_cycle", k);
-    if (get_long(L, node(L, p->value), "analysis.from_cycle", 0, 1L << 60, &L->sp->from_cycle))
+    if (load_cycle_count(L, node(L, p->value), "analysis.from_cycle", 0, &L->sp->from_cycle,
+                         &L->sp->from_after_anneal))
       return EPI_EINVAL;
   }
   return EPI_OK;
@@ -475,7 +495,8 @@ static int load_root(loader *L, const yaml_node_t *root)
     else if (!strcmp(k, "grid")) rc = load_grid(L, vn);
     else if (!strcmp(k, "zip")) rc = load_zip(L, vn);
     else if (!strcmp(k, "seeds")) rc = load_seeds(L, vn);
-    else if (!strcmp(k, "cycles")) rc = get_long(L, vn, "cycles", 1, 1L << 40, &sp->cycles);
+    else if (!strcmp(k, "cycles"))
+      rc = load_cycle_count(L, vn, "cycles", 1, &sp->cycles, &sp->cycles_after_anneal);
     else if (!strcmp(k, "analysis")) rc = load_analysis(L, vn);
     else if (!strcmp(k, "out") && !sp->out[0]) rc = get_text(L, vn, "out", sp->out, sizeof sp->out);
     else if (!strcmp(k, "plot")) {
@@ -566,22 +587,25 @@ int epi_sweep_spec_load(epi_sweep_spec *sp, const char *path, const char *out_ov
     }
     p->run = p->point * (long)sp->nseeds + (long)s;
   }
-  /* Every point as a whole: constraints between keys, in the order they will run. */
+  /* Every point as a whole: constraints between keys, and the analysis window. */
   epi_config *c = malloc(sizeof *c);
   if (!c) return EPI_ENOMEM;
-  for (size_t pt = 0; pt < sp->npoints && rc == EPI_OK; pt++)
+  for (size_t pt = 0; pt < sp->npoints && rc == EPI_OK; pt++) {
     rc = epi_sweep_spec_config(sp, pt * sp->nseeds, c, err, errlen);
-  if (rc == EPI_OK) {
-    double cyc;
-    epi_config_get_number(c, "run.cycles", &cyc);
-    if (sp->from_cycle >= (long)cyc) {
-      snprintf(err, errlen, "%s: analysis.from_cycle %ld is not below the runs' %ld cycles", path,
-               sp->from_cycle, (long)cyc);
+    long from = rc ? 0 : epi_sweep_spec_from_cycle(sp, c);
+    if (rc == EPI_OK && from >= c->run.cycles) {
+      snprintf(err, errlen, "%s: run %zu: analysis.from_cycle %ld is not below the run's %ld "
+               "cycles", path, pt * sp->nseeds, from, c->run.cycles);
       rc = EPI_EINVAL;
     }
   }
   free(c);
   return rc;
+}
+
+long epi_sweep_spec_from_cycle(const epi_sweep_spec *sp, const epi_config *cfg)
+{
+  return sp->from_cycle + (sp->from_after_anneal ? cfg->run.anneal_cycles : 0);
 }
 
 void epi_sweep_spec_free(epi_sweep_spec *sp)
@@ -626,7 +650,7 @@ int epi_sweep_spec_config(const epi_sweep_spec *sp, size_t run, epi_config *cfg,
   snprintf(buf, sizeof buf, "%ld", sp->seed[run % sp->nseeds]);
   epi_config_set_text(cfg, "run.seed", buf, 0, sp->path, msg, sizeof msg);
   if (sp->cycles > 0) {
-    snprintf(buf, sizeof buf, "%ld", sp->cycles);
+    snprintf(buf, sizeof buf, "%ld", sp->cycles + (sp->cycles_after_anneal ? cfg->run.anneal_cycles : 0));
     epi_config_set_text(cfg, "run.cycles", buf, 0, sp->path, msg, sizeof msg);
   }
   if (epi_config_finalize(cfg, msg, sizeof msg)) {

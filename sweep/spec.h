@@ -12,8 +12,9 @@
  *   zip:                         # ... and of these groups, each of keys varied together
  *     - {scene.nx: [8, 12], scene.ny: [8, 12]}
  *   seeds: [1, 2, 3, 4]          # or {from: 1, count: 4}
- *   cycles: 2000                 # run.cycles (default: the base's)
- *   analysis: {from_cycle: 500}
+ *   cycles: 2000                 # run.cycles (default: the base's); or {after_anneal: N}:
+ *                                #   run.anneal_cycles + N of each run
+ *   analysis: {from_cycle: 500}  # or {after_anneal: N}: from run.anneal_cycles + N
  *   out: out/sweep/fig2d         # relative to the working directory (default out/sweep/NAME)
  *   plot: ../../plots/fig2d.gp   # gnuplot script, relative to the spec file (optional)
  *   pictures: [{point: 0, seed: 1, cycle: 1000, color: tension}]  # epi_render (optional;
@@ -77,7 +78,9 @@ typedef struct {
   size_t nseeds;
   long seed[EPI_SWEEP_MAX_SEEDS];
   long cycles;     /* -1: the base's */
+  int cycles_after_anneal; /* cycles counts from the run's run.anneal_cycles */
   long from_cycle;
+  int from_after_anneal;   /* from_cycle counts from the run's run.anneal_cycles */
   size_t npictures;
   epi_sweep_picture picture[EPI_SWEEP_MAX_PICTURES];
   int has_movie;
@@ -97,6 +100,9 @@ void epi_sweep_spec_point(const epi_sweep_spec *sp, size_t point, size_t *idx);
 /* The configuration of one run: base, set, the point's values, seed, cycles; finalised. */
 int epi_sweep_spec_config(const epi_sweep_spec *sp, size_t run, epi_config *cfg, char *err,
                           size_t errlen);
+
+/* analysis_node --from-cycle of a run of configuration cfg. */
+long epi_sweep_spec_from_cycle(const epi_sweep_spec *sp, const epi_config *cfg);
 
 /* "DIR/runs/NNNN" of a run. */
 void epi_sweep_spec_run_dir(const epi_sweep_spec *sp, size_t run, char *buf, size_t len);

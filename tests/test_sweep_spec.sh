@@ -40,7 +40,16 @@ zip: [{params.K: [0.3]}]'; refused "a key varied twice" 's.yaml:3:8: key .params
 spec 'grid: {params.K: 0.3}'; refused "a single value in the grid" 'expected a list .* or a range'
 spec 'seeds: [1, -2]'; refused "a negative seed" 's.yaml:2:12: seeds: value .-2. is not an integer in \[0, 4294967295\]'
 spec 'colour: red'; refused "an unknown top-level key, with the allowed ones" 's.yaml:2:1: unknown key .colour., allowed name, title, base, set, grid'
-spec 'analysis: {from_cycle: 5000}'; refused "an analysis window past the runs" 'analysis.from_cycle 5000 is not below the runs. 2000 cycles'
+spec 'analysis: {from_cycle: 5000}'; refused "an analysis window past the runs" 'run 0: analysis.from_cycle 5000 is not below the run.s 2000 cycles'
+# counted from the anneal: 1000 + 500 cycles, analysis from 1000 + 600 is past the end
+spec 'set: {run.anneal_cycles: 1000}
+cycles: {after_anneal: 500}
+analysis: {from_cycle: {after_anneal: 600}}'; refused "cycles and window counted from run.anneal_cycles" 'analysis.from_cycle 1600 is not below the run.s 1500 cycles'
+spec 'set: {run.anneal_cycles: 1000}
+cycles: {after_anneal: 500}
+analysis: {from_cycle: {after_anneal: 400}}'
+"$sw" plan "$T/s.yaml" --yaml >"$T/p.yaml" 2>"$T/err"; rc=$?
+check "a window inside the annealed run is accepted" '[ $rc -eq 0 ] && grep -q "from_cycle_after_anneal: 400" "$T/p.yaml"'
 spec 'pictures: [{point: 3}]'; refused "a picture of a point the grid does not have" 'pictures: point 3, allowed 0 .. 0'
 spec 'pictures: [{point: 0, color: blue}]'; refused "a bad picture colour" "color .blue. is not one of row, aspect, sides, tension"
 spec 'set: {substrate.integrator: euler}

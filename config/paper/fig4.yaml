@@ -5,8 +5,8 @@ name: fig4
 title: "Figs. 4c-f: island profiles (radius 8)"
 base: ../island.yaml
 seeds: {from: 1, count: 4}
-cycles: 8000
-analysis: {from_cycle: 2000}
+cycles: {after_anneal: 8000}   # counted from the end of an anneal of chi, if the base has one
+analysis: {from_cycle: {after_anneal: 2000}}
 plot: ../../plots/fig4.gp
 pictures:
   - {point: 0, color: row}

@@ -6,6 +6,6 @@ base: ../island.yaml
 grid:
   scene.radius: [2, 3, 4, 5, 6, 8, 10]
 seeds: {from: 1, count: 4}
-cycles: 5000
-analysis: {from_cycle: 2000}
+cycles: {after_anneal: 5000}   # counted from the end of an anneal of chi, if the base has one
+analysis: {from_cycle: {after_anneal: 2000}}
 plot: ../../plots/fig5.gp

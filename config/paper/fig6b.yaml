@@ -6,6 +6,6 @@ base: ../island.yaml
 grid:
   params.K: [0.3, 0.45, 0.6]
 seeds: {from: 1, count: 4}
-cycles: 6000
-analysis: {from_cycle: 2000}
+cycles: {after_anneal: 6000}   # counted from the end of an anneal of chi, if the base has one
+analysis: {from_cycle: {after_anneal: 2000}}
 plot: ../../plots/fig6.gp

@@ -6,8 +6,8 @@ base: ../island_hypercontractile.yaml
 grid:
   scene.overrides.0.K_scale: [1, 1.2]
 seeds: {from: 1, count: 4}
-cycles: 4000
-analysis: {from_cycle: 1000}
+cycles: {after_anneal: 4000}   # counted from the end of an anneal of chi, if the base has one
+analysis: {from_cycle: {after_anneal: 1000}}
 plot: ../../plots/suppl2d.gp
 pictures:
   - {point: 1, color: tension}
