@@ -9,7 +9,7 @@ base: ../hexagonal_order.yaml
 grid:
   params.K: [0.2, 0.3, 0.4]
 seeds: {from: 1, count: 4}
-analysis: {from_cycle: 100000}
+analysis: {from_cycle: {after_anneal: 0}}   # the sampling after the anneal
 plot: ../../plots/fig2b.gp
 pictures:
   - {point: 0, color: sides}
