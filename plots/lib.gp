@@ -20,7 +20,7 @@ set datafile separator ","
 set datafile columnheaders
 set datafile missing "nan"
 if (ext eq "pdf") {
-  set terminal pdfcairo enhanced color font "Sans,8" size (9*panels_x)."cm",(7*panels_y + 1)."cm"
+  eval sprintf('set terminal pdfcairo enhanced color font "Sans,8" size %gcm,%gcm', 9*panels_x, 7*panels_y + 1)
 } else {
   set terminal pngcairo enhanced color font "Sans,11" size int(560*panels_x),int(420*panels_y + 50)
 }

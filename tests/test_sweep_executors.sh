@@ -34,6 +34,21 @@ check "points.csv: mean over seeds ($p = $m)" 'awk -v a="$m" -v b="$p" "BEGIN{ex
 check "profiles.csv: rows of both points" '[ "$(col "$T/local/profiles.csv" point | sort -u | wc -l)" -eq 2 ]'
 check "every summary key and its _sem is a column" 'head -1 "$T/local/points.csv" | grep -q ",center_stress,center_stress_sem," && head -1 "$T/local/points.csv" | grep -q ",hexagon_fraction,hexagon_fraction_sem,"'
 
+# The plot scripts run on these tables (gnuplot, no warning), PNG and PDF.
+if command -v gnuplot >/dev/null; then
+  for gp in fig5 fig6 suppl2bc fig4; do
+    for ext in png pdf; do
+      gnuplot -e "plots='$S/plots'; dir='$T/local'; out='$T/local/$gp'; ext='$ext'; title='test'; key='scene.radius'" \
+        "$S/plots/$gp.gp" >"$T/gp.err" 2>&1
+      [ -s "$T/gp.err" ] && { echo "$gp.gp ($ext):"; cat "$T/gp.err"; }
+      check "plots/$gp.gp makes a $ext without a warning" '[ ! -s "$T/gp.err" ] && [ -s "$T/local/$gp.$ext" ]'
+    done
+  done
+  check "the PNG is a PNG, the PDF a PDF" '[ "$(head -c 4 "$T/local/fig5.png" | od -An -tx1 | tr -d " ")" = 89504e47 ] && [ "$(head -c 4 "$T/local/fig5.pdf")" = "%PDF" ]'
+else
+  fail "gnuplot is missing (scripts/setup.sh installs gnuplot-nox)"
+fi
+
 printf '1/hostA\n1/hostB\n' >"$T/logins"
 STAND_IN_SSH_LOG="$T/ssh.log" "$S/scripts/sweep-run" "$T/small.yaml" --executor ssh \
   --sshloginfile "$T/logins" --ssh "$S/tests/stand-in-ssh" --out "$T/ssh" >"$T/ssh.out" 2>&1; rc=$?
