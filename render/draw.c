@@ -232,12 +232,20 @@ cairo_surface_t *epi_render_picture(const epi_render_frame *f, const epi_render_
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   if (rows) draw_tissue(cr, f, rows, o, scale, tscale);
   cairo_restore(cr);
-  if (epi_box_wraps_x(&f->mesh->box) || epi_box_wraps_y(&f->mesh->box)) { /* the box */
-    cairo_rectangle(cr, tx + 0.5, EPI_RENDER_TITLE_H + 0.5, ex * scale - 1, ey * scale - 1);
-    cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
-    cairo_set_line_width(cr, 1);
-    cairo_stroke(cr);
+  /* the seams: the box's edges in the wrapping directions */
+  const double bx0 = tx + 0.5, by0 = EPI_RENDER_TITLE_H + 0.5, bx1 = tx + ex * scale - 0.5,
+               by1 = EPI_RENDER_TITLE_H + ey * scale - 0.5;
+  if (epi_box_wraps_x(&f->mesh->box)) {
+    cairo_move_to(cr, bx0, by0), cairo_line_to(cr, bx0, by1);
+    cairo_move_to(cr, bx1, by0), cairo_line_to(cr, bx1, by1);
   }
+  if (epi_box_wraps_y(&f->mesh->box)) {
+    cairo_move_to(cr, bx0, by0), cairo_line_to(cr, bx1, by0);
+    cairo_move_to(cr, bx0, by1), cairo_line_to(cr, bx1, by1);
+  }
+  cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
+  cairo_set_line_width(cr, 1);
+  cairo_stroke(cr);
 
   const epi_state_t *s = f->msg;
   char label[200];
