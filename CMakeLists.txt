@@ -126,10 +126,18 @@ endforeach()
 # just below)
 file(GLOB EPI_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.c)
 
-# epi_render: pictures of states from a log (cairo)
+# epi_sweep: sweeps of batch runs from one spec (sweep/*.c; GSL for the statistics)
+file(GLOB EPI_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sweep/*.c)
+add_executable(epi_sweep ${EPI_SWEEP_SOURCES})
+target_link_libraries(epi_sweep PRIVATE epi_io)
+
+# epi_render: pictures of states from a log (cairo); reads PARAMS as analysis_node does
 if(CAIRO_FOUND)
-  add_executable(epi_render ${CMAKE_SOURCE_DIR}/render/epi_render.c)
-  target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO)
+  file(GLOB EPI_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.c)
+  add_executable(epi_render ${EPI_RENDER_SOURCES} ${CMAKE_SOURCE_DIR}/analysis_node/params_msg.c)
+  target_include_directories(epi_render PRIVATE ${CMAKE_SOURCE_DIR}/render
+    ${CMAKE_SOURCE_DIR}/analysis_node)
+  target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO m)
 endif()
 
 # tools/*.c: one program each, linking epi_io

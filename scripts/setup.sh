@@ -15,7 +15,9 @@ packages=(
   libcairo2-dev                               # pictures
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests
   parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
-  gnuplot-nox                                 # plots in docs (bench/scripts error-vs-time, pngcairo)
+  gnuplot-nox                                 # plots: the figures (plots/*.gp), docs' error-vs-time
+  ffmpeg                                      # Movie 1 (scripts/movie)
+  slurm-wlm munge                             # the Slurm executor's one-node test cluster
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
   libjchart2d-java                            # lcm-spy's plots of numeric fields
   python3 python3-numpy                       # the Python reader (python/epi) and its test

@@ -1,0 +1,11 @@
+# Figs. 5a-b: centre stress and centre junctional tension against island size (radius in
+# rows), J = 0.375, K = 0.45, h0 = 0.01.
+name: fig5
+title: "Figs. 5a-b: island centre against size"
+base: ../island.yaml
+grid:
+  scene.radius: [2, 3, 4, 5, 6, 8, 10]
+seeds: {from: 1, count: 4}
+cycles: {after_anneal: 5000}   # counted from the end of an anneal of chi, if the base has one
+analysis: {from_cycle: {after_anneal: 2000}}
+plot: ../../plots/fig5.gp

@@ -1,0 +1,9 @@
+# Suppl. Fig. 2a: apical-basal offset across the island, total and its components normal
+# and parallel to the edge (K = 0.45, J = 0.375, h0 = 0.01, s = 0.001, c = 400).
+name: suppl2a
+title: "Suppl. Fig. 2a: offset components (island radius 8)"
+base: ../island.yaml
+seeds: {from: 1, count: 4}
+cycles: {after_anneal: 8000}   # counted from the end of an anneal of chi, if the base has one
+analysis: {from_cycle: {after_anneal: 2000}}
+plot: ../../plots/suppl2a.gp
