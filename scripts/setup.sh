@@ -15,6 +15,7 @@ packages=(
   libcairo2-dev                               # pictures
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests
   parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
+  gnuplot-nox datamash                        # plots and means over seeds (scripts/validate.sh)
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
   libjchart2d-java                            # lcm-spy's plots of numeric fields
 )
