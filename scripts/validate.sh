@@ -132,7 +132,8 @@ rowtable() {
   for r in $(cut -d' ' -f1 "$tmp/$1"); do
     printf '| %s |' "$r"
     for c in "$@"; do
-      awk -v r="$r" '$1 == r { printf " %.3g +- %.1g |", $2, $3; f = 1 } END { if (!f) printf " |" }' "$tmp/$c"
+      awk -v r="$r" 'NR == 1 { n1 = $4 } $1 == r { printf " %.3g +- %.1g%s |", $2, $3, $4 < n1 ? " (n=" $4 ")" : ""; f = 1 }
+        END { if (!f) printf " |" }' "$tmp/$c"
     done
     echo
   done
@@ -143,18 +144,20 @@ dat() { rowstat "$1" "$2" | awk '{ print $1, $2, $3 }' >"$3"; }
 # picture TAG FILE [epi_render options]: the last state of seed 1
 picture() {
   local log="$runs/$1-s1/run.lcmlog" o="$2"; shift 2
-  if [ -f "$log" ]; then nice -n 10 "$build/epi_render" "$log" "$img/$o" --size 360 "$@" >/dev/null; fi
+  if [ -f "$log" ]; then nice -n 10 "$build/epi_render" "$log" "$img/$o" --size 300 "$@" >/dev/null; fi
 }
-# plot FILE.png TITLE XLABEL YLABEL "gnuplot plot arguments"
+# plot FILE.png TITLE XLABEL YLABEL "gnuplot plot arguments" ["gnuplot settings"]
 plot() {
   gnuplot <<EOF
-set terminal pngcairo size 560,400 font ",10"
+set terminal pngcairo size 560,400 font ",10" noenhanced
 set output "$img/$1"
 set title "$2"
 set xlabel "$3"
 set ylabel "$4"
 set key top right
 set grid
+set offsets graph 0.03, graph 0.03, 0, 0
+${6:-}
 plot $5
 EOF
 }
@@ -174,7 +177,9 @@ fig2c_K() { awk -v j="$1" -v f="$2" 'BEGIN { printf "%.4g", j * f }'; }
 need_fig2b() { for K in 0.2 0.3 0.4; do want "confl-K$K" "${confl[@]}" --set params.K=$K; done; }
 need_fig2d() {
   for K in $fig2d_K; do want "confl-K$K" "${confl[@]}" --set params.K=$K; done
-  # the basal layer on, twice the paper's default motility, half the stiffness
+  # the basal layer on, twice the paper's default motility, half the stiffness; the first two
+  # seeds only (each such run costs about one radius-8 island)
+  local seeds; seeds="$(cut -d' ' -f1-2 <<<"$seeds")"
   for K in 0.25 0.3 0.35; do
     want "confl-sub-K$K" "${confl[@]}" --set params.K=$K --set substrate.enabled=true \
       --set params.h0=0.02 --set params.s=0.0005
@@ -503,9 +508,9 @@ print_fig5() {
   done
   print_fig5_why
   plot fig5a.png "Fig. 5a: centre stress" "island radius (rows)" "sigma at the centre" \
-    "'$tmpd/fig5.dat' u 1:2:3 w yerrorlines t 'Eq. 26, remodelled', '$tmpd/fig5_frozen.dat' u 1:2:3 w yerrorlines t 'Eq. 26, frozen (no anneal)', '$tmpd/fig5_alt.dat' u 1:2:3 w yerrorlines t 'Eq. 26 to the last row with traction', '$tmpd/fig5_alt.dat' u 1:4:5 w yerrorlines t 'force balance on a diameter'"
+    "'$tmpd/fig5.dat' u 1:2:3 w yerrorlines t 'Eq. 26, remodelled', '$tmpd/fig5_frozen.dat' u 1:2:3 w yerrorlines t 'Eq. 26, frozen (no anneal)', '$tmpd/fig5_alt.dat' u 1:2:3 w yerrorlines t 'Eq. 26 to the last row with traction', '$tmpd/fig5_alt.dat' u 1:4:5 w yerrorlines t 'force balance on a diameter'" "set key bottom right; set yrange [0:*]"
   plot fig5b.png "Fig. 5b: centre junctional tension" "island radius (rows)" "T at the centre" \
-    "'$tmpd/fig5.dat' u 1:4:5 w yerrorlines t 'centre tension'"
+    "'$tmpd/fig5.dat' u 1:4:5 w yerrorlines t 'centre tension'" "set key bottom right; set yrange [0:*]"
 }
 
 # ---- main -----------------------------------------------------------------------------------
