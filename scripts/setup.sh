@@ -16,6 +16,7 @@ packages=(
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests
   parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
   gnuplot-nox                                 # plots: the figures (plots/*.gp), docs' error-vs-time
+  datamash                                    # means over seeds (scripts/validate.sh)
   ffmpeg                                      # Movie 1 (scripts/movie)
   slurm-wlm munge                             # the Slurm executor's one-node test cluster
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
