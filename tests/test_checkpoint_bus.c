@@ -191,7 +191,7 @@ int main(int argc, char **argv)
   CHECK(ask(lcm, &w, "BUS", "step", "", 10) && w.ok, "step 10: %s", w.reason);
   int at10 = 0;
   for (int i = 0; i < 100 && !at10; i++) {
-    at10 = ask(lcm, &w, "BUS", "get", "", 0) && w.cycle == 10 && strstr(w.reason, "values");
+    at10 = ask(lcm, &w, "BUS", "get", "", 0) && w.ok && w.cycle == 10;
     if (!at10) usleep(50000);
   }
   CHECK(at10, "the run stepped to cycle 10 (%lld)", (long long)w.cycle);

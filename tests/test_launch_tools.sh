@@ -16,7 +16,7 @@ check "the wrapper reaches the run" '"$T/run/simctl" get run.id 2>/dev/null | gr
 
 "$T/run/simctl" get >"$T/p.yaml" 2>"$T/err"; rc=$?
 check "simctl get exits 0" '[ $rc -eq 0 ]'
-check "its first line is a YAML comment naming the run" 'head -1 "$T/p.yaml" | grep -q "^# run TOOLS, cycle [0-9]*, revision 0"'
+check "its first line is a YAML comment naming the run" 'head -1 "$T/p.yaml" | grep -q "^# run TOOLS (instance [0-9a-f]*), cycle [0-9]*, revision 0"'
 check "choices by name and the text keys" \
   'grep -q "^  type: island$" "$T/p.yaml" && grep -q "^  mc_order: uniform$" "$T/p.yaml" && grep -q "^  id: TOOLS$" "$T/p.yaml" && grep -q "^  prefix: EPI_$" "$T/p.yaml"'
 "$B/sim_node" "$T/p.yaml" --print-config >"$T/p2.yaml" 2>"$T/err"; rc=$?
