@@ -101,7 +101,12 @@ static int run(char *const *argv, result *r)
            1e-6 * ru.ru_stime.tv_usec;
   r->rss_kb = ru.ru_maxrss;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !got_time || r->cells <= 0) {
-    fprintf(stderr, "bench_parts: %s %s failed (status %d)\n", argv[0], argv[1], status);
+    if (WIFEXITED(status))
+      fprintf(stderr, "bench_parts: %s %s failed (exit status %d%s)\n", argv[0], argv[1],
+              WEXITSTATUS(status), got_time ? "" : ", no 'sim_node: time' line");
+    else
+      fprintf(stderr, "bench_parts: %s %s killed by signal %d\n", argv[0], argv[1],
+              WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     return -1;
   }
   return 0;
