@@ -189,7 +189,7 @@ include(GNUInstallDirs)
 set(EPI_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/epi)
 set(EPI_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING
     "where the Python package epi goes, relative to the prefix")
-set(EPI_PROGRAMS sim_node analysis_node simctl)
+set(EPI_PROGRAMS sim_node analysis_node simctl epi_sweep)
 if(CAIRO_FOUND)
   list(APPEND EPI_PROGRAMS epi_render)
 endif()
