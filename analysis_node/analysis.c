@@ -34,6 +34,7 @@ analysis *analysis_alloc(void)
   analysis *A = calloc(1, sizeof *A);
   if (!A) return NULL;
   epi_polygon_stats_init(&A->poly);
+  analysis_remodel_init(&A->remodel);
   A->rows = epi_rows_alloc(16);
   if (!A->rows) {
     free(A);
@@ -202,6 +203,7 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   free(cnt);
 
   epi_polygon_stats_add_mesh(&A->poly, m);
+  analysis_remodel_add(&A->remodel, msg, m);
   if (A->first_cycle < 0) A->first_cycle = msg->cycle;
   A->last_cycle = msg->cycle;
   A->boundary = msg->boundary;

@@ -17,6 +17,7 @@
 #include "epi_state_t.h"
 #include "params.h"
 #include "polygon_stats.h"
+#include "remodel.h"
 #include "rows.h"
 
 /* per-row quantities, one time series each */
@@ -46,6 +47,7 @@ typedef struct {
   analysis_series bulk_tension;    /* per state: junctions of rows > 1 */
   analysis_series positive;        /* per state: fraction of junctions with T > 0 */
   epi_polygon_stats poly;
+  analysis_remodel remodel;        /* interior polygons, remodelling rates (remodel.h) */
   /* analytic vs refined finite-difference tension */
   double fd_max_diff, fd_sum_diff;
   uint64_t fd_n, fd_unconverged;

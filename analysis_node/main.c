@@ -39,12 +39,13 @@ typedef struct {
   int32_t revision;
   epi_params params;
   epi_scene_kind kind;
+  long sample_from; /* run.sample_from: the default start of the window */
 } param_rev;
 
 typedef struct {
   /* options */
   const char *url, *out, *prefix, *run_id_opt, *profile_url;
-  long from_cycle, publish_every;
+  long from_cycle, publish_every; /* from_cycle < 0: the run's run.sample_from (PARAMS) */
   double status_every; /* seconds between live status lines (live URLs only; 0: none) */
   /* channels */
   char ch_state[128], ch_params[128], ch_profile[128];
@@ -151,6 +152,7 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
         nr[N->nrevs].revision = msg.revision;
         nr[N->nrevs].params = cfg->params;
         nr[N->nrevs].kind = cfg->scene.kind;
+        nr[N->nrevs].sample_from = cfg->run.sample_from;
         N->nrevs++;
       }
     }
@@ -175,6 +177,13 @@ static void publish_profile(node *N)
   analysis_profile_release(&prof);
 }
 
+/* The start of the window: --from-cycle, else the run's run.sample_from (the scene's
+ * protocol: docs/model.md, "Remodelled scenes"), as the state's PARAMS revision has it. */
+static long from_cycle(node *N, const param_rev *pr)
+{
+  return N->from_cycle >= 0 ? N->from_cycle : pr->sample_from;
+}
+
 static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
   node *N = user;
@@ -195,15 +204,15 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
   if (N->have_seq && msg.seq > N->last_seq + 1) N->dropped += msg.seq - N->last_seq - 1;
   N->last_seq = msg.seq;
   N->have_seq = 1;
-  if (msg.cycle < N->from_cycle) {
-    N->burn_in++;
-    goto done;
-  }
   const param_rev *pr = find_rev(N, msg.param_revision);
   if (!pr) {
     if (N->no_params++ == 0)
       fprintf(stderr, "analysis_node: %s: no PARAMS revision %d seen yet; skipping such states\n",
               at, msg.param_revision);
+    goto done;
+  }
+  if (msg.cycle < from_cycle(N, pr)) {
+    N->burn_in++;
     goto done;
   }
   char err[512];
@@ -245,7 +254,9 @@ static void usage(FILE *f)
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
-          "  --from-cycle N      average only states with cycle >= N (default 0)\n"
+          "  --from-cycle N      average only states with cycle >= N (default: the run's\n"
+          "                      run.sample_from, from PARAMS: the end of its anneal and\n"
+          "                      burn-in; 0 when the configuration sets none)\n"
           "  --prefix P          channel prefix (default EPI_)\n"
           "  --run-id ID         follow this run (default: the first run id seen)\n"
           "  --publish-every N   publish <prefix>PROFILE every N analysed states (default 10;\n"
@@ -316,8 +327,10 @@ static int write_outputs(node *N, const char *scene)
     fprintf(stderr, "analysis_node: out of memory\n");
     return -1;
   }
-  output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
-                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error};
+  /* the window's start as applied: --from-cycle, else the last PARAMS' run.sample_from */
+  long from = N->from_cycle >= 0 ? N->from_cycle : N->nrevs ? from_cycle(N, &N->revs[N->nrevs - 1]) : 0;
+  output_meta meta = {scene,      N->run_id,    N->dropped, N->rejected,
+                      N->burn_in, N->other_run, from,       N->input_error};
   int rc = 0;
   if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
       output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {
@@ -366,6 +379,7 @@ int main(int argc, char **argv)
   N.prefix = "EPI_";
   N.publish_every = 10;
   N.status_every = 2.0;
+  N.from_cycle = -1;
   if (parse_args(&N, argc, argv)) return 2;
   N.url = epi_cli_lcm_url(N.url);
   snprintf(N.ch_state, sizeof N.ch_state, "%sSTATE", N.prefix);

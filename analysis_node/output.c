@@ -95,6 +95,30 @@ static void y_int(epi_yaml_out *w, const char *key, long long v)
   epi_yaml_out_scalar(w, b, YAML_PLAIN_SCALAR_STYLE);
 }
 
+/* key: {n: fraction of cells with n sides} over the classes present */
+static void y_polygon_fractions(epi_yaml_out *w, const char *key, const epi_polygon_stats *ps)
+{
+  y_key(w, key);
+  epi_yaml_out_map(w, 1, 0);
+  for (int n = 0; n <= EPI_MAX_SIDES; n++)
+    if (ps->count[n]) {
+      char k[8];
+      snprintf(k, sizeof k, "%d", n);
+      y_num(w, k, epi_polygon_stats_fraction(ps, n));
+    }
+  epi_yaml_out_map(w, 0, 0);
+}
+
+/* the interior cells' topology and the remodelling rates of the window (remodel.h) */
+static void y_remodel(epi_yaml_out *w, const analysis_remodel *R)
+{
+  y_num(w, "interior_cells", R->states ? (double)R->interior.total / (double)R->states : NAN);
+  y_num(w, "interior_hexagon_fraction", epi_polygon_stats_fraction(&R->interior, 6));
+  y_polygon_fractions(w, "interior_polygon_fraction", &R->interior);
+  y_num(w, "junction_removals_per_cell_per_1000", analysis_remodel_rate(R, REMODEL_REMOVALS));
+  y_num(w, "t1_per_cell_per_1000", analysis_remodel_rate(R, REMODEL_T1));
+}
+
 int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
                          const analysis_summary *s, const output_meta *meta, char *err,
                          size_t errlen)
@@ -134,15 +158,7 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_int(&w, "tension_fd_junctions", (long long)s->fd_n);
   y_int(&w, "tension_fd_unconverged", (long long)s->fd_unconverged);
   y_num(&w, "hexagon_fraction", s->hexagon_fraction);
-  y_key(&w, "polygon_fraction");
-  epi_yaml_out_map(&w, 1, 0);
-  for (int n = 0; n <= EPI_MAX_SIDES; n++)
-    if (A->poly.count[n]) {
-      char k[8];
-      snprintf(k, sizeof k, "%d", n);
-      y_num(&w, k, epi_polygon_stats_fraction(&A->poly, n));
-    }
-  epi_yaml_out_map(&w, 0, 0);
+  y_polygon_fractions(&w, "polygon_fraction", &A->poly);
   y_key(&w, "area_ratio");
   epi_yaml_out_map(&w, 1, 0);
   for (int n = 0; n <= EPI_MAX_SIDES; n++)
@@ -152,6 +168,7 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
       y_num(&w, k, epi_polygon_stats_area_ratio(&A->poly, n));
     }
   epi_yaml_out_map(&w, 0, 0);
+  y_remodel(&w, &A->remodel);
   y_num(&w, "shape_index", s->shape_index);
   y_num(&w, "shape_index_sd", s->shape_index_sd);
   y_num(&w, "lewis_slope", s->lewis.slope);

@@ -46,7 +46,7 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
   epi_substrate *s = epi_substrate_alloc(m->nc, p.m);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
-  epi_mc_stats st = {{0}, {0}, {0}};
+  epi_mc_stats st = {{0}, {0}, {0}, 0, 0};
   const epi_integrator integ = EPI_INTEGRATOR_EXACT;
   for (int i = 0; i < 40; i++) {
     if (i < 3) epi_mc_cycle(m, &p, &o, rng, &st);

@@ -12,7 +12,11 @@
  *
  * usage: calib_island [key=value ...]
  *   keys: radius (7) cycles (6000) burn (2000) every (20) seed (1) integrator (exact)
+ *         anneal (0) anneal_chi (0.07) anneal_substrate (wait|run, wait)
  *         and any of gamma rho chi h0 s c J K A1 dt (defaults: model/params.c)
+ * With anneal=N the run follows the remodelling protocol of sim_node (model/protocol.h,
+ * the same function): chi falls from anneal_chi to chi over the first N cycles while the
+ * basal layer waits (or runs); `burn` counts from cycle 0, so give burn > N.
  * summary line: "summary Tr1 Tr4/Tr1 off1 off4/off1 cos2_1 T_centre/T_edge"
  */
 #include <gsl/gsl_rng.h>
@@ -24,6 +28,8 @@
 
 #include "energy.h"
 #include "mc.h"
+#include "polygon_stats.h"
+#include "protocol.h"
 #include "rows.h"
 #include "scene.h"
 #include "substrate.h"
@@ -52,9 +58,20 @@ int main(int argc, char **argv)
   epi_params_set_defaults(&p);
   double radius = 7, cycles = 6000, burn = 2000, every = 20, seed = 1;
   epi_integrator integ = EPI_INTEGRATOR_EXACT;
+  double anneal = 0, anneal_chi = 0.07;
+  epi_anneal_substrate anneal_sub = EPI_ANNEAL_SUBSTRATE_WAIT;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     double m = p.m;
+    if (strncmp(a, "anneal_substrate=", 17) == 0) {
+      if (!strcmp(a + 17, "wait")) anneal_sub = EPI_ANNEAL_SUBSTRATE_WAIT;
+      else if (!strcmp(a + 17, "run")) anneal_sub = EPI_ANNEAL_SUBSTRATE_RUN;
+      else {
+        fprintf(stderr, "calib_island: anneal_substrate '%s': allowed are wait, run\n", a + 17);
+        return 2;
+      }
+      continue;
+    }
     if (strncmp(a, "integrator=", 11) == 0) {
       if (epi_integrator_parse(a + 11, &integ)) {
         fprintf(stderr, "calib_island: integrator '%s': allowed are euler, exact\n", a + 11);
@@ -66,7 +83,8 @@ int main(int argc, char **argv)
         setd(a, "every", &every) || setd(a, "seed", &seed) || setd(a, "gamma", &p.gamma) ||
         setd(a, "rho", &p.rho) || setd(a, "chi", &p.chi) || setd(a, "h0", &p.h0) ||
         setd(a, "s", &p.s) || setd(a, "c", &p.c) || setd(a, "J", &p.J) || setd(a, "K", &p.K) ||
-        setd(a, "A1", &p.A1) || setd(a, "dt", &p.dt))
+        setd(a, "A1", &p.A1) || setd(a, "dt", &p.dt) || setd(a, "anneal", &anneal) ||
+        setd(a, "anneal_chi", &anneal_chi))
       continue;
     if (setd(a, "m", &m)) {
       p.m = (int)m;
@@ -96,7 +114,7 @@ int main(int argc, char **argv)
   gsl_rng_set(rng, (unsigned long)seed);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
-  epi_mc_stats st = {{0}, {0}, {0}};
+  epi_mc_stats st = {{0}, {0}, {0}, 0, 0};
   epi_rows *rows = epi_rows_alloc(m->nc);
   size_t njcap = 4 * m->nc + 16;
   epi_junction *js = malloc(njcap * sizeof *js);
@@ -105,12 +123,14 @@ int main(int argc, char **argv)
   double *series = calloc((size_t)NQ * MAXROWS * nsamp_max, sizeof *series);
 #define SER(q, r, k) series[((size_t)(q) * MAXROWS + (r)) * nsamp_max + (k)]
   double *qc = malloc(NQ * m->nc * sizeof *qc);
+  epi_mc_stats st_burn = st;
+  const epi_anneal an = {(long)anneal, anneal_chi, anneal_sub};
   for (long cyc = 1; cyc <= (long)cycles; cyc++) {
-    epi_mc_cycle(m, &p, &o, rng, &st);
-    if (epi_substrate_step(s, m, &p, integ, rng)) {
+    if (epi_protocol_cycle(m, s, &p, &an, cyc - 1, &o, integ, rng, &st)) {
       fprintf(stderr, "calib_island: substrate step failed\n");
       return 1;
     }
+    if (cyc == (long)burn) st_burn = st; /* the window's remodelling: from here */
     if (cyc <= (long)burn || (cyc - (long)burn) % (long)every || ns >= nsamp_max) continue;
     epi_rows_compute(rows, m);
     if (rows->nrows > nrows) nrows = rows->nrows > MAXROWS ? MAXROWS : rows->nrows;
@@ -175,9 +195,10 @@ int main(int argc, char **argv)
       E[q][r] = nbm > 1 ? gsl_stats_sd(bm, 1, nbm) / sqrt(nbm) : NAN;
     }
   printf("# calib_island radius=%d cells=%zu cycles=%ld burn=%ld every=%ld samples=%d seed=%ld "
-         "integrator=%s\n# gamma=%g rho=%g chi=%g h0=%g s=%g c=%g J=%g K=%g A1=%g dt=%g m=%d\n",
+         "integrator=%s anneal=%ld anneal_chi=%g anneal_substrate=%s\n# gamma=%g rho=%g chi=%g h0=%g s=%g c=%g J=%g K=%g A1=%g dt=%g m=%d\n",
          sc.radius, m->nc, (long)cycles, (long)burn, (long)every, ns, (long)seed,
-         epi_integrator_name(integ), p.gamma, p.rho, p.chi, p.h0, p.s, p.c, p.J, p.K, p.A1, p.dt,
+         epi_integrator_name(integ), (long)anneal, anneal_chi, epi_anneal_substrate_name(anneal_sub),
+         p.gamma, p.rho, p.chi, p.h0, p.s, p.c, p.J, p.K, p.A1, p.dt,
          p.m);
   printf("%-4s", "row");
   for (int q = 0; q < NQ; q++) printf(" %11s %8s", qname[q], "sem");
@@ -194,6 +215,16 @@ int main(int argc, char **argv)
          "T_centre/T_edge %.3f\n",
          M[Q_TR][0], M[Q_TR][r4] / M[Q_TR][0], M[Q_OFF][0], M[Q_OFF][r4] / M[Q_OFF][0],
          M[Q_COS2][0], M[Q_T][nrows - 1] / M[Q_T][0]);
+  /* the topology of the last state and the remodelling of the window (as summary.yaml) */
+  epi_polygon_stats ps;
+  epi_polygon_stats_init(&ps);
+  epi_polygon_stats_add_interior(&ps, m);
+  const double per = 1000.0 / ((double)m->nc * (cycles - burn));
+  printf("remodel interior_hexagons %.3f interior_quads %.3f removals %.4f t1 %.4f "
+         "(per cell per 1000 cycles after burn)\n",
+         epi_polygon_stats_fraction(&ps, 6), epi_polygon_stats_fraction(&ps, 4),
+         per * (double)(st.accepted[EPI_MOVE_COLLAPSE] - st_burn.accepted[EPI_MOVE_COLLAPSE]),
+         per * (double)(st.t1 - st_burn.t1));
   free(qc);
   free(series);
   free(js);

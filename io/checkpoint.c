@@ -106,12 +106,14 @@ int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *byt
   put_rec(&b, "HEAD", &h, sizeof h);
   put_rec(&b, "CONF", ck->config_yaml, strlen(ck->config_yaml));
   put_rec(&b, "RUNI", ck->run_id, strlen(ck->run_id));
-  uint64_t st[3 * EPI_NMOVES];
+  uint64_t st[3 * EPI_NMOVES + 2];
   for (int k = 0; k < EPI_NMOVES; k++) {
     st[k] = ck->stats.attempted[k];
     st[EPI_NMOVES + k] = ck->stats.invalid[k];
     st[2 * EPI_NMOVES + k] = ck->stats.accepted[k];
   }
+  st[3 * EPI_NMOVES] = ck->stats.t1;
+  st[3 * EPI_NMOVES + 1] = ck->stats.restored;
   put_rec(&b, "STAT", st, sizeof st);
   mcop_rec mo;
   memset(&mo, 0, sizeof mo);
@@ -140,6 +142,7 @@ int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *byt
   put_rec(&b, "VCLS", m->vcells, nv * sizeof *m->vcells);
   put_rec(&b, "CELL", m->cell, nc * sizeof *m->cell);
   put_rec(&b, "RING", m->ring, nc * EPI_MAX_SIDES * sizeof *m->ring);
+  put_rec(&b, "LOST", m->lost_with, nc * sizeof *m->lost_with);
   if (h.has_basal) {
     put_rec(&b, "BX  ", m->bx, nc * sizeof(double));
     put_rec(&b, "BY  ", m->by, nc * sizeof(double));
@@ -343,13 +346,15 @@ static int parse(rbuf *b, epi_checkpoint *ck)
   memcpy(ck->run_id, d, len);
   ck->run_id[len] = 0;
 
-  uint64_t st[3 * EPI_NMOVES];
+  uint64_t st[3 * EPI_NMOVES + 2];
   if ((rc = get_array(b, "STAT", st, sizeof st))) return rc;
   for (int k = 0; k < EPI_NMOVES; k++) {
     ck->stats.attempted[k] = st[k];
     ck->stats.invalid[k] = st[EPI_NMOVES + k];
     ck->stats.accepted[k] = st[2 * EPI_NMOVES + k];
   }
+  ck->stats.t1 = st[3 * EPI_NMOVES];
+  ck->stats.restored = st[3 * EPI_NMOVES + 1];
   mcop_rec mo;
   if ((rc = get_array(b, "MCOP", &mo, sizeof mo))) return rc;
   memcpy(ck->mc_opts.weight, mo.weight, sizeof mo.weight);
@@ -392,8 +397,12 @@ static int parse(rbuf *b, epi_checkpoint *ck)
   if ((rc = get_array(b, "VXY ", m->vxy, 2 * nv * sizeof *m->vxy)) ||
       (rc = get_array(b, "VCLS", m->vcells, nv * sizeof *m->vcells)) ||
       (rc = get_array(b, "CELL", m->cell, nc * sizeof *m->cell)) ||
-      (rc = get_array(b, "RING", m->ring, nc * EPI_MAX_SIDES * sizeof *m->ring)))
+      (rc = get_array(b, "RING", m->ring, nc * EPI_MAX_SIDES * sizeof *m->ring)) ||
+      (rc = get_array(b, "LOST", m->lost_with, nc * sizeof *m->lost_with)))
     return rc;
+  for (size_t c = 0; c < nc; c++)
+    if (m->lost_with[c] < -1 || m->lost_with[c] >= (int32_t)nc)
+      return rfail(b, "cell %zu: T1 memory names cell %d", c, m->lost_with[c]);
   if (h.has_basal) {
     if (epi_mesh_basal_alloc(m)) return rfail(b, "out of memory");
     if ((rc = get_array(b, "BX  ", m->bx, nc * sizeof(double))) ||

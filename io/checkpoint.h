@@ -33,12 +33,14 @@
 #include "substrate.h"
 
 /* The mesh records are its record arrays (mesh.h) as they are in memory: "VXY " positions,
- * "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot.
- * Version 3: epi_vertex_cells of 32 B (EPI_MAX_VCELLS 7), and the MC cycle that draws its
+ * "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot, "LOST" the T1 memory
+ * (mesh.h lost_with).
+ * Version 4: the T1 memory, and "STAT" with the t1 / restored counts (mc_t1.c), so that a
+ * resumed run counts T1s as the single run does.  Version 3: epi_vertex_cells of 32 B (EPI_MAX_VCELLS 7), and the MC cycle that draws its
  * attempts five ahead (a run resumed from an older checkpoint would not continue its
- * trajectory).  Versions 1 (one record per struct-of-arrays field) and 2 (64-byte
- * epi_vertex_cells) are refused. */
-#define EPI_CHECKPOINT_VERSION 3
+ * trajectory).  Versions 1 (one record per struct-of-arrays field), 2 (64-byte
+ * epi_vertex_cells) and 3 are refused. */
+#define EPI_CHECKPOINT_VERSION 4
 
 typedef struct {
   char *config_yaml;               /* the effective configuration */

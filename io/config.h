@@ -28,6 +28,7 @@
 
 #include "mc.h"
 #include "params.h"
+#include "protocol.h"
 #include "scene.h"
 #include "substrate.h"
 
@@ -55,6 +56,9 @@ typedef struct {
     epi_mc_order mc_order; /* order of the attempts in a cycle (mc.h) */
     long mc_block;        /* vertices per block of the blocked order */
     double anneal_chi;    /* chi at cycle 0 of an annealed run */
+    epi_anneal_substrate anneal_substrate; /* the basal layer during the anneal (protocol.h) */
+    long sample_from;     /* first cycle of the sampled window: analysis_node's default
+                             --from-cycle (docs/model.md, "Remodelled scenes") */
     char id[EPI_CONFIG_ID_LEN]; /* "" = derived (epi_config_run_id) */
   } run;
   struct {

@@ -15,10 +15,15 @@
 _Static_assert(sizeof(epi_scene_kind) == sizeof(int), "enums are stored as int");
 _Static_assert(sizeof(epi_integrator) == sizeof(int), "enums are stored as int");
 _Static_assert(sizeof(epi_mc_order) == sizeof(int), "enums are stored as int");
+_Static_assert(sizeof(epi_anneal_substrate) == sizeof(int), "enums are stored as int");
 
 static const char *scene_kind_choice(int k) { return epi_scene_kind_name((epi_scene_kind)k); }
 static const char *integrator_choice(int k) { return epi_integrator_name((epi_integrator)k); }
 static const char *mc_order_choice(int k) { return epi_mc_order_name((epi_mc_order)k); }
+static const char *anneal_substrate_choice(int k)
+{
+  return epi_anneal_substrate_name((epi_anneal_substrate)k);
+}
 
 #define OFF(field) offsetof(epi_config, field)
 #define BIG 1e15 /* "no upper limit" for counts of cycles */
@@ -81,6 +86,13 @@ static const epi_config_key keys[] = {
       "from cycle 0 (0: no annealing)"),
     {"run.anneal_chi", EPI_CFG_DOUBLE, OFF(run.anneal_chi), 0, 0, 10, 1, 0, 0, NULL, "0.07", 1,
      "anneal: chi at cycle 0 (used when run.anneal_cycles > 0)", NULL},
+    {"run.anneal_substrate", EPI_CFG_ENUM, OFF(run.anneal_substrate), 0, 0, 0, 0, 0, 2,
+     anneal_substrate_choice, "wait", 1, "the basal layer during the anneal: wait (basal "
+     "centres follow the apical ones, no protrusions; it starts when the anneal ends) or run "
+     "(docs/model.md)", NULL},
+    L("run.sample_from", run.sample_from, 0, BIG, "0", 1,
+      "first cycle of the sampled window, after the anneal and the basal layer's burn-in "
+      "(analysis_node's default --from-cycle, read from PARAMS)"),
     {"run.mc_order", EPI_CFG_ENUM, OFF(run.mc_order), 0, 0, 0, 0, 0, 2, mc_order_choice,
      "uniform", 1, "order of a cycle's attempts: uniform (MODEL.md: every vertex drawn from the "
      "whole tissue) or blocked (random blocks of run.mc_block vertex ids, for large tissues: "

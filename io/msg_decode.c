@@ -2,7 +2,6 @@
 #include "msg_decode.h"
 
 #include <limits.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,18 +20,12 @@ typedef struct {
   int trailing_array; /* v2 appends one empty array (its int32 length) at the end */
 } msg_type;
 
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-{
-  if (err && errlen) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-  }
-  return -1;
-}
+/* a one-line reason into err (which may be NULL), and -1 */
+#define FAIL(...)                                               \
+  do {                                                          \
+    if (err && errlen) snprintf(err, errlen, __VA_ARGS__);      \
+    return -1;                                                  \
+  } while (0)
 
 static int64_t be64(const unsigned char *p)
 {
@@ -54,11 +47,11 @@ static int to_v2(const msg_type *t, const void *vbuf, size_t len, const unsigned
   const unsigned char *buf = vbuf;
   char why[200];
   *owned = 0;
-  if (len > INT_MAX) return fail(err, errlen, "%zu bytes: too long for an LCM message", len);
+  if (len > INT_MAX) FAIL("%zu bytes: too long for an LCM message", len);
   if (len >= 8 && be64(buf) == t->hash_v1) {
     size_t used;
     if (epi_wire_measure(buf, len, t->hash_v1, t->layout_v1, &used, why, sizeof why))
-      return fail(err, errlen, "%zu bytes that are not a valid %s (version 1): %s", len,
+      FAIL("%zu bytes that are not a valid %s (version 1): %s", len,
                   t->name, why);
     /* fingerprint (8), utime (8), run_id (int32 length counting the NUL, then bytes):
      * checked above, so the length is in range */
@@ -66,7 +59,7 @@ static int to_v2(const msg_type *t, const void *vbuf, size_t len, const unsigned
                 (size_t)buf[19];
     size_t cut = 20 + sl, extra = 5 + (t->trailing_array ? 4 : 0);
     unsigned char *nb = malloc(used + extra);
-    if (!nb) return fail(err, errlen, "out of memory decoding a %s", t->name);
+    if (!nb) FAIL("out of memory decoding a %s", t->name);
     put_be(nb, (uint64_t)t->hash_v2, 8);
     memcpy(nb + 8, buf + 8, cut - 8);
     put_be(nb + cut, 1, 4); /* instance: "" (length 1: the NUL) */
@@ -81,12 +74,11 @@ static int to_v2(const msg_type *t, const void *vbuf, size_t len, const unsigned
   }
   if (epi_wire_check(buf, len, t->hash_v2, t->layout_v2, why, sizeof why)) {
     if (len >= 8 && be64(buf) != t->hash_v2)
-      return fail(err, errlen,
-                  "%zu bytes that are not a valid %s: fingerprint 0x%016llx, expected 0x%016llx "
+      FAIL("%zu bytes that are not a valid %s: fingerprint 0x%016llx, expected 0x%016llx "
                   "(version 2) or 0x%016llx (version 1)",
                   len, t->name, (unsigned long long)be64(buf), (unsigned long long)t->hash_v2,
                   (unsigned long long)t->hash_v1);
-    return fail(err, errlen, "%zu bytes that are not a valid %s: %s", len, t->name, why);
+    FAIL("%zu bytes that are not a valid %s: %s", len, t->name, why);
   }
   *out = buf;
   *outlen = len;
@@ -108,7 +100,7 @@ static int to_v2(const msg_type *t, const void *vbuf, size_t len, const unsigned
     if (to_v2(&t, buf, len, &b, &n, &owned, version, err, errlen)) return -1;              \
     int rc = TYPE##_t_decode(b, 0, (int)n, msg);                                            \
     if (owned) free((void *)b);                                                             \
-    if (rc < 0) return fail(err, errlen, "%zu bytes: the %s decoder refused them", len,    \
+    if (rc < 0) FAIL("%zu bytes: the %s decoder refused them", len,    \
                             t.name);                                                        \
     return 0;                                                                               \
   }

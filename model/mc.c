@@ -70,8 +70,11 @@ static void set_position(epi_mesh *m, int32_t v, double x, double y)
   m->vxy[2 * v + 1] = y;
 }
 
-void epi_mc_apply(epi_mesh *m, const epi_proposal *prop)
+void epi_mc_apply(epi_mesh *m, const epi_proposal *prop) { epi_mc_apply_counted(m, prop, NULL); }
+
+void epi_mc_apply_counted(epi_mesh *m, const epi_proposal *prop, epi_mc_stats *st)
 {
+  if (prop->kind != EPI_MOVE_DISPLACE) epi_mc_t1_account(m, prop, st);
   switch (prop->kind) {
   case EPI_MOVE_DISPLACE:
     set_position(m, prop->v, prop->pv[0], prop->pv[1]);
@@ -135,7 +138,7 @@ static int attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
   if (prop.dE > 0.0) {
     if (!(p->chi > 0.0) || gsl_rng_uniform(rng) >= exp(-prop.dE / p->chi)) return 0;
   }
-  epi_mc_apply(m, &prop);
+  epi_mc_apply_counted(m, &prop, st);
   st->accepted[d->kind]++;
   return 1;
 }

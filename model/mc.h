@@ -34,12 +34,16 @@ typedef struct {
   uint64_t attempted[EPI_NMOVES];
   uint64_t invalid[EPI_NMOVES];  /* proposals refused as invalid meshes (or not applicable) */
   uint64_t accepted[EPI_NMOVES];
+  /* accepted formations that join two cells which shared no junction (mc_t1.c): */
+  uint64_t t1;       /* ... across a pair a removal separated: a neighbour exchange */
+  uint64_t restored; /* ... the pair a removal separated: the removal undone */
 } epi_mc_stats;
 
 /* The statistics as named counters (mc_stats.c): "mc.attempted.<move>",
- * "mc.invalid.<move>", "mc.accepted.<move>" for move = displace, split, collapse.  Name i
- * (NULL outside 0 .. EPI_MC_NCOUNTERS-1) and its value in st. */
-#define EPI_MC_NCOUNTERS (3 * EPI_NMOVES)
+ * "mc.invalid.<move>", "mc.accepted.<move>" for move = displace, split, collapse, then
+ * "mc.t1" and "mc.restored".  Name i (NULL outside 0 .. EPI_MC_NCOUNTERS-1) and its value
+ * in st. */
+#define EPI_MC_NCOUNTERS (3 * EPI_NMOVES + 2)
 const char *epi_mc_stats_counter_name(int i);
 uint64_t epi_mc_stats_counter(const epi_mc_stats *st, int i);
 
@@ -69,6 +73,8 @@ typedef struct {
                     collapse: v is kept (moved to the midpoint), w is removed */
   double pv[2];  /* new position of v */
   double pw[2];  /* split: position of the new vertex w */
+  int32_t pair[2]; /* split: the faces the new junction joins; collapse: the faces the
+                      removed junction separated (cells, or EPI_FREE at the outline) */
   int ncell;
   int32_t cell[EPI_PROP_MAXC];
   uint8_t n[EPI_PROP_MAXC];                   /* new ring lengths (topological moves) */
@@ -82,8 +88,19 @@ typedef struct {
  * (not applicable at v, invalid mesh, capacity). */
 int epi_mc_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                    epi_move_kind kind, int32_t v, gsl_rng *rng, epi_proposal *prop);
-/* Apply an evaluated, valid proposal (updates rings, vertex sets and the cache). */
+/* Apply an evaluated, valid proposal (updates rings, vertex sets and the cache).  An
+ * accepted topological move also updates the T1 memory (m->lost_with) and, when st is not
+ * NULL, counts st->t1 / st->restored (mc_t1.c). */
 void epi_mc_apply(epi_mesh *m, const epi_proposal *prop);
+void epi_mc_apply_counted(epi_mesh *m, const epi_proposal *prop, epi_mc_stats *st);
+
+/* T1 accounting of a valid topological proposal about to be applied (mc_t1.c): a removal
+ * that leaves its two cells with no junction in common records them as a lost pair; a
+ * formation joining two cells with no junction in common counts as restored when they are
+ * a lost pair, as a T1 when a lost pair sits on the two sides of the new junction (one
+ * cell at v only, the other at w only), and as neither otherwise (e.g. the square
+ * lattice's first splits).  Displacements: nothing. */
+void epi_mc_t1_account(epi_mesh *m, const epi_proposal *prop, epi_mc_stats *st);
 
 /* One attempt at a uniformly chosen vertex; returns 1 if a move was accepted. */
 int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,

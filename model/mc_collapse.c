@@ -57,6 +57,7 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   prop->kind = EPI_MOVE_COLLAPSE;
   prop->v = v;
   prop->w = w;
+  prop->pair[0] = prop->pair[1] = EPI_FREE; /* set below from the rings with the edge */
   prop->pv[0] = ox + 0.5 * dx;
   prop->pv[1] = oy + 0.5 * dy;
   if (!epi_confined_ok(o, prop->pv[0], prop->pv[1])) return EPI_EMESH;
@@ -81,6 +82,8 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
         return EPI_EMESH; /* both in the ring but not adjacent: it would pinch this cell */
       }
       if (r[first].nbr == EPI_FREE) edge_free = 1;
+      prop->pair[0] = c; /* the cell on this side of the edge, and the one across */
+      prop->pair[1] = r[first].nbr;
       if (n - 1 < 3) return EPI_EMESH;
     }
     int len = 0;

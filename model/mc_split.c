@@ -49,6 +49,8 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
   prop->kind = EPI_MOVE_SPLIT;
   prop->v = v;
   prop->w = w;
+  prop->pair[0] = faces[a];
+  prop->pair[1] = faces[b];
   prop->pv[0] = ox + 0.5 * len * ux;
   prop->pv[1] = oy + 0.5 * len * uy;
   prop->pw[0] = ox - 0.5 * len * ux;

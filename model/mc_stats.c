@@ -11,6 +11,7 @@ static const char *const counter_names[EPI_MC_NCOUNTERS] = {
     "mc.attempted.displace", "mc.attempted.split", "mc.attempted.collapse",
     "mc.invalid.displace",   "mc.invalid.split",   "mc.invalid.collapse",
     "mc.accepted.displace",  "mc.accepted.split",  "mc.accepted.collapse",
+    "mc.t1",                 "mc.restored",
 };
 
 const char *epi_mc_stats_counter_name(int i)
@@ -23,5 +24,5 @@ uint64_t epi_mc_stats_counter(const epi_mc_stats *st, int i)
   if (i < 0 || i >= EPI_MC_NCOUNTERS) return 0;
   const uint64_t *group[3] = {st->attempted, st->invalid, st->accepted};
   if (i < 3 * EPI_NMOVES) return group[i / EPI_NMOVES][i % EPI_NMOVES];
-  return 0;
+  return i == 3 * EPI_NMOVES ? st->t1 : st->restored;
 }

@@ -42,10 +42,12 @@ epi_mesh *epi_mesh_alloc(size_t nc, size_t nv_cap, epi_box box)
   m->vcells = xcalloc(nv_cap, sizeof *m->vcells);
   m->cell = xcalloc(nc, sizeof *m->cell);
   m->ring = xcalloc(nc * EPI_MAX_SIDES, sizeof *m->ring);
-  if (!m->vxy || !m->vcells || !m->cell || !m->ring) {
+  m->lost_with = xcalloc(nc ? nc : 1, sizeof *m->lost_with);
+  if (!m->vxy || !m->vcells || !m->cell || !m->ring || !m->lost_with) {
     epi_mesh_free(m);
     return NULL;
   }
+  for (size_t c = 0; c < nc; c++) m->lost_with[c] = -1;
   return m;
 }
 
@@ -58,6 +60,7 @@ void epi_mesh_free(epi_mesh *m)
   free(m->ring);
   free(m->bx);
   free(m->by);
+  free(m->lost_with);
   free(m);
 }
 
@@ -75,6 +78,7 @@ epi_mesh *epi_mesh_clone(const epi_mesh *m)
   COPY_ARRAY(c->vcells, m->vcells, m->nv_cap);
   COPY_ARRAY(c->cell, m->cell, m->nc);
   COPY_ARRAY(c->ring, m->ring, m->nc * EPI_MAX_SIDES);
+  COPY_ARRAY(c->lost_with, m->lost_with, m->nc);
   if (m->bx) {
     if (epi_mesh_basal_alloc(c)) {
       epi_mesh_free(c);

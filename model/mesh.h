@@ -72,6 +72,12 @@ typedef struct {
 
   /* basal centre r_b, NULL unless the scene has a substrate layer (energy term c s |dr|^2) */
   double *bx, *by;
+
+  /* [c]: the cell that c last lost its only junction with by a junction removal, or -1:
+   * the memory that tells a T1 (a removal, then a formation the other way) from a
+   * formation that restores the removed junction (mc_t1.c).  It measures, it never
+   * changes a move. */
+  int32_t *lost_with;
 } epi_mesh;
 
 /* The ring of cell c: slots 0 .. m->cell[c].n - 1. */

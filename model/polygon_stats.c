@@ -27,12 +27,29 @@ int epi_polygon_stats_add_shape(epi_polygon_stats *s, double area, double perime
   return EPI_OK;
 }
 
-void epi_polygon_stats_add_mesh(epi_polygon_stats *s, const epi_mesh *m)
+static int has_free_edge(const epi_mesh *m, size_t c)
+{
+  const epi_ring_slot *r = epi_mesh_ring(m, c);
+  for (int k = 0; k < m->cell[c].n; k++)
+    if (r[k].nbr == EPI_FREE) return 1;
+  return 0;
+}
+
+/* every cell, or only those with no free edge */
+static void add_cells(epi_polygon_stats *s, const epi_mesh *m, int interior_only)
 {
   for (size_t c = 0; c < m->nc; c++) {
+    if (interior_only && has_free_edge(m, c)) continue;
     epi_polygon_stats_add(s, m->cell[c].n, m->cell[c].area);
     epi_polygon_stats_add_shape(s, m->cell[c].area, m->cell[c].perim);
   }
+}
+
+void epi_polygon_stats_add_mesh(epi_polygon_stats *s, const epi_mesh *m) { add_cells(s, m, 0); }
+
+void epi_polygon_stats_add_interior(epi_polygon_stats *s, const epi_mesh *m)
+{
+  add_cells(s, m, 1);
 }
 
 void epi_polygon_stats_shape(const epi_polygon_stats *s, double *mean, double *sd)

@@ -33,6 +33,11 @@ int epi_polygon_stats_add(epi_polygon_stats *s, int n, double area);
 int epi_polygon_stats_add_shape(epi_polygon_stats *s, double area, double perimeter);
 /* Add every cell of the mesh: class, area and shape (from its cached area and perimeter). */
 void epi_polygon_stats_add_mesh(epi_polygon_stats *s, const epi_mesh *m);
+/* The same for the interior cells only: those with no free edge (rows > 1 of an island or
+ * a stripe; every cell of a periodic box).  Outline cells have fewer sides by
+ * construction (their free edge replaces a neighbour), so the topology of the packing is
+ * read from these. */
+void epi_polygon_stats_add_interior(epi_polygon_stats *s, const epi_mesh *m);
 
 /* Fraction of cells with n sides (NaN when nothing was added). */
 double epi_polygon_stats_fraction(const epi_polygon_stats *s, int n);

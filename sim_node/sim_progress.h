@@ -1,5 +1,6 @@
 /* sim_progress.h - wall-clock-paced progress lines of sim_node on stderr:
- * cycle, cycles/s, acceptance rate per move kind (over the last interval), energy. */
+ * cycle, cycles/s, acceptance rate per move kind, junction removals and T1s per cell per
+ * 1000 cycles (over the last interval; the final line over the run), energy. */
 #ifndef EPI_SIM_PROGRESS_H
 #define EPI_SIM_PROGRESS_H
 
@@ -10,7 +11,7 @@
 typedef struct {
   double every;      /* seconds between lines; <= 0: none */
   double t0, t_last; /* monotonic clock */
-  int64_t cycle_last;
+  int64_t cycle0, cycle_last; /* cycle at the start of this process, at the last line */
   epi_mc_stats stats_last;
 } sim_progress;
 

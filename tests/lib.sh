@@ -9,6 +9,10 @@
 #   ok "what held"; fail "what did not"        # counted in $fails
 #   check "what must hold" 'shell condition'   # ok or fail by the condition
 #   key DIR NAME                               # a top-level value of DIR/summary.yaml
+#   num X OP Y                                 # X is a number and X OP Y (OP: < <= > >=),
+#                                              # e.g. check "rate" 'num "$r" ">" 0'
+#   classes DIR MAP le|ge N                    # sum of MAP's entries n <= N (or >= N), e.g.
+#                                              # classes D interior_polygon_fraction le 4
 B=${EPI_BUILD_DIR:?set EPI_BUILD_DIR}
 S=${EPI_SOURCE_DIR:?set EPI_SOURCE_DIR}
 if [ -z "${T:-}" ]; then
@@ -21,6 +25,20 @@ fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 ok() { echo "ok: $*"; }
 check() { if eval "$2"; then ok "$1"; else fail "$1"; fi; }
 key() { sed -n "s/^$2: *//p" "$1/summary.yaml" | tr -d '"'; }
+num() {
+  awk -v x="$1" -v op="$2" -v y="$3" 'BEGIN {
+    if (x !~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/) exit 1
+    x += 0; y += 0
+    exit !((op == "<" && x < y) || (op == "<=" && x <= y) || (op == ">" && x > y) || (op == ">=" && x >= y))
+  }'
+}
+classes() {
+  awk -v map="$2:" -v op="$3" -v n="$4" '
+    $1 == map { on = 1; next }
+    on && /^  [0-9]+:/ { k = $1 + 0; if ((op == "le" && k <= n) || (op == "ge" && k >= n)) s += $2; next }
+    on { on = 0 }
+    END { printf "%.4f\n", s + 0 }' "$1/summary.yaml"
+}
 netns_available() {
   unshare -n true 2>/dev/null || { echo "FAIL: cannot create a network namespace (unshare -n)"; exit 1; }
 }

@@ -39,7 +39,13 @@ static int arrays_equal(const epi_mesh *a, const epi_mesh *b)
     return 0;
   size_t nc = a->nc, nv = a->nv;
 #define EQ(f, n) (memcmp(a->f, b->f, (n) * sizeof *a->f) == 0)
-  int ok = EQ(vxy, 2 * nv) && EQ(vcells, nv) && EQ(cell, nc) && EQ(ring, nc * EPI_MAX_SIDES);
+  int ok = EQ(vxy, 2 * nv) && EQ(cell, nc) && EQ(ring, nc * EPI_MAX_SIDES) && EQ(lost_with, nc);
+  /* a vertex's cell set: its count and its n cells in their order (the slots beyond n are
+   * not state: a vertex id reused after a removal keeps stale entries there in one run and
+   * zeros in a run resumed from a checkpoint, which stores only the live vertices) */
+  for (size_t v = 0; ok && v < nv; v++)
+    ok = a->vcells[v].n == b->vcells[v].n &&
+         !memcmp(a->vcells[v].cell, b->vcells[v].cell, a->vcells[v].n * sizeof(int32_t));
   if (ok && (a->bx || b->bx)) ok = a->bx && b->bx && EQ(bx, nc) && EQ(by, nc);
 #undef EQ
   return ok;
@@ -66,7 +72,7 @@ static void round_trip(void)
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 42);
   for (int i = 0; i < 3; i++) epi_substrate_step(sub, m, &cfg.params, EPI_INTEGRATOR_EXACT, rng);
-  epi_mc_stats st = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
+  epi_mc_stats st = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, 10, 11};
   epi_checkpoint ck;
   memset(&ck, 0, sizeof ck);
   ck.config_yaml = epi_config_to_yaml(&cfg, err, sizeof err);

@@ -24,7 +24,7 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   gsl_rng_set(rng, 12345);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
-  epi_mc_stats st = {{0}, {0}, {0}};
+  epi_mc_stats st = {{0}, {0}, {0}, 0, 0};
   for (int k = 0; k < 30; k++) epi_mc_cycle(m, &p, &o, rng, &st);
   if (basal) {
     epi_mesh_basal_alloc(m);

@@ -76,7 +76,7 @@ int main(void)
   gsl_rng_set(rng, 7);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
-  epi_mc_stats st = {{0}, {0}, {0}};
+  epi_mc_stats st = {{0}, {0}, {0}, 0, 0};
   epi_rows *rows = epi_rows_alloc(m->nc);
   const int burn = 150, ncyc = 450;
   /* per-cycle means (one sample per cycle) of the outward traction, edge and interior */

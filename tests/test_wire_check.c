@@ -85,13 +85,19 @@ int main(void)
   float contour[3] = {1, 2, 3};
   char *cnames[2] = {"mc.accepted.split", "mc.t1"};
   int64_t cvals[2] = {7, 3};
-  s.run_id = "run";
+/* the fields v1 and v2 share, on a one-triangle tissue */
+#define FILL_STATE(x)                                                                      \
+  do {                                                                                     \
+    (x).run_id = "run";                                                                    \
+    (x).nv = 3, (x).vx = vx, (x).vy = vy;                                                  \
+    (x).nc = 1, (x).ring_len = 3, (x).cell_nv = cn, (x).ring_offset = off, (x).ring = ring; \
+    (x).apical_x = (x).apical_y = (x).area = (x).perimeter = (x).cell_energy = (x).J =     \
+        (x).K = d1;                                                                        \
+    (x).nb = 1, (x).basal_x = (x).basal_y = (x).traction_x = (x).traction_y = d1;          \
+    (x).m = 3, (x).ncontour = 3, (x).contour = contour;                                    \
+  } while (0)
+  FILL_STATE(s);
   s.instance = "abc";
-  s.nv = 3, s.vx = vx, s.vy = vy;
-  s.nc = 1, s.ring_len = 3, s.cell_nv = cn, s.ring_offset = off, s.ring = ring;
-  s.apical_x = s.apical_y = s.area = s.perimeter = s.cell_energy = s.J = s.K = d1;
-  s.nb = 1, s.basal_x = s.basal_y = s.traction_x = s.traction_y = d1;
-  s.m = 3, s.ncontour = 3, s.contour = contour;
   s.ncounter = 2, s.counter_name = cnames, s.counter = cvals;
   len = epi_state_t_encode(buf, 0, sizeof buf, &s);
   check_type("state_t", buf, len, __epi_state_t_get_hash(), epi_wire_layout_state, 16,
@@ -116,12 +122,7 @@ int main(void)
              16, 8 + 8 + 8 + 8 + 8 + 4);
   epi_state_v1_t s1;
   memset(&s1, 0, sizeof s1);
-  s1.run_id = "run";
-  s1.nv = 3, s1.vx = vx, s1.vy = vy;
-  s1.nc = 1, s1.ring_len = 3, s1.cell_nv = cn, s1.ring_offset = off, s1.ring = ring;
-  s1.apical_x = s1.apical_y = s1.area = s1.perimeter = s1.cell_energy = s1.J = s1.K = d1;
-  s1.nb = 1, s1.basal_x = s1.basal_y = s1.traction_x = s1.traction_y = d1;
-  s1.m = 3, s1.ncontour = 3, s1.contour = contour;
+  FILL_STATE(s1);
   len = epi_state_v1_t_encode(buf, 0, sizeof buf, &s1);
   check_type("state_v1_t", buf, len, __epi_state_v1_t_get_hash(), epi_wire_layout_state_v1, 16,
              8 + 8 + 8 + 8 + 8 + 4 + 1 + 32);
