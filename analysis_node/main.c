@@ -44,13 +44,15 @@ typedef struct {
   epi_params params;
   epi_scene_kind kind;
   double zeta; /* the scene's confluence, for Eq. 24 */
+  long sample_from; /* run.sample_from: the default start of the window */
 } param_rev;
 
 typedef struct {
   /* options */
   const char *url, *out, *prefix, *run_id_opt, *profile_url;
   const char *series; /* --series PATH: the headline estimates' per-state values */
-  long from_cycle, to_cycle, publish_every; /* to_cycle < 0: no end */
+  long from_cycle, to_cycle, publish_every; /* from_cycle < 0: the run's run.sample_from
+                                               (PARAMS); to_cycle < 0: no end */
   double status_every; /* seconds between live status lines (live URLs only; 0: none) */
   /* channels */
   char ch_state[128], ch_params[128], ch_profile[128];
@@ -160,6 +162,7 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
         nr[N->nrevs].params = cfg->params;
         nr[N->nrevs].kind = cfg->scene.kind;
         nr[N->nrevs].zeta = cfg->scene.zeta;
+        nr[N->nrevs].sample_from = cfg->run.sample_from;
         N->nrevs++;
       }
     }
@@ -183,6 +186,13 @@ static void publish_profile(node *N)
   if (epi_profile_t_publish(out, N->ch_profile, &prof) != 0)
     fprintf(stderr, "analysis_node: could not publish %s\n", N->ch_profile);
   analysis_profile_release(&prof);
+}
+
+/* The start of the window: --from-cycle, else the run's run.sample_from (the scene's
+ * protocol: docs/model.md, "Remodelled scenes"), as the state's PARAMS revision has it. */
+static long from_cycle(node *N, const param_rev *pr)
+{
+  return N->from_cycle >= 0 ? N->from_cycle : pr->sample_from;
 }
 
 static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
@@ -209,15 +219,15 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     N->after_window++;
     goto done;
   }
-  if (msg.cycle < N->from_cycle) {
-    N->burn_in++;
-    goto done;
-  }
   const param_rev *pr = find_rev(N, msg.param_revision);
   if (!pr) {
     if (N->no_params++ == 0)
       fprintf(stderr, "analysis_node: %s: no PARAMS revision %d seen yet; skipping such states\n",
               at, msg.param_revision);
+    goto done;
+  }
+  if (msg.cycle < from_cycle(N, pr)) {
+    N->burn_in++;
     goto done;
   }
   char err[512];
@@ -260,7 +270,9 @@ static void usage(FILE *f)
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
-          "  --from-cycle N      average only states with cycle >= N (default 0)\n"
+          "  --from-cycle N      average only states with cycle >= N (default: the run's\n"
+          "                      run.sample_from, from PARAMS: the end of its anneal and\n"
+          "                      burn-in; 0 when the configuration sets none)\n"
           "  --to-cycle N        ... and cycle <= N (default: no end)\n"
           "  --series PATH       also write the headline estimates per state to PATH (CSV)\n"
           "  --prefix P          channel prefix (default EPI_)\n"
@@ -340,9 +352,10 @@ static int write_outputs(node *N, const char *scene)
     fprintf(stderr, "analysis_node: out of memory\n");
     return -1;
   }
-  output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
-                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
-                      NULL,        NAN,            NAN};
+  /* the window's start as applied: --from-cycle, else the last PARAMS' run.sample_from */
+  long from = N->from_cycle >= 0 ? N->from_cycle : N->nrevs ? from_cycle(N, &N->revs[N->nrevs - 1]) : 0;
+  output_meta meta = {scene,      N->run_id,    N->dropped, N->rejected, N->burn_in,
+                      N->other_run, from,     N->input_error, NULL,     NAN,        NAN};
   const param_rev *last = N->nrevs ? &N->revs[N->nrevs - 1] : NULL;
   summary_extra ex;
   if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
@@ -405,6 +418,7 @@ int main(int argc, char **argv)
   N.publish_every = 10;
   N.to_cycle = -1;
   N.status_every = 2.0;
+  N.from_cycle = -1;
   if (parse_args(&N, argc, argv)) return 2;
   if (N.to_cycle >= 0 && N.to_cycle < N.from_cycle) {
     fprintf(stderr, "analysis_node: --to-cycle %ld is before --from-cycle %ld: the window would be empty\n",
