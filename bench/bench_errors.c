@@ -10,8 +10,12 @@
  *     per window and seed: mean, blocked standard error and tau_int (model/blocking.h);
  *     over the seeds: the mean of those, and the spread (standard deviation) of the seed
  *     means, which is the true error of one run of that length.
- *  3. cost: CPU seconds = (burn + L) x the simulation's CPU per cycle + the states of the
- *     window x the analysis's CPU per state (both measured by the script, passed in).
+ *  3. cost: CPU seconds = (burn + L) x the simulation's CPU per cycle (burn counted from
+ *     cycle 0, so an anneal before the series starts is paid for) + the states of the window
+ *     x the analysis's CPU per state (both measured by the script, passed in).
+ * The series should start where the protocol has stopped changing the dynamics (the end of
+ * an anneal: scripts/bench_errors --from-cycle): MSER only searches the first half of the
+ * series, and a change of protocol is known, not something to detect.
  *  4. cycles for 5% and 1% relative error, extrapolated from the longest window as
  *     L (e / target)^2 (e = relative spread over seeds; also from the blocked error).  That
  *     extrapolation assumes e ~ L^-1/2.  The slope of log(spread) against log(L) over the
@@ -218,7 +222,8 @@ int main(int argc, char **argv)
       }
       double mu = gsl_stats_mean(means, 1, ns), spread = gsl_stats_sd(means, 1, ns);
       double sem = gsl_stats_mean(sems, 1, ns), tau = gsl_stats_mean(taus, 1, ns);
-      double cpu = (burn - first + L[w]) * sim_cpu + (double)nst * an_cpu;
+      /* the run starts at cycle 0: an anneal before the series' first cycle costs too */
+      double cpu = (burn + L[w]) * sim_cpu + (double)nst * an_cpu;
       double rs = spread / fabs(mu), rb = sem / fabs(mu);
       printf("| %s | %.0f | %.1f | %.5g | %.2g | %.2g | %.3g | %.2g%% |\n", est_name[e], L[w], cpu,
              mu, sem, spread, tau, 100 * rs);
