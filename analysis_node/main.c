@@ -47,7 +47,8 @@ typedef struct {
   /* options */
   const char *url, *out, *prefix, *run_id_opt, *profile_url;
   const char *series; /* --series PATH: the headline estimates' per-state values */
-  long from_cycle, to_cycle, publish_every; /* to_cycle < 0: no end */
+  long from_cycle, to_cycle, publish_every; /* from_cycle < 0: the run's run.sample_from
+                                               (PARAMS); to_cycle < 0: no end */
   double status_every; /* seconds between live status lines (live URLs only; 0: none) */
   /* channels */
   char ch_state[128], ch_params[128], ch_profile[128];
@@ -178,7 +179,8 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
       input_problem(N, "%s: %s", at, err);
       N->rejected++;
     } else {
-      param_rev pr = {msg.revision, cfg->params, cfg->scene.kind, cfg->scene.zeta};
+      param_rev pr = {msg.revision, cfg->params, cfg->scene.kind, cfg->scene.zeta,
+                      cfg->run.sample_from};
       if (rev_table_add(&N->revs, &pr)) input_problem(N, "%s: out of memory", at);
     }
     free(cfg);
@@ -201,6 +203,13 @@ static void publish_profile(node *N)
   if (epi_profile_t_publish(out, N->ch_profile, &prof) != 0)
     fprintf(stderr, "analysis_node: could not publish %s\n", N->ch_profile);
   analysis_profile_release(&prof);
+}
+
+/* The start of the window: --from-cycle, else the run's run.sample_from (the scene's
+ * protocol: docs/model.md, "Remodelled scenes"), as the state's PARAMS revision has it. */
+static long from_cycle(node *N, const param_rev *pr)
+{
+  return N->from_cycle >= 0 ? N->from_cycle : pr->sample_from;
 }
 
 static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
@@ -243,15 +252,15 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     N->after_window++;
     goto done;
   }
-  if (msg.cycle < N->from_cycle) {
-    N->burn_in++;
-    goto done;
-  }
   const param_rev *pr = rev_table_find(&N->revs, msg.param_revision);
   if (!pr) {
     if (N->no_params++ == 0)
       fprintf(stderr, "analysis_node: %s: no PARAMS revision %d seen yet; skipping such states\n",
               at, msg.param_revision);
+    goto done;
+  }
+  if (msg.cycle < from_cycle(N, pr)) {
+    N->burn_in++;
     goto done;
   }
   if (state_check_run(&msg, pr->kind, N->A->states ? N->run_nc : 0, err, sizeof err)) {
@@ -296,7 +305,9 @@ static void usage(FILE *f)
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
-          "  --from-cycle N      average only states with cycle >= N (default 0)\n"
+          "  --from-cycle N      average only states with cycle >= N (default: the run's\n"
+          "                      run.sample_from, from PARAMS: the end of its anneal and\n"
+          "                      burn-in; 0 when the configuration sets none)\n"
           "  --to-cycle N        ... and cycle <= N (default: no end)\n"
           "  --series PATH       also write the headline estimates per state to PATH (CSV)\n"
           "  --prefix P          channel prefix (default EPI_)\n"
@@ -380,12 +391,14 @@ static int write_outputs(node *N, const char *scene)
     fprintf(stderr, "analysis_node: out of memory\n");
     return -1;
   }
+  /* the window's start as applied: --from-cycle, else the last PARAMS' run.sample_from */
+  const param_rev *last = rev_table_last(&N->revs);
+  long from = N->from_cycle >= 0 ? N->from_cycle : last ? from_cycle(N, last) : 0;
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
-                      N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
+                      N->burn_in,  N->other_run,   from,          N->input_error,
                       NULL,        NAN,            NAN,
                       N->first_rejected_cycle, N->instance, N->other_instance,
                       (const char(*)[64])N->others, N->n_others};
-  const param_rev *last = rev_table_last(&N->revs);
   summary_extra ex;
   if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
                             &meta) != 0) {
@@ -462,6 +475,7 @@ int main(int argc, char **argv)
   N.status_every = 2.0;
   N.first_rejected_cycle = -1;
   rev_table_init(&N.revs);
+  N.from_cycle = -1;
   if (parse_args(&N, argc, argv)) return 2;
   if (N.to_cycle >= 0 && N.to_cycle < N.from_cycle) {
     fprintf(stderr, "analysis_node: --to-cycle %ld is before --from-cycle %ld: the window would be empty\n",

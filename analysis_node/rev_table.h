@@ -19,6 +19,7 @@ typedef struct {
   epi_params params;
   epi_scene_kind kind;
   double zeta; /* the scene's confluence, for Eq. 24 */
+  long sample_from; /* run.sample_from: the default start of the window */
 } param_rev;
 
 typedef struct {

@@ -34,12 +34,16 @@
 #include "substrate.h"
 
 /* The mesh records are its record arrays (mesh.h) as they are in memory: "VXY " positions,
- * "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot.
- * Version 3: epi_vertex_cells of 32 B (EPI_MAX_VCELLS 7), and the MC cycle that draws its
+ * "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot, "LOST" the T1 memory
+ * (mesh.h lost_with).
+ * The T1 memory and "STAT" hold the t1 / restored counts (mc_t1.c), so that a resumed run
+ * counts T1s as the single run does.  Version 3: epi_vertex_cells of 32 B (EPI_MAX_VCELLS 7), and the MC cycle that draws its
  * attempts five ahead (a run resumed from an older checkpoint would not continue its
- * trajectory).  Versions 1 (one record per struct-of-arrays field) and 2 (64-byte
- * epi_vertex_cells) are refused. */
-#define EPI_CHECKPOINT_VERSION 4 /* 4: cell records of 128 B with the measures' caches */
+ * trajectory).  Version 5 (types v2 and issue 13 together): cell records of 128 B with the
+ * measures' caches (mesh.h), the T1 memory and "STAT", and each move's counters by name.
+ * Versions 1 (one record per struct-of-arrays field), 2 (64-byte epi_vertex_cells), 3 and
+ * 4 (never released: the two halves of version 5 on separate branches) are refused. */
+#define EPI_CHECKPOINT_VERSION 5
 
 typedef struct {
   char *config_yaml;               /* the effective configuration */

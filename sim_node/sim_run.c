@@ -119,10 +119,17 @@ void sim_run_free(sim_run *r)
   free(r);
 }
 
+/* The annealing schedule of the configuration (live keys: read every cycle). */
+static epi_anneal run_anneal(const sim_run *r)
+{
+  epi_anneal a = {r->cfg.run.anneal_cycles, r->cfg.run.anneal_chi, r->cfg.run.anneal_substrate};
+  return a;
+}
+
 double sim_run_chi(const sim_run *r)
 {
-  return epi_params_anneal_chi(r->cfg.run.anneal_chi, r->cfg.params.chi, r->cfg.run.anneal_cycles,
-                               (long)r->cycle);
+  const epi_anneal a = run_anneal(r);
+  return epi_anneal_chi(&a, &r->cfg.params, (long)r->cycle);
 }
 
 double sim_now(void)
@@ -134,23 +141,20 @@ double sim_now(void)
 
 int sim_run_step(sim_run *r, char *err, size_t errlen)
 {
-  double t0 = sim_now();
-  epi_params mc_params = r->cfg.params; /* params.chi, or the annealing schedule's chi */
-  mc_params.chi = sim_run_chi(r);
+  const epi_anneal a = run_anneal(r);
   r->mc_opts.order = r->cfg.run.mc_order; /* live keys: read every cycle */
   r->mc_opts.block_size = (size_t)r->cfg.run.mc_block;
-  epi_mc_cycle(r->mesh, &mc_params, &r->mc_opts, r->rng, &r->stats);
+  double t0 = sim_now();
+  epi_protocol_mc(r->mesh, &r->cfg.params, &a, (long)r->cycle, &r->mc_opts, r->rng, &r->stats);
   double t1 = sim_now();
   r->seconds_mc += t1 - t0;
-  if (r->sub) {
-    int rc = epi_substrate_step(r->sub, r->mesh, &r->cfg.params, r->cfg.substrate.integrator,
-                                r->rng);
-    if (rc) {
-      snprintf(err, errlen, "cycle %lld: substrate step failed (code %d)",
-               (long long)r->cycle + 1, rc);
-      return rc;
-    }
-    r->seconds_substrate += sim_now() - t1;
+  int rc = epi_protocol_basal(r->mesh, r->sub, &r->cfg.params, &a, (long)r->cycle,
+                              r->cfg.substrate.integrator, r->rng);
+  r->seconds_substrate += sim_now() - t1;
+  if (rc) {
+    snprintf(err, errlen, "cycle %lld: substrate step failed (code %d)", (long long)r->cycle + 1,
+             rc);
+    return rc;
   }
   r->cycle++;
   /* displacements update the cached measures incrementally: recompute them on a fixed
