@@ -68,10 +68,25 @@ static void y_key(epi_yaml_out *w, const char *key)
 {
   epi_yaml_out_scalar(w, key, YAML_PLAIN_SCALAR_STYLE);
 }
+/* Text that came from the bus (run ids, instances, problems quoting them) may be any bytes,
+ * cut anywhere: YAML takes only UTF-8, so bytes outside printable ASCII are written as
+ * \xNN (the text stays readable and the file valid). */
+static void y_text(epi_yaml_out *w, const char *val)
+{
+  char buf[4 * 700 + 1];
+  size_t k = 0;
+  for (const unsigned char *p = (const unsigned char *)(val ? val : ""); *p && k + 5 < sizeof buf; p++) {
+    if (*p >= 0x20 && *p < 0x7f) buf[k++] = (char)*p;
+    else k += (size_t)snprintf(buf + k, sizeof buf - k, "\\x%02x", *p);
+  }
+  buf[k] = 0;
+  epi_yaml_out_scalar(w, buf, YAML_DOUBLE_QUOTED_SCALAR_STYLE);
+}
+
 static void y_str(epi_yaml_out *w, const char *key, const char *val)
 {
   y_key(w, key);
-  epi_yaml_out_scalar(w, val ? val : "", YAML_DOUBLE_QUOTED_SCALAR_STYLE);
+  y_text(w, val);
 }
 static void y_num(epi_yaml_out *w, const char *key, double v)
 {
@@ -122,7 +137,7 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
     y_key(&w, "other_instances");
     epi_yaml_out_seq(&w, 1, 1);
     for (int i = 0; i < meta->n_others; i++)
-      epi_yaml_out_scalar(&w, meta->others[i], YAML_DOUBLE_QUOTED_SCALAR_STYLE);
+      y_text(&w, meta->others[i]);
     epi_yaml_out_seq(&w, 0, 1);
   }
   if (meta->input_error && meta->input_error[0]) y_str(&w, "input_error", meta->input_error);

@@ -167,6 +167,7 @@ int main(void)
           epi_mesh *mesh = epi_scene_build(&sc, &p, err, sizeof err);
           CHECK(mesh != NULL, "tube: %s", err);
           epi_state_msg_fill(&tube, mesh, NULL, 0, "R", c.seq, c.cycle, 0, 0.0);
+          tube.instance = c.instance; /* from the run's own process */
           epi_mesh_free(mesh);
           is_tube = 1;
           testlib_note("tube: %d cells, %d bytes", tube.nc, epi_state_t_encoded_size(&tube));
