@@ -16,6 +16,13 @@ else()
 endif()
 option(EPI_WERROR "Treat warnings as errors (on in CI)" ${EPI_WERROR_DEFAULT})
 add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
+# The sanitizer build (scripts/test.sh runs the `security` tests in it; docs/security.md).
+option(EPI_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(EPI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(EPI_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -130,4 +137,16 @@ foreach(f ${EPI_TEST_SCRIPTS})
   add_test(NAME ${name} COMMAND bash ${f})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+endforeach()
+
+# Tests of what the bus, the command line and the disk may throw at the programs: run again
+# in the sanitizer build (`ctest -L security`, scripts/test.sh).
+set(EPI_SECURITY_TESTS test_fuzz_decode test_fuzz_control test_analysis_reject
+    test_checkpoint_bus test_disk_full test_log_writer test_config_errors test_wire_check
+    test_msg_decode test_instances test_legacy_log test_render test_checkpoint test_config
+    test_analysis_log test_extreme_params test_limits)
+foreach(t ${EPI_SECURITY_TESTS})
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES LABELS security)
+  endif()
 endforeach()

@@ -2,6 +2,7 @@
 #include "checkpoint.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -416,6 +417,9 @@ static int parse(rbuf *b, epi_checkpoint *ck)
   }
   char msg[300];
   if (epi_mesh_check(m, msg, sizeof msg)) return rfail(b, "the stored mesh is invalid: %s", msg);
+  for (size_t c = 0; m->bx && c < nc; c++)
+    if (!isfinite(m->bx[c]) || !isfinite(m->by[c]))
+      return rfail(b, "basal centre of cell %zu at (%g, %g): not finite", c, m->bx[c], m->by[c]);
 
   if (h.has_sub) {
     ck->sub = epi_substrate_alloc(nc, h.m);
@@ -427,6 +431,9 @@ static int parse(rbuf *b, epi_checkpoint *ck)
         (rc = get_array(b, "TRX ", ck->traction_x, nc * sizeof(double))) ||
         (rc = get_array(b, "TRY ", ck->traction_y, nc * sizeof(double))))
       return rc;
+    const double *P = epi_substrate_rays(ck->sub);
+    for (size_t k = 0; k < nc * (size_t)h.m; k++)
+      if (!isfinite(P[k])) return rfail(b, "protrusion ray %zu: %g is not finite", k, P[k]);
   }
 
   if ((rc = get_rec(b, "RNG ", SIZE_MAX, &d, &len))) return rc;

@@ -116,7 +116,8 @@ void epi_config_errf(char *err, size_t errlen, const char *fmt, ...)
   va_end(ap);
 }
 
-/* A finite number, the whole text (surrounding blanks allowed). */
+/* A finite number, the whole text (surrounding blanks allowed): 0; -1 not a number; -2 a
+ * number too large (overflow) or too small (underflow) for a double. */
 static int parse_double(const char *text, double *v)
 {
   char *end;
@@ -126,9 +127,12 @@ static int parse_double(const char *text, double *v)
   if (strpbrk(text, "nNiIxX")) return -1;
   errno = 0;
   *v = strtod(text, &end);
-  if (end == text || errno == ERANGE || !isfinite(*v)) return -1;
+  if (end == text) return -1;
+  int range = errno == ERANGE;
   while (isspace((unsigned char)*end)) end++;
-  return *end ? -1 : 0;
+  if (*end) return -1;
+  if (range || !isfinite(*v)) return -2;
+  return 0;
 }
 
 int epi_config_parse_bool(const char *t, int *b)
@@ -154,7 +158,16 @@ int epi_config_check_number(const char *path, const epi_config_key *range, const
 {
   char allowed[128];
   epi_config_key_allowed(range, allowed, sizeof allowed);
-  if (parse_double(text, v) != 0) {
+  int prc = parse_double(text, v);
+  if (prc == -2) {
+    epi_config_errf(err, errlen, "key '%s': value '%s' %s, allowed %s", path, text,
+                    fabs(*v) > 1.0 ? "overflows a double (larger than 1.8e308)"
+                                   : "underflows a double (smaller in magnitude than 2.2e-308; "
+                                     "write 0 for zero)",
+                    allowed);
+    return EPI_EINVAL;
+  }
+  if (prc != 0) {
     epi_config_errf(err, errlen, "key '%s': value '%s' is not a number, allowed %s", path, text,
                     allowed);
     return EPI_EINVAL;

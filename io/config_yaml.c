@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <yaml.h>
 
 #include "config_internal.h"
@@ -290,8 +291,10 @@ static int load_document(loader *L, yaml_node_t *root)
   return EPI_OK;
 }
 
-static int load_with_parser(epi_config *cfg, yaml_parser_t *parser, const char *name, char *err,
-                            size_t errlen)
+/* is_file: a configuration file, which must hold settings (an empty one used to run every
+ * default without a word); a string (PARAMS' config_yaml, tests) may be empty. */
+static int load_with_parser(epi_config *cfg, yaml_parser_t *parser, const char *name,
+                            int is_file, char *err, size_t errlen)
 {
   yaml_document_t doc;
   if (!yaml_parser_load(parser, &doc)) {
@@ -318,7 +321,16 @@ static int load_with_parser(epi_config *cfg, yaml_parser_t *parser, const char *
   L->name = name;
   L->err = err;
   L->errlen = errlen;
-  int rc = load_document(L, yaml_document_get_root_node(&doc));
+  yaml_node_t *root = yaml_document_get_root_node(&doc);
+  int rc;
+  if (is_file && (!root || is_null(root))) {
+    epi_config_errf(err, errlen, "%s: the file holds no settings (it is empty, or only "
+                    "comments); a run on every default is not started by accident: give the "
+                    "settings (e.g. start from config/island.yaml)", name);
+    rc = EPI_EINVAL;
+  } else {
+    rc = load_document(L, root);
+  }
   yaml_document_delete(&doc);
   if (rc == EPI_OK) {
     /* A second document would be ignored silently otherwise. */
@@ -355,7 +367,7 @@ int epi_config_load_string(epi_config *cfg, const char *text, const char *name, 
     return EPI_ENOMEM;
   }
   yaml_parser_set_input_string(&parser, (const unsigned char *)text, strlen(text));
-  int rc = load_with_parser(cfg, &parser, name, err, errlen);
+  int rc = load_with_parser(cfg, &parser, name, 0, err, errlen);
   yaml_parser_delete(&parser);
   return rc;
 }
@@ -367,6 +379,12 @@ int epi_config_load_file(epi_config *cfg, const char *path, char *err, size_t er
     epi_config_errf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return EPI_EINVAL;
   }
+  struct stat st;
+  if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    fclose(f);
+    epi_config_errf(err, errlen, "%s: is a directory, not a configuration file", path);
+    return EPI_EINVAL;
+  }
   yaml_parser_t parser;
   if (!yaml_parser_initialize(&parser)) {
     fclose(f);
@@ -374,7 +392,7 @@ int epi_config_load_file(epi_config *cfg, const char *path, char *err, size_t er
     return EPI_ENOMEM;
   }
   yaml_parser_set_input_file(&parser, f);
-  int rc = load_with_parser(cfg, &parser, path, err, errlen);
+  int rc = load_with_parser(cfg, &parser, path, 1, err, errlen);
   yaml_parser_delete(&parser);
   fclose(f);
   return rc;

@@ -386,6 +386,10 @@ double epi_mesh_total_area(const epi_mesh *m)
 int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
 {
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  /* every position finite: NaN passes every tolerance test written as `> tol` */
+  for (size_t v = 0; v < m->nv; v++)
+    if (!isfinite(m->vxy[2 * v]) || !isfinite(m->vxy[2 * v + 1]))
+      FAIL("vertex %zu at (%g, %g): not finite", v, m->vxy[2 * v], m->vxy[2 * v + 1]);
   for (size_t c = 0; c < m->nc; c++) {
     const int n = m->cell[c].n;
     const epi_ring_slot *r = epi_mesh_ring(m, c);
@@ -441,7 +445,8 @@ int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
   }
   if (m->box.kind == EPI_BOX_PERIODIC) {
     double a = epi_mesh_total_area(m), want = m->box.lx * m->box.ly;
-    if (fabs(a - want) > 1e-9 * want) FAIL("periodic box area %.12g != sum of cell areas %.12g", want, a);
+    /* written so that NaN fails too (a comparison with NaN is false) */
+    if (!(fabs(a - want) <= 1e-9 * want)) FAIL("periodic box area %.12g != sum of cell areas %.12g", want, a);
   }
   /* the geometric part of the cache (the energy needs the parameters: see energy.c) */
   for (size_t c = 0; c < m->nc; c++) {
@@ -450,7 +455,7 @@ int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
     const epi_cell *e = &m->cell[c];
     double dx = cx - e->ax, dy = cy - e->ay;
     epi_box_minimg(&m->box, &dx, &dy);
-    if (fabs(a - e->area) > 1e-9 * (1.0 + fabs(a)) || hypot(dx, dy) > 1e-9 * (1.0 + sqrt(fabs(a))))
+    if (!(fabs(a - e->area) <= 1e-9 * (1.0 + fabs(a))) || !(hypot(dx, dy) <= 1e-9 * (1.0 + sqrt(fabs(a)))))
       FAIL("cell %zu: cached area/centre (%.12g, %.12g, %.12g) != recomputed (%.12g, %.12g, %.12g)", c,
            e->area, e->ax, e->ay, a, cx, cy);
   }

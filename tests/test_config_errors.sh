@@ -40,6 +40,15 @@ expect 0 -- --help-config
 
 # configuration errors, located
 expect 2 "/nonexistent.yaml: cannot open" -- /nonexistent.yaml
+# issue 9, item 6: an empty file, a file of comments, a directory, a number out of a
+# double's range - each named for what it is
+: >"$T/empty.yaml"
+printf '# only a comment\n\n' >"$T/comments.yaml"
+expect 2 "$T/empty.yaml: the file holds no settings" -- "$T/empty.yaml"
+expect 2 "$T/comments.yaml: the file holds no settings" -- "$T/comments.yaml"
+expect 2 "$T: is a directory, not a configuration file" -- "$T"
+expect 2 "key 'params.K': value '1e-400' underflows a double" -- "$CFG/island.yaml" --set params.K=1e-400
+expect 2 "key 'params.K': value '1e400' overflows a double" -- "$CFG/island.yaml" --set params.K=1e400
 printf 'scene:\n  type: island\nparams:\n  K: -1\n' >"$T/bad1.yaml"
 expect 2 "$T/bad1.yaml:4:6: key 'params.K': value '-1' out of range, allowed [0, 10]" -- "$T/bad1.yaml"
 printf 'params:\n  K: [0.1, 0.2]\n' >"$T/bad2.yaml"
