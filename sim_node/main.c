@@ -8,8 +8,9 @@
  * Live control (docs/control.md): unless the URL is a file:// log or --no-control is given,
  * requests on <prefix>CONTROL are handled at every cycle boundary (sim_control.h).
  *
- * Exit status: 0 done (also after a `stop` request), 2 usage or configuration error,
- * 1 runtime failure (or interrupted by a signal).
+ * Exit status: 0 done (also after a `stop` request), 2 usage or configuration error (also a
+ * scene larger than the machine's available memory, refused before allocating), 3 out of
+ * memory (an allocation failed all the same), 1 other runtime failure (or a signal).
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -25,6 +26,7 @@
 #include "cli.h"
 #include "config.h"
 #include "log_writer.h"
+#include "mem_estimate.h"
 #include "sim_checkpoint.h"
 #include "sim_control.h"
 #include "sim_progress.h"
@@ -191,11 +193,15 @@ static int publish_every_due(const sim_run *r, long every)
 /* The run proper.  At every cycle boundary the control requests that have arrived are
  * handled first (blocking there while paused), then one cycle runs.  A resumed run does
  * not publish its first state again: the run it continues published that cycle. */
+/* Exit status of a failed publication: 3 when memory ran out, else 1. */
+static int oom_or_1(int rc) { return rc == EPI_ENOMEM ? 3 : 1; }
+
 static int run_loop(sim_run *r, sim_control *ctl, int resumed, sim_progress *prog, char *err,
                     size_t errlen)
 {
-  if (sim_run_publish_params(r, err, errlen)) return 1;
-  if (!resumed && sim_run_publish_state(r, err, errlen)) return 1;
+  int prc;
+  if ((prc = sim_run_publish_params(r, err, errlen))) return oom_or_1(prc);
+  if (!resumed && (prc = sim_run_publish_state(r, err, errlen))) return oom_or_1(prc);
   int64_t last_state = r->cycle;
   while (!stop_requested) {
     if (ctl && sim_control_boundary(ctl, &stop_requested)) break;
@@ -203,16 +209,16 @@ static int run_loop(sim_run *r, sim_control *ctl, int resumed, sim_progress *pro
     if (sim_run_step(r, err, errlen)) return 1;
     if (ctl) sim_control_cycle_done(ctl);
     if (publish_every_due(r, r->cfg.run.publish_every) || r->cycle == r->cfg.run.cycles) {
-      if (sim_run_publish_state(r, err, errlen)) return 1;
+      if ((prc = sim_run_publish_state(r, err, errlen))) return oom_or_1(prc);
       last_state = r->cycle;
     }
     if (publish_every_due(r, r->cfg.run.params_every) && r->cycle < r->cfg.run.cycles)
-      if (sim_run_publish_params(r, err, errlen)) return 1;
+      if ((prc = sim_run_publish_params(r, err, errlen))) return oom_or_1(prc);
     sim_progress_tick(prog, r);
   }
   /* leave the last state in the log / on the bus before going (stop, signal, or a
    * run.cycles lowered below the current cycle) */
-  if (last_state != r->cycle && sim_run_publish_state(r, err, errlen)) return 1;
+  if (last_state != r->cycle && (prc = sim_run_publish_state(r, err, errlen))) return oom_or_1(prc);
   if (stop_requested) {
     snprintf(err, errlen, "interrupted by signal %d at cycle %lld of %ld (state published)",
              (int)stop_requested, (long long)r->cycle, r->cfg.run.cycles);
@@ -259,6 +265,15 @@ int main(int argc, char **argv)
   else
     rc = build_config(&o, cfg, err, sizeof err);
   if (rc) {
+    fprintf(stderr, "sim_node: %s\n", err);
+    epi_checkpoint_release(&ck);
+    epi_cli_sets_free(&live);
+    epi_cli_sets_free(&o.sets);
+    free(cfg);
+    return 2;
+  }
+  /* before anything is allocated: a size the machine cannot hold is refused here */
+  if (!o.print_config && epi_mem_check(cfg, err, sizeof err)) {
     fprintf(stderr, "sim_node: %s\n", err);
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);
@@ -319,10 +334,14 @@ int main(int argc, char **argv)
   epi_cli_sets_free(&live);
   epi_cli_sets_free(&o.sets);
   if (!r) {
-    fprintf(stderr, "sim_node: %s\n", err);
+    if (config_error == SIM_RUN_OUT_OF_MEMORY)
+      fprintf(stderr, "sim_node: out of memory: %s (the configuration passed its checks; the "
+              "machine could not give the memory: free some, or make the scene smaller)\n", err);
+    else
+      fprintf(stderr, "sim_node: %s\n", err);
     if (lcm) lcm_destroy(lcm);
     epi_log_writer_close(logw, err, sizeof err);
-    return config_error ? 2 : 1;
+    return config_error == SIM_RUN_OUT_OF_MEMORY ? 3 : config_error ? 2 : 1;
   }
   r->log = logw;
 
@@ -360,7 +379,7 @@ int main(int argc, char **argv)
             (long long)r->cycle, r->revision);
   rc = run_loop(r, ctl, o.resume != NULL, &prog, err, sizeof err);
   if (!o.quiet) sim_progress_final(&prog, r);
-  if (rc) fprintf(stderr, "sim_node: %s\n", err);
+  if (rc) fprintf(stderr, "sim_node: %s%s\n", rc == 3 ? "out of memory: " : "", err);
   if (o.checkpoint_out) {
     char cerr[1024];
     size_t bytes = 0;

@@ -1,6 +1,8 @@
 /* sim_run.c - building and stepping a run (see sim_run.h). */
 #include "sim_run.h"
 
+#include "energy_bound.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,7 +74,7 @@ sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errl
   r->mesh = epi_scene_build(&cfg->scene, &cfg->params, msg, sizeof msg);
   if (!r->mesh) {
     snprintf(err, errlen, "scene '%s': %s", epi_scene_kind_name(cfg->scene.kind), msg);
-    *config_error = 1;
+    *config_error = strstr(msg, "out of memory") ? SIM_RUN_OUT_OF_MEMORY : 1;
     goto fail;
   }
   if (check_override_ids(cfg, r->mesh, err, errlen)) {
@@ -82,6 +84,17 @@ sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errl
   for (int i = 0; i < cfg->scene.n_overrides; i++)
     r->override_n[i] = epi_scene_override_cells(r->mesh, &cfg->scene.overrides[i],
                                                 r->override_cells[i], EPI_MAX_OVERRIDE_IDS);
+  size_t ua, ub;
+  if (epi_energy_unbounded(r->mesh, &ua, &ub)) {
+    snprintf(err, errlen, "params.K = 0 with params.J > 0 (cells %zu and %zu: K %g and %g, J %g "
+             "and %g; overrides included) leaves the energy unbounded below in a %s scene: "
+             "nothing pays for longer junctions and the tissue grows without end; allowed: "
+             "K > 0 on at least one side of every junction, or J = 0 (docs/model.md)", ua, ub,
+             r->mesh->cell[ua].K, r->mesh->cell[ub].K, r->mesh->cell[ua].J, r->mesh->cell[ub].J,
+             epi_scene_kind_name(cfg->scene.kind));
+    *config_error = 1;
+    goto fail;
+  }
   if (cfg->substrate.enabled) {
     if (epi_substrate_check_params(&cfg->params, cfg->substrate.integrator, msg, sizeof msg)) {
       snprintf(err, errlen, "substrate: %s", msg);
@@ -91,6 +104,7 @@ sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errl
     r->sub = epi_substrate_alloc(r->mesh->nc, cfg->params.m);
     if (epi_mesh_basal_alloc(r->mesh) != EPI_OK || !r->sub) {
       snprintf(err, errlen, "out of memory for the basal layer of %zu cells", r->mesh->nc);
+      *config_error = SIM_RUN_OUT_OF_MEMORY;
       goto fail;
     }
     epi_mesh_cache_refresh(r->mesh, &cfg->params); /* the spring term is now part of E */
@@ -152,6 +166,26 @@ int sim_run_step(sim_run *r, char *err, size_t errlen)
 
 double sim_run_energy(const sim_run *r) { return epi_mesh_energy_cached(r->mesh); }
 
+/* A default J or K reaches every cell, with the scene's overrides re-applied on top in
+ * their order, to the cells they chose at the start (as epi_scene_apply_overrides). */
+static void apply_cell_params(sim_run *r, const epi_config *cfg)
+{
+  for (size_t c = 0; c < r->mesh->nc; c++) {
+    r->mesh->cell[c].J = cfg->params.J;
+    r->mesh->cell[c].K = cfg->params.K;
+  }
+  for (int k = 0; k < cfg->scene.n_overrides; k++) {
+    const epi_override *o = &cfg->scene.overrides[k];
+    for (int q = 0; q < r->override_n[k]; q++) {
+      int c = r->override_cells[k][q];
+      if (o->has_J) r->mesh->cell[c].J = o->J;
+      if (o->has_K) r->mesh->cell[c].K = o->K;
+      if (o->has_J_scale) r->mesh->cell[c].J *= o->J_scale;
+      if (o->has_K_scale) r->mesh->cell[c].K *= o->K_scale;
+    }
+  }
+}
+
 int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_t errlen)
 {
   epi_config *next = malloc(sizeof *next);
@@ -171,22 +205,16 @@ int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_
     free(next);
     return rc;
   }
-  /* A new default J or K reaches every cell, with the scene's overrides re-applied on top
-   * in their order, to the cells they chose at the start (as epi_scene_apply_overrides). */
   if (next->params.J != r->cfg.params.J || next->params.K != r->cfg.params.K) {
-    for (size_t c = 0; c < r->mesh->nc; c++) {
-      r->mesh->cell[c].J = next->params.J;
-      r->mesh->cell[c].K = next->params.K;
-    }
-    for (int k = 0; k < next->scene.n_overrides; k++) {
-      const epi_override *o = &next->scene.overrides[k];
-      for (int q = 0; q < r->override_n[k]; q++) {
-        int c = r->override_cells[k][q];
-        if (o->has_J) r->mesh->cell[c].J = o->J;
-        if (o->has_K) r->mesh->cell[c].K = o->K;
-        if (o->has_J_scale) r->mesh->cell[c].J *= o->J_scale;
-        if (o->has_K_scale) r->mesh->cell[c].K *= o->K_scale;
-      }
+    apply_cell_params(r, next);
+    size_t ua, ub;
+    if (epi_energy_unbounded(r->mesh, &ua, &ub)) {
+      snprintf(err, errlen, "key '%s': %s would leave the energy unbounded below (cells %zu and "
+               "%zu would both have K = 0 and J > 0 across a junction; allowed: K > 0 on one "
+               "side of every junction, or J = 0)", key, value, ua, ub);
+      apply_cell_params(r, &r->cfg);
+      free(next);
+      return EPI_EINVAL;
     }
   }
   r->cfg = *next;

@@ -58,6 +58,9 @@ typedef struct sim_run {
  * (with a message) when out of memory. */
 sim_run *sim_run_new(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen);
 
+/* *config_error: 1 the configuration is at fault, SIM_RUN_OUT_OF_MEMORY an allocation
+ * failed (not the configuration's fault: sim_node's own exit status), 0 anything else. */
+#define SIM_RUN_OUT_OF_MEMORY 3
 sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errlen,
                        int *config_error);
 void sim_run_free(sim_run *r);
