@@ -140,11 +140,13 @@ foreach(f ${EPI_TEST_SCRIPTS})
 endforeach()
 
 # Tests of what the bus, the command line and the disk may throw at the programs: run again
-# in the sanitizer build (`ctest -L security`, scripts/test.sh).
-set(EPI_SECURITY_TESTS test_fuzz_decode test_fuzz_control test_analysis_reject
-    test_checkpoint_bus test_disk_full test_log_writer test_config_errors test_wire_check
-    test_msg_decode test_instances test_legacy_log test_render test_checkpoint test_config
-    test_analysis_log test_extreme_params test_limits)
+# in the sanitizer build (`ctest -L security`, scripts/test.sh).  Not test_fuzz_control (a
+# 20000-cycle live run: over its 60 s limit under ASan; test_fuzz_decode covers the same
+# decoders) nor test_config_errors (its signal timing assumes a fast start).
+set(EPI_SECURITY_TESTS test_fuzz_decode test_analysis_reject test_checkpoint_bus
+    test_checkpoint_nan test_disk_full test_log_writer test_wire_check test_msg_decode
+    test_instances test_legacy_log test_render test_checkpoint test_config test_analysis_log
+    test_extreme_params test_limits)
 foreach(t ${EPI_SECURITY_TESTS})
   if(TEST ${t})
     set_tests_properties(${t} PROPERTIES LABELS security)

@@ -19,10 +19,14 @@ check "refused at once (no allocation): $(( $(date +%s) - start )) s" "[ $(( $(d
 run "$S/config/island.yaml" --set scene.radius=3000 --set substrate.contours=true
 check "an island of radius 3000 with contours refused, naming params.m and contours: $(cat "$T/out")" \
   "[ $(cat "$T/rc") = 2 ] && grep -q 'substrate.contours = false' '$T/out'"
-(ulimit -v 200000; run "$S/config/confluent.yaml" --set scene.nx=700 --set scene.ny=700)
-rc=$(cat "$T/rc")
-check "a real allocation failure exits 3 with 'out of memory' (got $rc: $(cat "$T/out"))" \
-  "[ $rc = 3 ] && grep -q 'sim_node: out of memory' '$T/out'"
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  echo "skip: ulimit -v under AddressSanitizer (its shadow memory alone exceeds the limit)"
+else
+  (ulimit -v 200000; run "$S/config/confluent.yaml" --set scene.nx=700 --set scene.ny=700)
+  rc=$(cat "$T/rc")
+  check "a real allocation failure exits 3 with 'out of memory' (got $rc: $(cat "$T/out"))" \
+    "[ $rc = 3 ] && grep -q 'sim_node: out of memory' '$T/out'"
+fi
 for a in "island.yaml --set params.K=0" "island.yaml --set params.K=0 --set params.lambda=0" "stripe.yaml --set params.K=0"; do
   run "$S/config/"$a
   check "$a: refused, unbounded below (exit $(cat "$T/rc")): $(head -c 200 "$T/out")" \
