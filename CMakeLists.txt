@@ -16,6 +16,13 @@ else()
 endif()
 option(EPI_WERROR "Treat warnings as errors (on in CI)" ${EPI_WERROR_DEFAULT})
 add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
+# The sanitizer build (scripts/test.sh runs the `security` tests in it; docs/security.md).
+option(EPI_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(EPI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(EPI_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -219,3 +226,17 @@ file(RELATIVE_PATH EPI_PC_PREFIX_REL /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p) # 
 string(REGEX REPLACE "/$" "" EPI_PC_PREFIX_REL "${EPI_PC_PREFIX_REL}")
 configure_file(${CMAKE_SOURCE_DIR}/cmake/epi.pc.in ${CMAKE_BINARY_DIR}/epi.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/epi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# Tests of what the bus, the command line and the disk may throw at the programs: run again
+# in the sanitizer build (`ctest -L security`, scripts/test.sh).  Not test_fuzz_control (a
+# 20000-cycle live run: over its 60 s limit under ASan; test_fuzz_decode covers the same
+# decoders) nor test_config_errors (its signal timing assumes a fast start).
+set(EPI_SECURITY_TESTS test_fuzz_decode test_analysis_reject test_checkpoint_bus
+    test_checkpoint_nan test_disk_full test_log_writer test_wire_check test_msg_decode
+    test_instances test_legacy_log test_render test_checkpoint test_config test_analysis_log
+    test_extreme_params test_limits)
+foreach(t ${EPI_SECURITY_TESTS})
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES LABELS security)
+  endif()
+endforeach()
