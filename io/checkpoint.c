@@ -68,10 +68,18 @@ typedef struct {
 } head_rec;
 
 typedef struct {
-  double weight[EPI_NMOVES];
   int32_t confined;
   double box[4];
 } mcop_rec;
+
+/* One move of the MC's table in record "MOVS", saved by name so that adding a move is not a
+ * format break: its weight and statistics. */
+#define MOVE_NAME_LEN 24
+typedef struct {
+  char name[MOVE_NAME_LEN];
+  double weight;
+  uint64_t attempted, invalid, accepted;
+} move_rec;
 
 int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *bytes, char *err,
                          size_t errlen)
@@ -106,16 +114,18 @@ int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *byt
   put_rec(&b, "HEAD", &h, sizeof h);
   put_rec(&b, "CONF", ck->config_yaml, strlen(ck->config_yaml));
   put_rec(&b, "RUNI", ck->run_id, strlen(ck->run_id));
-  uint64_t st[3 * EPI_NMOVES];
-  for (int k = 0; k < EPI_NMOVES; k++) {
-    st[k] = ck->stats.attempted[k];
-    st[EPI_NMOVES + k] = ck->stats.invalid[k];
-    st[2 * EPI_NMOVES + k] = ck->stats.accepted[k];
+  move_rec mv[EPI_MAX_MOVES];
+  memset(mv, 0, sizeof mv);
+  for (int k = 0; k < ck->mc_opts.nmoves; k++) {
+    snprintf(mv[k].name, sizeof mv[k].name, "%s", ck->mc_opts.move[k]->name);
+    mv[k].weight = ck->mc_opts.weight[k];
+    mv[k].attempted = ck->stats.attempted[k];
+    mv[k].invalid = ck->stats.invalid[k];
+    mv[k].accepted = ck->stats.accepted[k];
   }
-  put_rec(&b, "STAT", st, sizeof st);
+  put_rec(&b, "MOVS", mv, (size_t)ck->mc_opts.nmoves * sizeof mv[0]);
   mcop_rec mo;
   memset(&mo, 0, sizeof mo);
-  memcpy(mo.weight, ck->mc_opts.weight, sizeof mo.weight);
   mo.confined = ck->mc_opts.confined;
   mo.box[0] = ck->mc_opts.box_x0;
   mo.box[1] = ck->mc_opts.box_y0;
@@ -343,16 +353,32 @@ static int parse(rbuf *b, epi_checkpoint *ck)
   memcpy(ck->run_id, d, len);
   ck->run_id[len] = 0;
 
-  uint64_t st[3 * EPI_NMOVES];
-  if ((rc = get_array(b, "STAT", st, sizeof st))) return rc;
-  for (int k = 0; k < EPI_NMOVES; k++) {
-    ck->stats.attempted[k] = st[k];
-    ck->stats.invalid[k] = st[EPI_NMOVES + k];
-    ck->stats.accepted[k] = st[2 * EPI_NMOVES + k];
+  /* the moves by name: this program's registered moves, with the weights and counters of
+   * those the file has (a move the file lacks keeps weight 1 and zero counts) */
+  epi_mc_opts_set_defaults(&ck->mc_opts);
+  size_t movs_at = b->pos;
+  if ((rc = get_rec(b, "MOVS", SIZE_MAX, &d, &len))) return rc;
+  if (len % sizeof(move_rec) || len / sizeof(move_rec) > EPI_MAX_MOVES) {
+    b->pos = movs_at;
+    return rfail(b, "move record of %zu bytes is not a list of at most %d moves", len,
+                 EPI_MAX_MOVES);
+  }
+  for (size_t i = 0; i < len / sizeof(move_rec); i++) {
+    move_rec mv;
+    memcpy(&mv, d + i * sizeof mv, sizeof mv);
+    mv.name[MOVE_NAME_LEN - 1] = 0;
+    const int k = epi_mc_opts_find_move(&ck->mc_opts, mv.name);
+    if (k < 0) {
+      b->pos = movs_at;
+      return rfail(b, "move '%s' is not one this program has", mv.name);
+    }
+    ck->mc_opts.weight[k] = mv.weight;
+    ck->stats.attempted[k] = mv.attempted;
+    ck->stats.invalid[k] = mv.invalid;
+    ck->stats.accepted[k] = mv.accepted;
   }
   mcop_rec mo;
   if ((rc = get_array(b, "MCOP", &mo, sizeof mo))) return rc;
-  memcpy(ck->mc_opts.weight, mo.weight, sizeof mo.weight);
   ck->mc_opts.confined = mo.confined;
   ck->mc_opts.box_x0 = mo.box[0];
   ck->mc_opts.box_y0 = mo.box[1];

@@ -38,7 +38,8 @@
  * attempts five ahead (a run resumed from an older checkpoint would not continue its
  * trajectory).  Versions 1 (one record per struct-of-arrays field) and 2 (64-byte
  * epi_vertex_cells) are refused. */
-#define EPI_CHECKPOINT_VERSION 4 /* 4: cell records of 128 B with the measures' caches */
+#define EPI_CHECKPOINT_VERSION 4 /* 4: cell records of 128 B with the measures' caches, and the
+                                    MC's moves by name (record "MOVS") */
 
 typedef struct {
   char *config_yaml;               /* the effective configuration */

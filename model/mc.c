@@ -6,7 +6,13 @@
 
 #include "mc_internal.h"
 
-static const char *const move_names[EPI_NMOVES] = {"displace", "split", "collapse"};
+/* The registered moves (EPI_MOVES, mc.h), in the order of their indices. */
+#define MOVE_ADDRESS(name, NAME) &epi_move_##name,
+static const epi_move_type *const registered[] = {EPI_MOVES(MOVE_ADDRESS)};
+#undef MOVE_ADDRESS
+_Static_assert(sizeof registered / sizeof registered[0] == EPI_NMOVES, "EPI_NMOVES: the registry");
+_Static_assert(EPI_NMOVES <= EPI_MAX_MOVES, "raise EPI_MAX_MOVES");
+
 static const char *const order_names[] = {"uniform", "blocked"};
 
 const char *epi_mc_order_name(epi_mc_order k)
@@ -14,109 +20,79 @@ const char *epi_mc_order_name(epi_mc_order k)
   return (k == EPI_MC_ORDER_UNIFORM || k == EPI_MC_ORDER_BLOCKED) ? order_names[k] : "?";
 }
 
-const char *epi_move_name(epi_move_kind k) { return (k >= 0 && k < EPI_NMOVES) ? move_names[k] : "?"; }
+const char *epi_move_name(epi_move_kind k)
+{
+  return (k >= 0 && k < EPI_NMOVES) ? registered[k]->name : "?";
+}
 
 void epi_mc_opts_set_defaults(epi_mc_opts *o)
 {
-  for (int k = 0; k < EPI_NMOVES; k++) o->weight[k] = 1.0;
+  memset(o, 0, sizeof *o);
+  o->nmoves = EPI_NMOVES;
+  for (int k = 0; k < EPI_NMOVES; k++) {
+    o->move[k] = registered[k];
+    o->weight[k] = 1.0;
+  }
   o->confined = 0;
   o->box_x0 = o->box_y0 = o->box_x1 = o->box_y1 = 0.0;
   o->order = EPI_MC_ORDER_UNIFORM;
   o->block_size = EPI_MC_BLOCK_DEFAULT;
 }
 
+int epi_mc_opts_add_move(epi_mc_opts *o, const epi_move_type *t, double weight)
+{
+  if (o->nmoves >= EPI_MAX_MOVES || t->n_ahead > EPI_MOVE_MAX_AHEAD) return -1;
+  o->move[o->nmoves] = t;
+  o->weight[o->nmoves] = weight;
+  return o->nmoves++;
+}
+
+int epi_mc_opts_find_move(const epi_mc_opts *o, const char *name)
+{
+  for (int k = 0; k < o->nmoves; k++)
+    if (!strcmp(o->move[k]->name, name)) return k;
+  return -1;
+}
+
 int epi_mc_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                    epi_move_kind kind, int32_t v, gsl_rng *rng, epi_proposal *prop)
 {
-  switch (kind) {
-  case EPI_MOVE_DISPLACE: return epi_propose_displace(m, p, o, v, rng, prop);
-  case EPI_MOVE_SPLIT: return epi_propose_split(m, p, o, v, rng, prop);
-  case EPI_MOVE_COLLAPSE: return epi_propose_collapse(m, p, o, v, rng, prop);
-  default: return EPI_EINVAL;
-  }
+  if ((int)kind < 0 || (int)kind >= o->nmoves) return EPI_EINVAL;
+  const epi_move_type *t = o->move[kind];
+  double u[EPI_MOVE_MAX_AHEAD];
+  for (int i = 0; i < t->n_ahead; i++) u[i] = gsl_rng_uniform(rng);
+  return t->propose(m, p, o, v, u, rng, prop);
 }
 
-static void store_eval(epi_mesh *m, const epi_proposal *prop)
-{
-  for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &prop->eval[k]);
-}
-
-static void store_rings(epi_mesh *m, const epi_proposal *prop)
-{
-  for (int k = 0; k < prop->ncell; k++) {
-    const int32_t c = prop->cell[k];
-    m->cell[c].n = prop->n[k];
-    memcpy(epi_mesh_ring(m, (size_t)c), prop->ring[k], prop->n[k] * sizeof prop->ring[k][0]);
-  }
-}
-
-/* Rebuild the cell sets of the listed vertices from the proposal's rings. */
-static void rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const int32_t *verts, int nverts)
-{
-  for (int t = 0; t < nverts; t++) m->vcells[verts[t]].n = 0;
-  for (int k = 0; k < prop->ncell; k++)
-    for (int s = 0; s < prop->n[k]; s++)
-      for (int t = 0; t < nverts; t++)
-        if (prop->ring[k][s].v == verts[t]) {
-          epi_vertex_cells *vc = &m->vcells[verts[t]];
-          vc->cell[vc->n++] = prop->cell[k];
-        }
-}
-
-static void set_position(epi_mesh *m, int32_t v, double x, double y)
-{
-  epi_box_wrap(&m->box, &x, &y);
-  m->vxy[2 * v] = x;
-  m->vxy[2 * v + 1] = y;
-}
-
-void epi_mc_apply(epi_mesh *m, const epi_proposal *prop)
-{
-  switch (prop->kind) {
-  case EPI_MOVE_DISPLACE:
-    set_position(m, prop->v, prop->pv[0], prop->pv[1]);
-    break;
-  case EPI_MOVE_SPLIT: {
-    int32_t w = epi_mesh_vertex_add(m, prop->pw[0], prop->pw[1]);
-    (void)w; /* == prop->w: the proposal was made against this nv */
-    set_position(m, prop->v, prop->pv[0], prop->pv[1]);
-    store_rings(m, prop);
-    const int32_t verts[2] = {prop->v, prop->w};
-    rebuild_vertex_cells(m, prop, verts, 2);
-    break;
-  }
-  case EPI_MOVE_COLLAPSE: {
-    set_position(m, prop->v, prop->pv[0], prop->pv[1]);
-    store_rings(m, prop);
-    rebuild_vertex_cells(m, prop, &prop->v, 1);
-    m->vcells[prop->w].n = 0;
-    epi_mesh_vertex_remove(m, prop->w);
-    break;
-  }
-  default:
-    return;
-  }
-  store_eval(m, prop);
-}
+void epi_mc_apply(epi_mesh *m, const epi_proposal *prop) { prop->type->apply(m, prop); }
 
 /* What an attempt is made of, drawn before it is made (the MC cycle draws it ahead): the
- * vertex, the move kind and, for a junction removal, the uniform that picks the edge. */
+ * vertex, the move (index in the table) and the uniforms its type wants ahead (a junction
+ * removal: the one that picks the edge). */
 typedef struct {
   int32_t v;
-  epi_move_kind kind;
-  double u_edge;
+  int kind;
+  double u[EPI_MOVE_MAX_AHEAD];
 } attempt_draw;
 
 static attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, gsl_rng *rng)
 {
   attempt_draw d;
   d.v = v;
-  const double wsum = o->weight[0] + o->weight[1] + o->weight[2];
+  double wsum = 0.0;
+  for (int k = 0; k < o->nmoves; k++) wsum += o->weight[k];
   const double u = gsl_rng_uniform(rng) * wsum;
-  d.kind = (u < o->weight[0]) ? EPI_MOVE_DISPLACE
-           : (u < o->weight[0] + o->weight[1]) ? EPI_MOVE_SPLIT
-                                               : EPI_MOVE_COLLAPSE;
-  d.u_edge = d.kind == EPI_MOVE_COLLAPSE ? gsl_rng_uniform(rng) : 0.0;
+  /* the first move whose cumulative weight exceeds u (the last if rounding leaves none) */
+  double acc = 0.0;
+  d.kind = o->nmoves - 1;
+  for (int k = 0; k + 1 < o->nmoves; k++) {
+    acc += o->weight[k];
+    if (u < acc) {
+      d.kind = k;
+      break;
+    }
+  }
+  for (int i = 0; i < o->move[d.kind]->n_ahead; i++) d.u[i] = gsl_rng_uniform(rng);
   return d;
 }
 
@@ -126,8 +102,7 @@ static int attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
 {
   st->attempted[d->kind]++;
   epi_proposal prop;
-  int rc = d->kind == EPI_MOVE_COLLAPSE ? epi_propose_collapse_u(m, p, o, d->v, d->u_edge, &prop)
-                                        : epi_mc_propose(m, p, o, d->kind, d->v, rng, &prop);
+  const int rc = o->move[d->kind]->propose(m, p, o, d->v, d->u, rng, &prop);
   if (rc != EPI_OK) {
     st->invalid[d->kind]++;
     return 0;
@@ -135,7 +110,7 @@ static int attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
   if (prop.dE > 0.0) {
     if (!(p->chi > 0.0) || gsl_rng_uniform(rng) >= exp(-prop.dE / p->chi)) return 0;
   }
-  epi_mc_apply(m, &prop);
+  prop.type->apply(m, &prop);
   st->accepted[d->kind]++;
   return 1;
 }
@@ -288,14 +263,15 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     s = &ahead[3];                                              /* k + 4 */
     if ((size_t)s->d.v < m->nv) {
       /* most splits are refused from the cell count alone: their cells are not needed */
-      s->skip = s->d.kind == EPI_MOVE_SPLIT && epi_split_impossible(m, s->d.v);
+      const epi_move_type *t = o->move[s->d.kind];
+      s->skip = t->skip && t->skip(m, s->d.v);
       if (!s->skip) prefetch_cells(m, s->d.v);
     }
     s = &ahead[2];                                              /* k + 3 */
     if ((size_t)s->d.v < m->nv && !s->skip) {
       prefetch_ring_vertices(m, s->d.v);
-      if (s->d.kind == EPI_MOVE_COLLAPSE) {
-        s->w = epi_collapse_other_end(m, s->d.v, s->d.u_edge);
+      if (o->move[s->d.kind]->other_end) {
+        s->w = o->move[s->d.kind]->other_end(m, s->d.v, s->d.u);
         if (s->w >= 0) prefetch_vertex(m, s->w);
       }
     }

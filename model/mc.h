@@ -1,6 +1,7 @@
 /* mc.h - the Metropolis Monte Carlo of the apical layer (MODEL.md).
  *
- * One attempt: pick a vertex uniformly, then one of three moves with equal probability:
+ * One attempt: pick a vertex uniformly, then one of the moves of the table (epi_mc_opts:
+ * by default the three registered ones, model/mc.c, with equal weights):
  * displacement (uniform distance in [0, dr], uniform direction), junction formation (split
  * a vertex of degree >= 4; new junction of length uniform in (0, dr]) and junction removal
  * (collapse one of its edges to the midpoint).  Invalid meshes are refused; the rest are
@@ -26,22 +27,68 @@
 #include "mesh.h"
 #include "params.h"
 
-typedef enum { EPI_MOVE_DISPLACE = 0, EPI_MOVE_SPLIT = 1, EPI_MOVE_COLLAPSE = 2, EPI_NMOVES = 3 } epi_move_kind;
+/* The registry of moves: one line per move type, X(name, NAME), each exported by its file
+ * model/mc_<name>.c as `const epi_move_type epi_move_<name>`.  The order is that of their
+ * indices (EPI_MOVE_<NAME>) in the default move table (epi_mc_opts_set_defaults) and in the
+ * statistics. */
+#define EPI_MOVES(X)         \
+  X(displace, DISPLACE)      \
+  X(split, SPLIT)            \
+  X(collapse, COLLAPSE)
 
+#define EPI_MOVE_ENUM(name, NAME) EPI_MOVE_##NAME,
+typedef enum { EPI_MOVES(EPI_MOVE_ENUM) EPI_NMOVES } epi_move_kind;
+#undef EPI_MOVE_ENUM
+
+/* Name of registered move k ("displace", "split", "collapse"), or "?". */
 const char *epi_move_name(epi_move_kind k);
 
+#define EPI_MAX_MOVES 8 /* capacity of a move table (registered moves and any a caller adds) */
+
 typedef struct {
-  uint64_t attempted[EPI_NMOVES];
-  uint64_t invalid[EPI_NMOVES];  /* proposals refused as invalid meshes (or not applicable) */
-  uint64_t accepted[EPI_NMOVES];
+  uint64_t attempted[EPI_MAX_MOVES];
+  uint64_t invalid[EPI_MAX_MOVES];  /* proposals refused as invalid meshes (or not applicable) */
+  uint64_t accepted[EPI_MAX_MOVES];
 } epi_mc_stats;
+
+struct epi_mc_opts;
+struct epi_proposal;
+
+/* A move type (GSL style: a name and function pointers; each model/mc_X.c exports one).
+ * The MC draws an attempt's vertex, its move (by the table's weights) and n_ahead uniforms
+ * some attempts before making it (mc.c prefetches its data meanwhile), then calls propose
+ * with them; a valid proposal accepted by Metropolis is applied.  Its statistics are the
+ * attempted / invalid / accepted counters of epi_mc_stats at its index in the table, saved
+ * by its name (checkpoints).  skip and other_end are prefetch hints (NULL: none). */
+typedef struct epi_move_type {
+  const char *name;
+  int n_ahead; /* uniforms drawn with the attempt (<= EPI_MOVE_MAX_AHEAD) */
+  /* Draw and evaluate a proposal at v: 0 when valid (prop->dE set, prop->type = this type),
+   * or EPI_EMESH / EPI_ECAP / EPI_EINVAL when refused. */
+  int (*propose)(const epi_mesh *m, const epi_params *p, const struct epi_mc_opts *o, int32_t v,
+                 const double *u_ahead, gsl_rng *rng, struct epi_proposal *prop);
+  /* Apply a valid proposal of this type (rings, vertex sets, positions, the cache). */
+  void (*apply)(epi_mesh *m, const struct epi_proposal *prop);
+  /* 1 when the proposal at v is refused from v's own record (its cells need no prefetch). */
+  int (*skip)(const epi_mesh *m, int32_t v);
+  /* A second vertex whose cells the proposal will read, or -1. */
+  int32_t (*other_end)(const epi_mesh *m, int32_t v, const double *u_ahead);
+} epi_move_type;
+
+#define EPI_MOVE_MAX_AHEAD 2
+
+#define EPI_MOVE_EXTERN(name, NAME) extern const epi_move_type epi_move_##name;
+EPI_MOVES(EPI_MOVE_EXTERN)
+#undef EPI_MOVE_EXTERN
 
 typedef enum { EPI_MC_ORDER_UNIFORM = 0, EPI_MC_ORDER_BLOCKED = 1 } epi_mc_order;
 
 const char *epi_mc_order_name(epi_mc_order k);
 
-typedef struct {
-  double weight[EPI_NMOVES]; /* relative move probabilities; the model uses 1, 1, 1 */
+typedef struct epi_mc_opts {
+  int nmoves;                              /* moves in the table */
+  const epi_move_type *move[EPI_MAX_MOVES]; /* the registered ones by default */
+  double weight[EPI_MAX_MOVES]; /* relative move probabilities; the model uses 1, 1, 1 */
   int confined;              /* expanding island before release: vertices stay in the box */
   double box_x0, box_y0, box_x1, box_y1;
   epi_mc_order order;        /* default EPI_MC_ORDER_UNIFORM */
@@ -50,13 +97,19 @@ typedef struct {
 
 #define EPI_MC_BLOCK_DEFAULT 4096 /* ~2000 cells: their records fit in a 1 MB L2 */
 
+/* Defaults: the registered moves at weight 1 each, uniform order. */
 void epi_mc_opts_set_defaults(epi_mc_opts *o);
+/* Append a move type at a weight; returns its index, or -1 when the table is full. */
+int epi_mc_opts_add_move(epi_mc_opts *o, const epi_move_type *t, double weight);
+/* Index of the move called name in the table, or -1. */
+int epi_mc_opts_find_move(const epi_mc_opts *o, const char *name);
 
 /* Largest set of cells one proposal may touch. */
 #define EPI_PROP_MAXC (2 * EPI_MAX_VCELLS)
 
 /* A proposal, evaluated but not yet applied (see epi_mc_propose). */
-typedef struct {
+typedef struct epi_proposal {
+  const epi_move_type *type;  /* what made it, and applies it */
   epi_move_kind kind;
   int32_t v, w;  /* displace: v; split: v becomes v1 and w = nv the new v2;
                     collapse: v is kept (moved to the midpoint), w is removed */
@@ -70,12 +123,13 @@ typedef struct {
   double dE;
 } epi_proposal;
 
-/* Draw a proposal of the given kind at vertex v and evaluate it.  Returns 0 when it is a
- * valid mesh (prop->dE set), or EPI_EMESH / EPI_ECAP / EPI_EINVAL when it is refused
- * (not applicable at v, invalid mesh, capacity). */
+/* Draw a proposal of the move at index `kind` of o's table at vertex v (its n_ahead uniforms
+ * first, then what it draws itself) and evaluate it.  Returns 0 when it is a valid mesh
+ * (prop->dE set), or EPI_EMESH / EPI_ECAP / EPI_EINVAL when it is refused (not applicable at
+ * v, invalid mesh, capacity, no such move). */
 int epi_mc_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                    epi_move_kind kind, int32_t v, gsl_rng *rng, epi_proposal *prop);
-/* Apply an evaluated, valid proposal (updates rings, vertex sets and the cache). */
+/* Apply an evaluated, valid proposal (its type's apply: rings, vertex sets, the cache). */
 void epi_mc_apply(epi_mesh *m, const epi_proposal *prop);
 
 /* One attempt at a uniformly chosen vertex; returns 1 if a move was accepted. */

@@ -54,6 +54,7 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
   double dx = m->vxy[2 * w] - ox, dy = m->vxy[2 * w + 1] - oy;
   epi_box_minimg(&m->box, &dx, &dy);
+  prop->type = &epi_move_collapse;
   prop->kind = EPI_MOVE_COLLAPSE;
   prop->v = v;
   prop->w = w;
@@ -111,3 +112,28 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   prop->dE = dE;
   return EPI_OK;
 }
+
+static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+                   const double *u_ahead, gsl_rng *rng, epi_proposal *prop)
+{
+  (void)rng;
+  return epi_propose_collapse_u(m, p, o, v, u_ahead[0], prop);
+}
+
+static void apply(epi_mesh *m, const epi_proposal *prop)
+{
+  epi_mesh_set_position(m, prop->v, prop->pv[0], prop->pv[1]);
+  epi_prop_store_rings(m, prop);
+  epi_prop_rebuild_vertex_cells(m, prop, &prop->v, 1);
+  m->vcells[prop->w].n = 0;
+  epi_mesh_vertex_remove(m, prop->w);
+  epi_prop_store_eval(m, prop);
+}
+
+static int32_t other_end(const epi_mesh *m, int32_t v, const double *u_ahead)
+{
+  return epi_collapse_other_end(m, v, u_ahead[0]);
+}
+
+/* one uniform ahead: the one that picks the edge (the cycle prefetches its other end) */
+const epi_move_type epi_move_collapse = {"collapse", 1, propose, apply, NULL, other_end};

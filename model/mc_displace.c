@@ -149,6 +149,7 @@ static int displace_outline_ok(const epi_mesh *m, const epi_pos_override *ov, ep
 
 static void displace_init(const epi_mesh *m, int32_t v, double nx, double ny, epi_proposal *prop)
 {
+  prop->type = &epi_move_displace;
   prop->kind = EPI_MOVE_DISPLACE;
   prop->v = v;
   prop->w = -1;
@@ -218,3 +219,18 @@ int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_op
   const double nx = m->vxy[2 * v] + r * cos(th), ny = m->vxy[2 * v + 1] + r * sin(th);
   return epi_displace_eval(m, p, o, v, nx, ny, prop);
 }
+
+static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+                   const double *u_ahead, gsl_rng *rng, epi_proposal *prop)
+{
+  (void)u_ahead;
+  return epi_propose_displace(m, p, o, v, rng, prop);
+}
+
+static void apply(epi_mesh *m, const epi_proposal *prop)
+{
+  epi_mesh_set_position(m, prop->v, prop->pv[0], prop->pv[1]);
+  epi_prop_store_eval(m, prop);
+}
+
+const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL};

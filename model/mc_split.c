@@ -46,6 +46,7 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
   ux /= un;
   uy /= un;
   const int32_t w = (int32_t)m->nv;
+  prop->type = &epi_move_split;
   prop->kind = EPI_MOVE_SPLIT;
   prop->v = v;
   prop->w = w;
@@ -107,3 +108,23 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
   prop->dE = dE;
   return EPI_OK;
 }
+
+static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+                   const double *u_ahead, gsl_rng *rng, epi_proposal *prop)
+{
+  (void)u_ahead;
+  return epi_propose_split(m, p, o, v, rng, prop);
+}
+
+static void apply(epi_mesh *m, const epi_proposal *prop)
+{
+  int32_t w = epi_mesh_vertex_add(m, prop->pw[0], prop->pw[1]);
+  (void)w; /* == prop->w: the proposal was made against this nv */
+  epi_mesh_set_position(m, prop->v, prop->pv[0], prop->pv[1]);
+  epi_prop_store_rings(m, prop);
+  const int32_t verts[2] = {prop->v, prop->w};
+  epi_prop_rebuild_vertex_cells(m, prop, verts, 2);
+  epi_prop_store_eval(m, prop);
+}
+
+const epi_move_type epi_move_split = {"split", 0, propose, apply, epi_split_impossible, NULL};

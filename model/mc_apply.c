@@ -1,0 +1,39 @@
+/* mc_apply.c - the pieces the moves' apply functions share: writing a proposal's rings,
+ * cell caches, vertex cell sets and positions into the mesh. */
+#include <string.h>
+
+#include "mc_internal.h"
+
+void epi_prop_store_eval(epi_mesh *m, const epi_proposal *prop)
+{
+  for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &prop->eval[k]);
+}
+
+void epi_prop_store_rings(epi_mesh *m, const epi_proposal *prop)
+{
+  for (int k = 0; k < prop->ncell; k++) {
+    const int32_t c = prop->cell[k];
+    m->cell[c].n = prop->n[k];
+    memcpy(epi_mesh_ring(m, (size_t)c), prop->ring[k], prop->n[k] * sizeof prop->ring[k][0]);
+  }
+}
+
+/* Rebuild the cell sets of the listed vertices from the proposal's rings. */
+void epi_prop_rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const int32_t *verts, int nverts)
+{
+  for (int t = 0; t < nverts; t++) m->vcells[verts[t]].n = 0;
+  for (int k = 0; k < prop->ncell; k++)
+    for (int s = 0; s < prop->n[k]; s++)
+      for (int t = 0; t < nverts; t++)
+        if (prop->ring[k][s].v == verts[t]) {
+          epi_vertex_cells *vc = &m->vcells[verts[t]];
+          vc->cell[vc->n++] = prop->cell[k];
+        }
+}
+
+void epi_mesh_set_position(epi_mesh *m, int32_t v, double x, double y)
+{
+  epi_box_wrap(&m->box, &x, &y);
+  m->vxy[2 * v] = x;
+  m->vxy[2 * v + 1] = y;
+}
