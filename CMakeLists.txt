@@ -105,6 +105,17 @@ foreach(f ${EPI_BENCH_SOURCES})
   add_executable(${name} ${f})
   target_link_libraries(${name} PRIVATE epi_io)
 endforeach()
+# The floor kernel of issue 13 (../shared/anchors/mclimit.c, outside the tree and not copied
+# into it): built with GSL's taus2 when present, and run by bench_mc in alternating blocks.
+set(EPI_MCLIMIT_SRC ${CMAKE_SOURCE_DIR}/../shared/anchors/mclimit.c)
+if(EXISTS ${EPI_MCLIMIT_SRC})
+  add_executable(mclimit ${EPI_MCLIMIT_SRC})
+  target_compile_definitions(mclimit PRIVATE USE_GSL)
+  target_compile_options(mclimit PRIVATE -O2 -w)
+  target_link_libraries(mclimit PRIVATE PkgConfig::GSL m)
+  add_dependencies(bench_mc mclimit)
+  target_compile_definitions(bench_mc PRIVATE EPI_MCLIMIT="$<TARGET_FILE:mclimit>")
+endif()
 
 # --- tests: every tests/test_*.c is a ctest, every tests/test_*.sh too ---------------------
 enable_testing()
@@ -121,6 +132,31 @@ foreach(f ${EPI_TEST_SOURCES})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
 endforeach()
+# --- the worked examples of docs/contributing.md, built and tested like the rest ----------
+# "Add an energy term": the model and the I/O library built again with one more term
+# registered from outside the tree (tests/examples/free_tension.h, through the registry's
+# EPI_TERMS_EXTRA_HEADER hook), and the generic term test plus the example's own on them.
+add_library(epi_model_example STATIC ${EPI_MODEL_SOURCES})
+target_include_directories(epi_model_example PUBLIC ${CMAKE_SOURCE_DIR}/model)
+target_include_directories(epi_model_example PUBLIC ${CMAKE_SOURCE_DIR}/tests/examples)
+target_compile_definitions(epi_model_example PUBLIC EPI_TERMS_EXTRA_HEADER="free_tension.h")
+target_link_libraries(epi_model_example PUBLIC PkgConfig::GSL m)
+add_library(epi_io_example STATIC ${EPI_IO_SOURCES})
+target_include_directories(epi_io_example PUBLIC ${CMAKE_SOURCE_DIR}/io)
+target_link_libraries(epi_io_example PUBLIC epi_model_example epi_lcmtypes PkgConfig::YAML
+  PkgConfig::LCM)
+add_library(epi_testlib_example STATIC ${CMAKE_SOURCE_DIR}/tests/testlib/testlib.c
+  ${CMAKE_SOURCE_DIR}/tests/testlib/tissue.c)
+target_include_directories(epi_testlib_example PUBLIC ${CMAKE_SOURCE_DIR}/tests/testlib)
+target_link_libraries(epi_testlib_example PUBLIC epi_io_example)
+foreach(f ${CMAKE_SOURCE_DIR}/tests/test_terms.c ${CMAKE_SOURCE_DIR}/tests/examples/test_free_tension.c)
+  get_filename_component(name ${f} NAME_WE)
+  add_executable(${name}_example ${f})
+  target_link_libraries(${name}_example PRIVATE epi_testlib_example)
+  add_test(NAME ${name}_example COMMAND ${name}_example)
+  set_tests_properties(${name}_example PROPERTIES TIMEOUT 600)
+endforeach()
+
 file(GLOB EPI_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.sh)
 foreach(f ${EPI_TEST_SCRIPTS})
   get_filename_component(name ${f} NAME_WE)

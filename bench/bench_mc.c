@@ -40,6 +40,16 @@ static double now(void)
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+/* CPU time of this process: on a host whose other tenants take most of the cores for
+ * minutes, wall time per attempt varies 10x while CPU time stays within tens of percent;
+ * the goals below are judged on both and the CPU figure decides. */
+static double cpu_now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
 static size_t mesh_bytes(const epi_mesh *m)
 {
   size_t v = m->nv_cap * (2 * sizeof(double) + sizeof(epi_vertex_cells));
@@ -109,17 +119,26 @@ static long ref_run(ref_mesh *r, gsl_rng *rng, long attempts)
   return acc;
 }
 
-/* ns per attempt of about `attempts` attempts of the model's move mix on m. */
-static double time_mix(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
-                       long attempts)
+/* ns per attempt (wall; CPU into *cpu_ns unless NULL) of about `attempts` attempts of the
+ * model's move mix on m. */
+static double time_mix_cpu(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                           long attempts, double *cpu_ns)
 {
   epi_mc_stats st;
   memset(&st, 0, sizeof st);
   int cycles = (int)(attempts / (long)m->nv);
   if (cycles < 1) cycles = 1;
-  double t0 = now();
+  double t0 = now(), c0 = cpu_now();
   for (int k = 0; k < cycles; k++) epi_mc_cycle(m, p, o, rng, &st);
-  return 1e9 * (now() - t0) / (double)(st.attempted[0] + st.attempted[1] + st.attempted[2]);
+  const double n = (double)(st.attempted[0] + st.attempted[1] + st.attempted[2]);
+  if (cpu_ns) *cpu_ns = 1e9 * (cpu_now() - c0) / n;
+  return 1e9 * (now() - t0) / n;
+}
+
+static double time_mix(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                       long attempts)
+{
+  return time_mix_cpu(m, p, o, rng, attempts, NULL);
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -227,19 +246,95 @@ static void lines_per_attempt(const epi_mesh *m, gsl_rng *rng, double *displace,
 #define NPAIR 7
 static void interleaved_ratio(epi_mesh *m, const epi_mc_opts *o, epi_mesh *small,
                               const epi_mc_opts *o_small, const epi_params *p, gsl_rng *rng,
-                              double *median, double *of_min)
+                              double *median, double *of_min, double *cpu_median)
 {
-  double q[NPAIR], a_min = INFINITY, b_min = INFINITY;
+  double q[NPAIR], qc[NPAIR], a_min = INFINITY, b_min = INFINITY;
   for (int i = 0; i < NPAIR; i++) {
-    double a = time_mix(small, p, o_small, rng, 1000000), b = time_mix(m, p, o, rng, 1000000);
+    double ac, bc;
+    double a = time_mix_cpu(small, p, o_small, rng, 1000000, &ac);
+    double b = time_mix_cpu(m, p, o, rng, 1000000, &bc);
     q[i] = b / a;
+    qc[i] = bc / ac;
     a_min = fmin(a_min, a);
     b_min = fmin(b_min, b);
   }
   qsort(q, NPAIR, sizeof q[0], cmp_double);
+  qsort(qc, NPAIR, sizeof qc[0], cmp_double);
   *median = q[NPAIR / 2];
   *of_min = b_min / a_min;
+  if (cpu_median) *cpu_median = qc[NPAIR / 2];
 }
+
+/* ---- the goals of issue 13 ---------------------------------------------------------------- */
+
+static void goal_line(const char *what, double wall, double cpu, double goal)
+{
+  printf("  goal: %-44s wall %5.2f  cpu %5.2f  (goal <= %.2f): %s\n", what, wall, cpu, goal,
+         cpu <= goal ? "met" : "not met");
+}
+
+#ifdef EPI_MCLIMIT
+/* One block of the floor kernel, ../shared/anchors/mclimit.c built by CMake with -DUSE_GSL
+ * (not copied into the tree): a run of it at n cells (three repetitions of ~2 x 10^6
+ * attempts); its median wall and CPU ns per attempt.  Returns 0, or -1 if it did not run. */
+static int floor_block(long n, double *wall, double *cpu)
+{
+  char cmd[1200], line[1024];
+  snprintf(cmd, sizeof cmd, "'%s' %ld", EPI_MCLIMIT, n);
+  FILE *f = popen(cmd, "r");
+  if (!f) return -1;
+  int got = 0;
+  while (fgets(line, sizeof line, f)) {
+    long nn;
+    int nx, ny;
+    double r1, r2, r3;
+    if (line[0] != '#' &&
+        sscanf(line, "%ld %d %d %lf %lf %lf | %lf %lf", &nn, &nx, &ny, &r1, &r2, &r3, wall, cpu) == 8)
+      got = 1;
+  }
+  return (pclose(f) == 0 && got) ? 0 : -1;
+}
+
+/* At 10^4 cells: displacements alone and the move mix against the floor, in NALT alternating
+ * blocks (floor, displacement, mix); the medians of the blocks' ratios. */
+#define NALT 5
+static void goals_floor(const epi_mesh *base)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 3);
+  epi_mc_opts o, od;
+  epi_mc_opts_set_defaults(&o);
+  od = o;
+  od.weight[EPI_MOVE_SPLIT] = od.weight[EPI_MOVE_COLLAPSE] = 0.0;
+  epi_mesh *m = tiled_tissue(base, 3, &p); /* 9216 cells */
+  double rd[NALT], rdc[NALT], rm[NALT], rmc[NALT], fw[NALT], fc[NALT];
+  for (int i = 0; i < NALT; i++) {
+    if (floor_block(10000, &fw[i], &fc[i])) {
+      printf("bench_mc: the floor kernel %s did not run: no floor goals\n", EPI_MCLIMIT);
+      epi_mesh_free(m);
+      gsl_rng_free(rng);
+      return;
+    }
+    double dc, mc;
+    const double d = time_mix_cpu(m, &p, &od, rng, 3000000, &dc);
+    const double x = time_mix_cpu(m, &p, &o, rng, 3000000, &mc);
+    rd[i] = d / fw[i], rdc[i] = dc / fc[i], rm[i] = x / fw[i], rmc[i] = mc / fc[i];
+    printf("  block %d: floor %6.1f ns (cpu %6.1f)  displacement %6.1f (cpu %6.1f)  mix %6.1f "
+           "(cpu %6.1f)\n", i + 1, fw[i], fc[i], d, dc, x, mc);
+    fflush(stdout);
+  }
+  qsort(rd, NALT, sizeof rd[0], cmp_double);
+  qsort(rdc, NALT, sizeof rdc[0], cmp_double);
+  qsort(rm, NALT, sizeof rm[0], cmp_double);
+  qsort(rmc, NALT, sizeof rmc[0], cmp_double);
+  goal_line("10^4 cells: displacement / floor", rd[NALT / 2], rdc[NALT / 2], 1.5);
+  goal_line("10^4 cells: move mix / floor", rm[NALT / 2], rmc[NALT / 2], 2.0);
+  epi_mesh_free(m);
+  gsl_rng_free(rng);
+}
+#endif
 
 static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh *small)
 {
@@ -261,14 +356,15 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
   const long att_disp = target;
   /* before the reference kernel, which leaves the mesh's cached energies stale */
   double flat = 1.0, flat_min = 1.0;
-  if (small) interleaved_ratio(m, &o, small, &o, &p, rng, &flat, &flat_min);
+  double flat_cpu = 1.0;
+  if (small) interleaved_ratio(m, &o, small, &o, &p, rng, &flat, &flat_min, &flat_cpu);
   /* the same move mix in blocked order (epi_mc_order), against the 10^3 tissue in the
    * model's uniform order */
   epi_mc_opts ob = o;
   ob.order = EPI_MC_ORDER_BLOCKED;
   const double ns_blocked = time_mix(m, &p, &ob, rng, target);
   double flat_b = 1.0, flat_b_min = 1.0;
-  if (small) interleaved_ratio(m, &ob, small, &o, &p, rng, &flat_b, &flat_b_min);
+  if (small) interleaved_ratio(m, &ob, small, &o, &p, rng, &flat_b, &flat_b_min, NULL);
   printf("%9zu cells %9zu vertices: mix %7.1f ns/attempt (%5.2f M/s)  displacement %7.1f ns",
          m->nc, m->nv, ns_mix, 1e3 / ns_mix, ns_disp);
   if (with_ref) {
@@ -311,6 +407,15 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
   getrusage(RUSAGE_SELF, &ru);
   printf("  mesh %4.0f B/cell  peak RSS %6.1f MB (%4.0f B/cell)\n",
          (double)mesh_bytes(m) / m->nc, ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / m->nc);
+  /* goals: uniform order flat from 10^3 (<= 1.25x at 10^5, <= 2x at 10^6); <= 400 B/cell */
+  if (small && m->nc > 50000) {
+    const double goal = m->nc > 500000 ? 2.0 : 1.25;
+    char what[64];
+    snprintf(what, sizeof what, "%zu cells: mix / mix at 10^3 (uniform)", m->nc);
+    goal_line(what, flat, flat_cpu, goal);
+  }
+  printf("  goal: %-44s %5.0f B/cell (goal <= 400): %s\n", "mesh memory", (double)mesh_bytes(m) / m->nc,
+         mesh_bytes(m) <= 400 * m->nc ? "met" : "not met");
   fflush(stdout);
   gsl_rng_free(rng);
   epi_mesh_free(m);
@@ -330,6 +435,11 @@ int main(int argc, char **argv)
   gsl_rng_set(rng, 2);
   epi_mesh *base = relaxed_base(&p, &o, rng);
   epi_mesh *small = tiled_tissue(base, 1, &p); /* the yardstick of flatness */
+#ifdef EPI_MCLIMIT
+  if (max_cells >= 9216) goals_floor(base);
+#else
+  printf("bench_mc: built without ../shared/anchors/mclimit.c: no floor goals\n");
+#endif
   for (int i = 0; i < 4; i++) {
     long cells = (long)copies[i] * copies[i] * BASE_SIDE * BASE_SIDE;
     if (cells <= max_cells) bench_size(base, copies[i], 1, i ? small : NULL);

@@ -41,6 +41,10 @@ static double term_energy_at(int t, const double *x, const double *y, const epi_
   return epi_term_energy(t, &mz, tc, p);
 }
 
+/* Largest gradient component and sum of |E_t| seen per term over all the meshes: every term
+ * must be non-zero on some mesh (a free-edge term is zero on a periodic one). */
+static double seen_gradient[EPI_NTERMS], seen_energy[EPI_NTERMS];
+
 /* 1. gradient vs central differences, every cell; worst relative error over the mesh. */
 static void check_gradients(const epi_mesh *m, const epi_params *p, const char *what)
 {
@@ -67,9 +71,8 @@ static void check_gradients(const epi_mesh *m, const epi_params *p, const char *
           scale = fmax(scale, fabs(an));
         }
     }
-    CHECK(scale > 1e-4, "%s: term %s has a gradient (largest component %.3g)", what,
-          epi_term_info_at(t)->name, scale);
-    CHECK(worst < 1e-7 * scale, "%s: term %s gradient vs central difference: %.3g (scale %.3g)",
+    seen_gradient[t] = fmax(seen_gradient[t], scale);
+    CHECK(worst <= 1e-7 * scale, "%s: term %s gradient vs central difference: %.3g (scale %.3g)",
           what, epi_term_info_at(t)->name, worst, scale);
   }
 }
@@ -98,9 +101,7 @@ static void check_energies(const epi_mesh *m, const epi_params *p, const char *w
         worst);
   CHECK_REL(total, epi_mesh_energy_total(m, p), 1e-12, "%s: sum over cells and terms vs E_T",
             what);
-  for (int t = 0; t < EPI_NTERMS; t++)
-    CHECK(per_term[t] > 1e-6, "%s: term %s contributes (sum |E_t| = %.3g)", what,
-          epi_term_info_at(t)->name, per_term[t]);
+  for (int t = 0; t < EPI_NTERMS; t++) seen_energy[t] += per_term[t];
 }
 
 /* The distinct cells around the junction's two vertices. */
@@ -278,6 +279,12 @@ int main(void)
   check_all(hex, &p, "periodic");
   epi_mesh_free(hex);
 
+  for (int t = 0; t < EPI_NTERMS; t++) {
+    CHECK(seen_gradient[t] > 1e-4, "term %s has a gradient (largest component %.3g)",
+          epi_term_info_at(t)->name, seen_gradient[t]);
+    CHECK(seen_energy[t] > 1e-6, "term %s contributes (sum |E_t| = %.3g)",
+          epi_term_info_at(t)->name, seen_energy[t]);
+  }
   gsl_rng_free(rng);
   return testlib_summary();
 }

@@ -8,7 +8,7 @@
 #ifndef EPI_TERM_ADHESION_H
 #define EPI_TERM_ADHESION_H
 
-#include "../ring_measure.h"
+#include "ring_measure.h"
 
 #define EPI_TERM_PARAMS_adhesion(P) \
   P(J, CELL, 0.375, 0, 10, 0, 1, "cell-cell adhesion (default for every cell)")

@@ -3,7 +3,7 @@
 #ifndef EPI_TERM_AREA_H
 #define EPI_TERM_AREA_H
 
-#include "../ring_measure.h"
+#include "ring_measure.h"
 
 #define EPI_TERM_PARAMS_area(P)                                \
   P(lambda, TISSUE, 0.5, 0, 100, 0, 1, "area elasticity")      \

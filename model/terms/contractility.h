@@ -4,7 +4,7 @@
 #ifndef EPI_TERM_CONTRACTILITY_H
 #define EPI_TERM_CONTRACTILITY_H
 
-#include "../ring_measure.h"
+#include "ring_measure.h"
 
 #define EPI_TERM_PARAMS_contractility(P) \
   P(K, CELL, 0.45, 0, 10, 0, 1, "junctional contractility (default for every cell)")

@@ -27,11 +27,23 @@
 #include "contractility.h"
 #include "spring.h"
 
+/* A build may register one more apical term from outside the tree: EPI_TERMS_EXTRA_HEADER
+ * names its file, which defines EPI_TERMS_EXTRA_APICAL(X, arg) as its registry line (the
+ * worked example of docs/contributing.md, built and tested in CI: tests/examples/).  The
+ * shipped model has none. */
+#ifdef EPI_TERMS_EXTRA_HEADER
+#include EPI_TERMS_EXTRA_HEADER
+#endif
+#ifndef EPI_TERMS_EXTRA_APICAL
+#define EPI_TERMS_EXTRA_APICAL(X, arg)
+#endif
+
 /* X(name, arg): arg is passed through (see EPI_TERMS_PARAMS). */
 #define EPI_TERMS_APICAL(X, arg) \
   X(adhesion, arg)               \
   X(contractility, arg)          \
-  X(area, arg)
+  X(area, arg)                   \
+  EPI_TERMS_EXTRA_APICAL(X, arg)
 
 #define EPI_TERMS_COUPLING(X, arg) \
   X(spring, arg)

@@ -5,7 +5,7 @@
 #ifndef EPI_TERM_SPRING_H
 #define EPI_TERM_SPRING_H
 
-#include "../ring_measure.h"
+#include "ring_measure.h"
 
 #define EPI_TERM_PARAMS_spring(P)                                      \
   P(c, TISSUE, 400.0, 0, 1e6, 0, 1, "apical spring scale (Eq. 7)")     \
