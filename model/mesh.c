@@ -10,13 +10,14 @@
 
 #include "geometry.h"
 
-/* Zeroed memory, 64-byte aligned so that no per-vertex or per-cell record (mesh.h) straddles
- * two cache lines; large arrays are 2 MB aligned and asked to use transparent huge pages:
+/* Zeroed memory, 128-byte aligned so that no per-vertex record (mesh.h) straddles two cache
+ * lines and each 128-byte cell record is one aligned pair of lines (the unit of the
+ * hardware's adjacent-line prefetch); large arrays are 2 MB aligned and asked to use transparent huge pages:
  * the MC touches them at random, and with 4 KB pages a 10^5-cell tissue spends much of an
  * attempt in TLB misses (bench/bench_mc). */
 static void *xcalloc(size_t n, size_t size)
 {
-  const size_t line = 64, huge = (size_t)2 << 20;
+  const size_t line = 128, huge = (size_t)2 << 20;
   size_t bytes = n * size;
   if (n && bytes / n != size) return NULL;
   const size_t align = bytes < 2 * huge ? line : huge;

@@ -18,7 +18,8 @@
  *             128-byte pair of lines per cell;
  *   ring[]    a cell's ring slots, vertex id and cell across interleaved, EPI_MAX_SIDES
  *             slots of 8 B per cell: a ring of up to 8 sides is one 64-byte line.
- * Every record array is 64-byte aligned, so no record straddles two lines.
+ * Every record array is 128-byte aligned, so no record straddles two lines (or, for cells,
+ * two pairs).
  */
 #ifndef EPI_MESH_H
 #define EPI_MESH_H

@@ -22,6 +22,7 @@
 #include "mc_internal.h"
 #include "scene.h"
 #include "testlib.h"
+#include "tissue.h"
 
 /* Largest relative difference between the cache of cell c and a fresh evaluation. */
 static double cell_drift(const epi_mesh *m, const epi_params *p, size_t c)
@@ -57,14 +58,7 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   epi_mc_stats st;
   memset(&st, 0, sizeof st);
   for (int k = 0; k < 20; k++) epi_mc_cycle(m, &p, &o, rng, &st);
-  if (basal) {
-    epi_mesh_basal_alloc(m);
-    for (size_t c = 0; c < m->nc; c++) {
-      m->bx[c] += 0.3 * gsl_ran_gaussian_ziggurat(rng, 1.0);
-      m->by[c] += 0.3 * gsl_ran_gaussian_ziggurat(rng, 1.0);
-    }
-    epi_mesh_cache_refresh(m, &p);
-  }
+  if (basal) test_basal_offset(m, &p, rng, 0.3); /* the spring far from its minimum */
   long tried[EPI_NMOVES] = {0}, accepted[EPI_NMOVES] = {0}, verdict_differs = 0;
   long disp_valid = 0;
   double worst_dE = 0.0, worst_touched = 0.0, worst_all = 0.0;

@@ -11,6 +11,7 @@
 #include "mc.h"
 #include "scene.h"
 #include "testlib.h"
+#include "tissue.h"
 
 static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
 {
@@ -26,15 +27,7 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   epi_mc_opts_set_defaults(&o);
   epi_mc_stats st = {{0}, {0}, {0}};
   for (int k = 0; k < 30; k++) epi_mc_cycle(m, &p, &o, rng, &st);
-  if (basal) {
-    epi_mesh_basal_alloc(m);
-    /* offset the basal centres so the spring term is far from its minimum */
-    for (size_t c = 0; c < m->nc; c++) {
-      m->bx[c] += 0.3 * gsl_ran_gaussian_ziggurat(rng, 1.0);
-      m->by[c] += 0.3 * gsl_ran_gaussian_ziggurat(rng, 1.0);
-    }
-    epi_mesh_cache_refresh(m, &p);
-  }
+  if (basal) test_basal_offset(m, &p, rng, 0.3); /* the spring far from its minimum */
   long valid[EPI_NMOVES] = {0}, bad[EPI_NMOVES] = {0};
   double worst[EPI_NMOVES] = {0};
   for (int kind = 0; kind < EPI_NMOVES; kind++) {

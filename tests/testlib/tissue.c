@@ -1,5 +1,6 @@
 #include "tissue.h"
 
+#include <gsl/gsl_randist.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,6 +40,19 @@ void test_mc_run(epi_mesh *m, const epi_params *p, gsl_rng *rng, long cycles, ep
   epi_mc_stats local;
   memset(&local, 0, sizeof local);
   for (long k = 0; k < cycles; k++) epi_mc_cycle(m, p, &o, rng, st ? st : &local);
+}
+
+void test_basal_offset(epi_mesh *m, const epi_params *p, gsl_rng *rng, double sd)
+{
+  if (!m->bx && epi_mesh_basal_alloc(m)) {
+    fprintf(stderr, "test_basal_offset: out of memory\n");
+    exit(1);
+  }
+  for (size_t c = 0; c < m->nc; c++) {
+    m->bx[c] += sd * gsl_ran_gaussian_ziggurat(rng, 1.0);
+    m->by[c] += sd * gsl_ran_gaussian_ziggurat(rng, 1.0);
+  }
+  epi_mesh_cache_refresh(m, p);
 }
 
 void test_polygon_histogram(const epi_mesh *m, double *frac)

@@ -16,6 +16,11 @@ gsl_rng *test_rng(unsigned long seed);
  * with p; aborts the test (exit 1) with a message if it cannot be built. */
 epi_mesh *test_tissue(epi_scene_kind kind, int size, const epi_params *p);
 
+/* Give the mesh basal centres (at the apical centres) and offset each by a Gaussian of
+ * standard deviation sd per axis, so that the spring term is far from its minimum; the
+ * cache is refreshed. */
+void test_basal_offset(epi_mesh *m, const epi_params *p, gsl_rng *rng, double sd);
+
 /* `cycles` MC cycles with the model's moves (stats may be NULL). */
 void test_mc_run(epi_mesh *m, const epi_params *p, gsl_rng *rng, long cycles, epi_mc_stats *st);
 
