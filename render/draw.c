@@ -79,6 +79,14 @@ void epi_render_extent_add(const epi_render_frame *f, epi_render_extent *e)
     x0 = fmin(x0, m->vxy[2 * v]), x1 = fmax(x1, m->vxy[2 * v]);
     y0 = fmin(y0, m->vxy[2 * v + 1]), y1 = fmax(y1, m->vxy[2 * v + 1]);
   }
+  const epi_state_t *s = f->msg;
+  const int m_rays = s->ncontour > 0 && m->bx ? s->m : 0;
+  for (size_t c = 0; c < m->nc; c++) /* the basal contours reach further than the cells */
+    for (int j = 0; j < m_rays; j++) {
+      double phi = 2 * M_PI * j / m_rays, P = s->contour[c * m_rays + j];
+      double px = m->bx[c] + P * cos(phi), py = m->by[c] + P * sin(phi);
+      x0 = fmin(x0, px), x1 = fmax(x1, px), y0 = fmin(y0, py), y1 = fmax(y1, py);
+    }
   x0 -= margin, y0 -= margin, x1 += margin, y1 += margin;
   if (epi_box_wraps_x(&m->box)) x0 = 0, x1 = m->box.lx;
   if (epi_box_wraps_y(&m->box)) y0 = 0, y1 = m->box.ly;
