@@ -28,6 +28,7 @@ set cblabel "mean tension"
 set xrange [Kmin - dK:Kmax + dK]
 set yrange [Jmin - dJ:Jmax + dJ]
 set key outside bottom center horizontal
+set bmargin 7.5
 plot points using "params.K":"params.J":(dK):(dJ):"mean_tension" with boxxyerror fs solid 1.0 noborder lc palette notitle, \
      awk." -v Y=mean_tension -v mode=col ".points using 2:1 with linespoints ls 6 lw 2 title "measured T = 0", \
      [Jmin - dJ:Jmax + dJ] '+' using (k0hex($1)):1 with lines ls 2 dt 2 lw 2 title "Eq. 24, hexagons", \
