@@ -49,6 +49,15 @@ else
   fail "gnuplot is missing (scripts/setup.sh installs gnuplot-nox)"
 fi
 
+# scripts/reproduce on a spec of the same runs with a plot and pictures: the runs are
+# complete, so it only draws (into --out/small).
+{ cat "$T/small.yaml"; printf 'plot: %s/plots/fig5.gp\npictures:\n  - {point: 1, seed: 2, color: tension}\n  - {point: 0, cycle: 200}\n' "$S"; } >"$T/plotted.yaml"
+mkdir -p "$T/rep" && cp -r "$T/local" "$T/rep/plotted"
+"$S/scripts/reproduce" "$T/plotted.yaml" --out "$T/rep" --jobs 2 >"$T/rep.out" 2>&1; rc=$?
+check "reproduce: exit 0, no run rerun" '[ $rc -eq 0 ] && [ "$(grep -c "already complete" "$T/rep.out")" -eq 4 ]'
+check "reproduce: the plot as PNG and PDF" '[ -s "$T/rep/plotted/small.png" ] && [ -s "$T/rep/plotted/small.pdf" ]'
+check "reproduce: the pictures, named by run, colour and cycle" '[ -s "$T/rep/plotted/small-run0003-tension.png" ] && [ -s "$T/rep/plotted/small-run0000-row-c200.png" ]'
+
 printf '1/hostA\n1/hostB\n' >"$T/logins"
 STAND_IN_SSH_LOG="$T/ssh.log" "$S/scripts/sweep-run" "$T/small.yaml" --executor ssh \
   --sshloginfile "$T/logins" --ssh "$S/tests/stand-in-ssh" --out "$T/ssh" >"$T/ssh.out" 2>&1; rc=$?
