@@ -118,7 +118,7 @@ rowstat() {
     f="$runs/$1-s$s/profile.csv"
     if [ -f "$f" ]; then col "$f" "$2"; fi
   done | datamash -W -s -g 1 mean 2 sstdev 2 count 2 2>/dev/null |
-    awk '{ se = ($4 > 1 && $3 != "nan") ? $3 / sqrt($4) : 0; print $1, $2, se, $4 }'
+    awk '{ se = ($4 > 1 && $3 != "nan") ? $3 / sqrt($4) : 0; print $1, $2, se, $4 }' | sort -n
 }
 # rowtable TAG COLUMN...: a markdown table, one line per row, "mean +- se" per column
 rowtable() {
@@ -169,8 +169,8 @@ trap 'rm -f "$jobfile"; rm -rf "$tmpd"' EXIT
 island=(config/island.yaml "$from" "${protocol[@]}")
 stripe=(config/stripe.yaml "$from" "${protocol[@]}")
 confl=(config/confluent.yaml "$from" "${protocol[@]}" --set scene.nx=12 --set scene.ny=12)
-fig2d_K="0.2 0.25 0.3 0.35 0.4 0.45 0.5"
-fig2c_J="0.075 0.225 0.375" fig2c_f="0.6 0.7 0.8 0.9" # K = f J around Eq. 24's 0.806 J
+fig2d_K="0.2 0.25 0.3 0.35 0.4 0.45"
+fig2c_J="0.075 0.225" fig2c_f="0.6 0.7 0.8 0.9" # K = f J around Eq. 24's 0.806 J; J = 0.375: Fig. 2d
 fig5_R="2 3 4 5 6 8 10"
 fig2c_K() { awk -v j="$1" -v f="$2" 'BEGIN { printf "%.4g", j * f }'; }
 
@@ -179,14 +179,15 @@ need_fig2d() {
   for K in $fig2d_K; do want "confl-K$K" "${confl[@]}" --set params.K=$K; done
   # the basal layer on, twice the paper's default motility, half the stiffness; the first two
   # seeds only (each such run costs about one radius-8 island)
-  local seeds; seeds="$(cut -d' ' -f1-2 <<<"$seeds")"
+  local seeds="$(cut -d' ' -f1-2 <<<"$seeds")"
   for K in 0.25 0.3 0.35; do
     want "confl-sub-K$K" "${confl[@]}" --set params.K=$K --set substrate.enabled=true \
       --set params.h0=0.02 --set params.s=0.0005
   done
 }
 need_fig2c() {
-  local J f
+  local J f K
+  for K in $fig2d_K; do want "confl-K$K" "${confl[@]}" --set params.K=$K; done
   for J in $fig2c_J; do for f in $fig2c_f; do
     want "confl-J$J-K$(fig2c_K "$J" "$f")" "${confl[@]}" --set params.J=$J --set params.K="$(fig2c_K "$J" "$f")"
   done; done
@@ -298,6 +299,9 @@ print_fig2c() {
     echo "J=$J: T = 0 at K = $K, K/J = $(awk -v k="$K" -v j="$J" 'BEGIN { printf "%.3f", k / j }') (hexagons 0.806, pentagons 0.656)"
     echo "$J $K" >>"$tmpd/fig2c.dat"
   done
+  K="$(for K in $fig2d_K; do echo "$K confl-K$K"; done | crossing mean_tension)"
+  echo "J=0.375 (the runs of Fig. 2d): T = 0 at K = $K, K/J = $(awk -v k="$K" 'BEGIN { printf "%.3f", k / 0.375 }')"
+  echo "0.375 $K" >>"$tmpd/fig2c.dat"
   plot fig2c.png "Fig. 2c: the T = 0 boundary" "J" "K" \
     "[0:0.4] '$tmpd/fig2c.dat' u 1:2 w lp pt 7 t 'measured T = 0', 0.806*x t 'Eq. 24, hexagons', 0.656*x t 'Eq. 24, pentagons'"
 }
@@ -472,6 +476,8 @@ print_fig5_why() {
     done
     rowtable "$t" traction stress n_cells
   done
+  profile_plot fig5_r10_traction.png "Traction per row at radius 10" "Tr" traction \
+    island-R10:"remodelled" frozen-R10:"frozen (no anneal)"
   echo "Tests (per seed, then mean +- se over seeds):"
   echo "  z = first row whose over-seed mean traction is within 2 se of 0; tail = sum of Tr from row z in;"
   echo "  trunc = Eq. 26 summed to row z-1; diameter = sum_r N_r Tr(r) / N_1 (force balance across a"
