@@ -369,42 +369,42 @@ print_suppl2a() {
   done
   plot suppl2a.png "Suppl. Fig. 2a: offset components (island, radius 8)" "row" "|dr| component" "$spec"
 }
-print_fig6a() {
-  hdr "Fig. 6a: h0 = 0.005, 0.01, 0.02 (island, radius 8)"
-  local t
-  for t in island-R8-h00.005 island-R8 island-R8-h00.02; do
+# crosstalk FIG TITLE "tag:label"...: headline numbers, profiles and plots of Fig. 6a or 6b
+crosstalk() {
+  local f="$1" tt
+  hdr "$2"
+  shift 2
+  for tt in "$@"; do
+    local t="${tt%%:*}"
     echo "$t: edge_traction $(over $t edge_traction)  center_stress $(over $t center_stress)  center_tension $(over $t center_tension)  bulk_tension $(over $t bulk_tension)  mean_tension $(over $t mean_tension)"
     rowtable "$t" traction offset tension
   done
-  local l=(island-R8-h00.005:"h0 0.005" island-R8:"h0 0.01" island-R8-h00.02:"h0 0.02")
-  profile_plot fig6a_traction.png "Fig. 6a i: traction" "Tr" traction "${l[@]}"
-  profile_plot fig6a_offset.png "Fig. 6a ii: offset" "|dr|" offset "${l[@]}"
-  profile_plot fig6a_tension.png "Fig. 6a iii: junctional tension" "T" tension "${l[@]}"
+  profile_plot "${f}_traction.png" "Fig. ${f#fig} i: traction" "Tr" traction "$@"
+  profile_plot "${f}_offset.png" "Fig. ${f#fig} ii: offset" "|dr|" offset "$@"
+  profile_plot "${f}_tension.png" "Fig. ${f#fig} iii: junctional tension" "T" tension "$@"
+}
+print_fig6a() {
+  crosstalk fig6a "Fig. 6a: h0 = 0.005, 0.01, 0.02 (island, radius 8)" \
+    island-R8-h00.005:"h0 0.005" island-R8:"h0 0.01" island-R8-h00.02:"h0 0.02"
 }
 print_fig6b() {
-  hdr "Fig. 6b: K = 0.3, 0.45, 0.6 (island, radius 8)"
-  local t
-  for t in island-R8-K0.3 island-R8 island-R8-K0.6; do
-    echo "$t: edge_traction $(over $t edge_traction)  center_stress $(over $t center_stress)  center_tension $(over $t center_tension)  bulk_tension $(over $t bulk_tension)  mean_tension $(over $t mean_tension)"
-    rowtable "$t" traction offset tension
-  done
-  local l=(island-R8-K0.3:"K 0.3" island-R8:"K 0.45" island-R8-K0.6:"K 0.6")
-  profile_plot fig6b_traction.png "Fig. 6b i: traction" "Tr" traction "${l[@]}"
-  profile_plot fig6b_offset.png "Fig. 6b ii: offset" "|dr|" offset "${l[@]}"
-  profile_plot fig6b_tension.png "Fig. 6b iii: junctional tension" "T" tension "${l[@]}"
+  crosstalk fig6b "Fig. 6b: K = 0.3, 0.45, 0.6 (island, radius 8)" \
+    island-R8-K0.3:"K 0.3" island-R8:"K 0.45" island-R8-K0.6:"K 0.6"
+}
+# offsets FILE TITLE "tag:label"...: offset profiles against one parameter (Suppl. Fig. 2b, c)
+offsets() {
+  local f="$1" title="$2" tt
+  hdr "$title"
+  shift 2
+  for tt in "$@"; do echo "${tt%%:*}:"; rowtable "${tt%%:*}" offset offset_normal; done
+  profile_plot "$f" "$title" "|dr|" offset "$@"
 }
 print_suppl2b() {
-  hdr "Suppl. Fig. 2b: offset against motility h0 (island, radius 8)"
-  local t
-  for t in island-R8-h00.005 island-R8 island-R8-h00.02; do echo "$t:"; rowtable "$t" offset offset_normal; done
-  profile_plot suppl2b.png "Suppl. Fig. 2b: offset against h0" "|dr|" offset \
+  offsets suppl2b.png "Suppl. Fig. 2b: offset against motility h0 (island, radius 8)" \
     island-R8-h00.005:"h0 0.005" island-R8:"h0 0.01" island-R8-h00.02:"h0 0.02"
 }
 print_suppl2c() {
-  hdr "Suppl. Fig. 2c: offset against stiffness s (island, radius 8)"
-  local t
-  for t in island-R8-stiff0.0005 island-R8 island-R8-stiff0.002; do echo "$t:"; rowtable "$t" offset offset_normal; done
-  profile_plot suppl2c.png "Suppl. Fig. 2c: offset against s" "|dr|" offset \
+  offsets suppl2c.png "Suppl. Fig. 2c: offset against stiffness s (island, radius 8)" \
     island-R8-stiff0.0005:"s 0.0005" island-R8:"s 0.001" island-R8-stiff0.002:"s 0.002"
 }
 print_suppl2d() {
