@@ -37,14 +37,14 @@ check "the traction plot is written" '[ -s "$T/img/fig4c_traction.png" ]'
 check "--seeds chooses the runs (1, 2: 1.5e-3 +- 5e-4)" 'grep -q "centre stress: island 0.0015 +- 0.0005 (n=2)" "$T/out2"'
 
 # A real, short run (protocol shortened through the environment): island and stripe, seed 1.
-VALIDATE_ANNEAL=100 VALIDATE_FROM=200 VALIDATE_CYCLES=300 \
+VALIDATE_ANNEAL=50 VALIDATE_FROM=100 VALIDATE_CYCLES=160 \
   "$V" fig4d --seeds 1 --out "$T/r" --img "$T/rimg" >"$T/rout" 2>&1; rc=$?
 check "a short real run exits 0 (rc $rc)" '[ $rc -eq 0 ]'
 check "both scenes were analysed" '[ -s "$T/r/runs/island-R8-s1/summary.yaml" ] && [ -s "$T/r/runs/stripe-s1/summary.yaml" ]'
 check "the log of seed 1 is kept for pictures" '[ -s "$T/r/runs/island-R8-s1/run.lcmlog" ]'
 first=$(key "$T/r/runs/island-R8-s1" first_cycle)
 last=$(key "$T/r/runs/island-R8-s1" last_cycle)
-check "sampled from VALIDATE_FROM to VALIDATE_CYCLES ($first-$last)" '[ "$first" -ge 200 ] && [ "$last" -eq 300 ]'
+check "sampled from VALIDATE_FROM to VALIDATE_CYCLES ($first-$last)" '[ "$first" -ge 100 ] && [ "$last" -eq 160 ]'
 edge=$(awk -F'[ |+-]+' '/^\| 1 \|/ { print $3; exit }' "$T/rout")
 check "the offset table has an edge row with a positive offset ($edge)" 'awk -v e="$edge" "BEGIN { exit !(e > 0.01) }"'
 "$V" fig4d --seeds 1 --out "$T/r" --img "$T/rimg" >"$T/rout2" 2>&1
