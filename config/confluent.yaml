@@ -10,8 +10,14 @@ params:
   J: 0.375
   K: 0.45
 run:
-  cycles: 2000
+  # Remodelled-scene protocol (docs/model.md, "Remodelled scenes"): chi falls from 0.07 to
+  # params.chi over the first 20000 cycles (no basal layer here); the window from
+  # run.sample_from on is what analysis_node averages by default.
+  cycles: 22000
   seed: 1
   publish_every: 20
+  anneal_cycles: 20000
+  anneal_chi: 0.07
+  sample_from: 20000
 lcm:
   prefix: EPI_

@@ -2,7 +2,7 @@
 # K0 = 0.302) orders from the square lattice into mostly hexagons.  A quench at constant chi
 # leaves a glass (docs/model.md, "Ordering from the square lattice"); the run anneals chi
 # geometrically from 0.07 (a liquid: junction removals are frequent) to 0.03 over 10^5
-# cycles, then samples 10^4 cycles at chi = 0.03.  Analyse with --from-cycle 100000.
+# cycles, then samples 10^4 cycles at chi = 0.03 (run.sample_from: analysis_node starts there).
 # The soft regime of Fig. 2b: --set params.K=0.2.
 scene:
   type: confluent
@@ -19,5 +19,6 @@ run:
   publish_every: 1000
   anneal_cycles: 100000
   anneal_chi: 0.07
+  sample_from: 100000
 lcm:
   prefix: EPI_

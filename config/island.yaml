@@ -8,13 +8,25 @@ params:
   J: 0.375
   K: 0.45
   h0: 0.01
+  # sampling noise: at 0.005 (the old calibration) the remodelled island is frozen (no
+  # junction removal in 10^6 cell-cycles); at 0.05 it keeps remodelling, with the same
+  # profiles (docs/calibration.md)
+  chi: 0.05
 substrate:
   enabled: true
   contours: false
   integrator: exact
 run:
-  cycles: 2000
+  # Remodelled-scene protocol (docs/model.md, "Remodelled scenes"): chi falls from 0.07 to
+  # params.chi over the first 20000 cycles while the basal layer waits; then the island
+  # spreads under its traction for 10000 cycles; the window from run.sample_from on is what
+  # analysis_node averages by default.
+  cycles: 36000
   seed: 1
   publish_every: 20
+  anneal_cycles: 20000
+  anneal_chi: 0.07
+  anneal_substrate: wait
+  sample_from: 30000
 lcm:
   prefix: EPI_

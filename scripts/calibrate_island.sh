@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # calibrate_island.sh - the sweeps behind docs/calibration.md (gamma, rho, chi on the island).
-# usage: scripts/calibrate_island.sh [BUILD_DIR]   (default: build); ~2 minutes per sweep
+# usage: scripts/calibrate_island.sh [BUILD_DIR]   (default: build); ~2 minutes per sweep,
+# ~25 s per run of the remodelled island at the end
 # Prints one summary line per run (see bench/calib_island.c for the columns); the full per-row
 # table of the defaults is printed first.
 set -euo pipefail
@@ -22,3 +23,8 @@ echo "== apical spring scale c (not calibrated here; for comparison)"
 for c in 40 4; do echo "c=$c $("$B" c=$c | grep summary)"; done
 echo "== euler integrator at the defaults"
 "$B" integrator=euler | grep summary
+echo "== the remodelled island (issue 10; docs/calibration.md): the protocol of config/island.yaml"
+R="radius=8 anneal=20000 anneal_chi=0.07 chi=0.05 burn=30000 cycles=36000"
+for a in "" gamma=0.3 rho=0.1; do
+  echo "${a:-defaults} $("$B" $R $a | grep -E '^(summary|remodel)' | tr '\n' ' ')"
+done

@@ -27,15 +27,16 @@ if [ -e "$out/run.lcmlog" ]; then
   mv "$out" "$old"
 fi
 rc=0
-# 20000 cycles (~20 s for the island): time to watch the status lines and to steer; the
-# first 2000 (the basal layer's relaxation, 1/s = 1000 cycles) are left out of the averages.
-EPI_BUILD_DIR="$here/build" "$here/scripts/launch" "$config" --out "$out" --cycles 20000 \
-  --from-cycle 2000 "${args[@]}" || rc=$?
+# The config's own length and window: the island anneals for 20000 cycles (basal layer
+# waiting), spreads until 30000 and is averaged over 30000-36000 (run.sample_from, which
+# analysis_node reads from PARAMS; docs/model.md, "Remodelled scenes"), ~25 s of one core.
+EPI_BUILD_DIR="$here/build" "$here/scripts/launch" "$config" --out "$out" \
+  "${args[@]}" || rc=$?
 if [ -s "$out/run.lcmlog" ]; then
   "$here/build/epi_render" "$out/run.lcmlog" "$out/island.png" && echo "demo: picture $out/island.png"
 fi
 if [ -s "$out/summary.yaml" ]; then
   echo "demo: summary ($out/summary.yaml):"
-  grep -E '^(scene|cycles_analyzed|edge_traction|center_stress|center_tension|mean_tension|dropped):' "$out/summary.yaml" | sed 's/^/  /'
+  grep -E '^(scene|cycles_analyzed|from_cycle|edge_traction|center_stress|center_tension|mean_tension|interior_hexagon_fraction|junction_removals_per_cell_per_1000|t1_per_cell_per_1000|dropped):' "$out/summary.yaml" | sed 's/^/  /'
 fi
 exit "$rc"

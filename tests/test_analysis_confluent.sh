@@ -4,12 +4,13 @@
 # K = 0.45 (hard, nearly every junction under tension, close to the hexagonal value
 # 2(-J + 2 K l) = 0.37 for l = 0.62).  Polygon statistics must be a distribution with a
 # positive Lewis slope (larger cells have more sides), and the packing regular in the hard
-# regime and irregular in the soft one (shape index, Fig. 2b).
+# regime and irregular in the soft one (shape index, Fig. 2b).  On the quenched lattice
+# (the configuration's anneal off, 1000 cycles): test_remodel_confluent has the protocol.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 for K in 0.2 0.45; do
   "$B/sim_node" "$S/config/confluent.yaml" --set params.K=$K --set scene.nx=12 --set scene.ny=12 \
-    --cycles 1000 --set run.publish_every=20 --seed 2 --quiet --lcm-url "file://$T/k$K.lcmlog?mode=w" ||
+    --cycles 1000 --set run.publish_every=20 --seed 2 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 --lcm-url "file://$T/k$K.lcmlog?mode=w" ||
     { fail "sim_node K=$K"; continue; }
   mkdir -p "$T/k$K"
   "$B/analysis_node" --lcm-url "file://$T/k$K.lcmlog?speed=0" --out "$T/k$K" --from-cycle 400 2>"$T/k$K.err" ||

@@ -10,7 +10,9 @@ if ! command -v lcm-logplayer >/dev/null || ! command -v lcm-logger >/dev/null; 
 fi
 netns_available
 
+# (the configuration's remodelling protocol off: the test is about file vs live analysis)
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 300 --set run.publish_every=5 \
+  --set run.anneal_cycles=0 --set run.sample_from=0 \
   --seed 5 --quiet --lcm-url "file://$T/run.lcmlog?mode=w" || { echo "FAIL: sim_node"; exit 1; }
 mkdir -p "$T/file" "$T/live"
 "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?speed=0" --out "$T/file" 2>"$T/file.err" ||

@@ -7,7 +7,10 @@ set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C
 
+# (the configuration's remodelling protocol off: 300 cycles of the quenched island are enough
+# for what this test checks, the reading of logs)
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 300 --set run.publish_every=10 \
+  --set run.anneal_cycles=0 --set run.sample_from=0 \
   --set run.params_every=100 --seed 3 --quiet --lcm-url "file://$T/run.lcmlog?mode=w" ||
   { echo "FAIL: sim_node could not write the log"; exit 1; }
 

@@ -12,7 +12,9 @@ export LC_ALL=C EPI_BUILD_DIR="$B"
 netns_available
 
 # 1. a run that ends by itself
+# (the configuration's remodelling protocol off: the test is about the nodes together)
 "$S/scripts/launch" "$S/config/island.yaml" --out "$T/run" --set scene.radius=4 --cycles 1500 \
+  --set run.anneal_cycles=0 --set run.sample_from=0 \
   --set run.publish_every=10 --run-id E2E >"$T/launch.out" 2>&1
 rc=$?
 [ "$rc" = 0 ] && ok "launch exits 0 when the run ends" || { fail "launch exit $rc"; cat "$T/launch.out"; }
@@ -31,6 +33,7 @@ cmp -s "$T/run/profile.csv" "$T/replay/profile.csv" && ok "replayed log reproduc
 
 # 2. a long run, steered, then Ctrl-C
 "$S/scripts/launch" "$S/config/island.yaml" --out "$T/long" --set scene.radius=4 --cycles 100000000 \
+  --set run.anneal_cycles=0 --set run.sample_from=0 \
   --run-id LONG >"$T/long.out" 2>&1 &
 lp=$!
 for _ in $(seq 100); do [ -x "$T/long/simctl" ] && grep -q "listening" "$T/long/analysis_node.log" 2>/dev/null && break; sleep 0.05; done

@@ -2,13 +2,16 @@
 # line through the origin in the (J, K) plane, K = k J (Eq. 24: k = 0.806 for hexagons; this
 # model measures k = 0.71, docs/figures.md).  At two adhesions four times apart, K 20% below
 # 0.71 J gives T < 0 and K 20% above gives T > 0, each by more than 5 standard errors.
+# Measured as docs/figures.md has it, on the quenched lattice (cycles 500-2000): the
+# configuration's anneal and sampling window are switched off here (docs/model.md,
+# "Remodelled scenes"; the boundary on the remodelled state is issue 10, item 3).
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 run() { # J K
   local d="$T/J$1-K$2"
   mkdir -p "$d"
   "$B/sim_node" "$S/config/confluent.yaml" --set params.J=$1 --set params.K=$2 --set scene.nx=12 \
-    --set scene.ny=12 --cycles 2000 --set run.publish_every=20 --seed 3 --quiet \
+    --set scene.ny=12 --cycles 2000 --set run.publish_every=20 --seed 3 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 \
     --lcm-url "file://$d.lcmlog?mode=w" &&
     "$B/analysis_node" --lcm-url "file://$d.lcmlog?speed=0" --out "$d" --from-cycle 500 2>"$d.err"
 }

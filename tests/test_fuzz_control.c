@@ -88,9 +88,12 @@ int main(int argc, char **argv)
   pid_t anp = netns_spawn(aargv, anerr);
   netns_wait_text(anerr, "listening on", 5);
   usleep(300000);
+  /* the configuration's remodelling protocol off (anneal, sampling window): this test is
+   * about the bus, and analysis_node must take every state */
   char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "20000", "--set",
                    "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
-                   "run.progress_every=0", NULL};
+                   "run.progress_every=0", "--set", "run.anneal_cycles=0", "--set",
+                   "run.sample_from=0", NULL};
   double t0 = netns_now();
   pid_t simp = netns_spawn(sargv, simerr);
 

@@ -12,7 +12,7 @@ unshare -n bash -c '
   "$B/analysis_node" --run-id B --out "$T/an" --publish-every 0 2>"$T/an.err" &
   an=$!
   wait_for "$T/an.err" "listening on"
-  common="$S/config/island.yaml --set scene.radius=4 --set run.cycles=1000 --set run.publish_every=10 --quiet --paused"
+  common="$S/config/island.yaml --set scene.radius=4 --set run.cycles=1000 --set run.publish_every=10 --quiet --paused --set run.anneal_cycles=0 --set run.sample_from=0"
   "$B/sim_node" $common --set run.id=A --seed 1 & a=$!
   "$B/sim_node" $common --set run.id=B --seed 2 & b=$!
   for i in $(seq 50); do "$B/simctl" --run-id A --timeout 0.2 get run.id >/dev/null 2>&1 &&

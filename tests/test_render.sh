@@ -7,7 +7,7 @@ tmp=$T
 [ -x "$B/epi_render" ] || { echo "epi_render not built (no cairo)"; exit 1; }
 
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --set substrate.contours=true \
-  --cycles 40 --set run.publish_every=20 --quiet --lcm-url "file://$tmp/run.lcmlog?mode=w"
+  --cycles 40 --set run.publish_every=20 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 --lcm-url "file://$tmp/run.lcmlog?mode=w"
 check "sim_node wrote a log" '[ -s "$tmp/run.lcmlog" ]'
 "$B/epi_render" "$tmp/run.lcmlog" "$tmp/last.png" --size 400 2>"$tmp/err"; rc=$?
 check "render exits 0" '[ $rc -eq 0 ]'

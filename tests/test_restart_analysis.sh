@@ -12,8 +12,10 @@ unshare -n bash -c '
   "$B/analysis_node" --run-id R --out "$T/a1" --publish-every 0 2>"$T/a1.err" &
   a1=$!
   wait_for "$T/a1.err" "listening on"
+  # (the remodelling protocol of the configuration off: this test is about restarting the analysis)
   "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 12000 --set run.publish_every=10 \
-    --set run.params_every=100 --set run.id=R --quiet &
+    --set run.params_every=100 --set run.id=R --set run.anneal_cycles=0 --set run.sample_from=0 \
+    --quiet &
   sim=$!
   sleep 1
   kill -KILL $a1; wait $a1 2>/dev/null

@@ -6,7 +6,7 @@ set -u
 tmp=$T
 export EPI_BUILD_DIR="$B"
 "$S/scripts/sweep" "$S/config/island.yaml" scene.radius 2 4 --out "$tmp/sw" --jobs 2 \
-  --set run.cycles=300 --set run.publish_every=10 >"$tmp/out" 2>&1; rc=$?
+  --set run.cycles=300 --set run.publish_every=10 --set run.anneal_cycles=0 --set run.sample_from=0 >"$tmp/out" 2>&1; rc=$?
 check "sweep exits 0" '[ $rc -eq 0 ]'
 check "one analysed run per value" '[ -s "$tmp/sw/scene.radius=2/summary.yaml" ] && [ -s "$tmp/sw/scene.radius=4/summary.yaml" ]'
 check "sweep.csv has a header and two rows" '[ "$(wc -l < "$tmp/sw/sweep.csv")" -eq 3 ]'

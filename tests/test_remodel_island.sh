@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# test_remodel_island.sh - config/island.yaml's protocol (docs/model.md, "Remodelled
+# scenes": anneal of chi with the basal layer waiting, then the sampling chi) leaves a
+# radius-8 island with a tissue-like interior and still remodelling, at seeds 1-4: over the
+# interior cells (no free edge) quadrilaterals <= 4%, 8-and-more-sided cells <= 4%,
+# hexagons >= 40%, and junction removals and T1s per cell per 1000 cycles > 0 in the
+# window (from the STATE counters).  The frozen lattice of the old configuration held ~10%
+# quadrilaterals and no removals at all.  To fit the suite, the window is 2000 cycles from
+# one basal relaxation time (1000 cycles) after the anneal, not the config's run.sample_from
+# (which waits for the island's spreading, ~8000 cycles: docs/model.md); the topology and
+# the rates are set by the anneal and the sampling chi, not by that wait.
+set -u
+. "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+cfg="$S/config/island.yaml"
+anneal=$("$B/sim_node" "$cfg" --print-config | awk '$1 == "anneal_cycles:" { print $2 }')
+from=$((anneal + 1000))
+run() { # seed
+  "$B/sim_node" "$cfg" --seed "$1" --quiet --no-control --cycles $((from + 2000)) \
+    --set run.sample_from=$from --set run.publish_every=100 \
+    --lcm-url "file://$T/s$1.lcmlog?mode=w" &&
+    "$B/analysis_node" --lcm-url "file://$T/s$1.lcmlog?mode=r&speed=0" --out "$T/s$1" \
+      2>"$T/s$1.err"
+}
+export -f run
+export B S T cfg from
+check "the configuration anneals (run.anneal_cycles = $anneal)" '[ "${anneal:-0}" -gt 0 ]'
+parallel -j2 run ::: 1 2 3 4 || fail "a run or its analysis failed"
+for s in 1 2 3 4; do
+  d="$T/s$s"
+  q=$(classes "$d" interior_polygon_fraction le 4)
+  o=$(classes "$d" interior_polygon_fraction ge 8)
+  h=$(key "$d" interior_hexagon_fraction)
+  rm_=$(key "$d" junction_removals_per_cell_per_1000)
+  t1=$(key "$d" t1_per_cell_per_1000)
+  echo "seed $s: window $(key "$d" first_cycle)..$(key "$d" last_cycle), interior cells $(key "$d" interior_cells): <=4 sides $q, >=8 $o, hexagons $h (all cells $(key "$d" hexagon_fraction)); removals $rm_, T1 $t1 per cell per 1000 cycles"
+  check "seed $s: the window starts at run.sample_from ($from)" '[ "$(key "$d" first_cycle)" = "$from" ]'
+  check "seed $s: interior quadrilaterals $q <= 0.04" 'num "$q" "<=" 0.04'
+  check "seed $s: interior 8+-sided $o <= 0.04" 'num "$o" "<=" 0.04'
+  check "seed $s: interior hexagons $h >= 0.40" 'num "$h" ">=" 0.40'
+  check "seed $s: junction removals $rm_ > 0" 'num "$rm_" ">" 0'
+  check "seed $s: T1s $t1 > 0" 'num "$t1" ">" 0'
+done
+echo "test_remodel_island: $fails failed"
+[ "$fails" = 0 ]
