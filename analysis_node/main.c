@@ -328,7 +328,9 @@ static int write_outputs(node *N, const char *scene)
     return -1;
   }
   /* the window's start as applied: --from-cycle, else the last PARAMS' run.sample_from */
-  long from = N->from_cycle >= 0 ? N->from_cycle : N->nrevs ? from_cycle(N, &N->revs[N->nrevs - 1]) : 0;
+  long from = N->from_cycle >= 0 ? N->from_cycle
+               : N->nrevs        ? from_cycle(N, &N->revs[N->nrevs - 1])
+                                 : 0;
   output_meta meta = {scene,      N->run_id,    N->dropped, N->rejected,
                       N->burn_in, N->other_run, from,       N->input_error};
   int rc = 0;
