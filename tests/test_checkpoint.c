@@ -39,7 +39,13 @@ static int arrays_equal(const epi_mesh *a, const epi_mesh *b)
     return 0;
   size_t nc = a->nc, nv = a->nv;
 #define EQ(f, n) (memcmp(a->f, b->f, (n) * sizeof *a->f) == 0)
-  int ok = EQ(vxy, 2 * nv) && EQ(vcells, nv) && EQ(cell, nc) && EQ(ring, nc * EPI_MAX_SIDES);
+  int ok = EQ(vxy, 2 * nv) && EQ(cell, nc) && EQ(ring, nc * EPI_MAX_SIDES) && EQ(lost_with, nc);
+  /* a vertex's cell set: its count and its n cells in their order (the slots beyond n are
+   * not state: a vertex id reused after a removal keeps stale entries there in one run and
+   * zeros in a run resumed from a checkpoint, which stores only the live vertices) */
+  for (size_t v = 0; ok && v < nv; v++)
+    ok = a->vcells[v].n == b->vcells[v].n &&
+         !memcmp(a->vcells[v].cell, b->vcells[v].cell, a->vcells[v].n * sizeof(int32_t));
   if (ok && (a->bx || b->bx)) ok = a->bx && b->bx && EQ(bx, nc) && EQ(by, nc);
 #undef EQ
   return ok;
@@ -66,7 +72,7 @@ static void round_trip(void)
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 42);
   for (int i = 0; i < 3; i++) epi_substrate_step(sub, m, &cfg.params, EPI_INTEGRATOR_EXACT, rng);
-  epi_mc_stats st = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
+  epi_mc_stats st = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, 10, 11};
   epi_checkpoint ck;
   memset(&ck, 0, sizeof ck);
   ck.config_yaml = epi_config_to_yaml(&cfg, err, sizeof err);
@@ -186,9 +192,11 @@ static void round_trip(void)
   gsl_rng_free(rng);
 }
 
-/* STATE events of a log, re-encoded with utime = 0 (the only wall-clock field). */
+/* STATE events of a log, re-encoded with utime = 0 (the only wall-clock field) and
+ * instance = "" (the process: a resumed run is a new one; kept in inst). */
 typedef struct {
   int n;
+  char inst[64];
   int64_t cycle[1024];
   unsigned char *bytes[1024];
   int len[1024];
@@ -200,6 +208,8 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
   epi_state_t m;
   if (s->n >= 1024 || epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0) return;
   m.utime = 0;
+  if (!s->n) snprintf(s->inst, sizeof s->inst, "%s", m.instance);
+  m.instance[0] = 0;
   int i = s->n++;
   s->cycle[i] = m.cycle;
   s->len[i] = epi_state_t_encoded_size(&m);
@@ -282,6 +292,8 @@ static void split_run(const char *name, const char *config, const char *sets, in
     same = F.len[off + i] == R.len[i] && !memcmp(F.bytes[off + i], R.bytes[i], (size_t)R.len[i]);
   CHECK(same, "%s: the %d states after cycle %d identical to the single run's (seq included)",
         name, R.n, k);
+  CHECK(strlen(R.inst) == 16 && strcmp(F.inst, R.inst) != 0,
+        "%s: the resumed process has a new instance (%s, single run %s)", name, R.inst, F.inst);
   for (int i = 0; i < F.n; i++) free(F.bytes[i]);
   for (int i = 0; i < R.n; i++) free(R.bytes[i]);
 }

@@ -20,6 +20,7 @@
 #include "epi_state_t.h"
 #include "netns_util.h"
 #include "testlib.h"
+#include "epi_control_v1_t.h"
 #include "wire_check.h"
 
 #define NMSG 10000
@@ -87,9 +88,12 @@ int main(int argc, char **argv)
   pid_t anp = netns_spawn(aargv, anerr);
   netns_wait_text(anerr, "listening on", 5);
   usleep(300000);
+  /* the configuration's remodelling protocol off (anneal, sampling window): this test is
+   * about the bus, and analysis_node must take every state */
   char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "20000", "--set",
                    "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
-                   "run.progress_every=0", NULL};
+                   "run.progress_every=0", "--set", "run.anneal_cycles=0", "--set",
+                   "run.sample_from=0", NULL};
   double t0 = netns_now();
   pid_t simp = netns_spawn(sargv, simerr);
 
@@ -97,13 +101,14 @@ int main(int argc, char **argv)
   if (!CHECK(lcm != NULL, "lcm_create")) return testlib_summary();
   /* a real request to mutate (addressed to another run: if a mutation still decodes, it is
    * ignored or refused, never a change of the run) */
-  epi_control_t base = {0, "OTHER", 1, 7, "fuzz", "set", "params.K", "0.3", 0, ""};
+  epi_control_t base = {0, "OTHER", "", 1, 7, "fuzz", "set", "params.K", "0.3", 0, ""};
   unsigned char enc[512];
   int elen = epi_control_t_encode(enc, 0, sizeof enc, &base);
   const char *chans[] = {"EPI_CONTROL", "EPI_CONTROL", "EPI_CONTROL", "EPI_CONTROL",
                          "EPI_STATE", "EPI_PARAMS", "EPI_REPLY"};
+  /* v1 control bytes are read too (io/msg_decode.h): fuzz that path as well */
   const int64_t hashes[] = {__epi_control_t_get_hash(), __epi_control_t_get_hash(),
-                            __epi_control_t_get_hash(), __epi_control_t_get_hash(),
+                            __epi_control_t_get_hash(), __epi_control_v1_t_get_hash(),
                             __epi_state_t_get_hash(), __epi_params_t_get_hash(),
                             __epi_reply_t_get_hash()};
   int sent = 0;
