@@ -8,13 +8,16 @@
 #    (summary.yaml's k0_effective, interpolated the same way), and within 15% of the hexagon
 #    line K0 = 0.806 J (k0_hexagon), which it misses by ~11% because the packing is not
 #    hexagonal.
+# Measured on the quenched lattice (cycles 500-2000), as docs/figures.md has it: the
+# configuration's anneal and sampling window are switched off here (docs/model.md,
+# "Remodelled scenes").
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 run() { # J K
   local d="$T/J$1-K$2"
   mkdir -p "$d"
   "$B/sim_node" "$S/config/confluent.yaml" --set params.J=$1 --set params.K=$2 --set scene.nx=12 \
-    --set scene.ny=12 --cycles 2000 --set run.publish_every=20 --seed 3 --quiet \
+    --set scene.ny=12 --cycles 2000 --set run.publish_every=20 --seed 3 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 \
     --lcm-url "file://$d.lcmlog?mode=w" &&
     "$B/analysis_node" --lcm-url "file://$d.lcmlog?speed=0" --out "$d" --from-cycle 500 2>"$d.err"
 }
