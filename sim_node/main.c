@@ -264,16 +264,8 @@ int main(int argc, char **argv)
     rc = sim_resume_load(o.resume, &o.sets, o.cycles, &ck, cfg, &live, err, sizeof err);
   else
     rc = build_config(&o, cfg, err, sizeof err);
-  if (rc) {
-    fprintf(stderr, "sim_node: %s\n", err);
-    epi_checkpoint_release(&ck);
-    epi_cli_sets_free(&live);
-    epi_cli_sets_free(&o.sets);
-    free(cfg);
-    return 2;
-  }
-  /* before anything is allocated: a size the machine cannot hold is refused here */
-  if (!o.print_config && epi_mem_check(cfg, err, sizeof err)) {
+  /* and before anything is allocated, a size the machine cannot hold is refused */
+  if (rc || (!o.print_config && epi_mem_check(cfg, err, sizeof err))) {
     fprintf(stderr, "sim_node: %s\n", err);
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);

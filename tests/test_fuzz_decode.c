@@ -18,9 +18,9 @@
  * Run for EPI_FUZZ_SECONDS per target (default 2; scripts/test.sh's sanitizer build: 20),
  * seeded by EPI_FUZZ_SEED (default fixed, printed).  Every input that ever crashed is kept
  * in tests/data/fuzz/ (TARGET-NAME.bin) and replayed first, and every log that broke
- * analysis_node (NAME.lcmlog) is analysed again; on a crash the input being tried is
+ * analysis_node (NAME.eventlog, an LCM log) is analysed again; on a crash the input being tried is
  * written to $T/last_input by a signal handler, to be kept there.  Found so far:
- * analysis-instance-utf8.lcmlog, a PARAMS whose instance is not UTF-8: summary.yaml failed
+ * analysis-instance-utf8.eventlog, a PARAMS whose instance is not UTF-8: summary.yaml failed
  * (exit 1) and, with a garbage event on the stack, libyaml freed it twice (io/yaml_out.c
  * now checks every event it makes; analysis_node escapes bus text as \xNN).
  */
@@ -431,7 +431,7 @@ int main(void)
   struct dirent *e;
   while (d && (e = readdir(d))) {
     size_t l = strlen(e->d_name);
-    if (l < 7 || strcmp(e->d_name + l - 7, ".lcmlog")) continue;
+    if (l < 9 || strcmp(e->d_name + l - 9, ".eventlog")) continue; /* *.lcmlog is git-ignored */
     char p[1200];
     snprintf(p, sizeof p, "%s/%s", kept, e->d_name);
     analyse(B, p, T, e->d_name);
