@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "energy.h"
+#include "energy_bound.h"
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
 #include "sim_checkpoint.h"
@@ -192,11 +193,29 @@ static int set_cell(sim_run *r, long id, char which, const char *key, const char
     free(next);
     return EPI_EINVAL;
   }
+  /* the run as it was, in case the value leaves the energy unbounded below */
+  epi_config *prev = malloc(sizeof *prev);
+  if (!prev) return free(next), snprintf(err, errlen, "out of memory"), EPI_ENOMEM;
+  *prev = r->cfg;
+  int prev_n = r->override_n[slot], prev_c = r->override_cells[slot][0];
   r->cfg = *next;
   free(next);
   r->override_n[slot] = 1;
   r->override_cells[slot][0] = (int)id;
   cell_recompute(r, (int)id);
+  size_t ua, ub;
+  if (epi_energy_unbounded(r->mesh, &ua, &ub)) {
+    r->cfg = *prev;
+    r->override_n[slot] = prev_n;
+    r->override_cells[slot][0] = prev_c;
+    cell_recompute(r, (int)id);
+    free(prev);
+    snprintf(err, errlen, "key '%s': %s would leave the energy unbounded below (cells %zu and "
+             "%zu would both have K = 0 and J > 0 across a junction; allowed: K > 0 on one side "
+             "of every junction, or J = 0)", key, value, ua, ub);
+    return EPI_EINVAL;
+  }
+  free(prev);
   epi_mesh_cache_refresh(r->mesh, &r->cfg.params);
   r->revision++;
   return EPI_OK;
