@@ -253,6 +253,23 @@ static double mean_over_states(const analysis_series *s, int64_t states)
   return states > 0 ? sum / (double)states : NAN;
 }
 
+/* The mean of the nonzero values (0 when there are none): the junctions of a row per state
+ * over the states in which the row had junctions, i.e. over the states its tension averages.
+ * A mean over all states made a row that existed in a few states only (the first states of
+ * an island, before it rounds off its lattice corners) report n_junctions 0 beside a
+ * tension, after rounding. */
+static double mean_of_nonzero(const analysis_series *s)
+{
+  double sum = 0.0;
+  size_t n = 0;
+  for (size_t i = 0; i < s->n; i++)
+    if (s->v[i] != 0.0) {
+      sum += s->v[i];
+      n++;
+    }
+  return n ? sum / (double)n : 0.0;
+}
+
 void analysis_profile_release(epi_profile_t *prof)
 {
   free(prof->n_cells);
@@ -301,7 +318,7 @@ int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *su
   }
   for (int r = 0; r < nr; r++) {
     prof->n_cells[r] = (int32_t)lround(mean_over_states(&A->row[AQ_NCELLS][r], A->states));
-    prof->n_junctions[r] = (int32_t)lround(mean_over_states(&A->row[AQ_NJUNCTIONS][r], A->states));
+    prof->n_junctions[r] = (int32_t)lround(mean_of_nonzero(&A->row[AQ_NJUNCTIONS][r]));
     stats_of(&A->row[AQ_TRACTION][r], &prof->traction[r], &prof->traction_sem[r], NULL);
     stats_of(&A->row[AQ_STRESS][r], NULL, &prof->stress_sem[r], NULL);
     stats_of(&A->row[AQ_OFFSET][r], &prof->offset[r], NULL, NULL);

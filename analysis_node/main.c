@@ -13,6 +13,7 @@
  * or invalid messages); the outputs then hold what was valid.  See docs/analysis.md.
  */
 #include <errno.h>
+#include <getopt.h>
 #include <limits.h>
 #include <math.h>
 #include <pthread.h>
@@ -36,6 +37,8 @@
 #include "msg_decode.h"
 #include "summary_extra.h"
 #include "params_msg.h"
+#include "provenance.h"
+#include "version.h"
 #include "rev_table.h"
 #include "seq_track.h"
 #include "state_check.h"
@@ -64,6 +67,12 @@ typedef struct {
   seq_track seq;
   /* parameters by revision */
   rev_table revs;
+  provenance prov;  /* version, options, the revisions' configurations (provenance.h) */
+  long revision_opt; /* --revision (-1: all) */
+  int split;         /* --split-revisions */
+  int64_t other_revision; /* states of other revisions than --revision */
+  struct split_part { int32_t rev; analysis *A; } *parts; /* --split-revisions */
+  size_t nparts;
   /* counters */
   int64_t events, dropped, rejected, burn_in, other_run, out_of_order, no_params;
   int64_t after_window; /* states after --to-cycle */
@@ -179,7 +188,10 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
       N->rejected++;
     } else {
       param_rev pr = {msg.revision, cfg->params, cfg->scene.kind, cfg->scene.zeta};
-      if (rev_table_add(&N->revs, &pr)) input_problem(N, "%s: out of memory", at);
+      if (rev_table_add(&N->revs, &pr) ||
+          provenance_add_params(&N->prov, (size_t)(rev_table_find(&N->revs, msg.revision) - N->revs.v),
+                                msg.revision, msg.config_yaml))
+        input_problem(N, "%s: out of memory", at);
     }
     free(cfg);
   }
@@ -201,6 +213,22 @@ static void publish_profile(node *N)
   if (epi_profile_t_publish(out, N->ch_profile, &prof) != 0)
     fprintf(stderr, "analysis_node: could not publish %s\n", N->ch_profile);
   analysis_profile_release(&prof);
+}
+
+/* --split-revisions: N->A becomes the analysis of `rev` (made at its first state).  0, or -1
+ * when out of memory. */
+static int split_select(node *N, int32_t rev)
+{
+  for (size_t i = 0; i < N->nparts; i++)
+    if (N->parts[i].rev == rev) return (N->A = N->parts[i].A) ? 0 : -1;
+  struct split_part *v = realloc(N->parts, (N->nparts + 1) * sizeof *v);
+  if (!v) return -1;
+  N->parts = v;
+  analysis *A = N->nparts == 0 && N->A->states == 0 ? N->A : analysis_alloc();
+  if (!A) return -1;
+  N->parts[N->nparts++] = (struct split_part){rev, A};
+  N->A = A;
+  return 0;
 }
 
 static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
@@ -254,6 +282,14 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
               at, msg.param_revision);
     goto done;
   }
+  if (N->revision_opt >= 0 && msg.param_revision != N->revision_opt) {
+    N->other_revision++;
+    goto done;
+  }
+  if (N->split && split_select(N, msg.param_revision)) {
+    input_problem(N, "%s: out of memory", at);
+    goto done;
+  }
   if (state_check_run(&msg, pr->kind, N->A->states ? N->run_nc : 0, err, sizeof err)) {
     reject_state(N, at, &msg, err);
     goto done;
@@ -263,6 +299,7 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     goto done;
   }
   N->run_nc = msg.nc;
+  provenance_note_state(&N->prov, (size_t)(pr - N->revs.v), msg.cycle);
   if (N->publish_every > 0 && N->A->states % N->publish_every == 0) publish_profile(N);
 done:
   epi_state_t_decode_cleanup(&msg);
@@ -293,11 +330,16 @@ static void usage(FILE *f)
           "usage: analysis_node [--lcm-url URL] [--out DIR] [--from-cycle N] [--to-cycle N]\n"
           "                     [--prefix P] [--run-id ID] [--instance I] [--publish-every N]\n"
           "                     [--profile-url URL] [--status-every S] [--series PATH]\n"
+          "                     [--revision R | --split-revisions] [--help] [--version]\n"
           "  --lcm-url URL       where STATE/PARAMS come from (udpm://, memq://, or a log\n"
           "                      file://PATH?mode=r&speed=0, analysed up to its end)\n"
           "  --out DIR           output directory for profile.csv and summary.yaml (default .)\n"
           "  --from-cycle N      average only states with cycle >= N (default 0)\n"
           "  --to-cycle N        ... and cycle <= N (default: no end)\n"
+          "  --revision R        analyse only the states of PARAMS revision R (the others are\n"
+          "                      counted as other_revision_states)\n"
+          "  --split-revisions   one analysis per PARAMS revision, in DIR/rev-R/ (profile.csv,\n"
+          "                      summary.yaml each)\n"
           "  --series PATH       also write the headline estimates per state to PATH (CSV)\n"
           "  --prefix P          channel prefix (default EPI_)\n"
           "  --run-id ID         follow this run (default: the first run id seen)\n"
@@ -316,62 +358,73 @@ static void usage(FILE *f)
 
 static int parse_args(node *N, int argc, char **argv)
 {
-  char err[256];
-  for (int i = 1; i < argc; i++) {
-    const char *v = NULL;
-    int r;
-    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-      usage(stdout);
-      exit(0);
-    }
-#define OPT(name, dst)                                                                        \
-  if ((r = epi_cli_option(argc, argv, &i, name, &v, err, sizeof err)) != 0) {                 \
-    if (r < 0) goto bad;                                                                      \
-    dst = v;                                                                                  \
-    continue;                                                                                 \
-  }
-    OPT("--lcm-url", N->url);
-    OPT("--out", N->out);
-    OPT("--prefix", N->prefix);
-    OPT("--run-id", N->run_id_opt);
-    OPT("--instance", N->instance_opt);
-    OPT("--profile-url", N->profile_url);
-    OPT("--series", N->series);
-#undef OPT
-    if ((r = epi_cli_option(argc, argv, &i, "--to-cycle", &v, err, sizeof err)) != 0) {
-      if (r < 0 ||
-          epi_cli_parse_long("--to-cycle", v, 0, LONG_MAX, &N->to_cycle, err, sizeof err))
+  enum { O_LCM_URL = 256, O_OUT, O_PREFIX, O_RUN_ID, O_INSTANCE, O_PROFILE_URL, O_SERIES,
+         O_FROM, O_TO, O_PUBLISH, O_STATUS, O_REVISION, O_SPLIT, O_VERSION };
+  static const struct option opts[] = {
+      {"help", no_argument, NULL, 'h'},           {"version", no_argument, NULL, O_VERSION},
+      {"lcm-url", required_argument, NULL, O_LCM_URL}, {"out", required_argument, NULL, O_OUT},
+      {"prefix", required_argument, NULL, O_PREFIX}, {"run-id", required_argument, NULL, O_RUN_ID},
+      {"instance", required_argument, NULL, O_INSTANCE},
+      {"profile-url", required_argument, NULL, O_PROFILE_URL},
+      {"series", required_argument, NULL, O_SERIES},
+      {"from-cycle", required_argument, NULL, O_FROM}, {"to-cycle", required_argument, NULL, O_TO},
+      {"publish-every", required_argument, NULL, O_PUBLISH},
+      {"status-every", required_argument, NULL, O_STATUS},
+      {"revision", required_argument, NULL, O_REVISION},
+      {"split-revisions", no_argument, NULL, O_SPLIT},
+      {NULL, 0, NULL, 0}};
+  char err[256] = "";
+  long sec;
+  int c;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+    switch (c) {
+    case 'h': usage(stdout); exit(0);
+    case O_VERSION: epi_version_print(stdout, "analysis_node"); exit(0);
+    case O_LCM_URL: N->url = optarg; break;
+    case O_OUT: N->out = optarg; break;
+    case O_PREFIX: N->prefix = optarg; break;
+    case O_RUN_ID: N->run_id_opt = optarg; break;
+    case O_INSTANCE: N->instance_opt = optarg; break;
+    case O_PROFILE_URL: N->profile_url = optarg; break;
+    case O_SERIES: N->series = optarg; break;
+    case O_FROM:
+      if (epi_cli_parse_long("--from-cycle", optarg, 0, LONG_MAX, &N->from_cycle, err, sizeof err)) goto bad;
+      break;
+    case O_TO:
+      if (epi_cli_parse_long("--to-cycle", optarg, 0, LONG_MAX, &N->to_cycle, err, sizeof err)) goto bad;
+      break;
+    case O_PUBLISH:
+      if (epi_cli_parse_long("--publish-every", optarg, 0, 1000000000L, &N->publish_every, err, sizeof err))
         goto bad;
-      continue;
-    }
-    if ((r = epi_cli_option(argc, argv, &i, "--from-cycle", &v, err, sizeof err)) != 0) {
-      if (r < 0 || epi_cli_parse_long("--from-cycle", v, 0, LONG_MAX,
-                                      &N->from_cycle, err, sizeof err))
-        goto bad;
-      continue;
-    }
-    if ((r = epi_cli_option(argc, argv, &i, "--publish-every", &v, err, sizeof err)) != 0) {
-      if (r < 0 ||
-          epi_cli_parse_long("--publish-every", v, 0, 1000000000L, &N->publish_every, err, sizeof err))
-        goto bad;
-      continue;
-    }
-    if ((r = epi_cli_option(argc, argv, &i, "--status-every", &v, err, sizeof err)) != 0) {
-      long sec;
-      if (r < 0 || epi_cli_parse_long("--status-every", v, 0, 3600, &sec, err, sizeof err)) goto bad;
+      break;
+    case O_STATUS:
+      if (epi_cli_parse_long("--status-every", optarg, 0, 3600, &sec, err, sizeof err)) goto bad;
       N->status_every = (double)sec;
-      continue;
+      break;
+    case O_REVISION:
+      if (epi_cli_parse_long("--revision", optarg, 0, INT32_MAX, &N->revision_opt, err, sizeof err)) goto bad;
+      break;
+    case O_SPLIT: N->split = 1; break;
+    default: epi_cli_getopt_error(c, opts, argv, err, sizeof err); goto bad;
     }
-    snprintf(err, sizeof err, "unknown argument '%s'", argv[i]);
-  bad:
-    fprintf(stderr, "analysis_node: %s\n", err);
-    usage(stderr);
-    return -1;
+  }
+  if (optind < argc) {
+    snprintf(err, sizeof err, "unexpected argument '%s' (the input is --lcm-url URL)", argv[optind]);
+    goto bad;
+  }
+  if (N->split && N->revision_opt >= 0) {
+    snprintf(err, sizeof err, "--split-revisions and --revision %ld exclude each other", N->revision_opt);
+    goto bad;
   }
   return 0;
+bad:
+  fprintf(stderr, "analysis_node: %s\n", err);
+  usage(stderr);
+  return -1;
 }
 
-static int write_outputs(node *N, const char *scene)
+static int write_outputs(node *N, const char *scene, const char *dir, long only)
 {
   epi_profile_t prof;
   analysis_summary sum;
@@ -384,7 +437,8 @@ static int write_outputs(node *N, const char *scene)
                       N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
                       NULL,        NAN,            NAN,
                       N->first_rejected_cycle, N->instance, N->other_instance,
-                      (const char(*)[64])N->others, N->n_others};
+                      (const char(*)[64])N->others, N->n_others, &N->prov, only,
+                      N->other_revision};
   const param_rev *last = rev_table_last(&N->revs);
   summary_extra ex;
   if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
@@ -393,14 +447,18 @@ static int write_outputs(node *N, const char *scene)
     analysis_profile_release(&prof);
     return -1;
   }
+  char span[240];
+  if (provenance_span_warning(&N->prov, only, span, sizeof span) &&
+      ex.window.nwarnings < ANALYSIS_WINDOW_MAX_WARNINGS)
+    snprintf(ex.window.warnings[ex.window.nwarnings++], sizeof ex.window.warnings[0], "%s", span);
   summary_extra_print_warnings(&ex, stderr);
   int rc = 0;
   if (N->series && analysis_window_write_series(N->A, sum.center_row, N->series, err, sizeof err)) {
     fprintf(stderr, "analysis_node: %s\n", err);
     rc = -1;
   }
-  if (output_write_profile_csv(N->out, &prof, err, sizeof err) ||
-      output_write_summary(N->out, N->A, &prof, &sum, &meta, err, sizeof err)) {
+  if (output_write_profile_csv(dir, &prof, &meta, err, sizeof err) ||
+      output_write_summary(dir, N->A, &prof, &sum, &meta, err, sizeof err)) {
     fprintf(stderr, "analysis_node: %s\n", err);
     rc = -1;
   }
@@ -433,9 +491,15 @@ static void node_release(node *N, char *path)
   if (N->lcm_pub && N->lcm_pub != N->lcm) lcm_destroy(N->lcm_pub);
   if (N->lcm) lcm_destroy(N->lcm);
   N->lcm = N->lcm_pub = NULL;
+  for (size_t i = 0; i < N->nparts; i++)
+    if (N->parts[i].A != N->A) analysis_free(N->parts[i].A);
+  free(N->parts);
+  N->parts = NULL;
+  N->nparts = 0;
   analysis_free(N->A);
   N->A = NULL;
   rev_table_free(&N->revs);
+  provenance_free(&N->prov);
   free(path);
 }
 
@@ -461,14 +525,22 @@ int main(int argc, char **argv)
   N.to_cycle = -1;
   N.status_every = 2.0;
   N.first_rejected_cycle = -1;
+  N.revision_opt = -1;
   rev_table_init(&N.revs);
+  provenance_init(&N.prov);
   if (parse_args(&N, argc, argv)) return 2;
+  N.prov.from_cycle = N.from_cycle;
+  N.prov.to_cycle = N.to_cycle;
+  N.prov.revision = N.revision_opt;
+  N.prov.split_revisions = N.split;
+
   if (N.to_cycle >= 0 && N.to_cycle < N.from_cycle) {
     fprintf(stderr, "analysis_node: --to-cycle %ld is before --from-cycle %ld: the window would be empty\n",
             N.to_cycle, N.from_cycle);
     return 2;
   }
   N.url = epi_cli_lcm_url(N.url);
+  if (provenance_set_input(&N.prov, N.url, N.prefix)) return 1;
   snprintf(N.ch_state, sizeof N.ch_state, "%sSTATE", N.prefix);
   snprintf(N.ch_params, sizeof N.ch_params, "%sPARAMS", N.prefix);
   snprintf(N.ch_profile, sizeof N.ch_profile, "%sPROFILE", N.prefix);
@@ -584,7 +656,24 @@ int main(int argc, char **argv)
                   (long long)N.no_params);
   if (N.reported > MAX_REPORTED)
     fprintf(stderr, "analysis_node: %d problems in all (first %d shown)\n", N.reported, MAX_REPORTED);
-  int rc = write_outputs(&N, scene_name(&N)) ? 1 : 0;
+  int rc = 0;
+  if (!N.split) {
+    rc = write_outputs(&N, scene_name(&N), N.out, N.revision_opt) ? 1 : 0;
+  } else {
+    /* one output per revision, DIR/rev-R/, each with only its revision's provenance */
+    for (size_t i = 0; i < N.nparts; i++) {
+      char dir[4096];
+      snprintf(dir, sizeof dir, "%s/rev-%d", N.out, N.parts[i].rev);
+      if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "analysis_node: cannot create %s: %s\n", dir, strerror(errno));
+        rc = 1;
+        continue;
+      }
+      N.A = N.parts[i].A;
+      if (write_outputs(&N, scene_name(&N), dir, N.parts[i].rev)) rc = 1;
+    }
+    if (N.nparts == 0) fprintf(stderr, "analysis_node: --split-revisions: no state analysed, nothing written\n");
+  }
   publish_profile(&N);
   char first_rej[64] = "", others[64 * (MAX_OTHER_INSTANCES + 1) + 100] = "";
   if (N.other_instance) {

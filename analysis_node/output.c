@@ -34,11 +34,14 @@ static int close_out(epi_safe_file *f, int ok, char *err, size_t errlen)
   return -1;
 }
 
-int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *err, size_t errlen)
+int output_write_profile_csv(const char *dir, const epi_profile_t *prof, const output_meta *meta,
+                             char *err, size_t errlen)
 {
   epi_safe_file sf;
   FILE *f = open_out(dir, "profile.csv", &sf, err, errlen);
   if (!f) return -1;
+  if (meta->prov)
+    provenance_write_csv_header(meta->prov, meta->only_revision, meta->run_id, meta->instance, f);
   fprintf(f, "%s\n", OUTPUT_CSV_HEADER);
   for (int r = 0; r < prof->nrows; r++) {
     const double v[] = {prof->traction[r],        prof->traction_sem[r], prof->stress[r],
@@ -220,6 +223,8 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_num(&w, "center_tension", s->center_tension);
   y_num(&w, "center_tension_sem", s->center_tension_sem);
   write_summary_extra(&w, prof, meta);
+  if (meta->other_revision > 0) y_int(&w, "other_revision_states", (long long)meta->other_revision);
+  if (meta->prov) provenance_write_yaml(meta->prov, meta->only_revision, &w);
   epi_yaml_out_map(&w, 0, 0);
   epi_yaml_out_doc(&w, 0);
   int ok = w.ok;

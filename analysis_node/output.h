@@ -7,6 +7,7 @@
 
 #include "analysis.h"
 #include "epi_profile_t.h"
+#include "provenance.h"
 #include "window.h"
 
 /* What the run was, beside the numbers. */
@@ -26,6 +27,9 @@ typedef struct {
   int64_t other_instance;       /* messages of the run from other processes (ignored) */
   const char (*others)[64];     /* their instance ids, n_others of them */
   int n_others;
+  const provenance *prov;       /* version, options, revisions (NULL: none written) */
+  long only_revision;           /* the revision this output is of (-1: all) */
+  int64_t other_revision;       /* states of other revisions than --revision (skipped) */
 } output_meta;
 
 /* The header line of profile.csv (the column order of issue 4). */
@@ -33,11 +37,13 @@ typedef struct {
   "row,n_cells,traction,traction_sem,stress,stress_sem,offset,offset_normal,offset_parallel," \
   "cos2theta,abscos,tension,tension_sem,n_junctions,cos2theta_sem,abscos_sem,aspect,aspect_sem"
 
-/* Write DIR/profile.csv (one line per row; NaN as "nan"; the Fig. 4e errors and aspect
+/* Write DIR/profile.csv (a commented header of "# " lines first: provenance.h, with the
+ * columns' units; then the column line and one line per row; NaN as "nan"; the Fig. 4e errors and aspect
  * ratio appended after the columns of issue 4) and DIR/summary.yaml (libyaml
  * emitter).  Files are written to a temporary name and renamed, so a reader never sees a
  * half-written file.  Returns 0 or -1 with a message. */
-int output_write_profile_csv(const char *dir, const epi_profile_t *prof, char *err, size_t errlen);
+int output_write_profile_csv(const char *dir, const epi_profile_t *prof, const output_meta *meta,
+                             char *err, size_t errlen);
 int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
                          const analysis_summary *sum, const output_meta *meta, char *err,
                          size_t errlen);

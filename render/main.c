@@ -7,7 +7,7 @@
  *   epi_render LOG OUT.png [--cycle N] [--color MODE] [--size PIXELS] [--prefix P]
  *                          [--tension-scale T]
  *   epi_render LOG --frames PATTERN [--every N] [--color MODE] [--size PIXELS] [--prefix P]
- *   epi_render --help
+ *   epi_render --help | --version
  *
  * LOG is a file written by sim_node --lcm-url 'file://LOG?mode=w' or lcm-logger.  Without
  * --cycle the last state is drawn; with it, the first state at or after cycle N.  --frames
@@ -22,13 +22,14 @@
 
 #include "cli.h"
 #include "render.h"
+#include "version.h"
 
 static void usage(FILE *f)
 {
   fputs("usage: epi_render LOG OUT.png [--cycle N] [--color row|aspect|sides|tension]\n"
         "                  [--size PIXELS] [--prefix P] [--tension-scale T]\n"
         "       epi_render LOG --frames PATTERN [--every N] [--color ...] [--size PIXELS]\n"
-        "       epi_render --help\n"
+        "       epi_render --help | --version\n"
         "Draws the last state of LOG (or the first at or after cycle N) as a PNG whose largest\n"
         "side is PIXELS (default 900), with a legend, a scale bar and the cycle drawn.\n"
         "  --color row      cells shaded by row from the edge (default)\n"
@@ -121,14 +122,14 @@ int main(int argc, char **argv)
       {"prefix", required_argument, NULL, 'p'}, {"color", required_argument, NULL, 'k'},
       {"frames", required_argument, NULL, 'f'}, {"every", required_argument, NULL, 'e'},
       {"tension-scale", required_argument, NULL, 't'}, {"help", no_argument, NULL, 'h'},
-      {NULL, 0, NULL, 0}};
+      {"version", no_argument, NULL, 'V'},      {NULL, 0, NULL, 0}};
   const char *prefix = "EPI_", *frames = NULL;
   epi_render_opts o = {EPI_RENDER_ROW, 900, 0, -1};
   long every = 1;
   char err[512];
   int ch;
   opterr = 0;
-  while ((ch = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
+  while ((ch = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
     switch (ch) {
     case 'c':
       if (epi_cli_parse_long("--cycle", optarg, 0, 1L << 60, &o.asked_cycle, err, sizeof err))
@@ -161,9 +162,8 @@ int main(int argc, char **argv)
       break;
     }
     case 'h': usage(stdout); return 0;
-    default:
-      snprintf(err, sizeof err, "unknown option '%s'", argv[optind - 1]);
-      goto bad;
+    case 'V': epi_version_print(stdout, "epi_render"); return 0;
+    default: epi_cli_getopt_error(ch, opts, argv, err, sizeof err); goto bad;
     }
   }
   int npos = argc - optind;

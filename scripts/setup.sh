@@ -10,7 +10,7 @@ build="${1:-$here/build}"
 packages=(
   build-essential cmake pkg-config            # toolchain
   liblcm-dev liblcm-bin                       # LCM library, lcm-gen, lcm-logger, lcm-logplayer
-  libglib2.0-dev                              # lcm.pc needs it
+  libglib2.0-dev                              # lcm.pc needs it; analysis_node: SHA-256
   libgsl-dev libyaml-dev                      # numerics, configuration
   libcairo2-dev                               # pictures
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests

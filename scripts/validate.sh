@@ -97,7 +97,7 @@ run_jobs() {
 key() { awk -v k="$2" -F': *' '$1 == k { print $2; exit }' "$1"; }
 # col FILE NAME: "row value" lines of a profile.csv column, by its header name
 col() {
-  awk -F, -v n="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next }
+  awk -F, -v n="$2" '/^#/ { next } !h { h = 1; for (i = 1; i <= NF; i++) if ($i == n) c = i; next }
     c && $c != "nan" { print $1, $c }' "$1"
 }
 # pm: "mean sd n" on stdin -> "mean +- se (n=k)"
@@ -455,7 +455,7 @@ per_seed() {
   local s f
   for s in $seeds; do
     f="$runs/$1-s$s/profile.csv"
-    if [ -f "$f" ]; then awk -F, "NR > 1 { $2 }" "$f"; fi
+    if [ -f "$f" ]; then grep -v '^#' "$f" | awk -F, "NR > 1 { $2 }"; fi
   done | { grep -v nan || true; } | datamash -W mean 1 sstdev 1 count 1 2>/dev/null | sed 's/nan/0/' | pm
   return 0
 }
@@ -468,7 +468,7 @@ print_fig5_why() {
     for s in $seeds; do
       [ -f "$runs/$t-s$s/profile.csv" ] || continue
       printf '  seed %s:' "$s"
-      awk -F, 'NR > 1 { printf " %d:%.2e(%.0e)", $1, $3, $4 }' "$runs/$t-s$s/profile.csv"; echo
+      grep -v '^#' "$runs/$t-s$s/profile.csv" | awk -F, 'NR > 1 { printf " %d:%.2e(%.0e)", $1, $3, $4 }'; echo
     done
     rowtable "$t" traction stress n_cells
   done

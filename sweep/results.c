@@ -139,7 +139,9 @@ int epi_sweep_csv_read(const char *path, epi_sweep_keys *keys, epi_sweep_values 
   }
   long col[256];
   size_t ncol = 0, line = 1;
+  /* analysis_node's profile.csv starts with "# " provenance lines: comments are skipped */
   char *save_line, *l = strtok_r(text, "\n", &save_line);
+  while (l && l[0] == '#') l = strtok_r(NULL, "\n", &save_line), line++;
   if (!l) {
     snprintf(err, errlen, "%s: empty (expected a header line)", path);
     free(text);
@@ -149,6 +151,7 @@ int epi_sweep_csv_read(const char *path, epi_sweep_keys *keys, epi_sweep_values 
     col[ncol++] = epi_sweep_keys_add(keys, c);
   while ((l = strtok_r(NULL, "\n", &save_line))) {
     line++;
+    if (l[0] == '#') continue;
     epi_sweep_values *r = realloc(*rows, (*nrows + 1) * sizeof *r);
     if (!r) break;
     *rows = r;

@@ -16,7 +16,7 @@ for K in 0.2 0.45; do
     { fail "analysis K=$K"; cat "$T/k$K.err"; continue; }
   echo "K=$K: $(grep -E '^(mean_tension|mean_tension_sem|tension_positive_fraction|hexagon_fraction|shape_index|shape_index_sd|lewis_slope):' "$T/k$K/summary.yaml" | tr '\n' ' ')"
   [ "$(key "$T/k$K" scene)" = confluent ] || fail "K=$K: scene $(key "$T/k$K" scene)"
-  [ "$(wc -l <"$T/k$K/profile.csv")" = 1 ] || fail "K=$K: a periodic tissue has no rows"
+  [ "$(grep -vc "^#" "$T/k$K/profile.csv")" = 1 ] || fail "K=$K: a periodic tissue has no rows"
   awk -v s="$(key "$T/k$K" lewis_slope)" 'BEGIN { exit !(s > 0) }' || fail "K=$K: Lewis slope $(key "$T/k$K" lewis_slope)"
   sum=$(awk '/^polygon_fraction:/ { on = 1; next } on && /^  / { s += $2; next } { on = 0 } END { printf "%.12f", s }' "$T/k$K/summary.yaml")
   awk -v s="$sum" 'BEGIN { exit !(s > 1 - 1e-9 && s < 1 + 1e-9) }' && ok "K=$K: polygon fractions sum to 1" ||

@@ -40,7 +40,7 @@ unshare -n bash -c '
 [ "$(key "$T/live" cycles_analyzed)" = "$(key "$T/file" cycles_analyzed)" ] &&
   ok "same number of states ($(key "$T/file" cycles_analyzed))" ||
   fail "states: live $(key "$T/live" cycles_analyzed), file $(key "$T/file" cycles_analyzed)"
-cmp "$T/file/profile.csv" "$T/live/profile.csv" && ok "profile.csv identical (file:// vs live replay)" ||
+cmp <(grep -v "^#" "$T/file/profile.csv") <(grep -v "^#" "$T/live/profile.csv") && ok "profile.csv identical below the header (file:// vs live replay)" ||
   { fail "profile.csv differs"; diff "$T/file/profile.csv" "$T/live/profile.csv" | head; }
 grep -Eq "analysis_node: cycle [0-9]+ +states [0-9]+ +edge traction [0-9.e+-]+ +centre stress [0-9.e+-]+ +mean tension [0-9.e+-]+ +dropped 0" "$T/live.err" &&
   ok "live status line printed" || { fail "no live status line"; cat "$T/live.err"; }

@@ -23,15 +23,15 @@ an() { # an OUTDIR URL-or-path [args...] ; sets rc, stderr in OUTDIR.err
 an "$T/a" "$T/run.lcmlog"
 [ "$rc" = 0 ] && ok "clean log: exit 0" || { fail "clean log: exit $rc"; cat "$T/a.err"; }
 hdr='row,n_cells,traction,traction_sem,stress,stress_sem,offset,offset_normal,offset_parallel,cos2theta,abscos,tension,tension_sem,n_junctions,cos2theta_sem,abscos_sem,aspect,aspect_sem'
-[ "$(head -1 "$T/a/profile.csv")" = "$hdr" ] && ok "profile.csv header" || fail "profile.csv header: $(head -1 "$T/a/profile.csv")"
-nrows=$(($(wc -l <"$T/a/profile.csv") - 1))
+[ "$(grep -v "^#" "$T/a/profile.csv" | head -1)" = "$hdr" ] && ok "profile.csv header" || fail "profile.csv header: $(grep -v "^#" "$T/a/profile.csv" | head -1)"
+nrows=$(($(grep -vc "^#" "$T/a/profile.csv") - 1))
 [ "$nrows" -ge 2 ] && ok "$nrows rows" || fail "expected >= 2 rows, got $nrows"
 # Eq. 26 on the output: stress(r) = sum_{r'<=r} traction(r')
-awk -F, 'NR > 1 { s += $3; d = s - $5; if (d < 0) d = -d; if (d > 1e-9 * (1 + (s < 0 ? -s : s))) bad = 1 }
+awk -F, '/^#/ { next } !h { h = 1; next } { s += $3; d = s - $5; if (d < 0) d = -d; if (d > 1e-9 * (1 + (s < 0 ? -s : s))) bad = 1 }
          END { exit bad }' "$T/a/profile.csv" && ok "stress is the cumulative sum of traction" ||
   fail "stress is not the cumulative sum of traction"
 # traction is outward at the edge and larger there than at the centre (the paper's Fig. 4c)
-awk -F, 'NR == 2 { e = $3 } END { exit !(e > 0 && e > $3) }' "$T/a/profile.csv" &&
+awk -F, '/^#/ { next } !h { h = 1; next } !r { r = 1; e = $3 } END { exit !(e > 0 && e > $3) }' "$T/a/profile.csv" &&
   ok "edge traction positive and above the centre's" || fail "edge traction profile"
 for k in scene cycles_analyzed mean_tension mean_tension_sem tension_positive_fraction \
   hexagon_fraction polygon_fraction lewis_slope edge_traction center_traction center_stress \
@@ -121,7 +121,7 @@ an "$T/m" "$T/run.lcmlog" --run-id "$(key "$T/a" run_id)"
 head -c 5000 /dev/urandom >"$T/garbage.lcmlog"
 an "$T/g" "$T/garbage.lcmlog"
 [ "$rc" = 3 ] && grep -q "event 0 at byte offset 0: bad sync word" "$T/g.err" &&
-  [ "$(head -1 "$T/g/profile.csv")" = "$hdr" ] && [ "$(key "$T/g" cycles_analyzed)" = 0 ] &&
+  [ "$(grep -v "^#" "$T/g/profile.csv" | head -1)" = "$hdr" ] && [ "$(key "$T/g" cycles_analyzed)" = 0 ] &&
   ok "garbage: exit 3 at event 0, empty profile written" || { fail "garbage (exit $rc)"; cat "$T/g.err"; }
 : >"$T/empty.lcmlog"
 an "$T/h" "$T/empty.lcmlog"

@@ -83,6 +83,25 @@ static long summary_int(const char *dir, const char *key)
   return v;
 }
 
+/* The text without its "#" lines (profile.csv's provenance header names the log read, so
+ * two analyses of different logs differ there), in place; NULL stays NULL. */
+static char *data_lines(char *s)
+{
+  if (!s) return NULL;
+  char *w = s;
+  for (char *l = s; *l;) {
+    char *nl = strchr(l, '\n');
+    size_t n = nl ? (size_t)(nl - l) + 1 : strlen(l);
+    if (l[0] != '#') {
+      memmove(w, l, n);
+      w += n;
+    }
+    l += n;
+  }
+  *w = 0;
+  return s;
+}
+
 static char *slurp(const char *path)
 {
   FILE *f = fopen(path, "r");
@@ -221,8 +240,8 @@ int main(void)
   char pc[400], pb[400];
   snprintf(pc, sizeof pc, "%s/profile.csv", dclean);
   snprintf(pb, sizeof pb, "%s/profile.csv", dbad);
-  char *a = slurp(pc), *b = slurp(pb);
-  CHECK(!strcmp(a, b), "profile.csv identical to the clean log's (%zu and %zu bytes)", strlen(a),
+  char *a = data_lines(slurp(pc)), *b = data_lines(slurp(pb));
+  CHECK(a && b && strchr(a, '\n') && !strcmp(a, b), "profile.csv identical to the clean log's (%zu and %zu bytes)", strlen(a),
         strlen(b));
   testlib_note("peak memory: clean log %ld kB, crafted log %ld kB", rss_clean, rss_bad);
   CHECK(rss_bad < rss_clean + 16 * 1024, "peak memory within 16 MB of the clean log's");

@@ -25,7 +25,7 @@ grep -q "log .*run.lcmlog" "$T/launch.out" && ok "launch says where the log goes
 
 "$S/scripts/replay" "$T/run/run.lcmlog" --out "$T/replay" --run-id E2E >"$T/replay.out" 2>&1 ||
   { fail "replay exit $?"; cat "$T/replay.out"; }
-cmp -s "$T/run/profile.csv" "$T/replay/profile.csv" && ok "replayed log reproduces profile.csv" ||
+cmp -s <(grep -v "^#" "$T/run/profile.csv") <(grep -v "^#" "$T/replay/profile.csv") && ok "replayed log reproduces profile.csv (below its header)" ||
   { fail "profile.csv differs after replay"; diff "$T/run/profile.csv" "$T/replay/profile.csv" | head -5; }
 [ "$(key "$T/replay" dropped)" = 0 ] && ok "no drops in the replay" || fail "replay dropped $(key "$T/replay" dropped)"
 

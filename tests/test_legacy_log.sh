@@ -14,7 +14,7 @@ check "no message rejected" '[ "$(key "$T/a" rejected)" = 0 ] && [ "$(key "$T/a"
 # the columns of that time byte for byte (the Fig. 4e errors and aspect ratio were appended
 # after them since)
 check "profile.csv identical to the v1-era analysis in its 14 columns" \
-  'cmp -s "$D/island_r3_v1/profile.csv" <(cut -d, -f1-14 "$T/a/profile.csv")'
+  'cmp -s "$D/island_r3_v1/profile.csv" <(grep -v "^#" "$T/a/profile.csv" | cut -d, -f1-14)'
 # every key of the old summary.yaml with the same value (new keys may have been added since);
 # the nested maps (polygon_fraction, area_ratio) are compared line by line in their blocks
 bad=$(awk 'NR == FNR { old[FNR] = $0; n = FNR; next } { new[$0] = 1 }

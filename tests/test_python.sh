@@ -29,7 +29,7 @@ check "today's log is version 2" 'grep -qx "\[2\]" "$T/v2.out"'
 "$PY" "$S/python/examples/plot_profile.py" "$T/prof.lcmlog" --table "$T/p.dat"; rc=$?
 rows=$(sed -n 's/^rows: //p' "$T/a/summary.yaml")
 check "the example writes a table of $rows rows" '[ $rc -eq 0 ] && [ "$(grep -vc "^#" "$T/p.dat")" = "$rows" ]'
-t1=$(awk '!/^#/ { print $3; exit }' "$T/p.dat"); c1=$(awk -F, 'NR == 2 { print $3 }' "$T/a/profile.csv")
+t1=$(awk '!/^#/ { print $3; exit }' "$T/p.dat"); c1=$(grep -v '^#' "$T/a/profile.csv" | awk -F, 'NR == 2 { print $3 }')
 check "its row 1 traction is profile.csv's ($t1, $c1)" '[ "$t1" = "$c1" ]'
 if "$PY" -c "import matplotlib" 2>/dev/null; then
   "$PY" "$S/python/examples/plot_profile.py" "$T/prof.lcmlog" --out "$T/p.png"; rc=$?
