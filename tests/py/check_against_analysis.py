@@ -41,8 +41,10 @@ def summary(path):
             continue
         k, _, v = line.strip().partition(":")
         v = v.strip().strip('"')
-        if line.startswith("  ") and cur is not None:
-            top[cur][int(k)] = float(v)
+        if line.startswith(" "):
+            # the polygon maps' "n: value"; deeper maps (provenance) are not read here
+            if cur is not None and k.isdigit():
+                top[cur][int(k)] = float(v)
         elif v == "":
             cur = k
             top[cur] = {}
@@ -53,7 +55,7 @@ def summary(path):
 
 
 S = summary(out + "/summary.yaml")
-prof = list(csv.DictReader(open(out + "/profile.csv")))
+prof = list(csv.DictReader(l for l in open(out + "/profile.csv") if not l.startswith("#")))  # skip the provenance header
 states = epi.states(run_log)
 check("%d states read, as many as analysed (%s)" % (len(states), S["cycles_analyzed"]),
       len(states) == int(S["cycles_analyzed"]))
