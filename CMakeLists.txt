@@ -131,13 +131,23 @@ file(GLOB EPI_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sweep/*.c)
 add_executable(epi_sweep ${EPI_SWEEP_SOURCES})
 target_link_libraries(epi_sweep PRIVATE epi_io)
 
-# epi_render: pictures of states from a log (cairo); reads PARAMS as analysis_node does
+# epi_render: pictures of states from a log (cairo); reads PARAMS as analysis_node does.
+# The drawing (render/*.c but its main.c) is a library that view_node links too: one
+# renderer for logs and for the live view.
 if(CAIRO_FOUND)
   file(GLOB EPI_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.c)
-  add_executable(epi_render ${EPI_RENDER_SOURCES} ${CMAKE_SOURCE_DIR}/analysis_node/params_msg.c)
-  target_include_directories(epi_render PRIVATE ${CMAKE_SOURCE_DIR}/render
+  list(REMOVE_ITEM EPI_RENDER_SOURCES ${CMAKE_SOURCE_DIR}/render/main.c)
+  add_library(epi_render_lib STATIC ${EPI_RENDER_SOURCES}
+    ${CMAKE_SOURCE_DIR}/analysis_node/params_msg.c)
+  target_include_directories(epi_render_lib PUBLIC ${CMAKE_SOURCE_DIR}/render
     ${CMAKE_SOURCE_DIR}/analysis_node)
-  target_link_libraries(epi_render PRIVATE epi_io PkgConfig::CAIRO m)
+  target_link_libraries(epi_render_lib PUBLIC epi_io PkgConfig::CAIRO m)
+  add_executable(epi_render ${CMAKE_SOURCE_DIR}/render/main.c)
+  target_link_libraries(epi_render PRIVATE epi_render_lib)
+  # view_node: the live picture of a run (STATE + PROFILE), headless PNGs or a window
+  file(GLOB EPI_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/view_node/*.c)
+  add_executable(view_node ${EPI_VIEW_SOURCES} ${CMAKE_SOURCE_DIR}/analysis_node/seq_track.c)
+  target_link_libraries(view_node PRIVATE epi_render_lib)
 endif()
 
 # tools/*.c: one program each, linking epi_io
@@ -191,7 +201,7 @@ set(EPI_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING
     "where the Python package epi goes, relative to the prefix")
 set(EPI_PROGRAMS sim_node analysis_node simctl epi_sweep)
 if(CAIRO_FOUND)
-  list(APPEND EPI_PROGRAMS epi_render)
+  list(APPEND EPI_PROGRAMS epi_render view_node)
 endif()
 foreach(f ${EPI_TOOL_SOURCES})
   get_filename_component(name ${f} NAME_WE)

@@ -9,7 +9,7 @@ set -u
 export EPI_BUILD_DIR="$B"
 want=$(sed -n 's/.*return "\(.*\)"; }$/\1/p' "$B/version/epi_version.c")
 check "the build wrote a version ($want)" '[ -n "$want" ]'
-for p in sim_node simctl epi_loginfo epi_export \
+for p in sim_node simctl epi_loginfo epi_export view_node \
          "$S/scripts/launch" "$S/scripts/replay" "$S/scripts/lcm-spy" "$S/scripts/sweep" "$S/scripts/demo.sh"; do
   case "$p" in /*) cmd=$p ;; *) cmd=$B/$p ;; esac
   name=$(basename "$p")
@@ -19,7 +19,7 @@ for p in sim_node simctl epi_loginfo epi_export \
   out=$("$cmd" --version 2>"$T/err"); rc=$?
   check "$name --version: '$out'" '[ $rc -eq 0 ] && [ "$out" = "$name (epi-cil) $want" ]'
 done
-for p in sim_node simctl epi_loginfo epi_export; do
+for p in sim_node simctl epi_loginfo epi_export view_node; do
   "$B/$p" --no-such-option >/dev/null 2>"$T/err"; rc=$?
   check "$p --no-such-option: exit 2, unknown option" '[ $rc -eq 2 ] && grep -q "unknown option .--no-such-option." "$T/err"'
 done

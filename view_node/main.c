@@ -1,0 +1,393 @@
+/* view_node - the live picture of a running tissue: the latest STATE drawn by the render
+ * code (render/render.h) with the latest PROFILE of analysis_node beside it as small plots.
+ *
+ *   view_node [--lcm-url URL] [--run ID] [--prefix P] [--color MODE] [--size PIXELS]
+ *             --png-every N DIR
+ *
+ * Headless: every N-th STATE of the run is drawn to DIR/frame-CYCLE.png (CYCLE zero-padded
+ * to 10 digits).  The view never holds sim_node up: UDP does not wait for subscribers, and
+ * here the handlers only keep the newest message; drawing happens between them.  When
+ * drawing is slower than the run, the states that came in meanwhile are not drawn, only
+ * the newest: the frames so skipped are counted as dropped frames, shown in every frame
+ * and in DIR/view.yaml at the end (SIGINT/SIGTERM, or the end of a file:// log).
+ * Exit status: 0 fine, 1 LCM or output failed, 2 usage. */
+#include <errno.h>
+#include <getopt.h>
+#include <lcm/lcm.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "cli.h"
+#include "config.h"
+#include "msg_decode.h"
+#include "params_msg.h"
+#include "safe_file.h"
+#include "seq_track.h"
+#include "version.h"
+#include "view.h"
+
+typedef struct {
+  const char *url, *run_opt, *prefix, *dir;
+  long every;
+  epi_render_opts opts;
+  char ch_state[128], ch_params[128], ch_profile[128];
+  char run_id[256], instance[64];
+  int have_run;
+  seq_track seq;
+  epi_state_t *pending; /* newest state not drawn yet (epi_state_t_copy), or NULL */
+  long since;           /* states since the last frame */
+  epi_profile_t *profile;
+  epi_params params; /* in force, from the run's latest PARAMS (defaults before one) */
+  epi_config cfg;    /* scratch for PARAMS */
+  epi_view_counts n;
+  int64_t other_run, other_instance, undecodable;
+  int failed;
+  char err[4400];
+  /* live URLs: a thread of its own takes the messages in (lcm_recv below), so that LCM's
+   * receive buffer never fills while a frame is drawn; `lock` guards everything the
+   * handlers write */
+  pthread_mutex_t lock;
+  lcm_t *lcm;
+} view;
+
+static volatile sig_atomic_t g_stop = 0;
+static void on_signal(int sig) { g_stop = sig; }
+
+/* The run followed: --run, else the first seen; and of it the first process (instance)
+ * seen, as analysis_node does.  1 when the message is of it. */
+static int follow(view *V, const char *run_id, const char *instance)
+{
+  if (!V->have_run) {
+    if (V->run_opt && strcmp(V->run_opt, run_id) != 0) {
+      V->other_run++;
+      return 0;
+    }
+    snprintf(V->run_id, sizeof V->run_id, "%s", run_id);
+    snprintf(V->instance, sizeof V->instance, "%s", instance);
+    V->have_run = 1;
+    fprintf(stderr, "view_node: following run %s (instance %s)\n", run_id, instance);
+  }
+  if (strcmp(V->run_id, run_id) != 0) {
+    V->other_run++;
+    return 0;
+  }
+  if (strcmp(V->instance, instance) != 0) {
+    V->other_instance++;
+    return 0;
+  }
+  return 1;
+}
+
+static void on_state(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
+{
+  view *V = u;
+  epi_state_t msg;
+  char why[300];
+  if (epi_msg_decode_state(rbuf->data, rbuf->data_size, &msg, NULL, why, sizeof why)) {
+    if (V->undecodable++ < 5) fprintf(stderr, "view_node: %s: %s (not drawn)\n", ch, why);
+    return;
+  }
+  pthread_mutex_lock(&V->lock);
+  if (follow(V, msg.run_id, msg.instance)) {
+    int64_t lost = 0;
+    if (seq_track_next(&V->seq, msg.seq, &lost) == SEQ_NEXT) {
+      V->n.lost += lost;
+      V->n.states++;
+      if (V->pending) epi_state_t_destroy(V->pending);
+      V->pending = epi_state_t_copy(&msg);
+      V->since++;
+    }
+  }
+  pthread_mutex_unlock(&V->lock);
+  epi_state_t_decode_cleanup(&msg);
+}
+
+static void on_params(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
+{
+  view *V = u;
+  epi_params_t msg;
+  char why[600];
+  if (epi_msg_decode_params(rbuf->data, rbuf->data_size, &msg, NULL, why, sizeof why)) return;
+  pthread_mutex_lock(&V->lock);
+  if (follow(V, msg.run_id, msg.instance)) {
+    if (analysis_config_from_msg(&msg, &V->cfg, why, sizeof why) == 0) V->params = V->cfg.params;
+    else fprintf(stderr, "view_node: %s: %s (kept the previous parameters)\n", ch, why);
+  }
+  pthread_mutex_unlock(&V->lock);
+  epi_params_t_decode_cleanup(&msg);
+}
+
+static void on_profile(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
+{
+  view *V = u;
+  epi_profile_t msg;
+  char why[300];
+  if (epi_msg_decode_profile(rbuf->data, rbuf->data_size, &msg, NULL, why, sizeof why)) return;
+  /* the profile's instance is analysis_node's own; the run is what matters */
+  pthread_mutex_lock(&V->lock);
+  if (V->have_run && strcmp(msg.run_id, V->run_id) == 0) {
+    if (V->profile) epi_profile_t_destroy(V->profile);
+    V->profile = epi_profile_t_copy(&msg);
+  }
+  pthread_mutex_unlock(&V->lock);
+  epi_profile_t_decode_cleanup(&msg);
+}
+
+/* Draw the pending state when a frame is due; the due frames it stands for beyond one were
+ * dropped.  What the drawing needs is taken out under the lock, and drawn without it. */
+static void draw_due(view *V)
+{
+  pthread_mutex_lock(&V->lock);
+  if (!V->pending || V->since < V->every || V->failed) {
+    pthread_mutex_unlock(&V->lock);
+    return;
+  }
+  V->n.dropped_frames += V->since / V->every - 1;
+  V->since %= V->every; /* a part-way count carries over: frames + dropped = states / N */
+  epi_state_t *st = V->pending;
+  V->pending = NULL;
+  V->n.frames++; /* this frame included in the count it shows */
+  epi_view_counts n = V->n;
+  epi_profile_t *prof = V->profile ? epi_profile_t_copy(V->profile) : NULL;
+  epi_params params = V->params;
+  pthread_mutex_unlock(&V->lock);
+
+  epi_render_frame f;
+  char e[512], werr[4400] = "";
+  int failed = 0;
+  if (epi_render_frame_init(&f, st, &params, V->opts.color == EPI_RENDER_TENSION, e, sizeof e)) {
+    fprintf(stderr, "view_node: cycle %lld: %s (not drawn)\n", (long long)st->cycle, e);
+    pthread_mutex_lock(&V->lock);
+    V->n.frames--;
+    pthread_mutex_unlock(&V->lock);
+  } else {
+    cairo_surface_t *s = epi_view_frame(&f, &V->opts, prof, &n);
+    char path[4096];
+    snprintf(path, sizeof path, "%s/frame-%010lld.png", V->dir, (long long)st->cycle);
+    if (!s) {
+      snprintf(werr, sizeof werr, "%.4096s: cannot draw", path);
+      failed = 1;
+    } else if (epi_render_write_png(s, path, werr, sizeof werr)) {
+      failed = 1;
+    }
+    if (s) cairo_surface_destroy(s);
+    epi_render_frame_free(&f);
+  }
+  if (failed) {
+    pthread_mutex_lock(&V->lock);
+    snprintf(V->err, sizeof V->err, "%s", werr);
+    V->failed = 1;
+    pthread_mutex_unlock(&V->lock);
+  }
+  if (prof) epi_profile_t_destroy(prof);
+  epi_state_t_destroy(st);
+}
+
+/* The receiving thread of a live URL: only takes messages in (the handlers are cheap). */
+static volatile sig_atomic_t g_recv_stop = 0, g_recv_failed = 0;
+static void *lcm_recv(void *u)
+{
+  view *V = u;
+  while (!g_recv_stop)
+    if (lcm_handle_timeout(V->lcm, 100) < 0 && !g_recv_stop) {
+      g_recv_failed = 1;
+      break;
+    }
+  return NULL;
+}
+
+static int write_summary(const view *V, char *err, size_t errlen)
+{
+  char path[4096];
+  snprintf(path, sizeof path, "%s/view.yaml", V->dir);
+  epi_safe_file sf;
+  if (epi_safe_file_open_path(&sf, path, err, errlen)) return -1;
+  fprintf(sf.fp,
+          "# view_node: what the view received and drew\n"
+          "run_id: \"%s\"\ninstance: \"%s\"\npng_every: %ld\nstates: %lld\nframes: %lld\n"
+          "dropped_frames: %lld\nlost: %lld\nother_run: %lld\nother_instance: %lld\n"
+          "undecodable: %lld\n",
+          V->run_id, V->instance, V->every, (long long)V->n.states, (long long)V->n.frames,
+          (long long)V->n.dropped_frames, (long long)V->n.lost, (long long)V->other_run,
+          (long long)V->other_instance, (long long)V->undecodable);
+  return epi_safe_file_commit(&sf, EPI_SAFE_REPLACE, err, errlen);
+}
+
+static void usage(FILE *f)
+{
+  fputs("usage: view_node [--lcm-url URL] [--run ID] [--prefix P] [--color MODE]\n"
+        "                 [--size PIXELS] --png-every N DIR\n"
+        "       view_node --help | --version\n"
+        "Draws the latest STATE of a run (render code of epi_render) with the latest PROFILE\n"
+        "of analysis_node beside it: traction, stress, tension and orientation per row with\n"
+        "their standard errors.\n"
+        "  --lcm-url URL    where to listen (default: LCM's default); a file:// log is read\n"
+        "                   to its end\n"
+        "  --run ID         the run to show (default: the first seen)\n"
+        "  --prefix P       channel prefix (default EPI_)\n"
+        "  --color MODE     row (default), aspect, sides or tension\n"
+        "  --size PIXELS    largest side of the tissue picture (default 700)\n"
+        "  --png-every N DIR  every N-th state to DIR/frame-CYCLE.png; a view slower than the\n"
+        "                   run draws the newest state and counts the frames it dropped\n"
+        "                   (shown in each frame, and in DIR/view.yaml at the end)\n",
+        f);
+}
+
+int main(int argc, char **argv)
+{
+  static view V; /* large (the configuration scratch) */
+  pthread_mutex_init(&V.lock, NULL);
+  V.prefix = "EPI_";
+  V.opts = (epi_render_opts){EPI_RENDER_ROW, 700, 0, -1};
+  epi_params_set_defaults(&V.params);
+  enum { O_URL = 256, O_RUN, O_PREFIX, O_COLOR, O_SIZE, O_PNG, O_VERSION };
+  static const struct option opts[] = {
+      {"lcm-url", required_argument, NULL, O_URL},   {"run", required_argument, NULL, O_RUN},
+      {"prefix", required_argument, NULL, O_PREFIX}, {"color", required_argument, NULL, O_COLOR},
+      {"size", required_argument, NULL, O_SIZE},     {"png-every", required_argument, NULL, O_PNG},
+      {"help", no_argument, NULL, 'h'},              {"version", no_argument, NULL, O_VERSION},
+      {NULL, 0, NULL, 0}};
+  char err[1200];
+  int ch;
+  opterr = 0;
+  while ((ch = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+    switch (ch) {
+    case O_URL: V.url = optarg; break;
+    case O_RUN: V.run_opt = optarg; break;
+    case O_PREFIX: V.prefix = optarg; break;
+    case O_COLOR: {
+      int m = epi_render_color_parse(optarg);
+      if (m < 0) {
+        snprintf(err, sizeof err, "--color: '%s' is not one of row, aspect, sides, tension", optarg);
+        goto bad;
+      }
+      V.opts.color = (epi_render_color)m;
+      break;
+    }
+    case O_SIZE:
+      if (epi_cli_parse_long("--size", optarg, 64, 8192, &V.opts.size, err, sizeof err)) goto bad;
+      break;
+    case O_PNG:
+      if (epi_cli_parse_long("--png-every", optarg, 1, 1L << 30, &V.every, err, sizeof err))
+        goto bad;
+      break;
+    case 'h': usage(stdout); return 0;
+    case O_VERSION: epi_version_print(stdout, "view_node"); return 0;
+    case ':':
+      snprintf(err, sizeof err, "%s: missing value", argv[optind - 1]);
+      goto bad;
+    default:
+      snprintf(err, sizeof err, "unknown option '%s'", argv[optind - 1]);
+      goto bad;
+    }
+  }
+  if (!V.every) {
+    snprintf(err, sizeof err, "--png-every N DIR is needed (the window is not written yet)");
+    goto bad;
+  }
+  if (argc - optind != 1) {
+    snprintf(err, sizeof err, "expected DIR after the options, got %d arguments", argc - optind);
+    goto bad;
+  }
+  V.dir = argv[optind];
+  if (mkdir(V.dir, 0777) != 0 && errno != EEXIST) {
+    fprintf(stderr, "view_node: %s: %s\n", V.dir, strerror(errno));
+    return 1;
+  }
+  snprintf(V.ch_state, sizeof V.ch_state, "%sSTATE", V.prefix);
+  snprintf(V.ch_params, sizeof V.ch_params, "%sPARAMS", V.prefix);
+  snprintf(V.ch_profile, sizeof V.ch_profile, "%sPROFILE", V.prefix);
+
+  /* LCM's threads must not take our signals: block them while LCM starts its threads. */
+  sigset_t sigs, old;
+  sigemptyset(&sigs);
+  sigaddset(&sigs, SIGINT);
+  sigaddset(&sigs, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &sigs, &old);
+  lcm_t *lcm = lcm_create(V.url);
+  pthread_sigmask(SIG_SETMASK, &old, NULL);
+  if (!lcm) {
+    fprintf(stderr, "view_node: cannot open LCM URL %s\n", V.url ? V.url : "(default)");
+    return 1;
+  }
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  lcm_subscription_t *ss = lcm_subscribe(lcm, V.ch_state, on_state, &V);
+  lcm_subscription_t *sp = lcm_subscribe(lcm, V.ch_params, on_params, &V);
+  lcm_subscription_t *sf = lcm_subscribe(lcm, V.ch_profile, on_profile, &V);
+  /* queues long enough that LCM itself drops nothing while a frame is drawn: the handlers
+   * are cheap, and what is not drawn is counted here as a dropped frame */
+  lcm_subscription_set_queue_capacity(ss, 10000);
+  lcm_subscription_set_queue_capacity(sp, 10000);
+  lcm_subscription_set_queue_capacity(sf, 10000);
+  int from_file = V.url && strncmp(V.url, "file://", 7) == 0;
+  fprintf(stderr, "view_node: listening on %s for %s, %s and %s\n", V.url ? V.url : "(default)",
+          V.ch_state, V.ch_params, V.ch_profile);
+  int rc = 0;
+  if (from_file) {
+    /* a log drives itself: one event per lcm_handle, drawn as due (nothing is dropped) */
+    while (!g_stop && !V.failed && lcm_handle(lcm) == 0) draw_due(&V);
+  } else {
+    pthread_t th;
+    V.lcm = lcm;
+    pthread_sigmask(SIG_BLOCK, &sigs, &old); /* the signals are the main thread's */
+    int terr = pthread_create(&th, NULL, lcm_recv, &V);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    if (terr) {
+      fprintf(stderr, "view_node: cannot start the receiving thread: %s\n", strerror(terr));
+      rc = 1;
+    } else {
+      while (!g_stop && !V.failed && !g_recv_failed) {
+        draw_due(&V);
+        struct timespec ts = {0, 20 * 1000 * 1000}; /* a new due state is drawn within 20 ms */
+        nanosleep(&ts, NULL);
+      }
+      g_recv_stop = 1;
+      pthread_join(th, NULL);
+      if (g_recv_failed) {
+        fprintf(stderr, "view_node: lcm_handle failed on %s\n", V.url ? V.url : "(default)");
+        rc = 1;
+      }
+      /* at the stop: what is still queued is taken in and the newest due state drawn, so
+       * the counts cover every state that arrived and the last frame is the latest one */
+      if (rc == 0) {
+        while (lcm_handle_timeout(lcm, 0) > 0) {
+        }
+        draw_due(&V);
+      }
+    }
+  }
+  if (V.failed) {
+    fprintf(stderr, "view_node: %s\n", V.err);
+    rc = 1;
+  }
+  lcm_unsubscribe(lcm, ss);
+  lcm_unsubscribe(lcm, sp);
+  lcm_unsubscribe(lcm, sf);
+  lcm_destroy(lcm);
+  if (write_summary(&V, err, sizeof err)) {
+    fprintf(stderr, "view_node: %s\n", err);
+    rc = 1;
+  }
+  fprintf(stderr,
+          "view_node: run %s: %lld states, %lld frames in %s, %lld dropped frames (view busy), "
+          "%lld lost\n",
+          V.have_run ? V.run_id : "(none)", (long long)V.n.states, (long long)V.n.frames, V.dir,
+          (long long)V.n.dropped_frames, (long long)V.n.lost);
+  if (V.pending) epi_state_t_destroy(V.pending);
+  if (V.profile) epi_profile_t_destroy(V.profile);
+  return rc;
+bad:
+  fprintf(stderr, "view_node: %s\n", err);
+  usage(stderr);
+  return 2;
+}
