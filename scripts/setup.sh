@@ -22,6 +22,7 @@ packages=(
   liblcm-java openjdk-17-jdk-headless         # lcm-spy and the project's types jar (lcm-gen -j)
   libjchart2d-java                            # lcm-spy's plots of numeric fields
   python3 python3-numpy                       # the Python reader (python/epi) and its test
+  python3-pil                                 # test_view_live reads the frames' pixels
   python3-matplotlib                          # python/examples/plot_profile.py --out PNG
   libxml2-utils                               # xmllint: the VTK export's schema check
 )
