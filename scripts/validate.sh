@@ -13,17 +13,20 @@
 # Its plot (gnuplot) and picture (epi_render, seed 1) go to IMG (default docs/img/validation).
 # Runs are kept between calls (DIR default out/validate), so a second call only prints.
 #
-# Protocol (issue 10, item 1): every island, stripe and confluent state is sampled after an
-# anneal of chi from VALIDATE_ANNEAL_CHI (0.07) to params.chi over VALIDATE_ANNEAL (20000)
-# cycles, from cycle VALIDATE_FROM (21000) to VALIDATE_CYCLES (26000).
+# Protocol (issue 10, item 1, its first try): every island, stripe and confluent state is
+# sampled after an anneal of chi from VALIDATE_ANNEAL_CHI (0.07) to VALIDATE_CHI (0.005) over
+# VALIDATE_ANNEAL (20000) cycles, the basal layer running, from cycle VALIDATE_FROM (21000) to
+# VALIDATE_CYCLES (26000).  All of it is passed with --set, so the shipped configurations'
+# own protocol (run.sample_from, run.anneal_substrate, params.chi) does not enter.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${EPI_BUILD_DIR:-$here/build}"
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
-anneal="${VALIDATE_ANNEAL:-20000}" chi0="${VALIDATE_ANNEAL_CHI:-0.07}"
+anneal="${VALIDATE_ANNEAL:-20000}" chi0="${VALIDATE_ANNEAL_CHI:-0.07}" chi="${VALIDATE_CHI:-0.005}"
 from="${VALIDATE_FROM:-21000}" cycles="${VALIDATE_CYCLES:-26000}"
-protocol=(--set "run.anneal_cycles=$anneal" --set "run.anneal_chi=$chi0" --cycles "$cycles")
+pinned=(--set "params.chi=$chi" --set run.anneal_substrate=run)
+protocol=(--set "run.anneal_cycles=$anneal" --set "run.anneal_chi=$chi0" "${pinned[@]}" --cycles "$cycles")
 
 all_sections=(fig2b fig2c fig2d fig3b fig4c fig4d fig4e fig4f fig5 fig6a fig6b suppl2a suppl2b
   suppl2c suppl2d movie1)
@@ -78,10 +81,10 @@ run_one() { # name config from args
   eval "set -- \"\$1\" \"\$2\" \"\$3\" $4"
   local name="$1" config="$2" fc="$3"; shift 3
   nice -n 10 "$build/sim_node" "$here/$config" "$@" --set run.progress_every=60 \
-    --lcm-url "file://$d/run.lcmlog?mode=w" 2>"$d/sim.log"
+    --lcm-url "file://$d/run.lcmlog?mode=w" 2>"$d/sim.log" || { tail -1 "$d/sim.log" >&2; return 1; }
   nice -n 10 "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
-    --from-cycle "$fc" --out "$d" >"$d/analysis.log" 2>&1
-  [[ "$name" == *-s1 ]] || rm -f "$d/run.lcmlog"
+    --from-cycle "$fc" --out "$d" >"$d/analysis.log" 2>&1 || { tail -1 "$d/analysis.log" >&2; return 1; }
+  if [[ "$name" != *-s1 ]]; then rm -f "$d/run.lcmlog"; fi
 }
 run_jobs() {
   [ -s "$jobfile" ] || return 0
@@ -208,7 +211,10 @@ need_suppl2a() { want island-R8 "${island[@]}"; }
 need_fig5() {
   for R in $(tr ' ' '\n' <<<"$fig5_R" | sort -rn); do want "island-R$R" "${island[@]}" --set scene.radius=$R; done
   # the frozen state behind the old Fig. 5a numbers (docs/figures.md): no anneal, 5000 cycles
-  for R in 10 8 6; do want "frozen-R$R" config/island.yaml 2000 --cycles 5000 --set scene.radius=$R; done
+  for R in 10 8 6; do
+    want "frozen-R$R" config/island.yaml 2000 --cycles 5000 --set scene.radius=$R \
+      --set run.anneal_cycles=0 "${pinned[@]}"
+  done
 }
 need_fig6a() {
   want island-R8 "${island[@]}"
@@ -236,7 +242,7 @@ movie_runs() {
     [ -f "$d/late/summary.yaml" ] && continue
     mkdir -p "$d/early" "$d/late"
     nice -n 10 "$build/sim_node" "$here/config/expanding_island.yaml" --seed "$s" \
-      --set "run.anneal_cycles=$anneal" --set "run.anneal_chi=$chi0" --set "scene.release_cycle=$from" \
+      --set "run.anneal_cycles=$anneal" --set "run.anneal_chi=$chi0" "${pinned[@]}" --set "scene.release_cycle=$from" \
       --cycles $((from + 1000)) --set run.progress_every=60 --checkpoint-out "$d/early.ckpt" \
       --lcm-url "file://$d/early/run.lcmlog?mode=w" 2>"$d/early/sim.log"
     nice -n 10 "$build/analysis_node" --lcm-url "file://$d/early/run.lcmlog?mode=r&speed=0" \
@@ -265,7 +271,7 @@ crossing() {
   local k="$1" x t
   while read -r x t; do
     echo "$x $(over "$t" "$k" | awk '{ print $1 }')"
-  done | awk 'NR > 1 && p * $2 <= 0 && $2 != p { printf "%.4g", px + (0 - p) * ($1 - px) / ($2 - p); f = 1; exit }
+  done | awk 'NF < 2 { next } n++ && p * $2 <= 0 && $2 != p { printf "%.4g", px + (0 - p) * ($1 - px) / ($2 - p); f = 1; exit }
     { px = $1; p = $2 } END { if (!f) printf "none" }'
 }
 print_fig2d() {
@@ -526,6 +532,6 @@ if ((do_run)); then
   if [[ " ${sections[*]} " == *" movie1 "* ]]; then movie_runs; fi
 fi
 if ((do_print)); then
-  echo "protocol: chi annealed from $chi0 to params.chi over $anneal cycles, sampled from cycle $from to $cycles; seeds: $seeds"
+  echo "protocol: chi annealed from $chi0 to $chi over $anneal cycles (basal layer running), sampled from cycle $from to $cycles; seeds: $seeds"
   for s in "${sections[@]}"; do "print_$s"; done
 fi
