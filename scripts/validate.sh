@@ -318,8 +318,10 @@ print_fig3b() {
     set -- $t
     echo "case $1: lewis_slope $(over "$2" lewis_slope)  hexagon_fraction $(over "$2" hexagon_fraction)"
     for s in $seeds; do
-      awk '/^area_ratio:/ { a = 1; next } a && /^  [0-9]+:/ { sub(":", "", $1); print $1, $2; next } a { exit }' \
-        "$runs/$2-s$s/summary.yaml" 2>/dev/null
+      if [ -f "$runs/$2-s$s/summary.yaml" ]; then
+        awk '/^area_ratio:/ { a = 1; next } a && /^  [0-9]+:/ { sub(":", "", $1); print $1, $2; next } a { exit }' \
+          "$runs/$2-s$s/summary.yaml"
+      fi
     done | datamash -W -s -g 1 mean 2 sstdev 2 count 2 |
       awk '$4 >= 2 { print $1, $2, $3 / sqrt($4) }' >"$tmpd/fig3b_$1.dat"
     awk '{ printf "  n=%s <a_n>/<a> %.3f +- %.3f\n", $1, $2, $3 }' "$tmpd/fig3b_$1.dat"
