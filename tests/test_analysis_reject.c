@@ -124,6 +124,7 @@ int main(void)
   snprintf(crafted, sizeof crafted, "%s/crafted.lcmlog", T);
   snprintf(cmd, sizeof cmd, "'%s/sim_node' '%s/config/island.yaml' --set scene.radius=4 --cycles 1000 "
            "--set run.publish_every=5 --set run.params_every=0 --set run.id=R --quiet "
+           "--set run.anneal_cycles=0 --set run.sample_from=0 "
            "--lcm-url 'file://%s?mode=w' 2>&1", B, S, base);
   if (!CHECK(netns_run(cmd, out, sizeof out) == 0, "batch run: %s", out)) return testlib_summary();
   events E = {0};

@@ -22,7 +22,7 @@ unshare -m bash -c '
     echo "SKIP: cannot mount a tmpfs in the mount namespace: $(cat "$T/mount.err")"; exit 0
   fi
   cfg="$S/config/island.yaml"
-  "$B/sim_node" "$cfg" --cycles 2000 --quiet --set run.id=FULL --set run.params_every=0 --lcm-url "file://$D/run.lcmlog?mode=w" 2>"$T/sim.err"
+  "$B/sim_node" "$cfg" --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 2000 --quiet --set run.id=FULL --set run.params_every=0 --lcm-url "file://$D/run.lcmlog?mode=w" 2>"$T/sim.err"
   rc=$?
   msg=$(cat "$T/sim.err")
   check "sim_node exits 1 on a full disk (got $rc)" "[ $rc = 1 ]"
@@ -39,7 +39,7 @@ unshare -m bash -c '
 
   # fill what the cut freed: a checkpoint, the analysis outputs and a picture all fail loudly
   dd if=/dev/zero of="$D/fill" bs=1k 2>/dev/null
-  "$B/sim_node" "$cfg" --cycles 10 --quiet --lcm-url "file://$T/ok.lcmlog?mode=w" --checkpoint-out "$D/run.ckpt" 2>"$T/ck.err"
+  "$B/sim_node" "$cfg" --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 10 --quiet --lcm-url "file://$T/ok.lcmlog?mode=w" --checkpoint-out "$D/run.ckpt" 2>"$T/ck.err"
   crc=$?
   check "--checkpoint-out on a full disk: exit 1 with the errno text ($(cat "$T/ck.err"))" \
     "[ $crc = 1 ] && grep -q \"No space left on device\" \"$T/ck.err\""

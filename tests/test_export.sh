@@ -10,7 +10,7 @@ export PYTHONPATH="$B/python"
 XSD=$S/tests/vtk/vtk_polydata_subset.xsd
 command -v xmllint >/dev/null || { echo "FAIL: xmllint missing (libxml2-utils)"; exit 1; }
 
-"$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --cycles 200 --set run.publish_every=20 \
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 200 --set run.publish_every=20 \
   --quiet --lcm-url "file://$T/island.lcmlog?mode=w"
 "$B/analysis_node" --lcm-url "file://$T/island.lcmlog?mode=r&speed=0" --out "$T/a" 2>/dev/null
 "$B/epi_export" "$T/island.lcmlog" "$T/vtk" 2>"$T/err"; rc=$?
@@ -30,7 +30,7 @@ sed 's/ NumberOfPolys="[0-9]*"//' "$T/vtk/cells_00000000.vtp" >"$T/noattr.vtp"
 check "the schema refuses a nan value and a missing NumberOfPolys" '[ $? -eq 0 ]'
 
 # a periodic tissue: cells across the box drawn whole
-"$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=6 --set scene.ny=6 --cycles 20 \
+"$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=6 --set scene.ny=6 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 20 \
   --set run.publish_every=10 --quiet --lcm-url "file://$T/conf.lcmlog?mode=w"
 "$B/epi_export" "$T/conf.lcmlog" "$T/cvtk" --every 2 2>/dev/null; rc=$?
 check "periodic: --every 2 exports 2 of 3 states" '[ $rc -eq 0 ] && [ "$(ls "$T/cvtk"/cells_*.vtp | wc -l)" = 2 ]'

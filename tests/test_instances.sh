@@ -12,7 +12,7 @@ unshare -n bash -c '
   set -u
   . "$S/tests/lib.sh"
   netns_lo
-  common="$S/config/island.yaml --set scene.radius=4 --set run.publish_every=10 --quiet --paused --set run.id=SAME"
+  common="$S/config/island.yaml --set scene.radius=4 --set run.publish_every=10 --quiet --paused --set run.id=SAME --set run.anneal_cycles=0 --set run.sample_from=0"
   up() { for _ in $(seq 50); do n=$("$B/simctl" --run-id SAME --timeout 0.3 get run.id 2>&1 | grep -c "ambiguous"); [ "$n" = 1 ] && return 0; done; return 1; }
   instances() { "$B/simctl" --run-id SAME get run.id 2>&1 | sed -n "s/.*one of: //p"; }
 

@@ -9,7 +9,7 @@ PY=${EPI_PYTHON:-/usr/bin/python3}
 export PYTHONPATH="$B/python"
 "$PY" -c "import numpy" 2>/dev/null || { echo "FAIL: $PY has no numpy (scripts/setup.sh installs python3-numpy)"; exit 1; }
 
-"$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --cycles 300 --set run.publish_every=20 \
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 300 --set run.publish_every=20 \
   --quiet --lcm-url "file://$T/run.lcmlog?mode=w"
 "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?mode=r&speed=0" --out "$T/a" \
   --profile-url "file://$T/prof.lcmlog?mode=w" 2>"$T/analysis.err"

@@ -43,7 +43,7 @@ png_w() { od -An -j16 -N4 -tu1 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4
 png_h() { od -An -j20 -N4 -tu1 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4}'; }
 # Confluent (periodic): hard (K = 0.45, tension > 0) and soft (K = 0.1, tension < 0).
 for K in 0.45 0.1; do
-  "$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=6 --set scene.ny=6 --set params.K=$K \
+  "$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=6 --set scene.ny=6 --set params.K=$K --set run.anneal_cycles=0 --set run.sample_from=0 \
     --cycles 300 --quiet --lcm-url "file://$tmp/conf$K.lcmlog?mode=w"
   "$B/epi_render" "$tmp/conf$K.lcmlog" "$tmp/t$K.png" --color tension --size 300
 done
@@ -69,7 +69,7 @@ check "--frames draws every state (3 of cycles 0, 20, 40)" '[ $rc -eq 0 ] && [ -
 check "--frames: one size for all" '[ "$(png_w "$tmp/f-000.png")x$(png_h "$tmp/f-000.png")" = "$(png_w "$tmp/f-002.png")x$(png_h "$tmp/f-002.png")" ]'
 "$B/epi_render" "$tmp/run.lcmlog" --frames "$tmp/f.png" 2>"$tmp/err"; rc=$?
 check "--frames without %d is refused" '[ $rc -eq 2 ] && grep -q "needs one %d" "$tmp/err"'
-"$B/sim_node" "$S/config/island.yaml" --set scene.radius=2 --cycles 200 --set run.publish_every=10 \
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=2 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 200 --set run.publish_every=10 \
   --quiet --lcm-url "file://$tmp/m.lcmlog?mode=w"
 "$S/scripts/movie" "$tmp/m.lcmlog" "$tmp/m.mp4" --every 2 --size 240 >"$tmp/movie.out" 2>&1; rc=$?
 frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/m.mp4" 2>/dev/null)

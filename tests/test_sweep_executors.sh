@@ -10,7 +10,7 @@ set -u
 cat >"$T/small.yaml" <<EOS
 name: small
 base: $S/config/island.yaml
-set: {run.publish_every: 10}
+set: {run.publish_every: 10, run.anneal_cycles: 0, run.sample_from: 0}
 grid:
   scene.radius: [2, 3]
 seeds: [1, 2]
