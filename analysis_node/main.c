@@ -38,6 +38,8 @@
 #include "params_msg.h"
 #include "rev_table.h"
 #include "seq_track.h"
+#include "state_msg.h"
+#include "stream_account.h"
 #include "state_check.h"
 
 #define MAX_OTHER_INSTANCES 8
@@ -62,6 +64,11 @@ typedef struct {
   char others[MAX_OTHER_INSTANCES][64]; /* their instance ids (the first few) */
   int n_others;
   seq_track seq;
+  stream_account acct;   /* where each state of the stream went (stream_account.h) */
+  int count_only;        /* draining after the drain time: count states, do not analyse */
+  long drain_seconds;    /* --drain-seconds: analysing the queue after SIGTERM */
+  long queue_capacity;   /* --queue-capacity: LCM's queue of STATE messages */
+  int64_t next_loss_line; /* now_us() before which no new "LOST" line is printed */
   /* parameters by revision */
   rev_table revs;
   /* counters */
@@ -76,8 +83,12 @@ typedef struct {
   analysis *A;
 } node;
 
-static volatile sig_atomic_t g_stop = 0;
-static void on_signal(int sig) { g_stop = sig; }
+static volatile sig_atomic_t g_stop = 0, g_signals = 0;
+static void on_signal(int sig)
+{
+  g_stop = sig;
+  g_signals++;
+}
 
 static int64_t now_us(void)
 {
@@ -142,7 +153,6 @@ static int follow(node *N, const char *run_id, const char *instance)
 /* A STATE that is not analysed: counted, its cycle kept if it is the first, reported. */
 static void reject_state(node *N, const char *at, const epi_state_t *msg, const char *why)
 {
-  seq_track_received(&N->seq);
   input_problem(N, "%s: state seq %lld, cycle %lld rejected: %s", at, (long long)msg->seq,
                 (long long)msg->cycle, why);
   if (N->first_rejected_cycle < 0) N->first_rejected_cycle = msg->cycle;
@@ -218,9 +228,19 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
   char err[512];
   /* nothing of a state is trusted, its sequence number included, before it is checked */
   if (state_check_msg(&msg, err, sizeof err)) {
+    /* its seq is not trusted: it fills a place of the next gap (a state that passes this
+     * check and is refused later was already counted by seq_track_next) */
+    seq_track_received(&N->seq);
+    N->acct.received++;
     reject_state(N, at, &msg, err);
     goto done;
   }
+  /* where this process's numbering starts: the states before the first one received from
+   * there on are lost (a v1 message, without the counter, starts at 0) */
+  int64_t first;
+  if (!N->seq.have && epi_state_msg_counter(&msg, EPI_STATE_COUNTER_SEQ_FIRST, &first) == 0 &&
+      first >= 0 && first <= msg.seq)
+    N->seq.start = first;
   /* sequence gaps = lost messages; repeats and reordering are skipped */
   int64_t lost;
   int sq = seq_track_next(&N->seq, msg.seq, &lost);
@@ -239,6 +259,11 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     goto done;
   }
   N->dropped += lost;
+  stream_account_received(&N->acct, msg.seq, lost);
+  if (N->count_only) {
+    N->acct.unanalysed++;
+    goto done;
+  }
   if (N->to_cycle >= 0 && msg.cycle > N->to_cycle) {
     N->after_window++;
     goto done;
@@ -309,9 +334,15 @@ static void usage(FILE *f)
           "  --profile-url URL   publish PROFILE on this LCM URL instead of --lcm-url (needed\n"
           "                      to publish at all when reading a log file)\n"
           "  --status-every S    on a live URL, print a status line every S seconds: cycle,\n"
-          "                      edge traction, centre stress, mean tension, dropped (default 2;\n"
-          "                      0: none)\n"
-          "exit: 0 ok, 1 output/LCM failure, 2 usage, 3 input errors (outputs hold the valid part)\n");
+          "                      edge traction, centre stress, mean tension, lost (default 2;\n"
+          "                      0: none); a loss is also said on its own line when it happens\n"
+          "  --drain-seconds S   on SIGTERM, go on analysing the queued states for at most S\n"
+          "                      seconds (default 30), then only count the rest as unanalysed;\n"
+          "                      SIGINT or a second signal: count at once\n"
+          "  --queue-capacity N  STATE messages LCM may queue for the analysis (default 10000);\n"
+          "                      beyond it they are dropped and counted as lost\n"
+          "exit: 0 ok, 1 output/LCM failure, 2 usage, 3 input errors (outputs hold the valid part),\n"
+          "      4 states lost or left unanalysed (summary.yaml states_lost, states_unanalysed)\n");
 }
 
 static int parse_args(node *N, int argc, char **argv)
@@ -356,6 +387,18 @@ static int parse_args(node *N, int argc, char **argv)
         goto bad;
       continue;
     }
+    if ((r = epi_cli_option(argc, argv, &i, "--drain-seconds", &v, err, sizeof err)) != 0) {
+      if (r < 0 || epi_cli_parse_long("--drain-seconds", v, 0, 86400, &N->drain_seconds, err,
+                                      sizeof err))
+        goto bad;
+      continue;
+    }
+    if ((r = epi_cli_option(argc, argv, &i, "--queue-capacity", &v, err, sizeof err)) != 0) {
+      if (r < 0 || epi_cli_parse_long("--queue-capacity", v, 1, 10000000, &N->queue_capacity,
+                                      err, sizeof err))
+        goto bad;
+      continue;
+    }
     if ((r = epi_cli_option(argc, argv, &i, "--status-every", &v, err, sizeof err)) != 0) {
       long sec;
       if (r < 0 || epi_cli_parse_long("--status-every", v, 0, 3600, &sec, err, sizeof err)) goto bad;
@@ -384,7 +427,8 @@ static int write_outputs(node *N, const char *scene)
                       N->burn_in,  N->other_run,   N->from_cycle, N->input_error,
                       NULL,        NAN,            NAN,
                       N->first_rejected_cycle, N->instance, N->other_instance,
-                      (const char(*)[64])N->others, N->n_others};
+                      (const char(*)[64])N->others, N->n_others, &N->acct};
+  N->acct.analysed = N->A->states;
   const param_rev *last = rev_table_last(&N->revs);
   summary_extra ex;
   if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
@@ -412,8 +456,8 @@ static int write_outputs(node *N, const char *scene)
 static void print_status(node *N)
 {
   if (N->A->states == 0) {
-    fprintf(stderr, "analysis_node: waiting for states (%lld events, %lld dropped)\n",
-            (long long)N->events, (long long)N->dropped);
+    fprintf(stderr, "analysis_node: waiting for states (%lld events, %lld lost)\n",
+            (long long)N->events, (long long)N->acct.lost);
     return;
   }
   epi_profile_t prof;
@@ -421,10 +465,43 @@ static void print_status(node *N)
   if (analysis_finish(N->A, &prof, &sum) != 0) return;
   fprintf(stderr,
           "analysis_node: cycle %lld  states %lld  edge traction %.4g  centre stress %.4g  "
-          "mean tension %.4g  dropped %lld\n",
+          "mean tension %.4g  lost %lld%s  received %lld\n",
           (long long)N->A->last_cycle, (long long)N->A->states, sum.edge_traction,
-          sum.center_stress, sum.mean_tension, (long long)N->dropped);
+          sum.center_stress, sum.mean_tension, (long long)N->acct.lost,
+          N->acct.lost ? " (LOSS)" : "", (long long)N->acct.received);
   analysis_profile_release(&prof);
+}
+
+/* After SIGTERM on a live URL: analyse what LCM has queued for at most --drain-seconds, then
+ * (or at once after SIGINT or a second signal) only count the rest as received but not
+ * analysed, for at most DRAIN_COUNT_US more.  The queue is empty when nothing has come for
+ * 100 ms. */
+#define DRAIN_COUNT_US 1000000
+static void drain(node *N)
+{
+  int64_t t0 = now_us(), count_end = 0;
+  int64_t deadline = g_stop == SIGINT ? t0 : t0 + (int64_t)N->drain_seconds * 1000000;
+  for (;;) {
+    int64_t t = now_us();
+    if (!N->count_only && (t >= deadline || g_signals > 1)) {
+      N->count_only = 1;
+      count_end = t + DRAIN_COUNT_US;
+    }
+    if (N->count_only && t >= count_end) {
+      N->acct.counted_all = 0; /* more may have been queued: not known, so not complete */
+      break;
+    }
+    int r = lcm_handle_timeout(N->lcm, 100);
+    if (r == 0) break;
+    if (r < 0) {
+      if (errno == EINTR) continue; /* a further signal: counting now */
+      break;
+    }
+    N->events++;
+  }
+  if (N->count_only || now_us() - t0 > 2000000)
+    fprintf(stderr, "analysis_node: drained the queue in %.1f s: %lld states left unanalysed\n",
+            (now_us() - t0) / 1e6, (long long)N->acct.unanalysed);
 }
 
 /* Everything main allocated (also on the early error paths: nothing leaks). */
@@ -461,6 +538,9 @@ int main(int argc, char **argv)
   N.to_cycle = -1;
   N.status_every = 2.0;
   N.first_rejected_cycle = -1;
+  N.drain_seconds = 30;
+  N.queue_capacity = 10000;
+  stream_account_init(&N.acct);
   rev_table_init(&N.revs);
   if (parse_args(&N, argc, argv)) return 2;
   if (N.to_cycle >= 0 && N.to_cycle < N.from_cycle) {
@@ -549,8 +629,9 @@ int main(int argc, char **argv)
   if (N.lcm) {
     lcm_subscription_t *s1 = lcm_subscribe(N.lcm, N.ch_state, on_state, &N);
     lcm_subscription_t *s2 = lcm_subscribe(N.lcm, N.ch_params, on_params, &N);
-    /* generous queues: a burst of states (replay, fast sim) must not be dropped by LCM */
-    lcm_subscription_set_queue_capacity(s1, 100000);
+    /* a burst of states (replay, fast sim) waits here; beyond the capacity LCM drops them,
+     * and the sequence gap counts them as lost.  Bounded: each is a whole state in memory */
+    lcm_subscription_set_queue_capacity(s1, (int)N.queue_capacity);
     lcm_subscription_set_queue_capacity(s2, 100000);
     if (path) {
       /* one event per lcm_handle; -1 at the end of the log */
@@ -571,11 +652,16 @@ int main(int argc, char **argv)
           break;
         }
         if (r > 0) N.events++;
+        if (N.acct.lost > N.acct.lost_warned && now_us() >= N.next_loss_line) {
+          stream_account_warn_new_loss(&N.acct, stderr);
+          N.next_loss_line = now_us() + 1000000;
+        }
         if (N.status_every > 0 && now_us() >= next_status) {
           print_status(&N);
           next_status = now_us() + (int64_t)(N.status_every * 1e6);
         }
       }
+      drain(&N);
     }
   }
 
@@ -599,12 +685,18 @@ int main(int argc, char **argv)
              (long long)N.first_rejected_cycle);
   fprintf(stderr,
           "analysis_node: run %s: %lld states analysed (cycles %lld..%lld), %lld dropped, "
-          "%lld rejected, %lld before --from-cycle, %lld of other runs%s%s; wrote %s/profile.csv\n",
+          "%lld rejected, %lld before --from-cycle, %lld of other runs%s%s; wrote %s/profile.csv\n"
+          "analysis_node: states: %lld published, %lld received, %lld analysed, %lld lost, "
+          "%lld received but not analysed%s\n",
           N.have_run ? N.run_id : "(none)", (long long)N.A->states, (long long)N.A->first_cycle,
           (long long)N.A->last_cycle, (long long)N.dropped, (long long)N.rejected,
-          (long long)N.burn_in, (long long)N.other_run, first_rej, others, N.out);
+          (long long)N.burn_in, (long long)N.other_run, first_rej, others, N.out,
+          (long long)stream_account_published(&N.acct), (long long)N.acct.received,
+          (long long)N.acct.analysed, (long long)N.acct.lost, (long long)N.acct.unanalysed,
+          N.acct.counted_all ? "" : " (the queue was not counted to its end)");
+  int incomplete = stream_account_incomplete(&N.acct);
   node_release(&N, path);
   if (rc) return 1;
-  if (g_stop) return 0;
-  return N.input_error[0] ? 3 : 0;
+  if (N.input_error[0] && !g_stop) return 3;
+  return incomplete ? 4 : 0;
 }

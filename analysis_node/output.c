@@ -162,6 +162,14 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
   y_int(&w, "from_cycle", meta->from_cycle);
   y_int(&w, "burn_in_states", meta->burn_in);
   y_int(&w, "dropped", meta->dropped);
+  if (meta->stream) { /* issue 15: every state accounted for */
+    y_int(&w, "states_published", stream_account_published(meta->stream));
+    y_int(&w, "states_received", meta->stream->received);
+    y_int(&w, "states_analysed", meta->stream->analysed);
+    y_int(&w, "states_lost", meta->stream->lost);
+    y_int(&w, "states_unanalysed", meta->stream->unanalysed);
+    if (!meta->stream->counted_all) y_str(&w, "states_counted", "incomplete: the queue was not counted to its end");
+  }
   y_int(&w, "rejected", meta->rejected);
   if (meta->rejected > 0) y_int(&w, "first_rejected_cycle", meta->first_rejected_cycle);
   y_int(&w, "other_run_messages", meta->other_run);

@@ -7,6 +7,7 @@
 
 #include "analysis.h"
 #include "epi_profile_t.h"
+#include "stream_account.h"
 #include "window.h"
 
 /* What the run was, beside the numbers. */
@@ -26,6 +27,7 @@ typedef struct {
   int64_t other_instance;       /* messages of the run from other processes (ignored) */
   const char (*others)[64];     /* their instance ids, n_others of them */
   int n_others;
+  const stream_account *stream; /* where the states went (NULL: not written) */
 } output_meta;
 
 /* The header line of profile.csv (the column order of issue 4). */

@@ -5,13 +5,20 @@ int seq_track_next(seq_track *t, int64_t seq, int64_t *lost)
 {
   *lost = 0;
   if (seq < 0) return SEQ_STRAY;
-  if (!t->have) {
+  /* before the first state the stream "was" at start - 1: a missing first state is a loss
+   * like any other gap (issue 15) */
+  if (!t->have && t->start >= 0 && t->start <= seq) {
+    t->have = 1;
+    t->last = t->start - 1;
+  }
+  if (!t->have) { /* start after seq: not this stream's numbering; take it as it comes */
     t->have = 1;
     t->last = seq;
+    t->received = 0;
     return SEQ_NEXT;
   }
-  /* both are >= 0, so the differences below cannot overflow */
-  int64_t ahead = seq - t->last;
+  /* last >= -1 and seq >= 0: only last = -1 with seq = INT64_MAX could overflow */
+  int64_t ahead = t->last < 0 && seq > SEQ_TRACK_MAX_JUMP ? SEQ_TRACK_MAX_JUMP + 1 : seq - t->last;
   if (ahead > SEQ_TRACK_MAX_JUMP || ahead < -SEQ_TRACK_MAX_JUMP) {
     if (t->stray_run > 0 && seq - t->stray_last == 1) t->stray_run++;
     else t->stray_run = 1;

@@ -18,6 +18,8 @@
 #define SEQ_TRACK_RESYNC 3
 
 typedef struct {
+  int64_t start;       /* the stream's first seq (0; a resumed process's own first one): a
+                        * first state received after it counts the states before as lost */
   int have;
   int64_t last;        /* last accepted */
   int64_t stray_last;  /* last refused jump, and how many consecutive ones */
@@ -31,8 +33,8 @@ enum { SEQ_NEXT = 0, SEQ_OLD = 1, SEQ_STRAY = 2 };
  * of the next gap, which is then not counted as lost. */
 void seq_track_received(seq_track *t);
 
-/* Classify seq: SEQ_NEXT (accept it; *lost gets the messages skipped since the last one),
- * less those received and refused since), SEQ_OLD (a repeat or reordering: skip) or SEQ_STRAY (negative or an implausible jump:
+/* Classify seq: SEQ_NEXT (accept it; *lost gets the messages skipped since the last one, or
+ * for the first one since t->start, less those received and refused since), SEQ_OLD (a repeat or reordering: skip) or SEQ_STRAY (negative or an implausible jump:
  * refuse). */
 int seq_track_next(seq_track *t, int64_t seq, int64_t *lost);
 

@@ -118,13 +118,13 @@ void epi_state_msg_release(epi_state_t *msg)
   memset(msg, 0, sizeof *msg);
 }
 
-int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st)
+int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st, int64_t seq_first)
 {
   free(msg->counter_name);
   free(msg->counter);
   msg->ncounter = 0;
-  msg->counter_name = malloc(EPI_MC_NCOUNTERS * sizeof *msg->counter_name);
-  msg->counter = malloc(EPI_MC_NCOUNTERS * sizeof *msg->counter);
+  msg->counter_name = malloc((EPI_MC_NCOUNTERS + 1) * sizeof *msg->counter_name);
+  msg->counter = malloc((EPI_MC_NCOUNTERS + 1) * sizeof *msg->counter);
   if (!msg->counter_name || !msg->counter) {
     free(msg->counter_name);
     free(msg->counter);
@@ -136,7 +136,9 @@ int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st)
     msg->counter_name[i] = (char *)epi_mc_stats_counter_name(i);
     msg->counter[i] = (int64_t)epi_mc_stats_counter(st, i);
   }
-  msg->ncounter = EPI_MC_NCOUNTERS;
+  msg->counter_name[EPI_MC_NCOUNTERS] = (char *)EPI_STATE_COUNTER_SEQ_FIRST;
+  msg->counter[EPI_MC_NCOUNTERS] = seq_first;
+  msg->ncounter = EPI_MC_NCOUNTERS + 1;
   return EPI_OK;
 }
 

@@ -16,9 +16,15 @@ int epi_state_msg_fill(epi_state_t *msg, const epi_mesh *m, const epi_substrate 
                        int32_t param_revision, double energy);
 void epi_state_msg_release(epi_state_t *msg);
 
-/* Set msg's named counters (types v2) to the MC statistics st (mc.h): the arrays are
- * malloc'ed, released by epi_state_msg_release.  EPI_OK or EPI_ENOMEM. */
-int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st);
+/* The counter that says where this process's STATE numbering starts: 0 for a fresh run, the
+ * checkpoint's next seq for a resumed one.  A subscriber counts the states before its first
+ * one from there as lost (a missing first state is a loss, issue 15), not from 0. */
+#define EPI_STATE_COUNTER_SEQ_FIRST "seq_first"
+
+/* Set msg's named counters (types v2) to the MC statistics st (mc.h) and, last,
+ * EPI_STATE_COUNTER_SEQ_FIRST = seq_first: the arrays are malloc'ed, released by
+ * epi_state_msg_release.  EPI_OK or EPI_ENOMEM. */
+int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st, int64_t seq_first);
 /* The counter `name` of msg: 0 with *value, or -1 when msg has none of that name (a
  * v1 message has no counters at all). */
 int epi_state_msg_counter(const epi_state_t *msg, const char *name, int64_t *value);

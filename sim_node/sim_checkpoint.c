@@ -135,6 +135,7 @@ sim_run *sim_run_from_checkpoint(epi_checkpoint *ck, const epi_config *cfg, lcm_
   r->cycle = ck->cycle;
   r->revision = ck->revision;
   r->seq_state = ck->seq_state;
+  r->seq_state_first = ck->seq_state;
   r->seq_params = ck->seq_params;
   memcpy(r->override_n, ck->override_n, sizeof r->override_n);
   memcpy(r->override_cells, ck->override_cells, sizeof r->override_cells);

@@ -70,7 +70,7 @@ int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
   }
   msg.utime = wall_utime();
   msg.instance = r->instance;
-  if ((rc = epi_state_msg_set_counters(&msg, &r->stats)) != 0) {
+  if ((rc = epi_state_msg_set_counters(&msg, &r->stats, r->seq_state_first)) != 0) {
     epi_state_msg_release(&msg);
     snprintf(err, errlen, "cycle %lld: out of memory for the counters", (long long)r->cycle);
     return rc;

@@ -48,6 +48,7 @@ typedef struct sim_run {
   char chan_state[EPI_CONFIG_PREFIX_LEN + 16];
   char chan_params[EPI_CONFIG_PREFIX_LEN + 16];
   int64_t seq_state, seq_params; /* next sequence number per channel */
+  int64_t seq_state_first;        /* this process's first STATE seq (0; resumed: the checkpoint's) */
   double cache_drift; /* largest drift the scheduled cache resyncs corrected (this process) */
 } sim_run;
 

@@ -42,7 +42,7 @@ unshare -n bash -c '
   fail "states: live $(key "$T/live" cycles_analyzed), file $(key "$T/file" cycles_analyzed)"
 cmp "$T/file/profile.csv" "$T/live/profile.csv" && ok "profile.csv identical (file:// vs live replay)" ||
   { fail "profile.csv differs"; diff "$T/file/profile.csv" "$T/live/profile.csv" | head; }
-grep -Eq "analysis_node: cycle [0-9]+ +states [0-9]+ +edge traction [0-9.e+-]+ +centre stress [0-9.e+-]+ +mean tension [0-9.e+-]+ +dropped 0" "$T/live.err" &&
+grep -Eq "analysis_node: cycle [0-9]+ +states [0-9]+ +edge traction [0-9.e+-]+ +centre stress [0-9.e+-]+ +mean tension [0-9.e+-]+ +lost 0 +received [0-9]+" "$T/live.err" &&
   ok "live status line printed" || { fail "no live status line"; cat "$T/live.err"; }
 np=$(grep -caF EPI_PROFILE "$T/profiles.lcmlog" 2>/dev/null || echo 0)
 [ "$np" -ge 2 ] && ok "PROFILE published ($np messages captured)" || fail "PROFILE not published ($np)"

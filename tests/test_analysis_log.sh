@@ -101,13 +101,16 @@ an "$T/f" "$T/payload.lcmlog"
   ok "corrupt STATE payload: the other $((states - 1)) states analysed" ||
   fail "corrupt payload: cycles_analyzed $(key "$T/f" cycles_analyzed), rejected $(key "$T/f" rejected)"
 
-# a STATE removed from the log (as a lossy transport would): one dropped message, exit 0
+# a STATE removed from the log (as a lossy transport would): one lost message, exit 4
+# (issue 15: any loss makes the exit status nonzero), every state accounted for
 cut0=${offs[$victim]}
 cut1=${offs[$((victim + 1))]}
 { head -c "$cut0" "$T/run.lcmlog"; tail -c +$((cut1 + 1)) "$T/run.lcmlog"; } >"$T/gap.lcmlog"
 an "$T/k" "$T/gap.lcmlog"
-[ "$rc" = 0 ] && [ "$(key "$T/k" dropped)" = 1 ] && [ "$(key "$T/k" cycles_analyzed)" = $((states - 1)) ] &&
-  ok "missing STATE: counted as 1 dropped, exit 0" ||
+[ "$rc" = 4 ] && [ "$(key "$T/k" dropped)" = 1 ] && [ "$(key "$T/k" cycles_analyzed)" = $((states - 1)) ] &&
+  [ "$(key "$T/k" states_lost)" = 1 ] && [ "$(key "$T/k" states_published)" = "$states" ] &&
+  [ "$(key "$T/k" states_received)" = $((states - 1)) ] && [ "$(key "$T/k" states_unanalysed)" = 0 ] &&
+  ok "missing STATE: counted as 1 lost of $states published, exit 4" ||
   { fail "missing STATE: exit $rc, dropped $(key "$T/k" dropped)"; cat "$T/k.err"; }
 # --run-id: another run is ignored and counted
 an "$T/l" "$T/run.lcmlog" --run-id not-this-run

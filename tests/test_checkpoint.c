@@ -27,6 +27,7 @@
 #include "epi_state_t.h"
 #include "netns_util.h"
 #include "scene.h"
+#include "state_msg.h"
 #include "testlib.h"
 
 static const char *B, *S;
@@ -186,11 +187,13 @@ static void round_trip(void)
   gsl_rng_free(rng);
 }
 
-/* STATE events of a log, re-encoded with utime = 0 (the only wall-clock field) and
- * instance = "" (the process: a resumed run is a new one; kept in inst). */
+/* STATE events of a log, re-encoded with utime = 0 (the only wall-clock field),
+ * instance = "" (the process: a resumed run is a new one; kept in inst) and the counter
+ * seq_first = 0 (where the process's numbering starts; the first state's kept in first). */
 typedef struct {
   int n;
   char inst[64];
+  long long seq0, first; /* the first state's seq and seq_first counter (-1: none) */
   int64_t cycle[1024];
   unsigned char *bytes[1024];
   int len[1024];
@@ -204,6 +207,12 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
   m.utime = 0;
   if (!s->n) snprintf(s->inst, sizeof s->inst, "%s", m.instance);
   m.instance[0] = 0;
+  if (!s->n) s->seq0 = m.seq, s->first = -1;
+  for (int32_t c = 0; c < m.ncounter; c++)
+    if (!strcmp(m.counter_name[c], EPI_STATE_COUNTER_SEQ_FIRST)) {
+      if (!s->n) s->first = m.counter[c];
+      m.counter[c] = 0;
+    }
   int i = s->n++;
   s->cycle[i] = m.cycle;
   s->len[i] = epi_state_t_encoded_size(&m);
@@ -286,6 +295,9 @@ static void split_run(const char *name, const char *config, const char *sets, in
     same = F.len[off + i] == R.len[i] && !memcmp(F.bytes[off + i], R.bytes[i], (size_t)R.len[i]);
   CHECK(same, "%s: the %d states after cycle %d identical to the single run's (seq included)",
         name, R.n, k);
+  CHECK(F.first == 0 && R.first == R.seq0 && R.seq0 > 0,
+        "%s: seq_first is 0 for the single run, the resumed process's first seq (%lld) for it "
+        "(got %lld and %lld)", name, R.seq0, F.first, R.first);
   CHECK(strlen(R.inst) == 16 && strcmp(F.inst, R.inst) != 0,
         "%s: the resumed process has a new instance (%s, single run %s)", name, R.inst, F.inst);
   for (int i = 0; i < F.n; i++) free(F.bytes[i]);

@@ -134,13 +134,13 @@ static void state(void)
   memset(&st, 0, sizeof st);
   st.attempted[EPI_MOVE_SPLIT] = 1000, st.accepted[EPI_MOVE_SPLIT] = 17;
   st.accepted[EPI_MOVE_COLLAPSE] = 5, st.invalid[EPI_MOVE_DISPLACE] = 3;
-  if (!CHECK(epi_state_msg_set_counters(&s2, &st) == 0, "counters set")) return;
+  if (!CHECK(epi_state_msg_set_counters(&s2, &st, 0) == 0, "counters set")) return;
   len = epi_state_t_encode(buf, 0, sizeof buf, &s2);
   if (CHECK(epi_msg_decode_state(buf, (size_t)len, &s, &ver, err, sizeof err) == 0,
             "v2 state decodes (%s)", err)) {
     int64_t a = -1, b = -1, c = -1, d = -1;
     CHECK(ver == 2 && !strcmp(s.instance, "abc"), "state: v2 as itself");
-    CHECK_EQ_INT(s.ncounter, EPI_MC_NCOUNTERS, "every counter sent");
+    CHECK_EQ_INT(s.ncounter, EPI_MC_NCOUNTERS + 1, "every counter sent, and seq_first");
     CHECK(epi_state_msg_counter(&s, "mc.attempted.split", &a) == 0 && a == 1000 &&
               epi_state_msg_counter(&s, "mc.accepted.split", &b) == 0 && b == 17 &&
               epi_state_msg_counter(&s, "mc.accepted.collapse", &c) == 0 && c == 5 &&

@@ -1,7 +1,8 @@
 # test_restart_analysis.sh - issue 5, item 6: analysis_node killed (SIGKILL) mid-run and
 # started again picks the run up: it follows the same run id, gets the parameters from the
-# periodic PARAMS, analyses the states from its start to the run's last cycle and counts
-# no dropped messages (gaps are counted from the first state it sees).
+# periodic PARAMS and analyses the states from its start to the run's last cycle.  The
+# states published before it started are lost to it and counted so (issue 15: gaps are
+# counted from the stream's seq 0, not from the first state it sees), with exit status 4.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 netns_available
@@ -25,7 +26,7 @@ unshare -n bash -c '
   [ $rs = 0 ] && ok "run finished" || fail "sim_node exit $rs"
   sleep 0.5
   kill -TERM $a2; wait $a2; r2=$?
-  [ $r2 = 0 ] && ok "restarted analysis_node exits 0" || { fail "exit $r2"; cat "$T/a2.err"; }
+  [ $r2 = 4 ] && ok "restarted analysis_node exits 4 (states lost before its start)" || { fail "exit $r2"; cat "$T/a2.err"; }
   line=$(grep "states analysed" "$T/a2.err")
   first=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\1/p")
   last=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\2/p")
@@ -33,7 +34,14 @@ unshare -n bash -c '
   [ "${first:-0}" -gt 0 ] && [ "$last" = 12000 ] && ok "followed the run from cycle $first to its end ($n states)" ||
     fail "cycles ${first:-?}..${last:-?}: $line"
   [ "$(key "$T/a2" run_id)" = R ] && ok "same run id" || fail "run_id $(key "$T/a2" run_id)"
-  [ "$(key "$T/a2" dropped)" = 0 ] && ok "no dropped messages" || fail "dropped $(key "$T/a2" dropped)"
+  # the first states it received may wait for PARAMS (at most 10, below): the loss is the
+  # states before the first received, between first/10 - 10 and first/10
+  lost=$(key "$T/a2" states_lost)
+  [ -n "$first" ] && [ "$(key "$T/a2" dropped)" = "$lost" ] && [ "$(key "$T/a2" states_published)" = 1201 ] &&
+    [ $(( $(key "$T/a2" states_received) + lost )) = 1201 ] && [ "$lost" -le $((first / 10)) ] &&
+    [ "$lost" -ge $((first / 10 - 10)) ] &&
+    ok "the $lost states before its first counted as lost, of 1201 published (first analysed: cycle $first)" ||
+    fail "lost $lost, dropped $(key "$T/a2" dropped), published $(key "$T/a2" states_published), received $(key "$T/a2" states_received) (first cycle ${first:-?})"
   [ -n "$first" ] && [ -n "$n" ] && [ $(( (last - first) / 10 + 1 - n )) -le 10 ] &&
     ok "states analysed from the first full PARAMS on (at most 10 skipped waiting for PARAMS)" ||
     fail "states: $n for cycles $first..$last"

@@ -1,0 +1,38 @@
+/* stream_account.h - where every STATE of the followed stream went (issue 15).
+ *
+ * published = the states the stream numbered up to the last one seen (last seq + 1 - the
+ * stream's first seq); each of them was either lost (a sequence gap, the first state
+ * included, or LCM's subscription queue full) or received.  A received state was analysed,
+ * skipped on purpose (before --from-cycle, after --to-cycle, no PARAMS, rejected: counted
+ * in summary.yaml's other keys) or left unanalysed: still queued when the drain time after
+ * SIGTERM ran out (or at once after SIGINT), then only counted.  Any lost or unanalysed
+ * state makes analysis_node's exit status nonzero.
+ */
+#ifndef EPI_ANALYSIS_STREAM_ACCOUNT_H
+#define EPI_ANALYSIS_STREAM_ACCOUNT_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+typedef struct {
+  int64_t last_seq;   /* highest seq received (-1: none) */
+  int64_t received;   /* states of the stream delivered (repeats not counted) */
+  int64_t analysed;
+  int64_t lost;       /* sequence gaps, from first_seq on */
+  int64_t unanalysed; /* received, only counted: the drain time ran out */
+  int counted_all;    /* 0: the queue was still not empty when counting stopped */
+  int64_t lost_warned; /* lost when the last "lost" line was printed */
+} stream_account;
+
+void stream_account_init(stream_account *s);
+/* A state of the stream with sequence number seq arrived, with lost states before it. */
+void stream_account_received(stream_account *s, int64_t seq, int64_t lost);
+/* last seq + 1 - the stream's first seq, as received + lost (also right after a resync) */
+int64_t stream_account_published(const stream_account *s);
+/* Nonzero when a state was lost or left unanalysed. */
+int stream_account_incomplete(const stream_account *s);
+/* One line "analysis_node: N states lost (...)" on f when more were lost since the last
+ * such line: the live loss is said as it happens, not only at the end. */
+void stream_account_warn_new_loss(stream_account *s, FILE *f);
+
+#endif
