@@ -479,7 +479,7 @@ static void print_status(node *N)
 #define DRAIN_COUNT_US 1000000
 static void drain(node *N)
 {
-  int64_t t0 = now_us(), count_end = 0;
+  int64_t t0 = now_us(), count_end = 0, analysed0 = N->A->states;
   int64_t deadline = g_stop == SIGINT ? t0 : t0 + (int64_t)N->drain_seconds * 1000000;
   for (;;) {
     int64_t t = now_us();
@@ -499,9 +499,10 @@ static void drain(node *N)
     }
     N->events++;
   }
-  if (N->count_only || now_us() - t0 > 2000000)
-    fprintf(stderr, "analysis_node: drained the queue in %.1f s: %lld states left unanalysed\n",
-            (now_us() - t0) / 1e6, (long long)N->acct.unanalysed);
+  if (N->count_only || N->A->states > analysed0)
+    fprintf(stderr, "analysis_node: drained the queue in %.1f s: %lld states analysed, %lld "
+            "counted but not analysed\n", (now_us() - t0) / 1e6,
+            (long long)(N->A->states - analysed0), (long long)N->acct.unanalysed);
 }
 
 /* Everything main allocated (also on the early error paths: nothing leaks). */

@@ -1,5 +1,6 @@
 # test_analysis_log.sh - analysis_node on a sim_node log: outputs, Eq. 26 on the output,
-# determinism, --from-cycle, --run-id, a lost STATE counted as dropped, and damaged logs
+# determinism, --from-cycle, --run-id, a lost STATE (the first one too) counted as dropped
+# with exit 4, and damaged logs
 # (truncated, bad sync word, corrupt payload,
 # garbage, empty, missing) giving a clear error naming the event and byte offset, exit 3,
 # and outputs holding what was valid.  No network: file:// only.
@@ -112,6 +113,22 @@ an "$T/k" "$T/gap.lcmlog"
   [ "$(key "$T/k" states_received)" = $((states - 1)) ] && [ "$(key "$T/k" states_unanalysed)" = 0 ] &&
   ok "missing STATE: counted as 1 lost of $states published, exit 4" ||
   { fail "missing STATE: exit $rc, dropped $(key "$T/k" dropped)"; cat "$T/k.err"; }
+
+# the first STATE removed (issue 15: the gap is counted from seq 0, not from the first state
+# received; the analysis used to start counting there and report nothing)
+first=-1
+for ((i = 0; i < nev; i++)); do
+  o=${offs[$i]}
+  chlen=$(od -An -tu1 -j $((o + 20)) -N4 "$T/run.lcmlog" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4 }')
+  ch=$(dd if="$T/run.lcmlog" bs=1 skip=$((o + 28)) count="$chlen" status=none)
+  if [ "$ch" = EPI_STATE ]; then first=$i; break; fi
+done
+{ head -c "${offs[$first]}" "$T/run.lcmlog"; tail -c +$((offs[$((first + 1))] + 1)) "$T/run.lcmlog"; } >"$T/nofirst.lcmlog"
+an "$T/nf" "$T/nofirst.lcmlog"
+[ "$rc" = 4 ] && [ "$(key "$T/nf" states_lost)" = 1 ] && [ "$(key "$T/nf" states_published)" = "$states" ] &&
+  [ "$(key "$T/nf" cycles_analyzed)" = $((states - 1)) ] && [ "$(key "$T/nf" first_cycle)" = 10 ] &&
+  ok "missing first STATE (event $first): counted as 1 lost, exit 4" ||
+  { fail "missing first STATE: exit $rc, lost $(key "$T/nf" states_lost), published $(key "$T/nf" states_published)"; cat "$T/nf.err"; }
 # --run-id: another run is ignored and counted
 an "$T/l" "$T/run.lcmlog" --run-id not-this-run
 [ "$rc" = 0 ] && [ "$(key "$T/l" cycles_analyzed)" = 0 ] && [ "$(key "$T/l" other_run_messages)" = "$nev" ] &&
