@@ -30,6 +30,7 @@
 #include "sim_control.h"
 #include "sim_progress.h"
 #include "sim_run.h"
+#include "udpm_buffer.h"
 #include "version.h"
 
 static volatile sig_atomic_t stop_requested;
@@ -334,6 +335,12 @@ int main(int argc, char **argv)
     return config_error ? 2 : 1;
   }
   r->log = logw;
+  if (lcm) { /* before the run: a STATE larger than a subscriber's buffer is lost whole */
+    char warn[900];
+    long n = sim_run_state_size(r);
+    if (n > 0 && epi_udpm_check_message(url, (size_t)n, "STATE", warn, sizeof warn))
+      fprintf(stderr, "sim_node: warning: %s\n", warn);
+  }
 
   /* LCM's receive thread must not take our signals: block them while it starts. */
   sigset_t sigs, old;

@@ -57,6 +57,19 @@ static int emit(sim_run *r, const char *channel, const void *data, int n, int64_
     free(b_);                                                                                 \
   } while (0)
 
+long sim_run_state_size(sim_run *r)
+{
+  epi_state_t msg;
+  if (epi_state_msg_fill(&msg, r->mesh, r->sub, r->cfg.substrate.contours, r->run_id,
+                         r->seq_state, r->cycle, r->revision, 0.0))
+    return -1;
+  msg.instance = r->instance;
+  long n = epi_state_msg_set_counters(&msg, &r->stats, r->seq_state_first) ? -1
+                                                                          : epi_state_t_encoded_size(&msg);
+  epi_state_msg_release(&msg);
+  return n;
+}
+
 int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
 {
   if (!r->lcm && !r->log) return 0;

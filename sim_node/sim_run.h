@@ -86,6 +86,8 @@ int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_
 /* Publish the state on <prefix>STATE / the parameters on <prefix>PARAMS (sim_publish.c).
  * Return 0, or nonzero with a message. */
 int sim_run_publish_state(sim_run *r, char *err, size_t errlen);
+/* The encoded size of the STATE message the run would publish now (-1: out of memory). */
+long sim_run_state_size(sim_run *r);
 int sim_run_publish_params(sim_run *r, char *err, size_t errlen);
 
 #endif

@@ -21,6 +21,7 @@
 #include "epi_params_t.h"
 #include "epi_state_t.h"
 #include "netns_util.h"
+#include "state_msg.h"
 #include "testlib.h"
 
 static const char *B, *S;
@@ -31,7 +32,7 @@ typedef struct {
   int64_t cycle[512], seq[512];
   int32_t rev[512];
   double energy[512], perim[512];
-  unsigned char *bytes[512]; /* encoding with utime = 0, instance = "" */
+  unsigned char *bytes[512]; /* encoding with utime = 0, instance = "", seq_first = 0 */
   int len[512];
 } states;
 
@@ -51,6 +52,8 @@ static void on_state(const lcm_eventlog_event_t *ev, void *user)
   m.utime = 0;
   m.seq = 0;
   m.instance[0] = 0; /* the process, not the trajectory (in place: cleanup frees it) */
+  for (int32_t c = 0; c < m.ncounter; c++) /* where the process's numbering starts: idem */
+    if (!strcmp(m.counter_name[c], EPI_STATE_COUNTER_SEQ_FIRST)) m.counter[c] = 0;
   s->len[i] = epi_state_t_encoded_size(&m);
   s->bytes[i] = malloc((size_t)s->len[i]);
   epi_state_t_encode(s->bytes[i], 0, s->len[i], &m);

@@ -1,0 +1,47 @@
+/* udpm_buffer.c - will a message fit in a udpm subscriber's receive buffer (udpm_buffer.h). */
+#include "udpm_buffer.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static long read_proc_long(const char *path)
+{
+  FILE *f = fopen(path, "r");
+  long v = -1;
+  if (f) {
+    if (fscanf(f, "%ld", &v) != 1) v = -1;
+    fclose(f);
+  }
+  return v;
+}
+
+long epi_udpm_recv_buffer(const char *url, long *requested, long *rmem_max)
+{
+  *requested = *rmem_max = -1;
+  if (url && *url && strncmp(url, "udpm://", 7) != 0) return 0;
+  *rmem_max = read_proc_long("/proc/sys/net/core/rmem_max");
+  const char *q = url ? strstr(url, "recv_buf_size=") : NULL;
+  *requested = q ? strtol(q + strlen("recv_buf_size="), NULL, 10)
+                 : read_proc_long("/proc/sys/net/core/rmem_default");
+  if (*rmem_max < 0 || *requested < 0) return -1;
+  return *requested < *rmem_max ? *requested : *rmem_max;
+}
+
+int epi_udpm_check_message(const char *url, size_t msg_bytes, const char *what, char *msg,
+                           size_t len)
+{
+  long req, max;
+  long buf = epi_udpm_recv_buffer(url, &req, &max);
+  if (buf <= 0 || msg_bytes <= (size_t)buf) return 0;
+  snprintf(msg, len,
+           "a %s message is %.1f MB, more than the %.1f MB receive buffer a udpm subscriber "
+           "gets here (asked: %ld bytes%s, net.core.rmem_max %ld): subscribers (analysis_node, "
+           "lcm-logger) will lose whole messages.  Instead: write a log (--lcm-url "
+           "'file://PATH?mode=w', or --record PATH) and analyse it afterwards, publish less "
+           "(run.publish_every, substrate.contours), or raise net.core.rmem_max outside the "
+           "namespace and recv_buf_size in the URL (docs/throughput.md)",
+           what, msg_bytes / 1048576.0, buf / 1048576.0, req,
+           url && strstr(url, "recv_buf_size=") ? " (recv_buf_size)" : " (rmem_default)", max);
+  return 1;
+}
