@@ -86,13 +86,18 @@ n_e=$(key "$T/e" cycles_analyzed)
 
 # corrupt payload: the type fingerprint of a STATE message (framing intact) -> that message
 # is rejected with its event index, the rest is analysed
-victim=-1
-for ((i = 20; i < nev; i++)); do
-  o=${offs[$i]}
-  chlen=$(od -An -tu1 -j $((o + 20)) -N4 "$T/run.lcmlog" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4 }')
-  ch=$(dd if="$T/run.lcmlog" bs=1 skip=$((o + 28)) count="$chlen" status=none)
-  if [ "$ch" = EPI_STATE ]; then victim=$i; break; fi
-done
+# the index of the first EPI_STATE event from event $1 on in found, its channel's length in chlen
+first_state_from() {
+  found=-1
+  for ((i = $1; i < nev; i++)); do
+    o=${offs[$i]}
+    chlen=$(od -An -tu1 -j $((o + 20)) -N4 "$T/run.lcmlog" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4 }')
+    ch=$(dd if="$T/run.lcmlog" bs=1 skip=$((o + 28)) count="$chlen" status=none)
+    if [ "$ch" = EPI_STATE ]; then found=$i; return; fi
+  done
+}
+first_state_from 20
+victim=$found
 cp "$T/run.lcmlog" "$T/payload.lcmlog"
 printf '\xff\xff' | dd of="$T/payload.lcmlog" bs=1 seek=$((offs[victim] + 28 + chlen + 2)) conv=notrunc status=none
 an "$T/f" "$T/payload.lcmlog"
@@ -116,13 +121,8 @@ an "$T/k" "$T/gap.lcmlog"
 
 # the first STATE removed (issue 15: the gap is counted from seq 0, not from the first state
 # received; the analysis used to start counting there and report nothing)
-first=-1
-for ((i = 0; i < nev; i++)); do
-  o=${offs[$i]}
-  chlen=$(od -An -tu1 -j $((o + 20)) -N4 "$T/run.lcmlog" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4 }')
-  ch=$(dd if="$T/run.lcmlog" bs=1 skip=$((o + 28)) count="$chlen" status=none)
-  if [ "$ch" = EPI_STATE ]; then first=$i; break; fi
-done
+first_state_from 0
+first=$found
 { head -c "${offs[$first]}" "$T/run.lcmlog"; tail -c +$((offs[$((first + 1))] + 1)) "$T/run.lcmlog"; } >"$T/nofirst.lcmlog"
 an "$T/nf" "$T/nofirst.lcmlog"
 [ "$rc" = 4 ] && [ "$(key "$T/nf" states_lost)" = 1 ] && [ "$(key "$T/nf" states_published)" = "$states" ] &&
