@@ -8,9 +8,11 @@
  * reading (mode=r) is first checked event by event (logscan.h); the valid prefix is
  * analysed and the program stops at its end.  Live URLs run until SIGINT/SIGTERM.  At the
  * end (or on the signal) it writes DIR/profile.csv and DIR/summary.yaml and publishes
- * <prefix>PROFILE.  Exit status: 0 = fine (also after SIGINT/SIGTERM), 1 = outputs could not
- * be written or LCM failed, 2 = usage, 3 = the input had errors (damaged log, undecodable
- * or invalid messages); the outputs then hold what was valid.  See docs/analysis.md.
+ * <prefix>PROFILE.  On SIGTERM it first analyses what LCM has queued (--drain-seconds), on
+ * SIGINT it only counts it.  Exit status: 0 = fine (also after SIGINT/SIGTERM), 1 = outputs
+ * could not be written or LCM failed, 2 = usage, 3 = the input had errors (damaged log,
+ * undecodable or invalid messages); the outputs then hold what was valid; 4 = states were
+ * lost or left unanalysed (stream_account.h).  See docs/analysis.md.
  */
 #include <errno.h>
 #include <limits.h>
@@ -480,6 +482,7 @@ static void print_status(node *N)
 static void drain(node *N)
 {
   int64_t t0 = now_us(), count_end = 0, analysed0 = N->A->states;
+  int64_t next_status = t0 + (int64_t)(N->status_every * 1e6);
   int64_t deadline = g_stop == SIGINT ? t0 : t0 + (int64_t)N->drain_seconds * 1000000;
   for (;;) {
     int64_t t = now_us();
@@ -490,6 +493,10 @@ static void drain(node *N)
     if (N->count_only && t >= count_end) {
       N->acct.counted_all = 0; /* more may have been queued: not known, so not complete */
       break;
+    }
+    if (N->status_every > 0 && t >= next_status) { /* a long drain still says where it is */
+      print_status(N);
+      next_status = t + (int64_t)(N->status_every * 1e6);
     }
     int r = lcm_handle_timeout(N->lcm, 100);
     if (r == 0) break;
