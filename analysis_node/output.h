@@ -8,6 +8,7 @@
 #include "analysis.h"
 #include "epi_profile_t.h"
 #include "provenance.h"
+#include "stream_account.h"
 #include "window.h"
 
 /* What the run was, beside the numbers. */
@@ -30,6 +31,7 @@ typedef struct {
   const provenance *prov;       /* version, options, revisions (NULL: none written) */
   long only_revision;           /* the revision this output is of (-1: all) */
   int64_t other_revision;       /* states of other revisions than --revision (skipped) */
+  const stream_account *stream; /* where the states went (NULL: not written) */
 } output_meta;
 
 /* The header line of profile.csv (the column order of issue 4). */

@@ -48,6 +48,7 @@ typedef struct sim_run {
   char chan_state[EPI_CONFIG_PREFIX_LEN + 16];
   char chan_params[EPI_CONFIG_PREFIX_LEN + 16];
   int64_t seq_state, seq_params; /* next sequence number per channel */
+  int64_t seq_state_first;        /* this process's first STATE seq (0; resumed: the checkpoint's) */
   double cache_drift; /* largest drift the scheduled cache resyncs corrected (this process) */
 } sim_run;
 
@@ -88,6 +89,8 @@ int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_
 /* Publish the state on <prefix>STATE / the parameters on <prefix>PARAMS (sim_publish.c).
  * Return 0, or nonzero with a message. */
 int sim_run_publish_state(sim_run *r, char *err, size_t errlen);
+/* The encoded size of the STATE message the run would publish now (-1: out of memory). */
+long sim_run_state_size(sim_run *r);
 int sim_run_publish_params(sim_run *r, char *err, size_t errlen);
 
 #endif

@@ -1,5 +1,6 @@
 # test_analysis_log.sh - analysis_node on a sim_node log: outputs, Eq. 26 on the output,
-# determinism, --from-cycle, --run-id, a lost STATE counted as dropped, and damaged logs
+# determinism, --from-cycle, --run-id, a lost STATE (the first one too) counted as dropped
+# with exit 4, and damaged logs
 # (truncated, bad sync word, corrupt payload,
 # garbage, empty, missing) giving a clear error naming the event and byte offset, exit 3,
 # and outputs holding what was valid.  No network: file:// only.
@@ -88,13 +89,18 @@ n_e=$(key "$T/e" cycles_analyzed)
 
 # corrupt payload: the type fingerprint of a STATE message (framing intact) -> that message
 # is rejected with its event index, the rest is analysed
-victim=-1
-for ((i = 20; i < nev; i++)); do
-  o=${offs[$i]}
-  chlen=$(od -An -tu1 -j $((o + 20)) -N4 "$T/run.lcmlog" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4 }')
-  ch=$(dd if="$T/run.lcmlog" bs=1 skip=$((o + 28)) count="$chlen" status=none)
-  if [ "$ch" = EPI_STATE ]; then victim=$i; break; fi
-done
+# the index of the first EPI_STATE event from event $1 on in found, its channel's length in chlen
+first_state_from() {
+  found=-1
+  for ((i = $1; i < nev; i++)); do
+    o=${offs[$i]}
+    chlen=$(od -An -tu1 -j $((o + 20)) -N4 "$T/run.lcmlog" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4 }')
+    ch=$(dd if="$T/run.lcmlog" bs=1 skip=$((o + 28)) count="$chlen" status=none)
+    if [ "$ch" = EPI_STATE ]; then found=$i; return; fi
+  done
+}
+first_state_from 20
+victim=$found
 cp "$T/run.lcmlog" "$T/payload.lcmlog"
 printf '\xff\xff' | dd of="$T/payload.lcmlog" bs=1 seek=$((offs[victim] + 28 + chlen + 2)) conv=notrunc status=none
 an "$T/f" "$T/payload.lcmlog"
@@ -104,14 +110,28 @@ an "$T/f" "$T/payload.lcmlog"
   ok "corrupt STATE payload: the other $((states - 1)) states analysed" ||
   fail "corrupt payload: cycles_analyzed $(key "$T/f" cycles_analyzed), rejected $(key "$T/f" rejected)"
 
-# a STATE removed from the log (as a lossy transport would): one dropped message, exit 0
+# a STATE removed from the log (as a lossy transport would): one lost message, exit 4
+# (issue 15: any loss makes the exit status nonzero), every state accounted for
 cut0=${offs[$victim]}
 cut1=${offs[$((victim + 1))]}
 { head -c "$cut0" "$T/run.lcmlog"; tail -c +$((cut1 + 1)) "$T/run.lcmlog"; } >"$T/gap.lcmlog"
 an "$T/k" "$T/gap.lcmlog"
-[ "$rc" = 0 ] && [ "$(key "$T/k" dropped)" = 1 ] && [ "$(key "$T/k" cycles_analyzed)" = $((states - 1)) ] &&
-  ok "missing STATE: counted as 1 dropped, exit 0" ||
+[ "$rc" = 4 ] && [ "$(key "$T/k" dropped)" = 1 ] && [ "$(key "$T/k" cycles_analyzed)" = $((states - 1)) ] &&
+  [ "$(key "$T/k" states_lost)" = 1 ] && [ "$(key "$T/k" states_published)" = "$states" ] &&
+  [ "$(key "$T/k" states_received)" = $((states - 1)) ] && [ "$(key "$T/k" states_unanalysed)" = 0 ] &&
+  ok "missing STATE: counted as 1 lost of $states published, exit 4" ||
   { fail "missing STATE: exit $rc, dropped $(key "$T/k" dropped)"; cat "$T/k.err"; }
+
+# the first STATE removed (issue 15: the gap is counted from seq 0, not from the first state
+# received; the analysis used to start counting there and report nothing)
+first_state_from 0
+first=$found
+{ head -c "${offs[$first]}" "$T/run.lcmlog"; tail -c +$((offs[$((first + 1))] + 1)) "$T/run.lcmlog"; } >"$T/nofirst.lcmlog"
+an "$T/nf" "$T/nofirst.lcmlog"
+[ "$rc" = 4 ] && [ "$(key "$T/nf" states_lost)" = 1 ] && [ "$(key "$T/nf" states_published)" = "$states" ] &&
+  [ "$(key "$T/nf" cycles_analyzed)" = $((states - 1)) ] && [ "$(key "$T/nf" first_cycle)" = 10 ] &&
+  ok "missing first STATE (event $first): counted as 1 lost, exit 4" ||
+  { fail "missing first STATE: exit $rc, lost $(key "$T/nf" states_lost), published $(key "$T/nf" states_published)"; cat "$T/nf.err"; }
 # --run-id: another run is ignored and counted
 an "$T/l" "$T/run.lcmlog" --run-id not-this-run
 [ "$rc" = 0 ] && [ "$(key "$T/l" cycles_analyzed)" = 0 ] && [ "$(key "$T/l" other_run_messages)" = "$nev" ] &&
