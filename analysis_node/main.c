@@ -492,6 +492,7 @@ static int write_outputs(node *N, const char *scene, const char *dir, long only)
   /* the window's start as applied: --from-cycle, else the last PARAMS' run.sample_from */
   const param_rev *last = rev_table_last(&N->revs);
   long from = N->from_cycle >= 0 ? N->from_cycle : last ? from_cycle(N, last) : 0;
+  N->prov.from_cycle = from; /* the window's start as applied, not the option's -1 */
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
                       N->burn_in,  N->other_run,   from,          N->input_error,
                       NULL,        NAN,            NAN,

@@ -10,7 +10,7 @@ netns_available
 want=$(sed -n 's/.*return "\(.*\)"; }$/\1/p' "$B/version/epi_version.c")
 
 # ---- one revision: the header and the provenance map ------------------------------------
-"$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 100 --set run.publish_every=5 \
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 100 --set run.publish_every=5 \
   --seed 3 --quiet --lcm-url "file://$T/one.lcmlog?mode=w" || { echo "FAIL: sim_node"; exit 1; }
 "$B/analysis_node" --lcm-url "file://$T/one.lcmlog?speed=0" --out "$T/one" --from-cycle 20 2>"$T/one.err"
 check "analysis of one revision: exit 0" '[ $? -eq 0 ]'
@@ -48,7 +48,7 @@ unshare -n bash -c '
   . "$S/tests/lib.sh"
   netns_lo
   URL=$LCM_DEFAULT_URL
-  "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 200 --set run.publish_every=5 \
+  "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 200 --set run.publish_every=5 \
     --seed 3 --quiet --paused --lcm-url "$URL" --record "$T/steer.lcmlog" 2>"$T/sim.err" &
   sim=$!
   ok=0

@@ -8,7 +8,7 @@ set -u
 export LC_ALL=C
 mkdir -p "$T/run"
 # radius 5: the initial lattice has a fifth row (its centre) that the first state alone has
-"$B/sim_node" "$S/config/island.yaml" --set scene.radius=5 --cycles 1500 --set run.publish_every=10 \
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=5 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 1500 --set run.publish_every=10 \
   --seed 5 --quiet --lcm-url "file://$T/run/run.lcmlog?mode=w" || { echo "FAIL: sim_node"; exit 1; }
 "$B/analysis_node" --lcm-url "file://$T/run/run.lcmlog?speed=0" --out "$T/run" --from-cycle 300 2>/dev/null
 check "the run's analysis from cycle 300" '[ "$(key "$T/run" from_cycle)" = 300 ]'

@@ -22,7 +22,7 @@ unshare -n bash -c '
   v2=$!
   wait_for "$T/an.err" "listening on"; wait_for "$T/view.err" "listening on"
   wait_for "$T/slow.err" "listening on"
-  "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 400 \
+  "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 400 \
     --set run.publish_every=4 --seed 7 --quiet --record "$T/run.lcmlog" 2>"$T/sim.err"
   echo $? >"$T/sim.rc"
   sleep 1.5   # the last datagrams, and the slow view its last frame
