@@ -61,6 +61,12 @@ target_include_directories(epi_lcmtypes PUBLIC ${EPI_LCM_OUT})
 target_link_libraries(epi_lcmtypes PUBLIC PkgConfig::LCM)
 set_target_properties(epi_lcmtypes PROPERTIES C_EXTENSIONS ON)
 target_compile_options(epi_lcmtypes PRIVATE -Wno-error -w)
+if(EPI_SANITIZE)
+  # lcm-gen's copy functions memcpy zero-length arrays through NULL pointers (LCM 1.3.1's
+  # lcm_coretypes.h, __X_clone_array): undefined by the letter, harmless in fact, and not
+  # the project's code; only this check, and only in the generated types, is left out.
+  target_compile_options(epi_lcmtypes PRIVATE -fno-sanitize=nonnull-attribute)
+endif()
 
 # Python: lcm-gen -p into build/python/epi beside the pure-Python reader (python/epi/*.py),
 # so that PYTHONPATH=build/python gives `import epi` (no LCM Python module needed).  The
