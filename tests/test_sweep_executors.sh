@@ -61,6 +61,7 @@ check "reproduce: the pictures, named by run, colour and cycle" '[ -s "$T/rep/pl
 printf '1/hostA\n1/hostB\n' >"$T/logins"
 STAND_IN_SSH_LOG="$T/ssh.log" "$S/scripts/sweep-run" "$T/small.yaml" --executor ssh \
   --sshloginfile "$T/logins" --ssh "$S/tests/stand-in-ssh" --out "$T/ssh" >"$T/ssh.out" 2>&1; rc=$?
+[ $rc -eq 0 ] || cat "$T/ssh.out"
 check "ssh: exit 0" '[ $rc -eq 0 ]'
 check "ssh: both hosts ran runs" '[ "$(sort -u "$T/ssh.log" | wc -l)" -eq 2 ]'
 check "ssh: tables equal the local run's" 'same "$T/local" "$T/ssh"'
