@@ -56,6 +56,16 @@ foreach(f ${EPI_LCM_FILES})
     DEPENDS ${f}
     COMMENT "lcm-gen -c ${base}.lcm")
 endforeach()
+# The wire check's layouts (io/wire_check.h), generated from the same .lcm files
+find_program(EPI_BUILD_PYTHON python3 REQUIRED)
+add_custom_command(
+  OUTPUT ${EPI_LCM_OUT}/epi_wire_layouts.c ${EPI_LCM_OUT}/epi_wire_layouts.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${EPI_LCM_OUT}
+  COMMAND ${EPI_BUILD_PYTHON} ${CMAKE_SOURCE_DIR}/cmake/lcm_wire_layouts.py
+          ${EPI_LCM_OUT}/epi_wire_layouts.h ${EPI_LCM_OUT}/epi_wire_layouts.c ${EPI_LCM_FILES}
+  DEPENDS ${EPI_LCM_FILES} ${CMAKE_SOURCE_DIR}/cmake/lcm_wire_layouts.py
+  COMMENT "wire-check layouts from the .lcm files")
+list(APPEND EPI_LCM_SOURCES ${EPI_LCM_OUT}/epi_wire_layouts.c)
 add_library(epi_lcmtypes STATIC ${EPI_LCM_SOURCES})
 target_include_directories(epi_lcmtypes PUBLIC ${EPI_LCM_OUT})
 target_link_libraries(epi_lcmtypes PUBLIC PkgConfig::LCM)

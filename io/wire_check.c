@@ -7,50 +7,14 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
-/* types v2: `instance` after run_id; state_t ends with the named Monte Carlo counters */
-const char *const epi_wire_layout_control =
-    "i64 str str i64 i64 str str str str i64 str";
-const char *const epi_wire_layout_reply =
-    "i64 str str i64 i64 str bool str i32 i64 bool i32:n str[n] f64[n]";
-const char *const epi_wire_layout_params =
-    "i64 str str i64 i64 i32 i32:n str[n] f64[n] str";
-const char *const epi_wire_layout_state =
-    "i64 str str i64 i64 i32 i8 f64 f64 f64 f64 "
-    "i32:nv f64[nv] f64[nv] "
-    "i32:nc i32:rl i16[nc] i32[nc] i32[rl] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] "
-    "i32:nb f64[nb] f64[nb] f64[nb] f64[nb] "
-    "i32 i32:nk f32[nk] "
-    "i32:nn str[nn] i64[nn]";
-/* profile_t v2: instance after run_id; nshape and the Fig. 4e arrays at the end */
-const char *const epi_wire_layout_profile =
-    "i64 str str i64 i64 i32 "
-    "i32:nr i32[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] "
-    "f64[nr] f64[nr] i32[nr] "
-    "f64 f64 f64 f64 f64 i64 "
-    "i32:ns f64[ns] f64[ns] f64[ns] f64[ns]";
+/* The layouts themselves (epi_wire_layout_state, ...) are generated from the .lcm files of
+ * lcmtypes/ and lcmtypes/legacy/ at build time (cmake/lcm_wire_layouts.py -> epi_wire_layouts.c). */
 
-/* types v1 (lcmtypes/legacy/): what logs written before types v2 hold */
-const char *const epi_wire_layout_control_v1 =
-    "i64 str i64 i64 str str str str i64 str";
-const char *const epi_wire_layout_reply_v1 =
-    "i64 str i64 i64 str bool str i32 i64 bool i32:n str[n] f64[n]";
-const char *const epi_wire_layout_params_v1 =
-    "i64 str i64 i64 i32 i32:n str[n] f64[n] str";
-const char *const epi_wire_layout_state_v1 =
-    "i64 str i64 i64 i32 i8 f64 f64 f64 f64 "
-    "i32:nv f64[nv] f64[nv] "
-    "i32:nc i32:rl i16[nc] i32[nc] i32[rl] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] f64[nc] "
-    "i32:nb f64[nb] f64[nb] f64[nb] f64[nb] "
-    "i32 i32:nk f32[nk]";
-const char *const epi_wire_layout_profile_v1 =
-    "i64 str i64 i64 i32 "
-    "i32:nr i32[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] "
-    "f64[nr] f64[nr] i32[nr] "
-    "f64 f64 f64 f64 f64 i64";
-
-#define MAX_NAMES 8
+#define MAX_NAMES 32 /* integer fields that size arrays, per type */
+#define NAME_LEN 40
 
 static int fail(char *err, size_t errlen, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
@@ -88,38 +52,49 @@ int epi_wire_measure(const void *vbuf, size_t len, int64_t hash, const char *lay
     return fail(err, errlen, "wrong type fingerprint 0x%016llx (expected 0x%016llx)",
                 (long long)be_int(buf, 8), (long long)hash);
   size_t pos = 8;
-  char names[MAX_NAMES][8];
+  char names[MAX_NAMES][NAME_LEN];
   int64_t vals[MAX_NAMES];
   int nnames = 0;
   const char *p = layout;
   while (*p) {
     while (*p == ' ') p++;
     if (!*p) break;
-    char tok[32];
+    char tok[128];
     size_t n = strcspn(p, " ");
     if (n >= sizeof tok) return fail(err, errlen, "bad layout token");
     memcpy(tok, p, n);
     tok[n] = 0;
     p += n;
 
-    /* type[:name] or type[name] */
-    char *colon = strchr(tok, ':'), *br = strchr(tok, '[');
-    if (colon) *colon = 0;
-    if (br) {
-      *br = 0;
-      char *end = strchr(br + 1, ']');
-      if (end) *end = 0;
-    }
+    /* type[:name][dim]...: a dimension is a remembered name or a number; the count of a
+     * multi-dimensional array is their product (LCM writes its elements in one run) */
+    char *br = strchr(tok, '['), *colon = strchr(tok, ':');
+    if (br) *br = 0;
+    if (colon && (!br || colon < br)) *colon = 0;
+    else colon = NULL;
     int64_t count = 1;
-    if (br) {
-      int k;
-      for (k = 0; k < nnames && strcmp(names[k], br + 1); k++) {}
-      if (k == nnames) return fail(err, errlen, "layout names unknown length '%s'",
-                                   br + 1);
-      count = vals[k];
-      if (count < 0)
-        return fail(err, errlen, "array [%s]: negative length %lld before byte %lld", br + 1,
-                    (long long)count, (long long)pos);
+    for (char *d = br; d;) {
+      char *end = strchr(d + 1, ']');
+      if (!end) return fail(err, errlen, "bad layout token");
+      *end = 0;
+      int64_t dim;
+      if (d[1] >= '0' && d[1] <= '9') {
+        dim = strtoll(d + 1, NULL, 10);
+      } else {
+        int k;
+        for (k = 0; k < nnames && strcmp(names[k], d + 1); k++) {}
+        if (k == nnames) return fail(err, errlen, "layout names unknown length '%s'", d + 1);
+        dim = vals[k];
+        if (dim < 0)
+          return fail(err, errlen, "array [%s]: negative length %lld before byte %lld", d + 1,
+                      (long long)dim, (long long)pos);
+      }
+      /* no product can exceed the buffer's bytes (each element is at least one) */
+      if (dim && count > (int64_t)len / dim)
+        return fail(err, errlen, "array of %lld x %lld elements runs past the end (byte %lld)",
+                    (long long)count, (long long)dim, (long long)pos);
+      count *= dim;
+      d = end[1] == '[' ? end + 1 : NULL;
     }
     int size;
     if (!strcmp(tok, "i8") || !strcmp(tok, "bool")) size = 1;
@@ -135,6 +110,7 @@ int epi_wire_measure(const void *vbuf, size_t len, int64_t hash, const char *lay
                     (long long)count, (long long)pos);
       if (colon && count == 1) {
         if (nnames == MAX_NAMES) return fail(err, errlen, "too many layout names");
+        if (strlen(colon + 1) >= NAME_LEN) return fail(err, errlen, "layout name too long");
         snprintf(names[nnames], sizeof names[nnames], "%s", colon + 1);
         vals[nnames++] = be_int(buf + pos, size);
       }

@@ -8,11 +8,14 @@
  * encoding with the type's layout: every length in range, every string NUL-terminated,
  * every array inside the buffer.  After it passes, the decoder cannot fail or overrun.
  *
- * Layouts are written by hand from the lcmtypes/ files (tests/test_wire_check.c checks each one
- * against real encodings, so a change of a type that is not mirrored here fails a test).
+ * The layouts are generated from the .lcm files at build time (cmake/lcm_wire_layouts.py,
+ * run by CMake over lcmtypes/ and lcmtypes/legacy/ into the build's epi_wire_layouts.h): a
+ * changed or new type changes its check with no hand edit.  tests/test_wire_check.c checks
+ * every one against lcm-gen's own encoder and decoder.
  * Syntax: space-separated fields, each a type, optionally ":name" to remember an integer
- * as a length, optionally "[name]" to make it an array of that length:
- *   i8 i16 i32 i64 f32 f64 bool str       e.g. "i32:n str[n] f64[n]"
+ * as a length, optionally one "[dim]" per array dimension, dim a remembered name or a
+ * number (the count is their product):
+ *   i8 i16 i32 i64 f32 f64 bool str       e.g. "i32:n str[n] f64[n]", "i32:n f64[n][4]"
  */
 #ifndef EPI_WIRE_CHECK_H
 #define EPI_WIRE_CHECK_H
@@ -20,18 +23,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* Layouts of the project's types (fields after the 8-byte fingerprint). */
-extern const char *const epi_wire_layout_control;
-extern const char *const epi_wire_layout_reply;
-extern const char *const epi_wire_layout_params;
-extern const char *const epi_wire_layout_state;
-extern const char *const epi_wire_layout_profile;
-/* ... and of their version 1 (lcmtypes/legacy/, X_v1_t.lcm), for logs written before v2 */
-extern const char *const epi_wire_layout_control_v1;
-extern const char *const epi_wire_layout_reply_v1;
-extern const char *const epi_wire_layout_params_v1;
-extern const char *const epi_wire_layout_state_v1;
-extern const char *const epi_wire_layout_profile_v1;
+/* epi_wire_layout_X for every type epi.X_t (fields after the 8-byte fingerprint), e.g.
+ * epi_wire_layout_state, epi_wire_layout_state_v1, and the table epi_wire_types[] */
+#include "epi_wire_layouts.h"
 
 /* 0 if buf[0..len) starts with the fingerprint `hash` (as lcm-gen's __X_get_hash()
  * returns it) followed by a valid encoding of `layout`; -1 with a one-line reason

@@ -16,8 +16,155 @@
 #include "epi_params_v1_t.h"
 #include "epi_reply_v1_t.h"
 #include "epi_state_v1_t.h"
+#include <dirent.h>
+#include <stdio.h>
+
 #include "testlib.h"
 #include "wire_check.h"
+
+/* ---- every generated layout against lcm-gen's own code ------------------------------ */
+
+typedef struct {
+  unsigned char *p;
+  size_t n, cap;
+} bytes;
+
+static void put_be(bytes *b, uint64_t v, int size)
+{
+  if (b->n + (size_t)size > b->cap) {
+    b->cap = 2 * (b->n + (size_t)size) + 256;
+    b->p = realloc(b->p, b->cap);
+  }
+  for (int i = size - 1; i >= 0; i--) b->p[b->n++] = (unsigned char)(v >> (8 * i));
+}
+
+/* An encoding of `layout` built from the layout alone, with lengths 0..3 (seed-dependent),
+ * strings of 0..5 letters and small finite numbers: if the layout is wrong about a field,
+ * lcm-gen's decoder reads something else, and the checks of wire_types() see it. */
+static void synthesize(const char *layout, int64_t hash, unsigned seed, bytes *b)
+{
+  char names[32][40];
+  int64_t vals[32];
+  int nn = 0;
+  b->n = 0;
+  put_be(b, (uint64_t)hash, 8);
+  char buf[2048];
+  snprintf(buf, sizeof buf, "%s", layout);
+  for (char *save = NULL, *tok = strtok_r(buf, " ", &save); tok; tok = strtok_r(NULL, " ", &save)) {
+    char *br = strchr(tok, '['), *colon = strchr(tok, ':');
+    if (br) *br = 0;
+    if (colon && (!br || colon < br)) *colon = 0;
+    else colon = NULL;
+    int64_t count = 1;
+    for (char *d = br; d;) {
+      char *end = strchr(d + 1, ']');
+      *end = 0;
+      int64_t dim = -1;
+      if (d[1] >= '0' && d[1] <= '9') dim = atoll(d + 1);
+      for (int k = 0; k < nn; k++)
+        if (!strcmp(names[k], d + 1)) dim = vals[k];
+      count *= dim;
+      d = end[1] == '[' ? end + 1 : NULL;
+    }
+    int size = !strcmp(tok, "i8") || !strcmp(tok, "bool") ? 1 : !strcmp(tok, "i16") ? 2
+             : !strcmp(tok, "i32") || !strcmp(tok, "f32")  ? 4 : !strcmp(tok, "str") ? 0 : 8;
+    for (int64_t e = 0; e < count; e++) {
+      seed = seed * 1103515245u + 12345u;
+      unsigned r = (seed >> 16) & 0x7fff;
+      if (colon) { /* a length: remembered for the arrays after it */
+        snprintf(names[nn], sizeof names[nn], "%s", colon + 1);
+        vals[nn++] = r % 4;
+        put_be(b, r % 4, size);
+      } else if (size == 0) {
+        int sl = (int)(r % 6);
+        put_be(b, (uint64_t)sl + 1, 4);
+        for (int q = 0; q < sl; q++) put_be(b, 'a' + (unsigned)q, 1);
+        put_be(b, 0, 1);
+      } else if (!strcmp(tok, "bool")) {
+        put_be(b, r & 1, 1);
+      } else if (!strcmp(tok, "f64")) {
+        double x = (double)r / 7;
+        uint64_t u;
+        memcpy(&u, &x, 8);
+        put_be(b, u, 8);
+      } else if (!strcmp(tok, "f32")) {
+        float x = (float)r / 7;
+        uint32_t u;
+        memcpy(&u, &x, 4);
+        put_be(b, u, 4);
+      } else {
+        put_be(b, r, size);
+      }
+    }
+  }
+}
+
+/* Every type of epi_wire_types[] (all of lcmtypes/ and lcmtypes/legacy/, generated at build
+ * time): an encoding made from its layout passes the wire check, which measures exactly its
+ * length; lcm-gen's decoder reads exactly that many bytes, its size function agrees, and
+ * its encoder writes the same bytes back; every truncation is refused. */
+static void wire_types(void)
+{
+  bytes b = {0}, again = {0};
+  for (int t = 0; t < epi_wire_ntypes; t++) {
+    const epi_wire_type *w = &epi_wire_types[t];
+    int ok = 1;
+    for (unsigned seed = 1; seed <= 20 && ok; seed++) {
+      synthesize(w->layout, w->hash(), seed, &b);
+      char err[200] = "";
+      size_t used = 0;
+      ok &= CHECK(epi_wire_measure(b.p, b.n, w->hash(), w->layout, &used, err, sizeof err) == 0 &&
+                      used == b.n, "%s seed %u: wire check passes, %zu of %zu bytes (%s)", w->name,
+                  seed, used, b.n, err);
+      void *msg = calloc(1, w->size);
+      int got = w->decode(b.p, 0, (int)b.n, msg);
+      ok &= CHECK(got == (int)b.n, "%s seed %u: lcm-gen decodes %d of %zu bytes", w->name, seed,
+                  got, b.n);
+      if (got == (int)b.n) {
+        int sz = w->encoded_size(msg);
+        ok &= CHECK(sz == (int)b.n, "%s seed %u: encoded size %d", w->name, seed, sz);
+        if (sz == (int)b.n) {
+          again.p = realloc(again.p, b.n);
+          ok &= CHECK(w->encode(again.p, 0, (int)b.n, msg) == (int)b.n &&
+                          !memcmp(again.p, b.p, b.n), "%s seed %u: re-encoded bytes identical",
+                      w->name, seed);
+        }
+        w->decode_cleanup(msg);
+      }
+      free(msg);
+      int refused = 0;
+      for (size_t n = 0; n < b.n; n++)
+        refused += epi_wire_check(b.p, n, w->hash(), w->layout, NULL, 0) != 0;
+      ok &= CHECK_EQ_INT(refused, (int)b.n, "%s seed %u: every truncation refused", w->name, seed);
+    }
+  }
+  free(b.p);
+  free(again.p);
+
+  /* ... and the table has one type per .lcm file: a new file is picked up by the build */
+  const char *src = getenv("EPI_SOURCE_DIR");
+  if (!CHECK(src != NULL, "EPI_SOURCE_DIR set")) return;
+  int files = 0;
+  for (int i = 0; i < 2; i++) {
+    char dir[600];
+    snprintf(dir, sizeof dir, "%s/lcmtypes%s", src, i ? "/legacy" : "");
+    DIR *d = opendir(dir);
+    if (!CHECK(d != NULL, "open %s", dir)) continue;
+    for (struct dirent *e; (e = readdir(d));) {
+      size_t l = strlen(e->d_name);
+      if (l > 4 && !strcmp(e->d_name + l - 4, ".lcm")) {
+        char name[300];
+        snprintf(name, sizeof name, "epi.%.*s", (int)(l - 4), e->d_name);
+        int found = 0;
+        for (int t = 0; t < epi_wire_ntypes; t++) found |= !strcmp(epi_wire_types[t].name, name);
+        CHECK(found, "%s/%s: its type %s has a generated layout", dir, e->d_name, name);
+        files++;
+      }
+    }
+    closedir(d);
+  }
+  CHECK_EQ_INT(epi_wire_ntypes, files, "one generated layout per .lcm file");
+}
 
 static void check_type(const char *what, unsigned char *buf, int len, int64_t hash,
                        const char *layout, int str_len_at, int arr_len_at)
@@ -56,6 +203,7 @@ static void check_type(const char *what, unsigned char *buf, int len, int64_t ha
  * (lcmtypes/legacy/), each against its own layout. */
 int main(void)
 {
+  wire_types();
   unsigned char buf[4096];
   char *names[] = {"a", "params.K"};
   double vals[] = {1, 2};
