@@ -1,7 +1,7 @@
 /* checkpoint.h - the complete state of a run in one file, for bit-identical resumption.
  *
  * Resuming at cycle k and running to n must give the same state, bit for bit, as one run
- * to n.  So the file holds everything the next cycle reads, as raw bits, not something
+ * to n.  So the file holds everything the next cycle reads, as its bits, not something
  * recomputed: every mesh array including the incrementally updated per-cell cache (area,
  * perimeter, centres, energies: recomputing them from scratch would differ in the last
  * bits), the vertex capacity (a split is refused when it is full), the per-vertex cell sets
@@ -10,14 +10,16 @@
  * gsl_rng type), the effective configuration as YAML, cycle, parameter revision, run id,
  * per-channel sequence numbers and the cells each scene override chose at build time.
  *
- * Format (version EPI_CHECKPOINT_VERSION), native byte order, marked so that a file from a machine of the
- * other order is refused rather than misread:
- *   "EPICKPT\n"  u32 version  u32 0x01020304  then records, then
- *   "END\n"  u64 FNV-1a 64 of every byte before it.
- * Records: a u32 tag (four characters), a u64 length, the bytes.  Readers check every
- * length against what the header says the arrays hold.
+ * Format: the file is one LCM encoding of epi.checkpoint_t (lcmtypes/checkpoint_t.lcm), its
+ * fingerprint first and its checksum (FNV-1a 64 of every byte before it) last, so that
+ * lcm-gen's code encodes and decodes it, Python reads it (python/epi: epi.read_checkpoint)
+ * and the wire check (io/wire_check.h, generated from the .lcm file) walks it before the
+ * decoder does.  Reading checks, in order: the fingerprint, the format version, the
+ * checksum, the wire structure, then every field (sizes against each other, every number
+ * finite, indices in range, the generator, the byte order of its state, the mesh by
+ * epi_mesh_check).
  *
- * Errors name the file, the record and the byte offset.
+ * Errors name the file and the field.
  */
 #ifndef EPI_CHECKPOINT_H
 #define EPI_CHECKPOINT_H
@@ -27,23 +29,18 @@
 #include <stdint.h>
 
 #include "config.h"
+#include "epi_checkpoint_t.h"
 #include "mc.h"
 #include "mesh.h"
 #include "safe_file.h"
 #include "scene.h"
 #include "substrate.h"
 
-/* The mesh records are its record arrays (mesh.h) as they are in memory: "VXY " positions,
- * "VCLS" epi_vertex_cells, "CELL" epi_cell, "RING" epi_ring_slot, "LOST" the T1 memory
- * (mesh.h lost_with).
- * The T1 memory and "STAT" hold the t1 / restored counts (mc_t1.c), so that a resumed run
- * counts T1s as the single run does.  Version 3: epi_vertex_cells of 32 B (EPI_MAX_VCELLS 7), and the MC cycle that draws its
- * attempts five ahead (a run resumed from an older checkpoint would not continue its
- * trajectory).  Version 5 (types v2 and issue 13 together): cell records of 128 B with the
- * measures' caches (mesh.h), the T1 memory and "STAT", and each move's counters by name.
- * Versions 1 (one record per struct-of-arrays field), 2 (64-byte epi_vertex_cells), 3 and
- * 4 (never released: the two halves of version 5 on separate branches) are refused. */
-#define EPI_CHECKPOINT_VERSION 5
+/* The format version (checkpoint_t's VERSION).  Version 6 is checkpoint_t.  Versions 1 to 5
+ * were hand-kept binary layouts ("EPICKPT\n", a version, records such as "MOVS" for the move
+ * counters by name, "END\n" and a checksum); they are refused with a message naming their
+ * version (docs/clients.md says why they are not converted). */
+#define EPI_CHECKPOINT_VERSION EPI_CHECKPOINT_T_VERSION
 
 typedef struct {
   char *config_yaml;               /* the effective configuration */
@@ -75,6 +72,14 @@ int epi_checkpoint_write(const char *path, const epi_checkpoint *ck, size_t *byt
  * EPI_SAFE_REPLACE. */
 int epi_checkpoint_write_at(int dirfd, const char *dir, const char *name, int flags,
                             const epi_checkpoint *ck, size_t *bytes, char *err, size_t errlen);
+
+/* Decode a checkpoint held in memory (buf[0..len), `what` names it in messages), as
+ * epi_checkpoint_read does with a file. */
+int epi_checkpoint_decode(const void *buf, size_t len, const char *what, epi_checkpoint *ck,
+                          char *err, size_t errlen);
+
+/* The checksum a checkpoint's last 8 bytes hold (big-endian): FNV-1a 64 of buf[0..n-8). */
+uint64_t epi_checkpoint_checksum(const void *buf, size_t n);
 
 /* Read path into ck (which then owns config_yaml, mesh, sub, traction_*, rng: release with
  * epi_checkpoint_release).  Returns 0, or EPI_EINVAL (not a checkpoint, damaged, other

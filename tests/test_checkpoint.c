@@ -4,7 +4,8 @@
  *    back, has every array, counter and the generator state equal bit for bit, and writing
  *    the read copy gives the same bytes.
  * 2. Damage is refused with a message naming the file: truncation, one flipped byte,
- *    wrong magic, a missing file, a checkpoint of an older format version.
+ *    a wrong fingerprint, a missing file, a checkpoint of the binary layout before
+ *    checkpoint_t (format version 5) and one of another checkpoint_t version.
  * 3. sim_node: one run to n versus a run to k, --checkpoint-out, --resume --cycles n, for an
  *    island with its substrate layer, a confluent monolayer and an expanding island whose
  *    confinement is released between k and n: the final checkpoints agree in every field
@@ -147,8 +148,9 @@ static void round_trip(void)
     } cases[] = {
         {"truncated", "truncated", n / 2, -1},
         {"one byte flipped", "checksum", n, (long)(n / 3)},
-        {"bad magic", "bad magic", n, 0},
-        {"empty", "bad magic", 0, -1},
+        {"bad fingerprint", "not an epi.checkpoint_t", n, 0},
+        {"empty", "not an epi.checkpoint_t", 0, -1},
+        {"the end cut off", "truncated", n - 9, -1},
     };
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
       char p[300];
@@ -165,21 +167,35 @@ static void round_trip(void)
       CHECK_STR(err, p, "%s: message names the file", cases[i].what);
       CHECK(bad.mesh == NULL && bad.rng == NULL, "%s: nothing left allocated", cases[i].what);
     }
-    /* a checkpoint of an older format (version 2: 64-byte vertex cell lists) */
-    uint32_t ver = 2, cur;
-    memcpy(&cur, data + 8, 4);
-    memcpy(data + 8, &ver, 4);
-    char p[300], want[80];
-    snprintf(p, sizeof p, "%s/old.ckpt", T);
-    FILE *g = fopen(p, "wb");
-    fwrite(data, 1, n, g);
-    fclose(g);
-    memcpy(data + 8, &cur, 4);
-    epi_checkpoint old;
-    snprintf(want, sizeof want, "checkpoint version 2, this program reads version %d",
-             EPI_CHECKPOINT_VERSION);
-    CHECK(epi_checkpoint_read(p, &old, err, sizeof err) != 0, "version 2 checkpoint refused");
-    CHECK_STR(err, want, "version 2: message");
+    /* a checkpoint of the binary layout before checkpoint_t (format version 5: "EPICKPT\n",
+     * the version, the byte-order mark, records), and a checkpoint_t of another version */
+    struct {
+      const char *what;
+      unsigned char head[16];
+      size_t nhead;
+      int version;
+    } old[] = {{"version 5 (binary layout)", "EPICKPT\n\5\0\0\0\4\3\2\1", 16, 5},
+               {"checkpoint_t version 7", "", 0, 7}};
+    for (size_t i = 0; i < sizeof old / sizeof *old; i++) {
+      char p[300], want[120];
+      snprintf(p, sizeof p, "%s/old%zu.ckpt", T, i);
+      unsigned char save[16];
+      memcpy(save, data, 16);
+      if (old[i].nhead) memcpy(data, old[i].head, old[i].nhead);
+      else data[11] = (unsigned char)old[i].version; /* the big-endian int32 after the fingerprint */
+      FILE *g = fopen(p, "wb");
+      fwrite(data, 1, n, g);
+      fclose(g);
+      memcpy(data, save, 16);
+      epi_checkpoint ock;
+      snprintf(want, sizeof want, "checkpoint version %d, this program reads version %d",
+               old[i].version, EPI_CHECKPOINT_VERSION);
+      CHECK(epi_checkpoint_read(p, &ock, err, sizeof err) != 0, "%s refused", old[i].what);
+      CHECK_STR(err, want, "%s: message", old[i].what);
+      CHECK_STR(err, p, "%s: message names the file", old[i].what);
+      if (old[i].nhead) CHECK_STR(err, "start it again", "%s: says what to do", old[i].what);
+    }
+    CHECK(EPI_CHECKPOINT_VERSION == 6 && data[11] == 6, "the file says version 6");
   } else if (f) {
     fclose(f);
   }

@@ -5,7 +5,11 @@
  *   STATE   io/msg_decode -> io/state_msg (epi_state_msg_to_mesh) -> epi_mesh_check ->
  *           epi_rows_compute, and in the end analysis_node itself on a log of the mutants;
  *   PARAMS  io/msg_decode -> the config_yaml through io/config (load, then finalize);
- *   CONTROL, REPLY  io/msg_decode.
+ *   CONTROL, REPLY  io/msg_decode;
+ *   CHECKPOINT  io/checkpoint (epi_checkpoint_decode: fingerprint, version, checksum, wire
+ *           check, lcm-gen's decoder, every field's check, epi_mesh_check) on a checkpoint of
+ *           the same island with its substrate, its bytes mutated and, in half of the inputs,
+ *           the checksum made right again so that the mutant reaches the checks behind it.
  * Mutations are of two kinds: bytes (flips, truncation, a length field set to -1, 0, huge,
  * extra bytes), and geometry - the message decoded, one field changed consistently and
  * encoded again, so that it passes the wire check and reaches the code behind it: a vertex
@@ -31,6 +35,7 @@
 #include <stdint.h>
 #include <sys/wait.h>
 
+#include "checkpoint.h"
 #include "config.h"
 #include "epi_control_t.h"
 #include "epi_params_t.h"
@@ -239,6 +244,14 @@ static void try_reply(const unsigned char *buf, size_t n)
   if (epi_msg_decode_reply(buf, n, &m, NULL, NULL, 0) == 0) epi_reply_t_decode_cleanup(&m);
 }
 
+static void try_checkpoint(const unsigned char *buf, size_t n)
+{
+  keep_input(buf, n);
+  epi_checkpoint ck;
+  char err[600];
+  if (epi_checkpoint_decode(buf, n, "fuzz", &ck, err, sizeof err) == 0) epi_checkpoint_release(&ck);
+}
+
 /* YAML text mutations of the config inside PARAMS: keys, values and structure. */
 static char *mutate_yaml(const char *y)
 {
@@ -360,14 +373,45 @@ int main(void)
   epi_reply_t rm = {0, "FUZZ", "0123456789abcdef", 1, 7, "fuzz", 1, "ok", 0, 10, 0, 1, names, rv};
 
   const target targets[] = {{"STATE", try_state}, {"PARAMS", try_params},
-                            {"CONTROL", try_control}, {"REPLY", try_reply}};
+                            {"CONTROL", try_control}, {"REPLY", try_reply},
+                            {"CHECKPOINT", try_checkpoint}};
+  enum { NT = sizeof targets / sizeof *targets };
   char kept[600];
   snprintf(kept, sizeof kept, "%s/tests/data/fuzz", S);
-  long nk = replay_kept(kept, targets, 4);
+  long nk = replay_kept(kept, targets, NT);
   testlib_note("replayed %ld kept inputs from tests/data/fuzz", nk);
 
   static unsigned char buf[1 << 21];
-  long counts[4] = {0};
+  long counts[NT] = {0};
+  /* a checkpoint of the island (its substrate, a used generator), as a file holds it */
+  unsigned char *ck_enc = NULL;
+  size_t ck_n = 0;
+  {
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    epi_checkpoint ck;
+    memset(&ck, 0, sizeof ck);
+    ck.config_yaml = yaml;
+    snprintf(ck.run_id, sizeof ck.run_id, "FUZZ");
+    epi_mc_opts_set_defaults(&ck.mc_opts);
+    ck.n_overrides = 1;
+    ck.override_n[0] = 2;
+    ck.override_cells[0][1] = 3;
+    ck.mesh = mesh;
+    ck.sub = sub;
+    ck.rng = rng;
+    char ckp[400];
+    snprintf(ckp, sizeof ckp, "%s/f.ckpt", T);
+    CHECK(epi_checkpoint_write(ckp, &ck, &ck_n, err, sizeof err) == 0, "checkpoint: %s", err);
+    FILE *f = fopen(ckp, "rb");
+    ck_enc = malloc(ck_n);
+    CHECK(f && ck_enc && fread(ck_enc, 1, ck_n, f) == ck_n, "read %s", ckp);
+    if (f) fclose(f);
+    gsl_rng_free(rng);
+    epi_checkpoint back;
+    CHECK(epi_checkpoint_decode(ck_enc, ck_n, ckp, &back, err, sizeof err) == 0,
+          "the unmutated checkpoint decodes: %s", err);
+    epi_checkpoint_release(&back);
+  }
   char logp[400];
   snprintf(logp, sizeof logp, "%s/mutants.lcmlog", T);
   epi_log_writer *lw = epi_log_writer_open(logp, err, sizeof err);
@@ -376,7 +420,7 @@ int main(void)
     epi_params_t_encode(buf, 0, n, &pm);
     epi_log_writer_write(lw, "EPI_PARAMS", buf, (size_t)n, 0, err, sizeof err);
   }
-  for (int t = 0; t < 4; t++) {
+  for (int t = 0; t < NT; t++) {
     double end = netns_now() + seconds;
     while (netns_now() < end) {
       size_t n = 0;
@@ -412,18 +456,26 @@ int main(void)
         int len = epi_control_t_encoded_size(&cm);
         n = mutate_bytes(buf, (size_t)epi_control_t_encode(buf, 0, len, &cm), sizeof buf);
         try_control(buf, n);
-      } else {
+      } else if (t == 3) {
         int len = epi_reply_t_encoded_size(&rm);
         n = mutate_bytes(buf, (size_t)epi_reply_t_encode(buf, 0, len, &rm), sizeof buf);
         try_reply(buf, n);
+      } else {
+        memcpy(buf, ck_enc, ck_n);
+        n = mutate_bytes(buf, ck_n, sizeof buf);
+        if (n >= 8 && below(2)) { /* past the checksum, to the checks behind it */
+          uint64_t sum = epi_checkpoint_checksum(buf, n);
+          for (int i = 0; i < 8; i++) buf[n - 1 - i] = (unsigned char)(sum >> (8 * i));
+        }
+        try_checkpoint(buf, n);
       }
       counts[t]++;
     }
   }
   CHECK(epi_log_writer_close(lw, err, sizeof err) == 0, "%s", err);
-  testlib_note("inputs: STATE %ld, PARAMS %ld, CONTROL %ld, REPLY %ld", counts[0], counts[1],
-               counts[2], counts[3]);
-  for (int t = 0; t < 4; t++) CHECK(counts[t] > 100, "%s: more than 100 inputs (%ld)", targets[t].name, counts[t]);
+  testlib_note("inputs: STATE %ld, PARAMS %ld, CONTROL %ld, REPLY %ld, CHECKPOINT %ld", counts[0],
+               counts[1], counts[2], counts[3], counts[4]);
+  for (int t = 0; t < NT; t++) CHECK(counts[t] > 100, "%s: more than 100 inputs (%ld)", targets[t].name, counts[t]);
 
   /* analysis_node on a log of the mutants, and on the logs that once broke it */
   analyse(B, logp, T, "mutants");
@@ -441,6 +493,7 @@ int main(void)
   epi_substrate_free(sub);
   epi_mesh_free(mesh);
   free(st_enc);
+  free(ck_enc);
   free(yaml);
   testlib_scratch_done(T);
   return testlib_summary();
