@@ -2,7 +2,9 @@
 # test_python - the pure-Python reader (python/epi, with lcm-gen -p's types from the build)
 # reads a log made by sim_node; what it recomputes from the numpy arrays agrees with
 # analysis_node's summary.yaml and profile.csv (tests/py/check_against_analysis.py); the
-# example plots the PROFILE of a log (a gnuplot table, and a PNG with matplotlib).
+# example plots the PROFILE of a log (a gnuplot table, and a PNG with matplotlib); the
+# run's checkpoint reads from Python and agrees with its last STATE
+# (tests/py/check_checkpoint.py), and lcm-spy's types jar holds every type.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 PY=${EPI_PYTHON:-/usr/bin/python3}
@@ -10,7 +12,7 @@ export PYTHONPATH="$B/python"
 "$PY" -c "import numpy" 2>/dev/null || { echo "FAIL: $PY has no numpy (scripts/setup.sh installs python3-numpy)"; exit 1; }
 
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 300 --set run.publish_every=20 \
-  --quiet --lcm-url "file://$T/run.lcmlog?mode=w"
+  --quiet --lcm-url "file://$T/run.lcmlog?mode=w" --checkpoint-out "$T/run.ckpt"
 "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?mode=r&speed=0" --out "$T/a" \
   --profile-url "file://$T/prof.lcmlog?mode=w" 2>"$T/analysis.err"
 check "analysis_node wrote profile.csv and a PROFILE log" '[ -s "$T/a/profile.csv" ] && [ -s "$T/prof.lcmlog" ]'
@@ -38,5 +40,17 @@ if "$PY" -c "import matplotlib" 2>/dev/null; then
 fi
 "$PY" "$S/python/examples/plot_profile.py" "$T/run.lcmlog" 2>"$T/err"; rc=$?
 check "a log without PROFILE is refused with a message" '[ $rc -ne 0 ] && grep -q "no epi.profile_t message" "$T/err"'
+"$PY" "$S/tests/py/check_checkpoint.py" "$T/run.ckpt" "$T/run.lcmlog" >"$T/ck.out" 2>&1; rc=$?
+cat "$T/ck.out"
+check "the checkpoint reads from Python and agrees with the last STATE" '[ $rc -eq 0 ]'
+
+# lcm-spy decodes with the jar of lcm-gen -j's classes: one per .lcm file, checkpoint_t too
+if [ -f "$B/epi_types.jar" ]; then
+  unzip -Z1 "$B/epi_types.jar" | sed -n 's|^epi/\(.*\)\.class$|\1|p' | sort >"$T/jar.txt"
+  ls "$S"/lcmtypes/*.lcm "$S"/lcmtypes/legacy/*.lcm | sed 's|.*/||; s|\.lcm$||' | sort >"$T/lcm.txt"
+  check "epi_types.jar has a class for every .lcm file ($(wc -l <"$T/lcm.txt"))" 'cmp -s "$T/jar.txt" "$T/lcm.txt" && grep -qx checkpoint_t "$T/jar.txt"'
+else
+  echo "SKIP: no epi_types.jar (the build found no javac: scripts/setup.sh installs it)"
+fi
 echo "test_python: $fails failed"
 [ "$fails" = 0 ]
