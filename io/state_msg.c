@@ -152,6 +152,13 @@ int epi_state_msg_counter(const epi_state_t *msg, const char *name, int64_t *val
   return -1;
 }
 
+int epi_mc_counter_index(const char *name)
+{
+  for (int i = 0; i < EPI_MC_NCOUNTERS; i++)
+    if (!strcmp(epi_mc_stats_counter_name(i), name)) return i;
+  return -1;
+}
+
 epi_mesh *epi_state_msg_to_mesh(const epi_state_t *msg, const epi_params *p, char *err,
                                 size_t errlen)
 {

@@ -28,6 +28,10 @@ int epi_state_msg_set_counters(epi_state_t *msg, const epi_mc_stats *st, int64_t
 /* The counter `name` of msg: 0 with *value, or -1 when msg has none of that name (a
  * v1 message has no counters at all). */
 int epi_state_msg_counter(const epi_state_t *msg, const char *name, int64_t *value);
+/* The index (0 .. EPI_MC_NCOUNTERS-1, mc.h) of the MC counter called name, or -1: STATE and
+ * PARAMS carry them by these names (PARAMS beside the configuration keys, which they are
+ * not). */
+int epi_mc_counter_index(const char *name);
 
 /* Rebuild a mesh from a state message (cells, rings, per-cell J, K, basal centres when
  * present), linked and with its cache computed with p.  Returns NULL and a message when

@@ -109,7 +109,10 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
   if (!r->lcm && !r->log) return 0;
   size_t nkeys = 0, i = 0;
   while (epi_config_next_numeric(&i)) nkeys++;
-  size_t n = nkeys + count_cell_entries(r);
+  /* ... then the MC counters by name, as STATE has them (mc.h: mc.attempted.<move>, ...,
+   * mc.t1): a new move is a new name, not a format change.  They are not keys: readers
+   * that take PARAMS as a configuration skip them (epi_config_key_find). */
+  size_t n = nkeys + count_cell_entries(r) + EPI_MC_NCOUNTERS;
 
   epi_params_t msg;
   memset(&msg, 0, sizeof msg);
@@ -142,6 +145,10 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
         msg.name[k] = s;
         msg.value[k++] = v[q];
       }
+  }
+  for (int c = 0; c < EPI_MC_NCOUNTERS; c++) {
+    msg.name[k] = (char *)epi_mc_stats_counter_name(c);
+    msg.value[k++] = (double)epi_mc_stats_counter(&r->stats, c); /* exact below 2^53 */
   }
   msg.utime = wall_utime();
   msg.run_id = r->run_id;

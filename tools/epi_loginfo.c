@@ -27,6 +27,7 @@
 #include "log_reader.h"
 #include "instance.h"
 #include "msg_decode.h"
+#include "state_msg.h"
 #include "version.h"
 
 #define MAX_CHANNELS 64
@@ -69,6 +70,9 @@ typedef struct {
   epi_params_t last;     /* the PARAMS of the latest revision (decoded copy) */
   int have_last;
   char *config0;         /* config_yaml of revision 0 */
+  int64_t counters_cycle; /* the MC counters in the latest PARAMS (-1: none had them) */
+  double counter[EPI_MC_NCOUNTERS];
+  int have_counter[EPI_MC_NCOUNTERS];
 } run;
 
 typedef struct {
@@ -116,6 +120,7 @@ static run *run_get(info *in, const char *id)
   memset(r, 0, sizeof *r);
   snprintf(r->id, sizeof r->id, "%s", id);
   r->state_seq = -1;
+  r->counters_cycle = -1;
   return r;
 }
 
@@ -180,6 +185,7 @@ static char *diff_params(const epi_params_t *a, const epi_params_t *b)
   if (append(&s, &len, "{")) return NULL;
   for (int i = 0; i < b->n; i++) {
     double old;
+    if (epi_mc_counter_index(b->name[i]) >= 0) continue; /* counters, not parameters */
     int had = value_of(a, b->name[i], &old);
     if (had && old == b->value[i]) continue;
     epi_config_format_double(b->value[i], y, sizeof y);
@@ -189,7 +195,7 @@ static char *diff_params(const epi_params_t *a, const epi_params_t *b)
   }
   for (int i = 0; i < a->n; i++) {
     double v;
-    if (value_of(b, a->name[i], &v)) continue;
+    if (epi_mc_counter_index(a->name[i]) >= 0 || value_of(b, a->name[i], &v)) continue;
     epi_config_format_double(a->value[i], x, sizeof x);
     snprintf(item, sizeof item, "%s%s: [%s, ~]", n++ ? ", " : "", a->name[i], x);
     if (append(&s, &len, item)) return free(s), NULL;
@@ -202,6 +208,15 @@ static char *diff_params(const epi_params_t *a, const epi_params_t *b)
  * changed; a republished one only refreshes nothing. */
 static int on_params(run *r, epi_params_t *p)
 {
+  /* the MC counters by name, from every PARAMS (they grow between revisions) */
+  for (int i = 0; i < p->n; i++) {
+    const int c = epi_mc_counter_index(p->name[i]);
+    if (c < 0) continue;
+    if (r->counters_cycle != p->cycle) memset(r->have_counter, 0, sizeof r->have_counter);
+    r->counters_cycle = p->cycle;
+    r->counter[c] = p->value[i];
+    r->have_counter[c] = 1;
+  }
   if (r->have_last && r->last.revision == p->revision) return 0;
   if (r->nrev == r->caprev) {
     int cap = r->caprev ? 2 * r->caprev : 8;
@@ -308,6 +323,13 @@ static void print_summary(FILE *f, const char *path, const info *in, int64_t byt
       fprintf(f, "      - {revision: %d, cycle: %lld", v->revision, (long long)v->cycle);
       if (k > 0) fprintf(f, ", changed: %s", v->changes);
       fprintf(f, "}\n");
+    }
+    if (r->counters_cycle >= 0) {
+      fprintf(f, "    mc_counters:  # cumulative, in the last PARAMS (cycle %lld)\n",
+              (long long)r->counters_cycle);
+      for (int c = 0; c < EPI_MC_NCOUNTERS; c++)
+        if (r->have_counter[c])
+          fprintf(f, "      %s: %.17g\n", epi_mc_stats_counter_name(c), r->counter[c]);
     }
     if (r->config0 && !first_config) first_config = r;
   }
