@@ -7,12 +7,19 @@
 
 #include <stddef.h>
 
-static const char *const counter_names[EPI_MC_NCOUNTERS] = {
-    "mc.attempted.displace", "mc.attempted.split", "mc.attempted.collapse",
-    "mc.invalid.displace",   "mc.invalid.split",   "mc.invalid.collapse",
-    "mc.accepted.displace",  "mc.accepted.split",  "mc.accepted.collapse",
-    "mc.t1",                 "mc.restored",
+/* From the move registry (EPI_MOVES, mc.h), so that a registered move has its counters'
+ * names with no edit here */
+#define ATTEMPTED(name, NAME) "mc.attempted." #name,
+#define INVALID(name, NAME) "mc.invalid." #name,
+#define ACCEPTED(name, NAME) "mc.accepted." #name,
+static const char *const counter_names[] = {
+    EPI_MOVES(ATTEMPTED) EPI_MOVES(INVALID) EPI_MOVES(ACCEPTED) "mc.t1", "mc.restored",
 };
+#undef ATTEMPTED
+#undef INVALID
+#undef ACCEPTED
+_Static_assert(sizeof counter_names / sizeof *counter_names == EPI_MC_NCOUNTERS,
+               "a name for every counter");
 
 const char *epi_mc_stats_counter_name(int i)
 {
