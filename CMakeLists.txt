@@ -232,6 +232,17 @@ foreach(f ${CMAKE_SOURCE_DIR}/tests/test_terms.c ${CMAKE_SOURCE_DIR}/tests/examp
   add_test(NAME ${name}_example COMMAND ${name}_example)
   set_tests_properties(${name}_example PROPERTIES TIMEOUT 600)
 endforeach()
+# "Add an observable": analysis_node built again with one more per-row observable registered
+# from outside the tree (tests/examples/obs_area.h, through the table's
+# ANALYSIS_OBS_EXTRA_HEADER hook, analysis_node/observables.h), and the example's test on it.
+file(GLOB EPI_ANALYSIS_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/analysis_node/*.c)
+add_executable(analysis_node_example ${EPI_ANALYSIS_EXAMPLE_SOURCES})
+target_include_directories(analysis_node_example PRIVATE ${CMAKE_SOURCE_DIR}/tests/examples)
+target_compile_definitions(analysis_node_example PRIVATE ANALYSIS_OBS_EXTRA_HEADER="obs_area.h")
+target_link_libraries(analysis_node_example PRIVATE epi_io PkgConfig::GLIB)
+add_test(NAME test_obs_area_example COMMAND bash ${CMAKE_SOURCE_DIR}/tests/examples/test_obs_area.sh)
+set_tests_properties(test_obs_area_example PROPERTIES ENVIRONMENT
+  "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 
 file(GLOB EPI_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.sh)
 foreach(f ${EPI_TEST_SCRIPTS})

@@ -52,10 +52,7 @@ void analysis_free(analysis *A)
     for (int r = 0; r < A->nrows; r++) free(A->row[q][r].v);
     free(A->row[q]);
   }
-  free(A->mean_tension.v);
-  free(A->bulk_tension.v);
-  free(A->positive.v);
-  free(A->hexagons.v);
+  for (int t = 0; t < AT_N; t++) free(A->tissue[t].v);
   free(A->cycle.v);
   epi_rows_free(A->rows);
   free(A);
@@ -130,11 +127,12 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
     goto out;
   }
   const int nr = rows->nrows; /* this state's rows: series of deeper rows get no entry */
-  /* one buffer: 7 per-cell arrays, then per-row sums */
-  buf = malloc((7 * nc + 4 * (size_t)(nr ? nr : 1)) * sizeof *buf);
+  /* one buffer: 7 per-cell arrays, a hook's scratch, the junctions' tensions, the row
+   * values of a hook */
   size_t nj = epi_mesh_junctions(m, NULL, 0);
+  buf = malloc((8 * nc + nj + (size_t)(nr ? nr : 1)) * sizeof *buf);
   js = malloc((nj ? nj : 1) * sizeof *js);
-  int *cnt = malloc((size_t)(nr ? nr : 1) * sizeof *cnt);
+  int *cnt = malloc(((size_t)(nr ? nr : 1) + nj) * sizeof *cnt);
   if (!buf || !js || !cnt) {
     free(cnt);
     snprintf(err, errlen, "out of memory");
@@ -145,72 +143,42 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   cell_arrays ca = {buf,          buf + nc,     buf + 2 * nc, buf + 3 * nc,
                     buf + 4 * nc, buf + 5 * nc, buf + 6 * nc};
   cell_quantities(m, rows, msg, &ca);
-  double *rowmean = buf + 7 * nc, *sigma = rowmean + nr, *tsum = sigma + nr, *tcnt = tsum + nr;
-
-  /* Row means of the per-cell quantities; rows this state lacks get NaN (count 0). */
-  struct {
-    int q;
-    const double *v;
-  } per_cell[] = {{AQ_TRACTION, ca.tr},   {AQ_OFFSET, ca.off}, {AQ_OFFSET_NORMAL, ca.offn},
-                  {AQ_OFFSET_PARALLEL, ca.offp}, {AQ_COS2, ca.cos2}, {AQ_ABSCOS, ca.absc},
-                  {AQ_ASPECT, ca.asp}};
-  for (size_t i = 0; i < sizeof per_cell / sizeof per_cell[0]; i++) {
-    for (int r = 0; r < nr; r++) rowmean[r] = NAN, cnt[r] = 0;
-    epi_rows_mean(rows, per_cell[i].v, rowmean, cnt);
-    for (int r = 0; r < nr; r++) series_push(&A->row[per_cell[i].q][r], rowmean[r]);
-    if (per_cell[i].q == AQ_TRACTION) {
-      /* sigma(r) = sum of Tr from the edge (Eq. 26) for this state */
-      epi_rows_cumsum(rowmean, nr, sigma);
-      for (int r = 0; r < nr; r++) series_push(&A->row[AQ_STRESS][r], sigma[r]);
-    }
-  }
-  /* cells per row */
-  for (int r = 0; r < nr; r++) cnt[r] = 0;
-  for (size_t c = 0; c < nc; c++)
-    if (rows->row[c] >= 1 && rows->row[c] <= nr) cnt[rows->row[c] - 1]++;
-  for (int r = 0; r < nr; r++) series_push(&A->row[AQ_NCELLS][r], cnt[r]);
+  double *scratch = buf + 7 * nc, *T = scratch + nc, *v = T + nj;
+  int *jrow = cnt + (nr ? nr : 1);
 
   /* Junctional tension: analytic value; the refined finite difference checks it.  A
    * junction belongs to the row of its inner cell (the larger row number). */
-  for (int r = 0; r < nr; r++) tsum[r] = tcnt[r] = 0.0;
-  double all = 0.0, bulk = 0.0;
-  size_t npos = 0, nbulk = 0;
   for (size_t i = 0; i < nj; i++) {
-    double T, Tfd;
-    epi_tension_analytic(m, p, &js[i], &T, NULL);
+    double Tfd;
+    epi_tension_analytic(m, p, &js[i], &T[i], NULL);
     if (epi_tension_fd_refined(m, p, &js[i], FD_DL0, FD_DLMIN, FD_RTOL, &Tfd, NULL))
       A->fd_unconverged++;
-    double d = fabs(Tfd - T);
+    double d = fabs(Tfd - T[i]);
     if (d > A->fd_max_diff) A->fd_max_diff = d;
     A->fd_sum_diff += d;
     A->fd_n++;
-    all += T;
-    npos += T > 0.0;
     int r1 = rows->row[js[i].c1], r2 = rows->row[js[i].c2];
-    int jr = r1 > r2 ? r1 : r2;
-    if (jr >= 1) {
-      tsum[jr - 1] += T;
-      tcnt[jr - 1] += 1.0;
-    }
-    if (jr > 1) {
-      bulk += T;
-      nbulk++;
-    }
+    jrow[i] = r1 > r2 ? r1 : r2;
   }
-  for (int r = 0; r < nr; r++) {
-    series_push(&A->row[AQ_TENSION][r], tcnt[r] > 0 ? tsum[r] / tcnt[r] : NAN);
-    series_push(&A->row[AQ_NJUNCTIONS][r], tcnt[r]);
+
+  /* every observable of the tables (observables.h): one entry per row, or one number */
+  const analysis_obs_state st = {m,       rows,    msg,     p,       nr,      ca.tr,
+                                 ca.off,  ca.offn, ca.offp, ca.cos2, ca.absc, ca.asp,
+                                 js,      T,       jrow,    nj,      scratch, cnt};
+  for (int q = 0; q < AQ_N; q++) {
+    for (int r = 0; r < nr; r++) v[r] = NAN;
+    analysis_observables_row[q].per_state(&st, v);
+    for (int r = 0; r < nr; r++) series_push(&A->row[q][r], v[r]);
   }
-  series_push(&A->mean_tension, nj ? all / (double)nj : NAN);
-  series_push(&A->positive, nj ? (double)npos / (double)nj : NAN);
-  series_push(&A->bulk_tension, nbulk ? bulk / (double)nbulk : NAN);
+  for (int t = 0; t < AT_N; t++)
+    if (analysis_observables_tissue[t].per_state) {
+      v[0] = NAN;
+      analysis_observables_tissue[t].per_state(&st, v);
+      series_push(&A->tissue[t], v[0]);
+    }
   free(cnt);
 
-  uint64_t hex0 = A->poly.count[6], tot0 = A->poly.total;
   epi_polygon_stats_add_mesh(&A->poly, m);
-  series_push(&A->hexagons, A->poly.total > tot0 ? (double)(A->poly.count[6] - hex0) /
-                                                       (double)(A->poly.total - tot0)
-                                                 : NAN);
   series_push(&A->cycle, (double)msg->cycle);
   analysis_remodel_add(&A->remodel, msg, m);
   if (A->first_cycle < 0) A->first_cycle = msg->cycle;
@@ -247,120 +215,41 @@ void analysis_series_stats(const analysis_series *s, double *mean, double *sem, 
   stats_of(s, mean, sem, tau);
 }
 
-/* Mean of a count over all `states` states: the states without the row counted 0. */
-static double mean_over_states(const analysis_series *s, int64_t states)
+void analysis_result_release(analysis_result *R)
 {
-  double sum = 0.0;
-  for (size_t i = 0; i < s->n; i++) sum += s->v[i];
-  return states > 0 ? sum / (double)states : NAN;
+  for (int q = 0; q < AQ_N; q++) free(R->row[q]);
+  memset(R, 0, sizeof *R);
 }
 
-/* The mean of the nonzero values (0 when there are none): the junctions of a row per state
- * over the states in which the row had junctions, i.e. over the states its tension averages.
- * A mean over all states made a row that existed in a few states only (the first states of
- * an island, before it rounds off its lattice corners) report n_junctions 0 beside a
- * tension, after rounding. */
-static double mean_of_nonzero(const analysis_series *s)
+/* The end hooks in table order, so that each may read the results above it (stress the
+ * averaged traction, the centre's numbers the profile). */
+int analysis_finish(const analysis *A, analysis_result *R)
 {
-  double sum = 0.0;
-  size_t n = 0;
-  for (size_t i = 0; i < s->n; i++)
-    if (s->v[i] != 0.0) {
-      sum += s->v[i];
-      n++;
-    }
-  return n ? sum / (double)n : 0.0;
-}
-
-void analysis_profile_release(epi_profile_t *prof)
-{
-  free(prof->n_cells);
-  free(prof->traction);
-  free(prof->traction_sem);
-  free(prof->stress);
-  free(prof->stress_sem);
-  free(prof->offset);
-  free(prof->offset_normal);
-  free(prof->offset_parallel);
-  free(prof->cos2theta);
-  free(prof->abscos);
-  free(prof->tension);
-  free(prof->tension_sem);
-  free(prof->n_junctions);
-  free(prof->cos2theta_sem);
-  free(prof->abscos_sem);
-  free(prof->aspect);
-  free(prof->aspect_sem);
-  memset(prof, 0, sizeof *prof);
-}
-
-int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *sum)
-{
-  memset(prof, 0, sizeof *prof);
-  memset(sum, 0, sizeof *sum);
+  memset(R, 0, sizeof *R);
   const int nr = A->nrows;
-  const size_t sz = (size_t)(nr ? nr : 1);
-  prof->nrows = prof->nshape = nr;
-  prof->states = (int32_t)A->states;
-  prof->cycle = A->last_cycle;
-  prof->n_cells = calloc(sz, sizeof(int32_t));
-  prof->n_junctions = calloc(sz, sizeof(int32_t));
-  double **d[] = {&prof->traction, &prof->traction_sem, &prof->stress,       &prof->stress_sem,
-                  &prof->offset,   &prof->offset_normal, &prof->offset_parallel,
-                  &prof->cos2theta, &prof->abscos,      &prof->tension,      &prof->tension_sem,
-                  &prof->cos2theta_sem, &prof->abscos_sem, &prof->aspect,    &prof->aspect_sem};
-  int fail = !prof->n_cells || !prof->n_junctions;
-  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
-    *d[i] = calloc(sz, sizeof(double));
-    fail |= !*d[i];
+  R->nrows = nr;
+  R->states = A->states;
+  R->cycle = A->last_cycle;
+  for (int q = 0; q < AQ_N; q++)
+    if (!(R->row[q] = calloc((size_t)(nr ? nr : 1), sizeof *R->row[q]))) {
+      analysis_result_release(R);
+      return -1;
+    }
+  for (int q = 0; q < AQ_N; q++) {
+    const analysis_obs_end e = {A, A->row[q], R};
+    analysis_observables_row[q].at_end(&e, R->row[q]);
   }
-  if (fail) {
-    analysis_profile_release(prof);
-    return -1;
-  }
-  for (int r = 0; r < nr; r++) {
-    prof->n_cells[r] = (int32_t)lround(mean_over_states(&A->row[AQ_NCELLS][r], A->states));
-    prof->n_junctions[r] = (int32_t)lround(mean_of_nonzero(&A->row[AQ_NJUNCTIONS][r]));
-    stats_of(&A->row[AQ_TRACTION][r], &prof->traction[r], &prof->traction_sem[r], NULL);
-    stats_of(&A->row[AQ_STRESS][r], NULL, &prof->stress_sem[r], NULL);
-    stats_of(&A->row[AQ_OFFSET][r], &prof->offset[r], NULL, NULL);
-    stats_of(&A->row[AQ_OFFSET_NORMAL][r], &prof->offset_normal[r], NULL, NULL);
-    stats_of(&A->row[AQ_OFFSET_PARALLEL][r], &prof->offset_parallel[r], NULL, NULL);
-    stats_of(&A->row[AQ_COS2][r], &prof->cos2theta[r], &prof->cos2theta_sem[r], NULL);
-    stats_of(&A->row[AQ_ABSCOS][r], &prof->abscos[r], &prof->abscos_sem[r], NULL);
-    stats_of(&A->row[AQ_ASPECT][r], &prof->aspect[r], &prof->aspect_sem[r], NULL);
-    stats_of(&A->row[AQ_TENSION][r], &prof->tension[r], &prof->tension_sem[r], NULL);
-  }
-  /* Eq. 26 on the averaged profile, so that stress is exactly the cumulative sum of the
-   * reported traction; its error bar comes from the per-state sigma series above. */
-  epi_rows_cumsum(prof->traction, nr, prof->stress);
-
-  stats_of(&A->mean_tension, &sum->mean_tension, &sum->mean_tension_sem, &sum->mean_tension_tau);
-  stats_of(&A->bulk_tension, &sum->bulk_tension, &sum->bulk_tension_sem, NULL);
-  stats_of(&A->positive, &sum->positive_fraction, &sum->positive_fraction_sem, NULL);
-  sum->hexagon_fraction = epi_polygon_stats_fraction(&A->poly, 6);
-  epi_polygon_stats_shape(&A->poly, &sum->shape_index, &sum->shape_index_sd);
-  epi_polygon_stats_lewis(&A->poly, ANALYSIS_LEWIS_MIN_COUNT, &sum->lewis);
-  sum->edge_traction = nr ? prof->traction[0] : NAN;
   /* centre: the innermost row that had cells */
   int cr = nr;
-  while (cr > 0 && prof->n_cells[cr - 1] == 0) cr--;
-  sum->center_row = cr;
-  sum->center_traction = cr ? prof->traction[cr - 1] : NAN;
-  sum->center_traction_sem = cr ? prof->traction_sem[cr - 1] : NAN;
-  sum->center_stress = cr ? prof->stress[cr - 1] : NAN;
-  sum->center_stress_sem = cr ? prof->stress_sem[cr - 1] : NAN;
-  sum->center_tension = cr ? prof->tension[cr - 1] : NAN;
-  sum->center_tension_sem = cr ? prof->tension_sem[cr - 1] : NAN;
-  sum->fd_max_diff = A->fd_n ? A->fd_max_diff : NAN;
-  sum->fd_mean_diff = A->fd_n ? A->fd_sum_diff / (double)A->fd_n : NAN;
-  sum->fd_n = A->fd_n;
-  sum->fd_unconverged = A->fd_unconverged;
-  prof->mean_tension = sum->mean_tension;
-  prof->mean_tension_sem = sum->mean_tension_sem;
-  prof->tension_positive_fraction = sum->positive_fraction;
-  prof->hexagon_fraction = sum->hexagon_fraction;
-  prof->lewis_slope = sum->lewis.slope;
+  while (cr > 0 && lround(R->row[AQ_n_cells][cr - 1].v) == 0) cr--;
+  R->center_row = cr;
+  for (int t = 0; t < AT_N; t++) {
+    analysis_tissue_value *o = &R->tissue[t];
+    o->v = o->sem = o->tau = NAN;
+    for (int n = 0; n <= EPI_MAX_SIDES; n++) o->by_sides[n] = NAN;
+    const analysis_obs_end e = {A, analysis_observables_tissue[t].per_state ? &A->tissue[t] : NULL,
+                                R};
+    analysis_observables_tissue[t].at_end(&e, o);
+  }
   return 0;
 }
-

@@ -13,41 +13,17 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "epi_profile_t.h"
 #include "epi_state_t.h"
+#include "observables.h"
 #include "params.h"
 #include "polygon_stats.h"
 #include "remodel.h"
 #include "rows.h"
 
-/* per-row quantities, one time series each */
-enum {
-  AQ_TRACTION,
-  AQ_STRESS,
-  AQ_OFFSET,
-  AQ_OFFSET_NORMAL,
-  AQ_OFFSET_PARALLEL,
-  AQ_COS2,
-  AQ_ABSCOS,
-  AQ_ASPECT,
-  AQ_TENSION,
-  AQ_NCELLS,
-  AQ_NJUNCTIONS,
-  AQ_N
-};
-
-typedef struct {
-  double *v;
-  size_t n, cap;
-} analysis_series;
-
-typedef struct {
+typedef struct analysis {
   int nrows;                       /* rows with series so far */
-  analysis_series *row[AQ_N];      /* row[q][r-1] */
-  analysis_series mean_tension;    /* per state: mean over all cell-cell junctions */
-  analysis_series bulk_tension;    /* per state: junctions of rows > 1 */
-  analysis_series positive;        /* per state: fraction of junctions with T > 0 */
-  analysis_series hexagons;        /* per state: fraction of cells with 6 sides */
+  analysis_series *row[AQ_N];      /* per-row observables (observables.h): row[q][r-1] */
+  analysis_series tissue[AT_N];    /* per-tissue ones with a per-state hook */
   analysis_series cycle;           /* per state: its cycle */
   epi_polygon_stats poly;
   analysis_remodel remodel;        /* interior polygons, remodelling rates (remodel.h) */
@@ -68,24 +44,20 @@ void analysis_free(analysis *A);
 int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p, char *err,
                        size_t errlen);
 
-typedef struct {
-  double mean_tension, mean_tension_sem, mean_tension_tau;
-  double bulk_tension, bulk_tension_sem;
-  double positive_fraction, positive_fraction_sem;
-  double hexagon_fraction;
-  double shape_index, shape_index_sd; /* P / sqrt(A) over cells: mean and spread */
-  epi_lewis_fit lewis;
-  double edge_traction, center_traction, center_traction_sem;
-  double center_stress, center_stress_sem, center_tension, center_tension_sem;
-  int center_row;
-  double fd_max_diff, fd_mean_diff;
-  uint64_t fd_n, fd_unconverged;
-} analysis_summary;
+/* The averages: every observable of the tables of observables.h, row[q][r - 1] for the
+ * per-row ones and tissue[t] for the per-tissue ones. */
+typedef struct analysis_result {
+  int nrows;
+  int64_t states, cycle; /* states averaged, the last cycle included */
+  int center_row;        /* the innermost row that had cells (0: none) */
+  analysis_value *row[AQ_N];
+  analysis_tissue_value tissue[AT_N];
+} analysis_result;
 
-/* Averages so far: the per-row profile into prof (arrays malloc'ed; release with
- * analysis_profile_release) and the tissue-wide numbers into sum. */
-int analysis_finish(const analysis *A, epi_profile_t *prof, analysis_summary *sum);
-void analysis_profile_release(epi_profile_t *prof);
+/* The averages so far into R (arrays malloc'ed; release with analysis_result_release).
+ * Returns 0, or -1 when out of memory (nothing to release then). */
+int analysis_finish(const analysis *A, analysis_result *R);
+void analysis_result_release(analysis_result *R);
 
 /* Mean, blocked standard error and tau_int (in states) of the non-NaN entries of a series;
  * any output may be NULL. */

@@ -32,6 +32,7 @@
 #include "cli.h"
 #include "epi_params_t.h"
 #include "epi_profile_t.h"
+#include "profile_pub.h"
 #include "epi_state_t.h"
 #include "instance.h"
 #include "logscan.h"
@@ -217,8 +218,11 @@ static void publish_profile(node *N)
   lcm_t *out = N->lcm_pub;
   if (!out) return;
   epi_profile_t prof;
-  analysis_summary sum;
-  if (analysis_finish(N->A, &prof, &sum) != 0) return;
+  analysis_result R;
+  if (analysis_finish(N->A, &R) != 0) return;
+  int rc = analysis_profile_fill(&R, &prof);
+  analysis_result_release(&R);
+  if (rc != 0) return;
   prof.utime = now_us();
   prof.run_id = N->run_id;
   prof.instance = N->self_instance;
@@ -482,10 +486,9 @@ bad:
 
 static int write_outputs(node *N, const char *scene, const char *dir, long only)
 {
-  epi_profile_t prof;
-  analysis_summary sum;
+  analysis_result R;
   char err[600];
-  if (analysis_finish(N->A, &prof, &sum) != 0) {
+  if (analysis_finish(N->A, &R) != 0) {
     fprintf(stderr, "analysis_node: out of memory\n");
     return -1;
   }
@@ -501,10 +504,10 @@ static int write_outputs(node *N, const char *scene, const char *dir, long only)
                       N->other_revision, &N->acct};
   N->acct.analysed = N->A->states;
   summary_extra ex;
-  if (summary_extra_compute(&ex, N->A, &sum, last ? &last->params : NULL, last ? last->zeta : NAN,
+  if (summary_extra_compute(&ex, N->A, &R, last ? &last->params : NULL, last ? last->zeta : NAN,
                             &meta) != 0) {
     fprintf(stderr, "analysis_node: out of memory\n");
-    analysis_profile_release(&prof);
+    analysis_result_release(&R);
     return -1;
   }
   char span[240];
@@ -513,16 +516,16 @@ static int write_outputs(node *N, const char *scene, const char *dir, long only)
     snprintf(ex.window.warnings[ex.window.nwarnings++], sizeof ex.window.warnings[0], "%s", span);
   summary_extra_print_warnings(&ex, stderr);
   int rc = 0;
-  if (N->series && analysis_window_write_series(N->A, sum.center_row, N->series, err, sizeof err)) {
+  if (N->series && analysis_window_write_series(N->A, R.center_row, N->series, err, sizeof err)) {
     fprintf(stderr, "analysis_node: %s\n", err);
     rc = -1;
   }
-  if (output_write_profile_csv(dir, &prof, &meta, err, sizeof err) ||
-      output_write_summary(dir, N->A, &prof, &sum, &meta, err, sizeof err)) {
+  if (output_write_profile_csv(dir, &R, &meta, err, sizeof err) ||
+      output_write_summary(dir, N->A, &R, &meta, err, sizeof err)) {
     fprintf(stderr, "analysis_node: %s\n", err);
     rc = -1;
   }
-  analysis_profile_release(&prof);
+  analysis_result_release(&R);
   return rc;
 }
 
@@ -534,16 +537,15 @@ static void print_status(node *N)
             (long long)N->events, (long long)N->acct.lost);
     return;
   }
-  epi_profile_t prof;
-  analysis_summary sum;
-  if (analysis_finish(N->A, &prof, &sum) != 0) return;
+  analysis_result R;
+  if (analysis_finish(N->A, &R) != 0) return;
   fprintf(stderr,
           "analysis_node: cycle %lld  states %lld  edge traction %.4g  centre stress %.4g  "
           "mean tension %.4g  lost %lld%s  received %lld\n",
-          (long long)N->A->last_cycle, (long long)N->A->states, sum.edge_traction,
-          sum.center_stress, sum.mean_tension, (long long)N->acct.lost,
+          (long long)N->A->last_cycle, (long long)N->A->states, R.tissue[AT_edge_traction].v,
+          R.tissue[AT_center_stress].v, R.tissue[AT_mean_tension].v, (long long)N->acct.lost,
           N->acct.lost ? " (LOSS)" : "", (long long)N->acct.received);
-  analysis_profile_release(&prof);
+  analysis_result_release(&R);
 }
 
 /* After SIGTERM on a live URL: analyse what LCM has queued for at most --drain-seconds, then

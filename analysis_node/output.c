@@ -34,7 +34,7 @@ static int close_out(epi_safe_file *f, int ok, char *err, size_t errlen)
   return -1;
 }
 
-int output_write_profile_csv(const char *dir, const epi_profile_t *prof, const output_meta *meta,
+int output_write_profile_csv(const char *dir, const analysis_result *R, const output_meta *meta,
                              char *err, size_t errlen)
 {
   epi_safe_file sf;
@@ -42,24 +42,30 @@ int output_write_profile_csv(const char *dir, const epi_profile_t *prof, const o
   if (!f) return -1;
   if (meta->prov)
     provenance_write_csv_header(meta->prov, meta->only_revision, meta->run_id, meta->instance, f);
-  fprintf(f, "%s\n", OUTPUT_CSV_HEADER);
-  for (int r = 0; r < prof->nrows; r++) {
-    const double v[] = {prof->traction[r],        prof->traction_sem[r], prof->stress[r],
-                        prof->stress_sem[r],      prof->offset[r],       prof->offset_normal[r],
-                        prof->offset_parallel[r], prof->cos2theta[r],    prof->abscos[r],
-                        prof->tension[r],         prof->tension_sem[r]};
-    fprintf(f, "%d,%d", r + 1, prof->n_cells[r]);
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+  /* the units, one line per observable (the model is dimensionless, MODEL.md: lengths,
+   * forces and stresses are in the model's units, set by a0, J, lambda and K) */
+  fprintf(f, "# units: row = cell rows from the free edge (1 = the edge cells); nan = no value\n");
+  for (int q = 0; q < AQ_N; q++) {
+    const analysis_row_observable *o = &analysis_observables_row[q];
+    if (o->flags & ANALYSIS_OBS_SEM) fprintf(f, "# units: %s, %s_sem = %s\n", o->name, o->name, o->unit);
+    else fprintf(f, "# units: %s = %s\n", o->name, o->unit);
+  }
+  analysis_column cols[2 * AQ_N];
+  const int nc = analysis_observables_columns(cols);
+  fprintf(f, "row");
+  for (int k = 0; k < nc; k++) {
+    char name[96];
+    analysis_column_name(&cols[k], name, sizeof name);
+    fprintf(f, ",%s", name);
+  }
+  fputc('\n', f);
+  for (int r = 0; r < R->nrows; r++) {
+    fprintf(f, "%d", r + 1);
+    for (int k = 0; k < nc; k++) {
+      const analysis_value *v = &R->row[cols[k].q][r];
       char b[40];
-      fmt_num(b, sizeof b, v[i]);
-      fprintf(f, ",%s", b);
-    }
-    fprintf(f, ",%d", prof->n_junctions[r]);
-    const double o[] = {prof->cos2theta_sem[r], prof->abscos_sem[r], prof->aspect[r],
-                        prof->aspect_sem[r]};
-    for (size_t i = 0; i < sizeof o / sizeof o[0]; i++) {
-      char b[40];
-      fmt_num(b, sizeof b, r < prof->nshape ? o[i] : NAN);
+      if (analysis_observables_row[cols[k].q].flags & ANALYSIS_OBS_INT) snprintf(b, sizeof b, "%d", (int)v->v);
+      else fmt_num(b, sizeof b, cols[k].sem ? v->sem : v->v);
       fprintf(f, ",%s", b);
     }
     fputc('\n', f);
@@ -116,18 +122,9 @@ static void y_int(epi_yaml_out *w, const char *key, long long v)
   epi_yaml_out_scalar(w, b, YAML_PLAIN_SCALAR_STYLE);
 }
 
-/* Row-1 orientation, Eq. 24 against the packing, the headline estimates' window checks, warnings. */
-static void write_summary_extra(epi_yaml_out *w, const epi_profile_t *prof,
-                                const output_meta *meta)
+/* Eq. 24 against the packing, the headline estimates' window checks, warnings. */
+static void write_summary_extra(epi_yaml_out *w, const output_meta *meta)
 {
-  if (prof->nshape > 0) { /* Fig. 4e, row 1 */
-    y_num(w, "edge_cos2theta", prof->cos2theta[0]);
-    y_num(w, "edge_cos2theta_sem", prof->cos2theta_sem[0]);
-    y_num(w, "edge_abscos", prof->abscos[0]);
-    y_num(w, "edge_abscos_sem", prof->abscos_sem[0]);
-    y_num(w, "edge_aspect", prof->aspect[0]);
-    y_num(w, "edge_aspect_sem", prof->aspect_sem[0]);
-  }
   y_num(w, "k0_hexagon", meta->k0_hexagon);
   y_num(w, "k0_effective", meta->k0_effective);
   const analysis_window *win = meta->window;
@@ -156,33 +153,32 @@ static void write_summary_extra(epi_yaml_out *w, const epi_profile_t *prof,
   epi_yaml_out_seq(w, 0, 0);
 }
 
-/* key: {n: fraction of cells with n sides} over the classes present */
-static void y_polygon_fractions(epi_yaml_out *w, const char *key, const epi_polygon_stats *ps)
+/* One per-tissue observable (observables.h): NAME: value, then NAME_sem and NAME_tau_int
+ * when it has them; a map {n: value} over the polygon classes present for a BY_SIDES one. */
+static void y_tissue(epi_yaml_out *w, const analysis_tissue_observable *o,
+                     const analysis_tissue_value *v)
 {
-  y_key(w, key);
-  epi_yaml_out_map(w, 1, 0);
-  for (int n = 0; n <= EPI_MAX_SIDES; n++)
-    if (ps->count[n]) {
-      char k[8];
-      snprintf(k, sizeof k, "%d", n);
-      y_num(w, k, epi_polygon_stats_fraction(ps, n));
-    }
-  epi_yaml_out_map(w, 0, 0);
+  if (v->absent) return;
+  char k[96];
+  if (o->flags & ANALYSIS_OBS_BY_SIDES) {
+    y_key(w, o->name);
+    epi_yaml_out_map(w, 1, 0);
+    for (int n = 0; n <= EPI_MAX_SIDES; n++)
+      if (!isnan(v->by_sides[n])) {
+        snprintf(k, sizeof k, "%d", n);
+        y_num(w, k, v->by_sides[n]);
+      }
+    epi_yaml_out_map(w, 0, 0);
+    return;
+  }
+  if (o->flags & ANALYSIS_OBS_INT) y_int(w, o->name, (long long)v->v);
+  else y_num(w, o->name, v->v);
+  if (o->flags & ANALYSIS_OBS_SEM) y_num(w, (snprintf(k, sizeof k, "%s_sem", o->name), k), v->sem);
+  if (o->flags & ANALYSIS_OBS_TAU) y_num(w, (snprintf(k, sizeof k, "%s_tau_int", o->name), k), v->tau);
 }
 
-/* the interior cells' topology and the remodelling rates of the window (remodel.h) */
-static void y_remodel(epi_yaml_out *w, const analysis_remodel *R)
-{
-  y_num(w, "interior_cells", R->states ? (double)R->interior.total / (double)R->states : NAN);
-  y_num(w, "interior_hexagon_fraction", epi_polygon_stats_fraction(&R->interior, 6));
-  y_polygon_fractions(w, "interior_polygon_fraction", &R->interior);
-  y_num(w, "junction_removals_per_cell_per_1000", analysis_remodel_rate(R, REMODEL_REMOVALS));
-  y_num(w, "t1_per_cell_per_1000", analysis_remodel_rate(R, REMODEL_T1));
-}
-
-int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
-                         const analysis_summary *s, const output_meta *meta, char *err,
-                         size_t errlen)
+int output_write_summary(const char *dir, const analysis *A, const analysis_result *R,
+                         const output_meta *meta, char *err, size_t errlen)
 {
   epi_safe_file sf;
   FILE *f = open_out(dir, "summary.yaml", &sf, err, errlen);
@@ -224,45 +220,9 @@ int output_write_summary(const char *dir, const analysis *A, const epi_profile_t
     epi_yaml_out_seq(&w, 0, 1);
   }
   if (meta->input_error && meta->input_error[0]) y_str(&w, "input_error", meta->input_error);
-  y_int(&w, "rows", prof->nrows);
-  y_num(&w, "mean_tension", s->mean_tension);
-  y_num(&w, "mean_tension_sem", s->mean_tension_sem);
-  y_num(&w, "mean_tension_tau_int", s->mean_tension_tau);
-  y_num(&w, "bulk_tension", s->bulk_tension);
-  y_num(&w, "bulk_tension_sem", s->bulk_tension_sem);
-  y_num(&w, "tension_positive_fraction", s->positive_fraction);
-  y_num(&w, "tension_positive_fraction_sem", s->positive_fraction_sem);
-  y_num(&w, "tension_fd_max_abs_diff", s->fd_max_diff);
-  y_num(&w, "tension_fd_mean_abs_diff", s->fd_mean_diff);
-  y_int(&w, "tension_fd_junctions", (long long)s->fd_n);
-  y_int(&w, "tension_fd_unconverged", (long long)s->fd_unconverged);
-  y_num(&w, "hexagon_fraction", s->hexagon_fraction);
-  y_polygon_fractions(&w, "polygon_fraction", &A->poly);
-  y_key(&w, "area_ratio");
-  epi_yaml_out_map(&w, 1, 0);
-  for (int n = 0; n <= EPI_MAX_SIDES; n++)
-    if (A->poly.count[n]) {
-      char k[8];
-      snprintf(k, sizeof k, "%d", n);
-      y_num(&w, k, epi_polygon_stats_area_ratio(&A->poly, n));
-    }
-  epi_yaml_out_map(&w, 0, 0);
-  y_remodel(&w, &A->remodel);
-  y_num(&w, "shape_index", s->shape_index);
-  y_num(&w, "shape_index_sd", s->shape_index_sd);
-  y_num(&w, "lewis_slope", s->lewis.slope);
-  y_num(&w, "lewis_slope_err", s->lewis.slope_err);
-  y_num(&w, "lewis_intercept", s->lewis.intercept);
-  y_int(&w, "lewis_classes", (long long)s->lewis.npoints);
-  y_num(&w, "edge_traction", s->edge_traction);
-  y_int(&w, "center_row", s->center_row);
-  y_num(&w, "center_traction", s->center_traction);
-  y_num(&w, "center_traction_sem", s->center_traction_sem);
-  y_num(&w, "center_stress", s->center_stress);
-  y_num(&w, "center_stress_sem", s->center_stress_sem);
-  y_num(&w, "center_tension", s->center_tension);
-  y_num(&w, "center_tension_sem", s->center_tension_sem);
-  write_summary_extra(&w, prof, meta);
+  y_int(&w, "rows", R->nrows);
+  for (int t = 0; t < AT_N; t++) y_tissue(&w, &analysis_observables_tissue[t], &R->tissue[t]);
+  write_summary_extra(&w, meta);
   if (meta->other_revision > 0) y_int(&w, "other_revision_states", (long long)meta->other_revision);
   if (meta->prov) provenance_write_yaml(meta->prov, meta->only_revision, &w);
   epi_yaml_out_map(&w, 0, 0);

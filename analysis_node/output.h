@@ -6,7 +6,6 @@
 #include <stdint.h>
 
 #include "analysis.h"
-#include "epi_profile_t.h"
 #include "provenance.h"
 #include "stream_account.h"
 #include "window.h"
@@ -34,20 +33,16 @@ typedef struct {
   const stream_account *stream; /* where the states went (NULL: not written) */
 } output_meta;
 
-/* The header line of profile.csv (the column order of issue 4). */
-#define OUTPUT_CSV_HEADER                                                                     \
-  "row,n_cells,traction,traction_sem,stress,stress_sem,offset,offset_normal,offset_parallel," \
-  "cos2theta,abscos,tension,tension_sem,n_junctions,cos2theta_sem,abscos_sem,aspect,aspect_sem"
-
-/* Write DIR/profile.csv (a commented header of "# " lines first: provenance.h, with the
- * columns' units; then the column line and one line per row; NaN as "nan"; the Fig. 4e errors and aspect
- * ratio appended after the columns of issue 4) and DIR/summary.yaml (libyaml
- * emitter).  Files are written to a temporary name and renamed, so a reader never sees a
- * half-written file.  Returns 0 or -1 with a message. */
-int output_write_profile_csv(const char *dir, const epi_profile_t *prof, const output_meta *meta,
+/* Write DIR/profile.csv (a commented header of "# " lines first: provenance.h, then the
+ * columns' units; then the column line and one line per row; NaN as "nan") and
+ * DIR/summary.yaml (libyaml emitter), both from the tables of observables.h: profile.csv's
+ * columns are the per-row observables in their order (analysis_observables_columns),
+ * summary.yaml has the per-tissue ones after `rows`.  Files are written to a temporary
+ * name and renamed, so a reader never sees a half-written file.  Returns 0 or -1 with a
+ * message. */
+int output_write_profile_csv(const char *dir, const analysis_result *R, const output_meta *meta,
                              char *err, size_t errlen);
-int output_write_summary(const char *dir, const analysis *A, const epi_profile_t *prof,
-                         const analysis_summary *sum, const output_meta *meta, char *err,
-                         size_t errlen);
+int output_write_summary(const char *dir, const analysis *A, const analysis_result *R,
+                         const output_meta *meta, char *err, size_t errlen);
 
 #endif

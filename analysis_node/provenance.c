@@ -7,18 +7,6 @@
 
 #include "version.h"
 
-/* The columns of profile.csv with their units.  The model is dimensionless (MODEL.md):
- * lengths, forces and stresses are in the model's units, set by a0, J, lambda and K. */
-static const char *const CSV_UNITS[] = {
-    "units: row = cell rows from the free edge (1 = the edge cells), n_cells = cells of the row, "
-    "n_junctions = junctions of the row (counts)",
-    "units: traction, traction_sem = substrate traction on a cell (model force)",
-    "units: stress, stress_sem = in-plane stress of the row's cells (model force per length)",
-    "units: offset, offset_normal, offset_parallel = apical-basal offset (model length)",
-    "units: cos2theta, abscos, aspect and their _sem = dimensionless; tension, tension_sem = "
-    "junction tension (model force); nan = no value",
-};
-
 void provenance_init(provenance *p)
 {
   memset(p, 0, sizeof *p);
@@ -127,8 +115,6 @@ void provenance_write_csv_header(const provenance *p, long only, const char *run
             "(the configuration is in summary.yaml)\n", r->revision, (long long)r->first_cycle,
             (long long)r->last_cycle, (long long)r->states, r->sha256);
   }
-  for (size_t i = 0; i < sizeof CSV_UNITS / sizeof CSV_UNITS[0]; i++)
-    fprintf(f, "# %s\n", CSV_UNITS[i]);
 }
 
 static void key(epi_yaml_out *w, const char *k) { epi_yaml_out_scalar(w, k, YAML_PLAIN_SCALAR_STYLE); }

@@ -4,8 +4,8 @@
  * window options, and every PARAMS revision whose states the window took: its cycles,
  * its state count, the SHA-256 of its full effective configuration (the config_yaml that
  * PARAMS carries) and that configuration itself.  profile.csv gets this as a commented
- * header (with the columns' units), summary.yaml as a `provenance` map.  A window over
- * more than one revision (a run steered live, e.g. `simctl set params.K 0.3`) averages
+ * header (output.c adds the columns' units from the table of observables.h), summary.yaml
+ * as a `provenance` map.  A window over more than one revision (a run steered live, e.g. `simctl set params.K 0.3`) averages
  * different models: provenance_span_warning says so.
  *
  * Entries are indexed like rev_table (arrival order), so a state finds its revision's

@@ -87,12 +87,12 @@ done:
 static void headline_series(const analysis *A, int center_row, const analysis_series *s[AH_N])
 {
   const int nr = A->nrows, cr = center_row, traction = A->has_traction;
-  s[AH_MEAN_TENSION] = &A->mean_tension;
-  s[AH_EDGE_TRACTION] = nr && traction ? &A->row[AQ_TRACTION][0] : NULL;
-  s[AH_CENTER_STRESS] = cr && traction ? &A->row[AQ_STRESS][cr - 1] : NULL;
-  s[AH_CENTER_TENSION] = cr ? &A->row[AQ_TENSION][cr - 1] : NULL;
-  s[AH_HEXAGON_FRACTION] = &A->hexagons;
-  s[AH_EDGE_ABSCOS] = nr ? &A->row[AQ_ABSCOS][0] : NULL;
+  s[AH_MEAN_TENSION] = &A->tissue[AT_mean_tension];
+  s[AH_EDGE_TRACTION] = nr && traction ? &A->row[AQ_traction][0] : NULL;
+  s[AH_CENTER_STRESS] = cr && traction ? &A->row[AQ_stress][cr - 1] : NULL;
+  s[AH_CENTER_TENSION] = cr ? &A->row[AQ_tension][cr - 1] : NULL;
+  s[AH_HEXAGON_FRACTION] = &A->tissue[AT_hexagon_fraction];
+  s[AH_EDGE_ABSCOS] = nr ? &A->row[AQ_abscos][0] : NULL;
 }
 
 const char *const analysis_headline_names[AH_N] = {

@@ -11,6 +11,8 @@
 #include "epi_params_t.h"
 #include "epi_params_v1_t.h"
 #include "epi_profile_t.h"
+#include "epi_profile_v1_t.h"
+#include "epi_profile_v2_t.h"
 #include "epi_reply_t.h"
 #include "epi_reply_v1_t.h"
 #include "epi_state_t.h"
@@ -159,18 +161,25 @@ epi_msg_kind epi_msg_kind_of(const void *data, size_t len, int *version)
   if (!h) return EPI_MSG_UNKNOWN;
   if (h == __epi_state_t_get_hash()) return EPI_MSG_STATE;
   if (h == __epi_params_t_get_hash()) return EPI_MSG_PARAMS;
-  if (h == __epi_profile_t_get_hash()) return EPI_MSG_PROFILE;
+  if (h == __epi_profile_v2_t_get_hash()) return EPI_MSG_PROFILE;
+  if (h == __epi_profile_t_get_hash()) {
+    if (version) *version = 3; /* named columns (lcmtypes/profile_t.lcm) */
+    return EPI_MSG_PROFILE;
+  }
   if (h == __epi_control_t_get_hash()) return EPI_MSG_CONTROL;
   if (h == __epi_reply_t_get_hash()) return EPI_MSG_REPLY;
   /* logs written before types v2 (lcmtypes/legacy/) */
   if (version) *version = 1;
   if (h == __epi_state_v1_t_get_hash()) return EPI_MSG_STATE;
   if (h == __epi_params_v1_t_get_hash()) return EPI_MSG_PARAMS;
+  if (h == __epi_profile_v1_t_get_hash()) return EPI_MSG_PROFILE;
   if (h == __epi_control_v1_t_get_hash()) return EPI_MSG_CONTROL;
   if (h == __epi_reply_v1_t_get_hash()) return EPI_MSG_REPLY;
   if (version) *version = 0;
   return EPI_MSG_UNKNOWN;
 }
+
+int epi_msg_kind_version(epi_msg_kind k) { return k == EPI_MSG_PROFILE ? 3 : 2; }
 
 const char *epi_msg_kind_name(epi_msg_kind k)
 {

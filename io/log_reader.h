@@ -52,9 +52,11 @@ typedef enum {
 } epi_msg_kind;
 
 /* The kind of an encoding by its fingerprint, and (if version is not NULL) its version: 2
- * today's types, 1 those of lcmtypes/legacy/, 0 unknown.  Decode either with
- * io/msg_decode.h. */
+ * today's types (3 for profile_t, whose version 2 is lcmtypes/legacy/profile_v2_t.lcm), 1
+ * those of lcmtypes/legacy/X_v1_t.lcm, 0 unknown.  Decode any with io/msg_decode.h. */
 epi_msg_kind epi_msg_kind_of(const void *data, size_t len, int *version);
+/* The version today's programs write of a kind (epi_msg_kind_of's numbering). */
+int epi_msg_kind_version(epi_msg_kind k);
 /* "epi.state_t", ... ("?" for unknown). */
 const char *epi_msg_kind_name(epi_msg_kind k);
 

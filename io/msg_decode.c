@@ -10,8 +10,10 @@
 #include "epi_control_v1_t.h"
 #include "epi_params_v1_t.h"
 #include "epi_profile_v1_t.h"
+#include "epi_profile_v2_t.h"
 #include "epi_reply_v1_t.h"
 #include "epi_state_v1_t.h"
+#include "profile_msg.h"
 #include "wire_check.h"
 
 typedef struct {
@@ -110,4 +112,57 @@ EPI_MSG_DECODER(state, epi_state, 1)
 EPI_MSG_DECODER(params, epi_params, 0)
 EPI_MSG_DECODER(control, epi_control, 0)
 EPI_MSG_DECODER(reply, epi_reply, 0)
-EPI_MSG_DECODER(profile, epi_profile, 1)
+/* PROFILE of version 2, or of version 1 through the rewrite (nshape 0 appended), as the
+ * version-2 type: what the conversion below reads. */
+static int decode_profile_v2(const void *buf, size_t len, epi_profile_v2_t *msg, int *version,
+                             char *err, size_t errlen)
+{
+  const msg_type t = {"epi.profile_t", (int64_t)__epi_profile_v2_t_get_hash(),
+                      (int64_t)__epi_profile_v1_t_get_hash(), epi_wire_layout_profile_v2,
+                      epi_wire_layout_profile_v1, 1};
+  const unsigned char *b;
+  size_t n;
+  int owned;
+  if (to_v2(&t, buf, len, &b, &n, &owned, version, err, errlen)) return -1;
+  int rc = epi_profile_v2_t_decode(b, 0, (int)n, msg);
+  if (owned) free((void *)b);
+  if (rc < 0) FAIL("%zu bytes: the epi.profile_t (version 2) decoder refused them", len);
+  return 0;
+}
+
+/* Version 3 directly; versions 1 and 2 decoded as version 2 and converted
+ * (profile_msg.h), so every reader sees one type with named columns. */
+int epi_msg_decode_profile(const void *buf, size_t len, epi_profile_t *msg, int *version,
+                           char *err, size_t errlen)
+{
+  const int64_t h3 = (int64_t)__epi_profile_t_get_hash();
+  char why[200];
+  if (len >= 8 && be64(buf) == h3) {
+    if (len > INT_MAX) FAIL("%zu bytes: too long for an LCM message", len);
+    if (epi_wire_check(buf, len, h3, epi_wire_layout_profile, why, sizeof why))
+      FAIL("%zu bytes that are not a valid epi.profile_t: %s", len, why);
+    if (epi_profile_t_decode(buf, 0, (int)len, msg) < 0)
+      FAIL("%zu bytes: the epi.profile_t decoder refused them", len);
+    if (epi_profile_msg_check(msg, why, sizeof why)) {
+      epi_profile_t_decode_cleanup(msg);
+      FAIL("%zu bytes: an epi.profile_t whose %s", len, why);
+    }
+    if (version) *version = 3;
+    return 0;
+  }
+  epi_profile_v2_t o;
+  if (decode_profile_v2(buf, len, &o, version, err, errlen)) {
+    if (len >= 8 && be64(buf) != (int64_t)__epi_profile_v2_t_get_hash() &&
+        be64(buf) != (int64_t)__epi_profile_v1_t_get_hash())
+      FAIL("%zu bytes that are not a valid epi.profile_t: fingerprint 0x%016llx, expected "
+           "0x%016llx (version 3), 0x%016llx (2) or 0x%016llx (1)",
+           len, (unsigned long long)be64(buf), (unsigned long long)h3,
+           (unsigned long long)__epi_profile_v2_t_get_hash(),
+           (unsigned long long)__epi_profile_v1_t_get_hash());
+    return -1;
+  }
+  int rc = epi_profile_msg_from_v2(&o, msg);
+  epi_profile_v2_t_decode_cleanup(&o);
+  if (rc) FAIL("out of memory converting an epi.profile_t of version 2");
+  return 0;
+}

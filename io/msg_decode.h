@@ -34,8 +34,10 @@ int epi_msg_decode_control(const void *buf, size_t len, epi_control_t *msg, int 
                            char *err, size_t errlen);
 int epi_msg_decode_reply(const void *buf, size_t len, epi_reply_t *msg, int *version,
                          char *err, size_t errlen);
-/* PROFILE went to version 2 with `instance` after run_id and the Fig. 4e arrays at the end
- * (nshape = 0 when read from version 1). */
+/* PROFILE: version 3 (named columns and scalars, profile_msg.h reads them by name) is
+ * decoded directly; version 2 (`instance` after run_id, the Fig. 4e arrays at the end) and
+ * version 1 (neither) are decoded as version 2 and converted (epi_profile_msg_from_v2: a
+ * version-1 message has no Fig. 4e columns).  *version is 3, 2 or 1. */
 int epi_msg_decode_profile(const void *buf, size_t len, epi_profile_t *msg, int *version,
                            char *err, size_t errlen);
 

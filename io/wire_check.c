@@ -23,8 +23,12 @@ const char *const epi_wire_layout_state =
     "i32:nb f64[nb] f64[nb] f64[nb] f64[nb] "
     "i32 i32:nk f32[nk] "
     "i32:nn str[nn] i64[nn]";
-/* profile_t v2: instance after run_id; nshape and the Fig. 4e arrays at the end */
+/* profile_t v3: named columns (value[ncols * nrows] flat) and named scalars */
 const char *const epi_wire_layout_profile =
+    "i64 str str i64 i64 i32 i64 i32 i32:nc str[nc] str[nc] i32:nv f64[nv] i32:n str[n] str[n] f64[n]";
+/* profile_t v2 (lcmtypes/legacy/profile_v2_t.lcm): instance after run_id; nshape and the
+ * Fig. 4e arrays at the end */
+const char *const epi_wire_layout_profile_v2 =
     "i64 str str i64 i64 i32 "
     "i32:nr i32[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] f64[nr] "
     "f64[nr] f64[nr] i32[nr] "

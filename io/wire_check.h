@@ -32,6 +32,8 @@ extern const char *const epi_wire_layout_reply_v1;
 extern const char *const epi_wire_layout_params_v1;
 extern const char *const epi_wire_layout_state_v1;
 extern const char *const epi_wire_layout_profile_v1;
+/* profile_t's version 2 (version 3 has named columns) */
+extern const char *const epi_wire_layout_profile_v2;
 
 /* 0 if buf[0..len) starts with the fingerprint `hash` (as lcm-gen's __X_get_hash()
  * returns it) followed by a valid encoding of `layout`; -1 with a one-line reason

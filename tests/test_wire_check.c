@@ -10,6 +10,7 @@
 #include "epi_params_t.h"
 #include "epi_profile_t.h"
 #include "epi_profile_v1_t.h"
+#include "epi_profile_v2_t.h"
 #include "epi_reply_t.h"
 #include "epi_state_t.h"
 #include "epi_control_v1_t.h"
@@ -129,26 +130,39 @@ int main(void)
   check_type("state_v1_t", buf, len, __epi_state_v1_t_get_hash(), epi_wire_layout_state_v1, 16,
              8 + 8 + 8 + 8 + 8 + 4 + 1 + 32);
 
-  /* profile_t: v2 (instance; nshape and the Fig. 4e arrays at the end) and v1 */
+  /* profile_t: v3 (named columns and scalars), v2 (instance; nshape and the Fig. 4e arrays
+   * at the end) and v1 */
   {
     int32_t pn[2] = {5, 3};
-    double pa[2] = {1, 2};
-    epi_profile_t pr = {1, "run", "abc", 2, 3, 4, 2, pn, pa, pa, pa, pa, pa, pa, pa, pa, pa, pa,
-                        pa, pn, 0.1, 0.2, 0.3, 0.4, 0.5, 6, 2, pa, pa, pa, pa};
-    len = epi_profile_t_encode(buf, 0, sizeof buf, &pr);
-    /* nrows after utime, run_id (4+4), instance (4+4), seq, cycle, states */
+    double pa[2] = {1, 2}, pv[4] = {1, 2, 3, 4};
+    char *cols[2] = {"traction", "traction_sem"}, *units[2] = {"force", "force"};
+    char *snames[2] = {"mean_tension", "mean_tension_sem"};
+    epi_profile_t pr3 = {1, "run", "abc", 2, 3, 4, 6, 2, 2, cols, units, 4, pv, 2, snames, units, pa};
+    len = epi_profile_t_encode(buf, 0, sizeof buf, &pr3);
+    /* ncols after utime, run_id (4+4), instance (4+4), seq, cycle, states, dropped, nrows */
     check_type("profile_t", buf, len, __epi_profile_t_get_hash(), epi_wire_layout_profile, 16,
-               8 + 8 + 8 + 8 + 8 + 8 + 4);
+               8 + 8 + 8 + 8 + 8 + 8 + 4 + 8 + 4);
+    /* n: the last arrays (2 names of 13 and 17 bytes, 2 units of 6, 2 doubles) and their length */
+    check_type("profile_t n", buf, len, __epi_profile_t_get_hash(), epi_wire_layout_profile, 16,
+               len - (4 + 13) - (4 + 17) - 2 * (4 + 6) - 2 * 8 - 4);
+    epi_profile_v2_t pr = {1, "run", "abc", 2, 3, 4, 2, pn, pa, pa, pa, pa, pa, pa, pa, pa, pa, pa,
+                           pa, pn, 0.1, 0.2, 0.3, 0.4, 0.5, 6, 2, pa, pa, pa, pa};
+    len = epi_profile_v2_t_encode(buf, 0, sizeof buf, &pr);
+    /* nrows after utime, run_id (4+4), instance (4+4), seq, cycle, states */
+    check_type("profile_v2_t", buf, len, __epi_profile_v2_t_get_hash(),
+               epi_wire_layout_profile_v2, 16, 8 + 8 + 8 + 8 + 8 + 8 + 4);
     /* nshape: the last 4 arrays of 2 doubles and their length */
-    check_type("profile_t nshape", buf, len, __epi_profile_t_get_hash(), epi_wire_layout_profile,
-               16, len - 4 * 16 - 4);
+    check_type("profile_v2_t nshape", buf, len, __epi_profile_v2_t_get_hash(),
+               epi_wire_layout_profile_v2, 16, len - 4 * 16 - 4);
     epi_profile_v1_t pr1 = {1, "run", 2, 3, 4, 2, pn, pa, pa, pa, pa, pa, pa, pa, pa, pa, pa,
                             pa, pn, 0.1, 0.2, 0.3, 0.4, 0.5, 6};
     len = epi_profile_v1_t_encode(buf, 0, sizeof buf, &pr1);
     check_type("profile_v1_t", buf, len, __epi_profile_v1_t_get_hash(),
                epi_wire_layout_profile_v1, 16, 8 + 8 + 8 + 8 + 8 + 4);
-    CHECK(__epi_profile_t_get_hash() != __epi_profile_v1_t_get_hash(),
-          "profile_t v2 fingerprint differs from v1's");
+    CHECK(__epi_profile_v2_t_get_hash() != __epi_profile_v1_t_get_hash() &&
+              __epi_profile_t_get_hash() != __epi_profile_v2_t_get_hash() &&
+              __epi_profile_t_get_hash() != __epi_profile_v1_t_get_hash(),
+          "profile_t's three versions have three fingerprints");
   }
 
   /* the fingerprints the committed v1 log holds (tests/data/README.md): the legacy

@@ -3,8 +3,8 @@
  *   epi_loginfo LOG [--run ID]          summary as YAML on stdout
  *   epi_loginfo LOG --config [--run ID] the configuration of revision 0, as YAML sim_node takes
  *
- * The summary: the channels with their message type (by fingerprint; version 1 for the
- * types of lcmtypes/legacy/), counts, rates (from the events' timestamps) and bytes; for
+ * The summary: the channels with their message type (by fingerprint; the version when it is
+ * not today's: 1 for the types of lcmtypes/legacy/X_v1_t.lcm, 2 for profile_t's), counts, rates (from the events' timestamps) and bytes; for
  * every run id, the first and last cycle of its states, the instances (the processes) that
  * published them, the gaps in their sequence numbers, and its parameter revisions with the cycle
  * each took effect and what changed from the previous one; and the configuration of
@@ -36,7 +36,7 @@
 typedef struct {
   char name[256];
   epi_msg_kind kind;
-  int version; /* of the messages: 2 today's types, 1 lcmtypes/legacy/'s, -1 mixed */
+  int version; /* of the messages (epi_msg_kind_of's numbering), -1 mixed */
   int64_t messages, bytes, undecodable;
   int64_t first_ts, last_ts;
 } channel;
@@ -270,8 +270,10 @@ static void print_summary(FILE *f, const char *path, const info *in, int64_t byt
     fprintf(f, ": {type: %s, messages: %lld, bytes: %lld", epi_msg_kind_name(c->kind),
             (long long)c->messages, (long long)c->bytes);
     if (c->messages > 1 && span > 0) fprintf(f, ", rate_hz: %.4g", (double)(c->messages - 1) / span);
-    if (c->kind != EPI_MSG_UNKNOWN && c->version != 2)
-      fprintf(f, ", version: %s", c->version == 1 ? "1" : "mixed");
+    if (c->kind != EPI_MSG_UNKNOWN && c->version != epi_msg_kind_version(c->kind)) {
+      if (c->version > 0) fprintf(f, ", version: %d", c->version);
+      else fprintf(f, ", version: mixed");
+    }
     if (c->undecodable) fprintf(f, ", undecodable: %lld", (long long)c->undecodable);
     fprintf(f, "}\n");
   }

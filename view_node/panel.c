@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "profile_msg.h"
 #include "view.h"
 
 typedef struct {
@@ -83,14 +84,17 @@ void epi_view_panel_draw(cairo_t *cr, double x0, double y0, double w, double h,
   const double foot = 40; /* the counts under the plots */
   char line[160];
   if (prof && prof->nrows > 0) {
-    /* orientation with its error only from version-2 profiles (nshape = nrows) */
-    const double *osem = prof->nshape == prof->nrows ? prof->cos2theta_sem : NULL;
-    series s[4] = {{"traction |T| per row", prof->traction, prof->traction_sem},
-                   {"stress per row", prof->stress, prof->stress_sem},
-                   {"junction tension per row", prof->tension, prof->tension_sem},
-                   {"orientation <cos 2 theta> per row", prof->cos2theta, osem}};
+    /* the columns by name (io/profile_msg.h): one a profile lacks (the orientation's error
+     * before version 2) is NULL, no error bars or no plot */
+#define COL(name) epi_profile_msg_column(prof, name)
+    series s[4] = {{"traction |T| per row", COL("traction"), COL("traction_sem")},
+                   {"stress per row", COL("stress"), COL("stress_sem")},
+                   {"junction tension per row", COL("tension"), COL("tension_sem")},
+                   {"orientation <cos 2 theta> per row", COL("cos2theta"), COL("cos2theta_sem")}};
+#undef COL
     double ph = (h - foot) / 4;
-    for (int i = 0; i < 4; i++) plot(cr, x0, y0 + i * ph, w, ph, prof->nrows, s[i]);
+    for (int i = 0; i < 4; i++)
+      if (s[i].v) plot(cr, x0, y0 + i * ph, w, ph, prof->nrows, s[i]);
     snprintf(line, sizeof line, "PROFILE to cycle %lld, %d states", (long long)prof->cycle,
              prof->states);
   } else {

@@ -13,8 +13,9 @@ from lcmtypes/*.lcm at build time (the build copies them into this package).
 In the source tree: PYTHONPATH=build/python (after a build).  Installed: see README.
 """
 from .eventlog import Event, LogError, read_events
-from .messages import DecodeError, Message, decode, kind_of, read_log, type_for
+from .messages import (DecodeError, Message, decode, kind_of, profile_columns, profile_scalars,
+                       read_log, type_for)
 from .states import State, states
 
 __all__ = ["Event", "LogError", "read_events", "DecodeError", "Message", "decode", "kind_of",
-           "read_log", "type_for", "State", "states"]
+           "profile_columns", "profile_scalars", "read_log", "type_for", "State", "states"]

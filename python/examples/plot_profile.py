@@ -28,11 +28,15 @@ def last_profile(path):
 
 
 def table(p):
+    """The COLUMNS of a PROFILE of any version by name (epi.profile_columns); counts as int."""
+    cols = epi.profile_columns(p)
     rows = []
     for r in range(p.nrows):
-        rows.append([r + 1, p.n_cells[r], p.traction[r], p.traction_sem[r], p.stress[r],
-                     p.stress_sem[r], p.offset[r], p.tension[r], p.tension_sem[r],
-                     p.n_junctions[r]])
+        row = [r + 1]
+        for c in COLUMNS[1:]:
+            v = cols[c][r]
+            row.append(int(v) if c.startswith("n_") else float(v))
+        rows.append(row)
     return rows
 
 

@@ -107,6 +107,12 @@ check("row 1 has %d cells, as profile.csv (%s)" % (n1, prof[0]["n_cells"]), n1 =
 off1 = float(np.mean(offsets))
 check("row 1 mean offset %.12g = profile.csv %s" % (off1, prof[0]["offset"]),
       close(off1, float(prof[0]["offset"])))
+if "area" in prof[0]:
+    # the worked example of docs/contributing.md (tests/examples/obs_area.h): row 1's mean
+    # cell area, the mean over states of the per-state row mean
+    area1 = float(np.mean([np.mean(s.area[row1(s)]) for s in states]))
+    check("row 1 mean area %.12g = profile.csv %s (the example observable)" % (area1, prof[0]["area"]),
+          close(area1, float(prof[0]["area"])))
 check("the rows' cell counts add up to the cells of a state (%d)" % s0.nc,
       sum(int(r["n_cells"]) for r in prof) == s0.nc)
 
@@ -116,11 +122,18 @@ if prof_log != "-":
     check("PROFILE messages in the profile log (%d)" % len(msgs), len(msgs) >= 1)
 if msgs:
     p = msgs[-1].msg
-    same = p.nrows == len(prof) and all(
-        close(getattr(p, k)[i], float(prof[i][k])) or
-        (math.isnan(getattr(p, k)[i]) and prof[i][k] == "nan")
-        for i in range(p.nrows) for k in ("traction", "stress", "offset", "tension", "cos2theta"))
-    check("the last PROFILE (%d rows, %d states) is profile.csv" % (p.nrows, p.states), same)
+    cols = epi.profile_columns(msgs[-1])
+    header = [k for k in prof[0] if k != "row"] if prof else []
+    same = p.nrows == len(prof) and list(cols) == header and all(
+        close(cols[k][i], float(prof[i][k])) or (math.isnan(cols[k][i]) and prof[i][k] == "nan")
+        for i in range(p.nrows) for k in header)
+    check("the last PROFILE (version %d, %d rows, %d states) is profile.csv, all %d columns by name"
+          % (msgs[-1].version, p.nrows, p.states, len(header)), same)
+    sc = epi.profile_scalars(msgs[-1])
+    check("its scalars are summary.yaml's (mean_tension %s, center_row %s)"
+          % (sc.get("mean_tension"), sc.get("center_row")),
+          all(close(sc[k], float(S[k])) for k in ("mean_tension", "mean_tension_sem", "bulk_tension",
+                                                  "hexagon_fraction", "shape_index", "center_row")))
 
 # damage: a truncated copy raises LogError at the offset of the cut event
 data = open(run_log, "rb").read()
