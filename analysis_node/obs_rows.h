@@ -15,39 +15,25 @@ static inline void obs_n_cells(const analysis_obs_state *s, double *v)
   for (size_t c = 0; c < s->m->nc; c++)
     if (s->rows->row[c] >= 1 && s->rows->row[c] <= s->nr) v[s->rows->row[c] - 1] += 1.0;
 }
-static inline void obs_traction(const analysis_obs_state *s, double *v)
-{
-  analysis_obs_cell_mean(s, s->tr, v);
-}
+/* the row means of one of the per-cell measures of analysis_obs_state */
+#define OBS_CELL_MEAN(name, field)                                   \
+  static inline void obs_##name(const analysis_obs_state *s, double *v) \
+  {                                                                  \
+    analysis_obs_cell_mean(s, s->field, v);                          \
+  }
+OBS_CELL_MEAN(traction, tr)
+OBS_CELL_MEAN(offset, off)
+OBS_CELL_MEAN(offset_normal, offn)
+OBS_CELL_MEAN(offset_parallel, offp)
+OBS_CELL_MEAN(cos2theta, cos2)
+OBS_CELL_MEAN(abscos, absc)
+OBS_CELL_MEAN(aspect, asp)
+#undef OBS_CELL_MEAN
 /* sigma(r) = sum of Tr from the edge (Eq. 26) for this state: the error bar's series */
 static inline void obs_stress(const analysis_obs_state *s, double *v)
 {
   analysis_obs_cell_mean(s, s->tr, v);
   epi_rows_cumsum(v, s->nr, v);
-}
-static inline void obs_offset(const analysis_obs_state *s, double *v)
-{
-  analysis_obs_cell_mean(s, s->off, v);
-}
-static inline void obs_offset_normal(const analysis_obs_state *s, double *v)
-{
-  analysis_obs_cell_mean(s, s->offn, v);
-}
-static inline void obs_offset_parallel(const analysis_obs_state *s, double *v)
-{
-  analysis_obs_cell_mean(s, s->offp, v);
-}
-static inline void obs_cos2theta(const analysis_obs_state *s, double *v)
-{
-  analysis_obs_cell_mean(s, s->cos2, v);
-}
-static inline void obs_abscos(const analysis_obs_state *s, double *v)
-{
-  analysis_obs_cell_mean(s, s->absc, v);
-}
-static inline void obs_aspect(const analysis_obs_state *s, double *v)
-{
-  analysis_obs_cell_mean(s, s->asp, v);
 }
 static inline void obs_tension(const analysis_obs_state *s, double *v)
 {

@@ -30,6 +30,17 @@ check "two instances: the run and its resumed process" \
 "$I" "$S/tests/data/island_r3_v1.lcmlog.v1" >"$T/v1.yaml"; rc=$?
 check "a version-1 log (before types v2): its types by the old fingerprints, no instances" \
   '[ $rc -eq 0 ] && grep -q "\"EPI_STATE\": {type: epi.state_t, messages: 11, .*version: 1}" "$T/v1.yaml" && grep -q "instances: \[\]" "$T/v1.yaml" && grep -q "last_cycle: 200" "$T/v1.yaml"'
+# PROFILE in its three versions: the old ones named (version 1, 2), today's (3) not
+for v in 1 2; do
+  "$I" "$S/tests/data/island_r3_profile_v$v.lcmlog.v$v" >"$T/p$v.yaml"
+  check "a version-$v PROFILE log: epi.profile_t, version $v" \
+    'grep -q "\"EPI_PROFILE\": {type: epi.profile_t, messages: 3, .*version: $v}" "$T/p$v.yaml"'
+done
+"$B/analysis_node" --lcm-url "file://$S/tests/data/island_r3_v1.lcmlog.v1?mode=r&speed=0" --out "$T/an" \
+  --publish-every 4 --profile-url "file://$T/p3.lcmlog?mode=w" 2>/dev/null
+"$I" "$T/p3.lcmlog" >"$T/p3.yaml"
+check "today's PROFILE: epi.profile_t, no version named" \
+  'grep "\"EPI_PROFILE\": {type: epi.profile_t, messages: 3" "$T/p3.yaml" | grep -qv version'
 n_events=$(sed -n 's/^events: //p' "$T/info.yaml")
 check "13 events" '[ "$n_events" = 13 ]'
 
