@@ -5,7 +5,9 @@
  *   STATE   io/msg_decode -> io/state_msg (epi_state_msg_to_mesh) -> epi_mesh_check ->
  *           epi_rows_compute, and in the end analysis_node itself on a log of the mutants;
  *   PARAMS  io/msg_decode -> the config_yaml through io/config (load, then finalize);
- *   CONTROL, REPLY  io/msg_decode.
+ *   CONTROL, REPLY  io/msg_decode;
+ *   PROFILE io/msg_decode (version 3, and version 2 through the conversion) -> every column
+ *           and scalar by name (io/profile_msg.h).
  * Mutations are of two kinds: bytes (flips, truncation, a length field set to -1, 0, huge,
  * extra bytes), and geometry - the message decoded, one field changed consistently and
  * encoded again, so that it passes the wire check and reaches the code behind it: a vertex
@@ -34,10 +36,12 @@
 #include "config.h"
 #include "epi_control_t.h"
 #include "epi_params_t.h"
+#include "epi_profile_v2_t.h"
 #include "epi_reply_t.h"
 #include "epi_state_t.h"
 #include "log_writer.h"
 #include "msg_decode.h"
+#include "profile_msg.h"
 #include "netns_util.h"
 #include "rows.h"
 #include "scene.h"
@@ -239,6 +243,23 @@ static void try_reply(const unsigned char *buf, size_t n)
   if (epi_msg_decode_reply(buf, n, &m, NULL, NULL, 0) == 0) epi_reply_t_decode_cleanup(&m);
 }
 
+static volatile double keep_sum; /* what try_profile read, so that the reads are not elided */
+
+static void try_profile(const unsigned char *buf, size_t n)
+{
+  keep_input(buf, n);
+  epi_profile_t m;
+  if (epi_msg_decode_profile(buf, n, &m, NULL, NULL, 0) != 0) return;
+  double sum = 0.0, x;
+  for (int32_t c = 0; c < m.ncols; c++) {
+    const double *v = epi_profile_msg_column(&m, m.column[c]);
+    for (int32_t r = 0; v && r < m.nrows; r++) sum += v[r];
+  }
+  for (int32_t i = 0; i < m.n; i++) sum += epi_profile_msg_scalar(&m, m.name[i], &x) == 0 ? x : 0.0;
+  keep_sum += sum; /* the reads happen */
+  epi_profile_t_decode_cleanup(&m);
+}
+
 /* YAML text mutations of the config inside PARAMS: keys, values and structure. */
 static char *mutate_yaml(const char *y)
 {
@@ -359,15 +380,25 @@ int main(void)
   double rv[] = {1.0};
   epi_reply_t rm = {0, "FUZZ", "0123456789abcdef", 1, 7, "fuzz", 1, "ok", 0, 10, 0, 1, names, rv};
 
+  /* PROFILE of versions 3 and 2 (what analysis_node and the one before it published) */
+  char *pcol[3] = {"n_cells", "traction", "traction_sem"}, *pu[3] = {"count", "force", "force"};
+  double pval[6] = {5, 3, 1e-3, 2e-3, 1e-4, NAN}, psc[2] = {0.4, 0.01}, pa[2] = {1, 2};
+  char *pname[2] = {"mean_tension", "mean_tension_sem"};
+  epi_profile_t pf = {0, "FUZZ", "0123456789abcdef", 1, 7, 3, 0, 2, 3, pcol, pu, 6, pval, 2, pname, pu, psc};
+  int32_t pn[2] = {5, 3};
+  epi_profile_v2_t pf2 = {0, "FUZZ", "0123456789abcdef", 1, 7, 3, 2, pn, pa, pa, pa, pa, pa, pa, pa, pa,
+                          pa, pa, pa, pn, 0.1, 0.2, 0.3, 0.4, 0.5, 6, 2, pa, pa, pa, pa};
+
   const target targets[] = {{"STATE", try_state}, {"PARAMS", try_params},
-                            {"CONTROL", try_control}, {"REPLY", try_reply}};
+                            {"CONTROL", try_control}, {"REPLY", try_reply},
+                            {"PROFILE", try_profile}};
   char kept[600];
   snprintf(kept, sizeof kept, "%s/tests/data/fuzz", S);
-  long nk = replay_kept(kept, targets, 4);
+  long nk = replay_kept(kept, targets, 5);
   testlib_note("replayed %ld kept inputs from tests/data/fuzz", nk);
 
   static unsigned char buf[1 << 21];
-  long counts[4] = {0};
+  long counts[5] = {0};
   char logp[400];
   snprintf(logp, sizeof logp, "%s/mutants.lcmlog", T);
   epi_log_writer *lw = epi_log_writer_open(logp, err, sizeof err);
@@ -376,7 +407,7 @@ int main(void)
     epi_params_t_encode(buf, 0, n, &pm);
     epi_log_writer_write(lw, "EPI_PARAMS", buf, (size_t)n, 0, err, sizeof err);
   }
-  for (int t = 0; t < 4; t++) {
+  for (int t = 0; t < 5; t++) {
     double end = netns_now() + seconds;
     while (netns_now() < end) {
       size_t n = 0;
@@ -412,18 +443,26 @@ int main(void)
         int len = epi_control_t_encoded_size(&cm);
         n = mutate_bytes(buf, (size_t)epi_control_t_encode(buf, 0, len, &cm), sizeof buf);
         try_control(buf, n);
-      } else {
+      } else if (t == 3) {
         int len = epi_reply_t_encoded_size(&rm);
         n = mutate_bytes(buf, (size_t)epi_reply_t_encode(buf, 0, len, &rm), sizeof buf);
         try_reply(buf, n);
+      } else if (below(2)) {
+        int len = epi_profile_t_encoded_size(&pf);
+        n = mutate_bytes(buf, (size_t)epi_profile_t_encode(buf, 0, len, &pf), sizeof buf);
+        try_profile(buf, n);
+      } else {
+        int len = epi_profile_v2_t_encoded_size(&pf2);
+        n = mutate_bytes(buf, (size_t)epi_profile_v2_t_encode(buf, 0, len, &pf2), sizeof buf);
+        try_profile(buf, n);
       }
       counts[t]++;
     }
   }
   CHECK(epi_log_writer_close(lw, err, sizeof err) == 0, "%s", err);
-  testlib_note("inputs: STATE %ld, PARAMS %ld, CONTROL %ld, REPLY %ld", counts[0], counts[1],
-               counts[2], counts[3]);
-  for (int t = 0; t < 4; t++) CHECK(counts[t] > 100, "%s: more than 100 inputs (%ld)", targets[t].name, counts[t]);
+  testlib_note("inputs: STATE %ld, PARAMS %ld, CONTROL %ld, REPLY %ld, PROFILE %ld", counts[0],
+               counts[1], counts[2], counts[3], counts[4]);
+  for (int t = 0; t < 5; t++) CHECK(counts[t] > 100, "%s: more than 100 inputs (%ld)", targets[t].name, counts[t]);
 
   /* analysis_node on a log of the mutants, and on the logs that once broke it */
   analyse(B, logp, T, "mutants");
