@@ -122,7 +122,8 @@
     ANALYSIS_OBS_SEM)                                                                         \
   X(edge_abscos, "<|cos theta|> of row 1 (Fig. 4e)", NULL, obs_end_edge_abscos,              \
     ANALYSIS_OBS_SEM)                                                                         \
-  X(edge_aspect, "aspect ratio of row 1 (Fig. 4e)", NULL, obs_end_edge_aspect, ANALYSIS_OBS_SEM)
+  X(edge_aspect, "aspect ratio of row 1 (Fig. 4e)", NULL, obs_end_edge_aspect, ANALYSIS_OBS_SEM) \
+  ANALYSIS_OBS_EXTRA_TISSUE(X)
 
 typedef struct {
   double *v;
@@ -183,9 +184,9 @@ void analysis_obs_cell_mean(const analysis_obs_state *s, const double *per_cell,
 void analysis_obs_junction_mean(const analysis_obs_state *s, const double *per_junction,
                                 double *v, double *count);
 
-/* A build may register one more per-row observable from outside the tree:
- * ANALYSIS_OBS_EXTRA_HEADER names its file, which defines its hooks (static inline) and
- * ANALYSIS_OBS_EXTRA_ROWS(X) as its registry line (the worked example of
+/* A build may register observables from outside the tree: ANALYSIS_OBS_EXTRA_HEADER names
+ * its file, which defines their hooks (static inline) and ANALYSIS_OBS_EXTRA_ROWS(X) and
+ * ANALYSIS_OBS_EXTRA_TISSUE(X) as their registry lines (the worked example of
  * docs/contributing.md, built and tested in CI: tests/examples/obs_area.h).  The shipped
  * analysis_node has none. */
 #ifdef ANALYSIS_OBS_EXTRA_HEADER
@@ -193,6 +194,9 @@ void analysis_obs_junction_mean(const analysis_obs_state *s, const double *per_j
 #endif
 #ifndef ANALYSIS_OBS_EXTRA_ROWS
 #define ANALYSIS_OBS_EXTRA_ROWS(X)
+#endif
+#ifndef ANALYSIS_OBS_EXTRA_TISSUE
+#define ANALYSIS_OBS_EXTRA_TISSUE(X)
 #endif
 
 #define ANALYSIS_OBS_ENUM(name, unit, per_state, at_end, flags) AQ_##name,

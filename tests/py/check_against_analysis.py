@@ -113,6 +113,11 @@ if "area" in prof[0]:
     area1 = float(np.mean([np.mean(s.area[row1(s)]) for s in states]))
     check("row 1 mean area %.12g = profile.csv %s (the example observable)" % (area1, prof[0]["area"]),
           close(area1, float(prof[0]["area"])))
+if "mean_area" in S:
+    # its per-tissue observable: the mean over states of the mean cell area
+    ma = float(np.mean([np.mean(s.area) for s in states]))
+    check("mean cell area %.12g = summary %s (the example observable)" % (ma, S["mean_area"]),
+          close(ma, float(S["mean_area"])))
 check("the rows' cell counts add up to the cells of a state (%d)" % s0.nc,
       sum(int(r["n_cells"]) for r in prof) == s0.nc)
 
@@ -133,7 +138,8 @@ if msgs:
     check("its scalars are summary.yaml's (mean_tension %s, center_row %s)"
           % (sc.get("mean_tension"), sc.get("center_row")),
           all(close(sc[k], float(S[k])) for k in ("mean_tension", "mean_tension_sem", "bulk_tension",
-                                                  "hexagon_fraction", "shape_index", "center_row")))
+                                                  "hexagon_fraction", "shape_index", "center_row")
+              + (("mean_area", "mean_area_sem") if "mean_area" in S else ())))
 
 # damage: a truncated copy raises LogError at the offset of the cut event
 data = open(run_log, "rb").read()
