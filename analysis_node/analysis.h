@@ -2,8 +2,9 @@
  *
  * Each accepted state is turned into a mesh (epi_state_msg_to_mesh) and reduced to one
  * number per row and quantity (the mean over the row's cells or junctions in that state)
- * plus tissue-wide numbers; those form time series, one entry per state, whose means and
- * blocked standard errors (model/blocking.h) make the profile.  Everything depends only on
+ * plus tissue-wide numbers (the observables of the tables of observables.h); those form
+ * time series, one entry per state, whose means and blocked standard errors
+ * (model/blocking.h) make the profile.  Everything depends only on
  * the sequence of states given, so a log read from a file and the same log replayed live
  * give the same numbers.
  */
