@@ -25,6 +25,22 @@ check "a version-1 log reads and agrees with the analysis made of it then" \
   '[ $rc -eq 0 ] && grep -q "message versions in the log: \[1\]" "$T/v1.out"'
 "$PY" -c "import epi, sys; print(sorted({m.version for m in epi.read_log(sys.argv[1])}))" "$T/run.lcmlog" >"$T/v2.out"
 check "today's log is version 2" 'grep -qx "\[2\]" "$T/v2.out"'
+# PROFILE logs of versions 1 and 2 read by name like today's (3): columns and scalars
+for v in 1 2; do
+  "$PY" -c "
+import epi, sys
+m = [m for m in epi.read_log(sys.argv[1])][-1]
+c, s = epi.profile_columns(m), epi.profile_scalars(m)
+print(m.version, len(c), c['tension'][0], s['mean_tension'])" \
+    "$S/tests/data/island_r3_profile_v$v.lcmlog.v$v" >"$T/pv$v.out"
+  want=$([ $v = 1 ] && echo 13 || echo 17)
+  d=$([ $v = 1 ] && echo island_r3_v1 || echo island_r3_main)
+  t1=$(grep -v '^#' "$S/tests/data/$d/profile.csv" | awk -F, 'NR == 2 { print $12 }')
+  check "a version-$v PROFILE by name: $want columns, row 1 tension and mean_tension of its time ($(cat "$T/pv$v.out"))" \
+    'read -r ver nc tens mt <"$T/pv$v.out" && [ "$ver" = $v ] && [ "$nc" = $want ] &&
+     awk -v a="$tens" -v b="$t1" "BEGIN { exit !(a - b < 1e-11 && b - a < 1e-11) }" &&
+     awk -v a="$mt" -v b="$(key "$S/tests/data/$d" mean_tension)" "BEGIN { exit !(a - b < 1e-11 && b - a < 1e-11) }"'
+done
 
 "$PY" "$S/python/examples/plot_profile.py" "$T/prof.lcmlog" --table "$T/p.dat"; rc=$?
 rows=$(sed -n 's/^rows: //p' "$T/a/summary.yaml")
