@@ -10,6 +10,8 @@
  *           check, lcm-gen's decoder, every field's check, epi_mesh_check) on a checkpoint of
  *           the same island with its substrate, its bytes mutated and, in half of the inputs,
  *           the checksum made right again so that the mutant reaches the checks behind it.
+ *   PROFILE io/msg_decode (version 3, and version 2 through the conversion) -> every column
+ *           and scalar by name (io/profile_msg.h).
  * Mutations are of two kinds: bytes (flips, truncation, a length field set to -1, 0, huge,
  * extra bytes), and geometry - the message decoded, one field changed consistently and
  * encoded again, so that it passes the wire check and reaches the code behind it: a vertex
@@ -39,10 +41,12 @@
 #include "config.h"
 #include "epi_control_t.h"
 #include "epi_params_t.h"
+#include "epi_profile_v2_t.h"
 #include "epi_reply_t.h"
 #include "epi_state_t.h"
 #include "log_writer.h"
 #include "msg_decode.h"
+#include "profile_msg.h"
 #include "netns_util.h"
 #include "rows.h"
 #include "scene.h"
@@ -252,6 +256,23 @@ static void try_checkpoint(const unsigned char *buf, size_t n)
   if (epi_checkpoint_decode(buf, n, "fuzz", &ck, err, sizeof err) == 0) epi_checkpoint_release(&ck);
 }
 
+static volatile double keep_sum; /* what try_profile read, so that the reads are not elided */
+
+static void try_profile(const unsigned char *buf, size_t n)
+{
+  keep_input(buf, n);
+  epi_profile_t m;
+  if (epi_msg_decode_profile(buf, n, &m, NULL, NULL, 0) != 0) return;
+  double sum = 0.0, x;
+  for (int32_t c = 0; c < m.ncols; c++) {
+    const double *v = epi_profile_msg_column(&m, m.column[c]);
+    for (int32_t r = 0; v && r < m.nrows; r++) sum += v[r];
+  }
+  for (int32_t i = 0; i < m.n; i++) sum += epi_profile_msg_scalar(&m, m.name[i], &x) == 0 ? x : 0.0;
+  keep_sum += sum; /* the reads happen */
+  epi_profile_t_decode_cleanup(&m);
+}
+
 /* YAML text mutations of the config inside PARAMS: keys, values and structure. */
 static char *mutate_yaml(const char *y)
 {
@@ -372,9 +393,18 @@ int main(void)
   double rv[] = {1.0};
   epi_reply_t rm = {0, "FUZZ", "0123456789abcdef", 1, 7, "fuzz", 1, "ok", 0, 10, 0, 1, names, rv};
 
+  /* PROFILE of versions 3 and 2 (what analysis_node and the one before it published) */
+  char *pcol[3] = {"n_cells", "traction", "traction_sem"}, *pu[3] = {"count", "force", "force"};
+  double pval[6] = {5, 3, 1e-3, 2e-3, 1e-4, NAN}, psc[2] = {0.4, 0.01}, pa[2] = {1, 2};
+  char *pname[2] = {"mean_tension", "mean_tension_sem"};
+  epi_profile_t pf = {0, "FUZZ", "0123456789abcdef", 1, 7, 3, 0, 2, 3, pcol, pu, 6, pval, 2, pname, pu, psc};
+  int32_t pn[2] = {5, 3};
+  epi_profile_v2_t pf2 = {0, "FUZZ", "0123456789abcdef", 1, 7, 3, 2, pn, pa, pa, pa, pa, pa, pa, pa, pa,
+                          pa, pa, pa, pn, 0.1, 0.2, 0.3, 0.4, 0.5, 6, 2, pa, pa, pa, pa};
+
   const target targets[] = {{"STATE", try_state}, {"PARAMS", try_params},
                             {"CONTROL", try_control}, {"REPLY", try_reply},
-                            {"CHECKPOINT", try_checkpoint}};
+                            {"PROFILE", try_profile}, {"CHECKPOINT", try_checkpoint}};
   enum { NT = sizeof targets / sizeof *targets };
   char kept[600];
   snprintf(kept, sizeof kept, "%s/tests/data/fuzz", S);
@@ -460,6 +490,14 @@ int main(void)
         int len = epi_reply_t_encoded_size(&rm);
         n = mutate_bytes(buf, (size_t)epi_reply_t_encode(buf, 0, len, &rm), sizeof buf);
         try_reply(buf, n);
+      } else if (t == 4 && below(2)) {
+        int len = epi_profile_t_encoded_size(&pf);
+        n = mutate_bytes(buf, (size_t)epi_profile_t_encode(buf, 0, len, &pf), sizeof buf);
+        try_profile(buf, n);
+      } else if (t == 4) {
+        int len = epi_profile_v2_t_encoded_size(&pf2);
+        n = mutate_bytes(buf, (size_t)epi_profile_v2_t_encode(buf, 0, len, &pf2), sizeof buf);
+        try_profile(buf, n);
       } else {
         memcpy(buf, ck_enc, ck_n);
         n = mutate_bytes(buf, ck_n, sizeof buf);
@@ -473,8 +511,8 @@ int main(void)
     }
   }
   CHECK(epi_log_writer_close(lw, err, sizeof err) == 0, "%s", err);
-  testlib_note("inputs: STATE %ld, PARAMS %ld, CONTROL %ld, REPLY %ld, CHECKPOINT %ld", counts[0],
-               counts[1], counts[2], counts[3], counts[4]);
+  testlib_note("inputs: STATE %ld, PARAMS %ld, CONTROL %ld, REPLY %ld, PROFILE %ld, CHECKPOINT %ld",
+               counts[0], counts[1], counts[2], counts[3], counts[4], counts[5]);
   for (int t = 0; t < NT; t++) CHECK(counts[t] > 100, "%s: more than 100 inputs (%ld)", targets[t].name, counts[t]);
 
   /* analysis_node on a log of the mutants, and on the logs that once broke it */

@@ -15,10 +15,11 @@ from lcmtypes/*.lcm at build time (the build copies them into this package).
 In the source tree: PYTHONPATH=build/python (after a build).  Installed: see README.
 """
 from .eventlog import Event, LogError, read_events
-from .messages import DecodeError, Message, decode, kind_of, read_log, type_for
+from .messages import (DecodeError, Message, decode, kind_of, profile_columns, profile_scalars,
+                       read_log, type_for)
 from .checkpoint import CheckpointError, checkpoint_vertices, decode_checkpoint, read_checkpoint
 from .states import State, states
 
 __all__ = ["Event", "LogError", "read_events", "DecodeError", "Message", "decode", "kind_of",
-           "read_log", "type_for", "State", "states", "CheckpointError", "checkpoint_vertices",
-           "decode_checkpoint", "read_checkpoint"]
+           "profile_columns", "profile_scalars", "read_log", "type_for", "State", "states",
+           "CheckpointError", "checkpoint_vertices", "decode_checkpoint", "read_checkpoint"]
