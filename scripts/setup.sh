@@ -25,6 +25,8 @@ packages=(
   python3-pil                                 # test_view_live reads the frames' pixels
   python3-matplotlib                          # python/examples/plot_profile.py --out PNG
   libxml2-utils                               # xmllint: the VTK export's schema check
+  libgtk-3-dev                                # view_node's window (optional: headless without)
+  xvfb xdotool imagemagick                    # test_view_window: X server, clicks, screenshot
 )
 
 missing=()

@@ -13,19 +13,17 @@
  */
 #include <getopt.h>
 #include <lcm/lcm.h>
-#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "cli.h"
+#include "control_request.h"
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
 #include "instance.h"
 #include "msg_decode.h"
-#include "safe_file.h"
 #include "version.h"
 
 #define MAX_RUNS 16
@@ -152,14 +150,6 @@ static int is_number(const char *s)
   return *end == 0;
 }
 
-static int64_t fresh_id(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return (((int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec) ^ ((int64_t)getpid() << 40)) &
-         INT64_MAX;
-}
-
 /* Shortest %g that reads back to the same double. */
 static void fmt_double(double v, char *buf, size_t len)
 {
@@ -249,57 +239,12 @@ int main(int argc, char **argv)
     goto bad;
   }
   epi_control_t q;
-  memset(&q, 0, sizeof q);
-  q.command = pos[0];
-  q.name = q.value = q.path = "";
   const char *cmd = pos[0];
-  int nargs = npos - 1;
-  char **args = pos + 1;
-  if (!strcmp(cmd, "set")) {
-    if (nargs != 2) {
-      snprintf(err, sizeof err, "set needs NAME VALUE");
-      goto bad;
-    }
-    q.name = args[0];
-    q.value = args[1];
-  } else if (!strcmp(cmd, "get")) {
-    if (nargs > 1) {
-      snprintf(err, sizeof err, "get takes at most one NAME");
-      goto bad;
-    }
-    if (nargs == 1) q.name = args[0];
-  } else if (!strcmp(cmd, "step")) {
-    long n;
-    if (nargs != 1) {
-      snprintf(err, sizeof err, "step needs N (cycles)");
-      goto bad;
-    }
-    if (epi_cli_parse_long("step", args[0], 1, LONG_MAX, &n, err, sizeof err)) goto bad;
-    q.count = n;
-  } else if (!strcmp(cmd, "checkpoint")) {
-    if (nargs != 1 || !args[0][0]) {
-      snprintf(err, sizeof err, "checkpoint needs FILE");
-      goto bad;
-    }
-    /* a name, not a path: sim_node writes it in the directory its operator gave
-     * (--checkpoint-dir) and checks the name again itself; this only fails early */
-    if (epi_safe_name_check(args[0], err, sizeof err)) goto bad;
-    q.path = args[0];
-  } else if (!strcmp(cmd, "pause") || !strcmp(cmd, "resume") || !strcmp(cmd, "stop")) {
-    if (nargs != 0) {
-      snprintf(err, sizeof err, "%s takes no arguments", cmd);
-      goto bad;
-    }
-  } else {
-    snprintf(err, sizeof err, "unknown command '%s'", cmd);
-    goto bad;
-  }
+  if (epi_control_request_fill(&q, cmd, npos - 1, pos + 1, err, sizeof err)) goto bad;
 
   ctx c;
   memset(&c, 0, sizeof c);
-  char host[64] = "host";
-  gethostname(host, sizeof host - 1);
-  snprintf(c.client, sizeof c.client, "simctl-%s-%ld", host, (long)getpid());
+  epi_control_client_name("simctl", c.client, sizeof c.client);
   snprintf(c.chan_control, sizeof c.chan_control, "%sCONTROL", prefix);
   snprintf(c.chan_reply, sizeof c.chan_reply, "%sREPLY", prefix);
   url = epi_cli_lcm_url(url);
@@ -326,7 +271,7 @@ int main(int argc, char **argv)
     probe.command = "get";
     probe.name = "run.id";
     probe.value = probe.path = "";
-    probe.request_id = fresh_id();
+    probe.request_id = epi_control_request_id();
     probe.seq = 0;
     probe.run_id = target;
     probe.instance = "";
@@ -361,7 +306,7 @@ int main(int argc, char **argv)
   q.instance = target_inst;
   q.run_id = target;
   q.seq = 1;
-  q.request_id = fresh_id();
+  q.request_id = epi_control_request_id();
   int got = ask(&c, &q, timeout, 0);
   if (got < 0) goto done;
   if (!got) {
