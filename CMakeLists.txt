@@ -33,6 +33,8 @@ pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+# GTK 3 (libgtk-3-dev): view_node's window; without it view_node is headless only
+pkg_check_modules(GTK3 IMPORTED_TARGET gtk+-3.0)
 # GLib (LCM's own dependency, libglib2.0-dev): analysis_node's SHA-256 of the configuration
 pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
 find_program(LCM_GEN lcm-gen REQUIRED)
@@ -161,8 +163,17 @@ if(CAIRO_FOUND)
   target_link_libraries(epi_render PRIVATE epi_render_lib)
   # view_node: the live picture of a run (STATE + PROFILE), headless PNGs or a window
   file(GLOB EPI_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/view_node/*.c)
+  if(NOT GTK3_FOUND)
+    # the window's files (window.c, controls.c) need GTK; the headless frames do not
+    list(REMOVE_ITEM EPI_VIEW_SOURCES ${CMAKE_SOURCE_DIR}/view_node/window.c
+      ${CMAKE_SOURCE_DIR}/view_node/controls.c)
+  endif()
   add_executable(view_node ${EPI_VIEW_SOURCES} ${CMAKE_SOURCE_DIR}/analysis_node/seq_track.c)
   target_link_libraries(view_node PRIVATE epi_render_lib)
+  if(GTK3_FOUND)
+    target_link_libraries(view_node PRIVATE PkgConfig::GTK3)
+    target_compile_definitions(view_node PRIVATE EPI_HAVE_GTK=1)
+  endif()
 endif()
 
 # tools/*.c: one program each, linking epi_io
@@ -240,6 +251,10 @@ foreach(f ${EPI_TEST_SCRIPTS})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 endforeach()
+# the window's test skips (77) only where Xvfb is not installed
+if(TEST test_view_window)
+  set_tests_properties(test_view_window PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # --- install: cmake --install build --prefix PREFIX (README, "Installing") --------------------
 # PREFIX/bin the programs; PREFIX/share/epi/{scripts,config,lcmtypes,java,examples}; the C

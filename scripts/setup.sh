@@ -26,7 +26,7 @@ packages=(
   python3-matplotlib                          # python/examples/plot_profile.py --out PNG
   libxml2-utils                               # xmllint: the VTK export's schema check
   libgtk-3-dev                                # view_node's window (optional: headless without)
-  xvfb xdotool imagemagick                    # test_view_window: X server, clicks, screenshot
+  xvfb xdotool imagemagick xclip              # test_view_window: X server, keys, screenshot, text
 )
 
 missing=()

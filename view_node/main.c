@@ -2,10 +2,11 @@
  * code (render/render.h) with the latest PROFILE of analysis_node beside it as small plots.
  *
  *   view_node [--lcm-url URL] [--run ID] [--prefix P] [--color MODE] [--size PIXELS]
- *             --png-every N DIR
+ *             [--png-every N DIR]
  *
- * Headless: every N-th STATE of the run is drawn to DIR/frame-CYCLE.png (CYCLE zero-padded
- * to 10 digits).  The view never holds sim_node up: UDP does not wait for subscribers, and
+ * A window (GTK 3, window.c and controls.c) shows the newest state with the controls of
+ * the live parameters; headless, every N-th STATE of the run is drawn to
+ * DIR/frame-CYCLE.png (CYCLE zero-padded to 10 digits).  The view never holds sim_node up: UDP does not wait for subscribers, and
  * here the handlers only keep the newest message; drawing happens between them.  When
  * drawing is slower than the run, the states that came in meanwhile are not drawn, only
  * the newest: the frames so skipped are counted as dropped frames, shown in every frame
@@ -24,6 +25,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "control_request.h"
 #include "msg_decode.h"
 #include "params_msg.h"
 #include "safe_file.h"
@@ -35,7 +37,7 @@ typedef struct {
   const char *url, *run_opt, *prefix, *dir;
   long every;
   epi_render_opts opts;
-  char ch_state[128], ch_params[128], ch_profile[128];
+  char ch_state[128], ch_params[128], ch_profile[128], ch_control[128], ch_reply[128];
   char run_id[256], instance[64];
   int have_run;
   seq_track seq;
@@ -44,6 +46,8 @@ typedef struct {
   epi_profile_t *profile;
   epi_params params; /* in force, from the run's latest PARAMS (defaults before one) */
   epi_config cfg;    /* scratch for PARAMS */
+  epi_config live;   /* the whole configuration in force (latest PARAMS), for the controls */
+  int have_live, live_revision;
   epi_view_counts n;
   int64_t other_run, other_instance, undecodable;
   int failed;
@@ -53,6 +57,14 @@ typedef struct {
    * handlers write */
   pthread_mutex_t lock;
   lcm_t *lcm;
+  /* the window (NULL headless): the draw loop's newest tissue picture, kept to compose the
+   * frame again when a PROFILE arrives while no state does (a paused run) */
+  epi_view_window *win;
+  cairo_surface_t *last_tissue;
+  long long last_cycle;
+  int profile_new;
+  char client[96]; /* this view's name in CONTROL requests; replies echo it */
+  int64_t ctl_seq;
 } view;
 
 static volatile sig_atomic_t g_stop = 0;
@@ -115,8 +127,15 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
   if (epi_msg_decode_params(rbuf->data, rbuf->data_size, &msg, NULL, why, sizeof why)) return;
   pthread_mutex_lock(&V->lock);
   if (follow(V, msg.run_id, msg.instance)) {
-    if (analysis_config_from_msg(&msg, &V->cfg, why, sizeof why) == 0) V->params = V->cfg.params;
-    else fprintf(stderr, "view_node: %s: %s (kept the previous parameters)\n", ch, why);
+    if (analysis_config_from_msg(&msg, &V->cfg, why, sizeof why) == 0) {
+      V->params = V->cfg.params;
+      V->live = V->cfg;
+      V->have_live = 1;
+      V->live_revision = msg.revision;
+#ifdef EPI_HAVE_GTK
+      if (V->win) epi_view_window_post_params(V->win);
+#endif
+    } else fprintf(stderr, "view_node: %s: %s (kept the previous parameters)\n", ch, why);
   }
   pthread_mutex_unlock(&V->lock);
   epi_params_t_decode_cleanup(&msg);
@@ -130,13 +149,86 @@ static void on_profile(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
   if (epi_msg_decode_profile(rbuf->data, rbuf->data_size, &msg, NULL, why, sizeof why)) return;
   /* the profile's instance is analysis_node's own; the run is what matters */
   pthread_mutex_lock(&V->lock);
-  if (V->have_run && strcmp(msg.run_id, V->run_id) == 0) {
+  if (V->have_run && epi_view_profile_of_run(&msg, V->run_id)) {
     if (V->profile) epi_profile_t_destroy(V->profile);
     V->profile = epi_profile_t_copy(&msg);
+    V->profile_new = 1;
   }
   pthread_mutex_unlock(&V->lock);
   epi_profile_t_decode_cleanup(&msg);
 }
+
+#ifdef EPI_HAVE_GTK
+/* A reply to one of this view's requests goes to the window (the others are simctl's and
+ * other views'). */
+static void on_reply(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
+{
+  view *V = u;
+  epi_reply_t r;
+  if (epi_msg_decode_reply(rbuf->data, rbuf->data_size, &r, NULL, NULL, 0)) return;
+  if (strcmp(r.client, V->client) == 0 && V->win) epi_view_window_post_reply(V->win, &r);
+  epi_reply_t_decode_cleanup(&r);
+}
+
+/* The window's bus: the request built as simctl builds it (io/control_request.h),
+ * addressed to the run and the process followed. */
+static int bus_send(void *u, const char *cmd, int nargs, char *const *args, int64_t *id,
+                    char *err, size_t errlen)
+{
+  view *V = u;
+  epi_control_t q;
+  if (epi_control_request_fill(&q, cmd, nargs, args, err, errlen)) return -1;
+  char run[256], inst[64];
+  pthread_mutex_lock(&V->lock);
+  int have = V->have_run;
+  snprintf(run, sizeof run, "%s", V->run_id);
+  snprintf(inst, sizeof inst, "%s", V->instance);
+  q.seq = ++V->ctl_seq;
+  pthread_mutex_unlock(&V->lock);
+  if (!have) return snprintf(err, errlen, "no run seen yet: nothing to send %s to", cmd), -1;
+  q.run_id = run;
+  q.instance = inst;
+  q.client = V->client;
+  q.request_id = *id = epi_control_request_id();
+  q.utime = (int64_t)time(NULL) * 1000000;
+  if (epi_control_t_publish(V->lcm, V->ch_control, &q) != 0)
+    return snprintf(err, errlen, "cannot publish on %s", V->ch_control), -1;
+  return 0;
+}
+
+static int bus_params(void *u, epi_config *cfg, int *revision)
+{
+  view *V = u;
+  pthread_mutex_lock(&V->lock);
+  int have = V->have_live;
+  if (have) {
+    *cfg = V->live;
+    *revision = V->live_revision;
+  }
+  pthread_mutex_unlock(&V->lock);
+  return have;
+}
+
+/* Window: a PROFILE arrived and no state is waiting (a paused run): the newest tissue
+ * picture with the new plots.  Not a frame of a state: the counts stay. */
+static void recompose(view *V)
+{
+  pthread_mutex_lock(&V->lock);
+  if (!V->profile_new || !V->last_tissue || (V->pending && V->since >= V->every)) {
+    pthread_mutex_unlock(&V->lock);
+    return;
+  }
+  V->profile_new = 0;
+  epi_view_counts n = V->n;
+  epi_profile_t *prof = V->profile ? epi_profile_t_copy(V->profile) : NULL;
+  char run[256];
+  snprintf(run, sizeof run, "%s", V->run_id);
+  pthread_mutex_unlock(&V->lock);
+  cairo_surface_t *s = epi_view_compose(V->last_tissue, prof, &n);
+  if (s) epi_view_window_post_frame(V->win, s, V->last_cycle, run);
+  if (prof) epi_profile_t_destroy(prof);
+}
+#endif
 
 /* Draw the pending state when a frame is due; the due frames it stands for beyond one were
  * dropped.  What the drawing needs is taken out under the lock, and drawn without it. */
@@ -154,7 +246,10 @@ static void draw_due(view *V)
   V->n.frames++; /* this frame included in the count it shows */
   epi_view_counts n = V->n;
   epi_profile_t *prof = V->profile ? epi_profile_t_copy(V->profile) : NULL;
+  V->profile_new = 0;
   epi_params params = V->params;
+  char run[256];
+  snprintf(run, sizeof run, "%s", V->run_id);
   pthread_mutex_unlock(&V->lock);
 
   epi_render_frame f;
@@ -166,16 +261,32 @@ static void draw_due(view *V)
     V->n.frames--;
     pthread_mutex_unlock(&V->lock);
   } else {
-    cairo_surface_t *s = epi_view_frame(&f, &V->opts, prof, &n);
-    char path[4096];
-    snprintf(path, sizeof path, "%s/frame-%010lld.png", V->dir, (long long)st->cycle);
-    if (!s) {
-      snprintf(werr, sizeof werr, "%.4096s: cannot draw", path);
-      failed = 1;
-    } else if (epi_render_write_png(s, path, werr, sizeof werr)) {
-      failed = 1;
+    cairo_surface_t *tissue = epi_view_tissue(&f, &V->opts);
+    cairo_surface_t *s = tissue ? epi_view_compose(tissue, prof, &n) : NULL;
+#ifdef EPI_HAVE_GTK
+    if (V->win) {
+      if (s) {
+        epi_view_window_post_frame(V->win, s, (long long)st->cycle, run);
+        if (V->last_tissue) cairo_surface_destroy(V->last_tissue);
+        V->last_tissue = cairo_surface_reference(tissue);
+        V->last_cycle = (long long)st->cycle;
+      } else {
+        fprintf(stderr, "view_node: cycle %lld: cannot draw\n", (long long)st->cycle);
+      }
+    } else
+#endif
+    {
+      char path[4096];
+      snprintf(path, sizeof path, "%s/frame-%010lld.png", V->dir, (long long)st->cycle);
+      if (!s) {
+        snprintf(werr, sizeof werr, "%.4096s: cannot draw", path);
+        failed = 1;
+      } else if (epi_render_write_png(s, path, werr, sizeof werr)) {
+        failed = 1;
+      }
+      if (s) cairo_surface_destroy(s);
     }
-    if (s) cairo_surface_destroy(s);
+    if (tissue) cairo_surface_destroy(tissue);
     epi_render_frame_free(&f);
   }
   if (failed) {
@@ -201,6 +312,22 @@ static void *lcm_recv(void *u)
   return NULL;
 }
 
+#ifdef EPI_HAVE_GTK
+/* The window's drawing thread (headless, the main thread runs the same loop). */
+static volatile sig_atomic_t g_draw_stop = 0;
+static void *draw_loop(void *u)
+{
+  view *V = u;
+  while (!g_draw_stop && !g_recv_failed) {
+    draw_due(V);
+    recompose(V);
+    struct timespec ts = {0, 20 * 1000 * 1000}; /* a new due state is drawn within 20 ms */
+    nanosleep(&ts, NULL);
+  }
+  return NULL;
+}
+#endif
+
 static int write_summary(const view *V, char *err, size_t errlen)
 {
   char path[4096];
@@ -221,21 +348,37 @@ static int write_summary(const view *V, char *err, size_t errlen)
 static void usage(FILE *f)
 {
   fputs("usage: view_node [--lcm-url URL] [--run ID] [--prefix P] [--color MODE]\n"
-        "                 [--size PIXELS] --png-every N DIR\n"
+        "                 [--size PIXELS] [--png-every N DIR]\n"
         "       view_node --help | --version\n"
         "Draws the latest STATE of a run (render code of epi_render) with the latest PROFILE\n"
         "of analysis_node beside it: traction, stress, tension and orientation per row with\n"
-        "their standard errors.\n"
+        "their standard errors.  Without --png-every: a window (GTK 3) with a control for\n"
+        "every live parameter (sent as simctl sends it, the reply shown beside it), pause,\n"
+        "resume, step N and checkpoint NAME; Ctrl+F finds a parameter by name.\n"
         "  --lcm-url URL    where to listen (default: LCM's default); a file:// log is read\n"
-        "                   to its end\n"
+        "                   to its end (headless only)\n"
         "  --run ID         the run to show (default: the first seen)\n"
         "  --prefix P       channel prefix (default EPI_)\n"
         "  --color MODE     row (default), aspect, sides or tension\n"
         "  --size PIXELS    largest side of the tissue picture (default 700)\n"
-        "  --png-every N DIR  every N-th state to DIR/frame-CYCLE.png; a view slower than the\n"
-        "                   run draws the newest state and counts the frames it dropped\n"
-        "                   (shown in each frame, and in DIR/view.yaml at the end)\n",
+        "  --png-every N DIR  headless: every N-th state to DIR/frame-CYCLE.png; a view slower\n"
+        "                   than the run draws the newest state and counts the frames it\n"
+        "                   dropped (shown in each frame, and in DIR/view.yaml at the end)\n",
         f);
+}
+
+/* LCM's threads must not take our signals: they are blocked while a thread starts. */
+static int start_thread(pthread_t *th, void *(*fn)(void *), void *arg)
+{
+  sigset_t sigs, old;
+  sigemptyset(&sigs);
+  sigaddset(&sigs, SIGINT);
+  sigaddset(&sigs, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &sigs, &old);
+  int terr = pthread_create(th, NULL, fn, arg);
+  pthread_sigmask(SIG_SETMASK, &old, NULL);
+  if (terr) fprintf(stderr, "view_node: cannot start a thread: %s\n", strerror(terr));
+  return terr;
 }
 
 int main(int argc, char **argv)
@@ -286,24 +429,54 @@ int main(int argc, char **argv)
       goto bad;
     }
   }
-  if (!V.every) {
-    snprintf(err, sizeof err, "--png-every N DIR is needed (the window is not written yet)");
+  int from_file = V.url && strncmp(V.url, "file://", 7) == 0;
+  int windowed = !V.every;
+  if (windowed) {
+#ifndef EPI_HAVE_GTK
+    snprintf(err, sizeof err, "this view_node was built without GTK 3 (libgtk-3-dev): only "
+             "headless frames, --png-every N DIR");
     goto bad;
-  }
-  if (argc - optind != 1) {
-    snprintf(err, sizeof err, "expected DIR after the options, got %d arguments", argc - optind);
-    goto bad;
-  }
-  V.dir = argv[optind];
-  if (mkdir(V.dir, 0777) != 0 && errno != EEXIST) {
-    fprintf(stderr, "view_node: %s: %s\n", V.dir, strerror(errno));
-    return 1;
+#endif
+    if (argc - optind != 0) {
+      snprintf(err, sizeof err, "'%s': DIR goes with --png-every N (the window writes no files)",
+               argv[optind]);
+      goto bad;
+    }
+    if (from_file) {
+      snprintf(err, sizeof err, "--lcm-url %s: a log is drawn with --png-every N DIR; the "
+               "window steers a live run", V.url);
+      goto bad;
+    }
+    V.every = 1; /* every state is due; those the window had no time for are dropped */
+  } else {
+    if (argc - optind != 1) {
+      snprintf(err, sizeof err, "expected DIR after the options, got %d arguments", argc - optind);
+      goto bad;
+    }
+    V.dir = argv[optind];
+    if (mkdir(V.dir, 0777) != 0 && errno != EEXIST) {
+      fprintf(stderr, "view_node: %s: %s\n", V.dir, strerror(errno));
+      return 1;
+    }
   }
   snprintf(V.ch_state, sizeof V.ch_state, "%sSTATE", V.prefix);
   snprintf(V.ch_params, sizeof V.ch_params, "%sPARAMS", V.prefix);
   snprintf(V.ch_profile, sizeof V.ch_profile, "%sPROFILE", V.prefix);
+  snprintf(V.ch_control, sizeof V.ch_control, "%sCONTROL", V.prefix);
+  snprintf(V.ch_reply, sizeof V.ch_reply, "%sREPLY", V.prefix);
+  epi_control_client_name("view_node", V.client, sizeof V.client);
 
-  /* LCM's threads must not take our signals: block them while LCM starts its threads. */
+#ifdef EPI_HAVE_GTK
+  if (windowed) {
+    epi_view_bus bus = {&V, bus_send, bus_params};
+    V.win = epi_view_window_alloc(&argc, &argv, &bus, V.opts.size, err, sizeof err);
+    if (!V.win) {
+      fprintf(stderr, "view_node: %s\n", err);
+      return 1;
+    }
+  }
+#endif
+
   sigset_t sigs, old;
   sigemptyset(&sigs);
   sigaddset(&sigs, SIGINT);
@@ -315,41 +488,57 @@ int main(int argc, char **argv)
     fprintf(stderr, "view_node: cannot open LCM URL %s\n", V.url ? V.url : "(default)");
     return 1;
   }
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  if (!windowed) { /* the window takes its signals through GLib's main loop */
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+  }
   lcm_subscription_t *ss = lcm_subscribe(lcm, V.ch_state, on_state, &V);
   lcm_subscription_t *sp = lcm_subscribe(lcm, V.ch_params, on_params, &V);
   lcm_subscription_t *sf = lcm_subscribe(lcm, V.ch_profile, on_profile, &V);
+  lcm_subscription_t *sr = NULL;
+#ifdef EPI_HAVE_GTK
+  if (windowed) sr = lcm_subscribe(lcm, V.ch_reply, on_reply, &V);
+#endif
   /* queues long enough that LCM itself drops nothing while a frame is drawn: the handlers
    * are cheap, and what is not drawn is counted here as a dropped frame */
   lcm_subscription_set_queue_capacity(ss, 10000);
   lcm_subscription_set_queue_capacity(sp, 10000);
   lcm_subscription_set_queue_capacity(sf, 10000);
-  int from_file = V.url && strncmp(V.url, "file://", 7) == 0;
-  fprintf(stderr, "view_node: listening on %s for %s, %s and %s\n", V.url ? V.url : "(default)",
-          V.ch_state, V.ch_params, V.ch_profile);
+  if (sr) lcm_subscription_set_queue_capacity(sr, 1000);
+  fprintf(stderr, "view_node: listening on %s for %s, %s and %s%s%s\n",
+          V.url ? V.url : "(default)", V.ch_state, V.ch_params, V.ch_profile,
+          windowed ? "; a window, steering on " : "", windowed ? V.ch_control : "");
   int rc = 0;
+  V.lcm = lcm;
   if (from_file) {
     /* a log drives itself: one event per lcm_handle, drawn as due (nothing is dropped) */
     while (!g_stop && !V.failed && lcm_handle(lcm) == 0) draw_due(&V);
   } else {
     pthread_t th;
-    V.lcm = lcm;
-    pthread_sigmask(SIG_BLOCK, &sigs, &old); /* the signals are the main thread's */
-    int terr = pthread_create(&th, NULL, lcm_recv, &V);
-    pthread_sigmask(SIG_SETMASK, &old, NULL);
-    if (terr) {
-      fprintf(stderr, "view_node: cannot start the receiving thread: %s\n", strerror(terr));
+    if (start_thread(&th, lcm_recv, &V)) {
       rc = 1;
     } else {
-      while (!g_stop && !V.failed && !g_recv_failed) {
-        draw_due(&V);
-        struct timespec ts = {0, 20 * 1000 * 1000}; /* a new due state is drawn within 20 ms */
-        nanosleep(&ts, NULL);
+      if (windowed) {
+#ifdef EPI_HAVE_GTK
+        pthread_t dth;
+        if (start_thread(&dth, draw_loop, &V)) {
+          rc = 1;
+        } else {
+          epi_view_window_run(V.win);
+          g_draw_stop = 1;
+          pthread_join(dth, NULL);
+        }
+#endif
+      } else {
+        while (!g_stop && !V.failed && !g_recv_failed) {
+          draw_due(&V);
+          struct timespec ts = {0, 20 * 1000 * 1000}; /* a new due state is drawn within 20 ms */
+          nanosleep(&ts, NULL);
+        }
       }
       g_recv_stop = 1;
       pthread_join(th, NULL);
@@ -359,7 +548,7 @@ int main(int argc, char **argv)
       }
       /* at the stop: what is still queued is taken in and the newest due state drawn, so
        * the counts cover every state that arrived and the last frame is the latest one */
-      if (rc == 0) {
+      if (rc == 0 && !windowed) {
         while (lcm_handle_timeout(lcm, 0) > 0) {
         }
         draw_due(&V);
@@ -373,18 +562,24 @@ int main(int argc, char **argv)
   lcm_unsubscribe(lcm, ss);
   lcm_unsubscribe(lcm, sp);
   lcm_unsubscribe(lcm, sf);
+  if (sr) lcm_unsubscribe(lcm, sr);
   lcm_destroy(lcm);
-  if (write_summary(&V, err, sizeof err)) {
+#ifdef EPI_HAVE_GTK
+  if (V.win) epi_view_window_free(V.win);
+#endif
+  if (V.dir && write_summary(&V, err, sizeof err)) {
     fprintf(stderr, "view_node: %s\n", err);
     rc = 1;
   }
   fprintf(stderr,
-          "view_node: run %s: %lld states, %lld frames in %s, %lld dropped frames (view busy), "
+          "view_node: run %s: %lld states, %lld frames %s%s, %lld dropped frames (view busy), "
           "%lld lost\n",
-          V.have_run ? V.run_id : "(none)", (long long)V.n.states, (long long)V.n.frames, V.dir,
-          (long long)V.n.dropped_frames, (long long)V.n.lost);
+          V.have_run ? V.run_id : "(none)", (long long)V.n.states, (long long)V.n.frames,
+          V.dir ? "in " : "in the window", V.dir ? V.dir : "", (long long)V.n.dropped_frames,
+          (long long)V.n.lost);
   if (V.pending) epi_state_t_destroy(V.pending);
   if (V.profile) epi_profile_t_destroy(V.profile);
+  if (V.last_tissue) cairo_surface_destroy(V.last_tissue);
   return rc;
 bad:
   fprintf(stderr, "view_node: %s\n", err);

@@ -3,6 +3,7 @@
  * view's own counts (frames drawn, dropped because the view was busy, lost on the way). */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "view.h"
 
@@ -108,15 +109,23 @@ void epi_view_panel_draw(cairo_t *cr, double x0, double y0, double w, double h,
   cairo_restore(cr);
 }
 
-cairo_surface_t *epi_view_frame(const epi_render_frame *f, const epi_render_opts *o,
-                                const epi_profile_t *prof, const epi_view_counts *n)
+int epi_view_profile_of_run(const epi_profile_t *prof, const char *run_id)
+{
+  return strcmp(prof->run_id, run_id) == 0;
+}
+
+cairo_surface_t *epi_view_tissue(const epi_render_frame *f, const epi_render_opts *o)
 {
   /* the extent of this state alone, as epi_render draws one state: the tissue part of a
    * frame is then the very picture epi_render makes of that cycle */
   epi_render_extent e = {1e300, 1e300, -1e300, -1e300};
   epi_render_extent_add(f, &e);
-  cairo_surface_t *tissue = epi_render_picture(f, &e, o);
-  if (!tissue) return NULL;
+  return epi_render_picture(f, &e, o);
+}
+
+cairo_surface_t *epi_view_compose(cairo_surface_t *tissue, const epi_profile_t *prof,
+                                  const epi_view_counts *n)
+{
   int tw = cairo_image_surface_get_width(tissue), th = cairo_image_surface_get_height(tissue);
   int h = th < 480 ? 480 : th; /* room for four readable plots */
   cairo_surface_t *out = cairo_image_surface_create(CAIRO_FORMAT_RGB24, tw + EPI_VIEW_PANEL_W, h);
@@ -128,10 +137,19 @@ cairo_surface_t *epi_view_frame(const epi_render_frame *f, const epi_render_opts
   epi_view_panel_draw(cr, tw, 0, EPI_VIEW_PANEL_W, h, prof, n);
   cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
-  cairo_surface_destroy(tissue);
   if (st != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(out);
     return NULL;
   }
+  return out;
+}
+
+cairo_surface_t *epi_view_frame(const epi_render_frame *f, const epi_render_opts *o,
+                                const epi_profile_t *prof, const epi_view_counts *n)
+{
+  cairo_surface_t *tissue = epi_view_tissue(f, o);
+  if (!tissue) return NULL;
+  cairo_surface_t *out = epi_view_compose(tissue, prof, n);
+  cairo_surface_destroy(tissue);
   return out;
 }
