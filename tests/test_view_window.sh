@@ -10,8 +10,10 @@
 #   - Checkpoint (Alt+C) writes the file in the run's --checkpoint-dir, and a second one of
 #     the same name is refused with sim_node's reason;
 #   - Resume / Pause (Alt+R, Alt+P); a run faster than the view makes it drop frames, and
-#     its counts add up (frames + dropped = states).
+#     its counts add up (frames + dropped = states);
+#   - scripts/launch CONFIG --view starts the window next to the others.
 # Exit 77 (skipped) only when Xvfb is not installed; scripts/setup.sh installs it.
+# EPI_VIEW_SCREENSHOT=PATH: a copy of the window with the refusal (docs/img/view-window.png).
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C
@@ -22,7 +24,9 @@ fi
 for tool in xdotool import xclip; do
   command -v $tool >/dev/null || { echo "FAIL: $tool is not installed (scripts/setup.sh installs it)"; exit 1; }
 done
-if "$B/view_node" 2>&1 | grep -q "built without GTK"; then
+# without a display view_node stops at once: "cannot open the display", or, built without
+# GTK, that it has no window
+if env -u DISPLAY "$B/view_node" 2>&1 | grep -q "built without GTK"; then
   echo "FAIL: Xvfb is here but view_node was built without GTK 3 (libgtk-3-dev, scripts/setup.sh)"
   exit 1
 fi
@@ -60,6 +64,8 @@ unshare -n bash -c '
   poll 30 "W=\$(xdotool search --onlyvisible --name \"^view_node: run\" 2>/dev/null | head -1); [ -n \"\$W\" ]"
   echo "$W" >"$T/window"
   if [ -n "$W" ]; then
+    # the pointer off the window (no tooltips in the pictures); keys go to the focused window
+    xdotool mousemove 1919 1079
     # the paused run: one step of 10 cycles through the window
     keys key alt+t
     poll 60 "title | grep -q \"cycle 10\$\"" && echo 10 >"$T/shown_cycle"
@@ -83,6 +89,7 @@ unshare -n bash -c '
     poll 30 "grep -q \"view_node: params.K: refused\" \"$T/view.err\""
     sleep 0.5 # the label is drawn (the stderr line is written as it is set)
     shot refused
+    import -window "$W" "$T/window.png" 2>>"$T/import.err" # the window alone, for the README
     keys key ctrl+a
     sleep 0.3
     xclip -o -selection primary >"$T/K_entry" 2>"$T/xclip.err"
@@ -104,6 +111,12 @@ unshare -n bash -c '
   sleep 0.5
   kill -TERM $view; wait $view; echo $? >"$T/view.rc"
   kill -TERM $an; wait $an
+  # scripts/launch --view: the window next to the others (launch makes its own namespace
+  # inside this one; the display is reached through its socket in /tmp/.X11-unix)
+  "$S/scripts/launch" "$S/config/island.yaml" --set scene.radius=3 --set run.anneal_cycles=0 \
+    --set run.sample_from=0 --cycles 300 --set run.publish_every=10 --run-id VIEWLAUNCH \
+    --out "$T/launch" --view >"$T/launch.out" 2>&1
+  echo $? >"$T/launch.rc"
   kill $xvfb; wait $xvfb
   true
 '
@@ -136,10 +149,14 @@ line=$(grep -E "view_node: run [^ ]+: [0-9]+ states, [0-9]+ frames in the window
 read -r st fr dr <<<"$(echo "$line" | sed -E 's/.*: ([0-9]+) states, ([0-9]+) frames in the window, ([0-9]+) dropped.*/\1 \2 \3/')"
 check "a view slower than the run drops frames, and counts them: $fr frames + $dr dropped = $st states" \
   '[ -n "$st" ] && [ "$dr" -gt 0 ] && [ $((fr + dr)) = "$st" ]'
+check "scripts/launch --view ran (status $(cat "$T/launch.rc"))" '[ "$(cat "$T/launch.rc")" = 0 ]'
+check "launch --view: view_node followed the run and drew it in its window" \
+  'grep -q "view_node: following run VIEWLAUNCH" "$T/launch/view_node.log" &&
+   grep -Eq "view_node: run VIEWLAUNCH: [1-9][0-9]* states, [1-9][0-9]* frames in the window" "$T/launch/view_node.log"'
 # the picture of the README (docs/img/view-window.png) is this test's screenshot
-if [ -n "${EPI_VIEW_SCREENSHOT:-}" ] && [ -s "$T/refused.png" ]; then
-  cp "$T/refused.png" "$EPI_VIEW_SCREENSHOT" && echo "screenshot: $EPI_VIEW_SCREENSHOT"
+if [ -n "${EPI_VIEW_SCREENSHOT:-}" ] && [ -s "$T/window.png" ]; then
+  cp "$T/window.png" "$EPI_VIEW_SCREENSHOT" && echo "screenshot: $EPI_VIEW_SCREENSHOT"
 fi
-[ "$fails" = 0 ] || { tail -n 30 "$T/view.err" "$T/sim.err" "$T/an.err" "$T/xvfb.err" "$T/import.err" "$T/xclip.err" 2>/dev/null; }
+[ "$fails" = 0 ] || { tail -n 30 "$T/view.err" "$T/sim.err" "$T/an.err" "$T/xvfb.err" "$T/import.err" "$T/xclip.err" "$T/launch.out" "$T/launch/view_node.log" 2>/dev/null; }
 echo "test_view_window: $fails failed"
 [ "$fails" = 0 ]
