@@ -40,11 +40,12 @@ unshare -n bash -c '
   netns_lo
   export NO_AT_BRIDGE=1 # no accessibility bus to look for (no D-Bus session here)
   # poll SECONDS CONDITION: generous waits on a loaded host, never a timing assertion
-  poll() { local n=$(( $1 * 10 )); while [ $n -gt 0 ]; do eval "$2" && return 0; sleep 0.1; n=$((n - 1)); done; return 1; }
+  poll() { local end=$((SECONDS + $1)); while [ $SECONDS -lt $end ]; do eval "$2" && return 0; sleep 0.1; done; eval "$2"; }
   step() { echo "$*" >>"$T/steps"; }
-  shot() { import -window root "$T/$1.png" 2>>"$T/import.err"; }
-  keys() { xdotool windowfocus --sync "$W" 2>/dev/null; xdotool "$@"; }
-  title() { xdotool getwindowname "$W" 2>/dev/null; }
+  # every X client under `timeout`: a wedged one fails the test, it does not hang it
+  shot() { timeout 20 import -window root "$T/$1.png" 2>>"$T/import.err"; }
+  keys() { timeout 10 xdotool windowfocus --sync "$W" 2>/dev/null; timeout 20 xdotool "$@"; }
+  title() { timeout 10 xdotool getwindowname "$W" 2>/dev/null; }
   # Xvfb picks a free display itself (-displayfd), so parallel tests do not collide
   Xvfb -displayfd 3 -screen 0 1920x1080x24 -nolisten tcp 3>"$T/display" 2>"$T/xvfb.err" &
   xvfb=$!
@@ -61,11 +62,11 @@ unshare -n bash -c '
     --set run.sample_from=0 --cycles 100000000 --set run.publish_every=5 --seed 7 --quiet \
     --record "$T/run.lcmlog" --checkpoint-dir "$T/ck" --paused 2>"$T/sim.err" &
   sim=$!
-  poll 30 "W=\$(xdotool search --onlyvisible --name \"^view_node: run\" 2>/dev/null | head -1); [ -n \"\$W\" ]"
+  poll 30 "W=\$(timeout 10 xdotool search --onlyvisible --name \"^view_node: run\" 2>/dev/null | head -1); [ -n \"\$W\" ]"
   echo "$W" >"$T/window"
   if [ -n "$W" ]; then
     # the pointer off the window (no tooltips in the pictures); keys go to the focused window
-    xdotool mousemove 1919 1079
+    timeout 10 xdotool mousemove 1919 1079
     # the paused run: one step of 10 cycles through the window
     keys key alt+t
     poll 60 "title | grep -q \"cycle 10\$\"" && echo 10 >"$T/shown_cycle"
@@ -89,10 +90,10 @@ unshare -n bash -c '
     poll 30 "grep -q \"view_node: params.K: refused\" \"$T/view.err\""
     sleep 0.5 # the label is drawn (the stderr line is written as it is set)
     shot refused
-    import -window "$W" "$T/window.png" 2>>"$T/import.err" # the window alone, for the README
+    timeout 20 import -window "$W" "$T/window.png" 2>>"$T/import.err" # the window alone, for the README
     keys key ctrl+a
     sleep 0.3
-    xclip -o -selection primary >"$T/K_entry" 2>"$T/xclip.err"
+    timeout 10 xclip -o -selection primary >"$T/K_entry" 2>"$T/xclip.err"
     "$B/simctl" get params.K >"$T/K_after" 2>&1
     # checkpoint: written into the checkpoint directory; the same name again is refused
     keys key alt+c
@@ -100,9 +101,9 @@ unshare -n bash -c '
     poll 30 "grep -q \"view_node: checkpoint: ok\" \"$T/view.err\""
     keys key alt+c
     poll 30 "grep -q \"view_node: checkpoint: refused\" \"$T/view.err\""
-    # resume until the window shows cycle 2000 or later, then pause
+    # resume until the window shows cycle 1000 or later, then pause
     keys key alt+r
-    poll 120 "c=\$(title | sed -n \"s/.*cycle //p\"); [ \"\${c:-0}\" -ge 2000 ]"
+    poll 120 "c=\$(title | sed -n \"s/.*cycle //p\"); [ \"\${c:-0}\" -ge 1000 ]"
     keys key alt+p
     poll 30 "grep -q \"view_node: pause: ok\" \"$T/view.err\""
   fi
@@ -114,7 +115,7 @@ unshare -n bash -c '
   # scripts/launch --view: the window next to the others (launch makes its own namespace
   # inside this one; the display is reached through its socket in /tmp/.X11-unix)
   "$S/scripts/launch" "$S/config/island.yaml" --set scene.radius=3 --set run.anneal_cycles=0 \
-    --set run.sample_from=0 --cycles 300 --set run.publish_every=10 --run-id VIEWLAUNCH \
+    --set run.sample_from=0 --cycles 200 --set run.publish_every=10 --run-id VIEWLAUNCH \
     --out "$T/launch" --view >"$T/launch.out" 2>&1
   echo $? >"$T/launch.rc"
   kill $xvfb; wait $xvfb

@@ -200,12 +200,7 @@ static void build_row(epi_view_window *w, epi_view_row *r, const epi_config_key 
     gtk_grid_attach(GTK_GRID(grid), r->entry, 2, y, 1, 1);
   }
   }
-  r->s.reply = gtk_label_new("");
-  gtk_label_set_xalign(GTK_LABEL(r->s.reply), 0);
-  gtk_label_set_line_wrap(GTK_LABEL(r->s.reply), TRUE);
-  gtk_label_set_max_width_chars(GTK_LABEL(r->s.reply), 44);
-  gtk_label_set_width_chars(GTK_LABEL(r->s.reply), 44);
-  gtk_label_set_selectable(GTK_LABEL(r->s.reply), TRUE);
+  r->s.reply = epi_view_reply_label();
   gtk_grid_attach(GTK_GRID(grid), r->s.reply, 3, y, 1, 1);
 }
 

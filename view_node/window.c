@@ -186,25 +186,28 @@ static void on_resume(GtkButton *b, gpointer u)
   epi_view_send(w, &w->resume, "resume", 0, NULL);
 }
 
+/* Step N and Checkpoint NAME: the command with the text of their entry. */
+static void send_entry(epi_view_window *w, epi_view_sender *s, const char *cmd, GtkWidget *entry)
+{
+  char text[300];
+  snprintf(text, sizeof text, "%s", gtk_entry_get_text(GTK_ENTRY(entry)));
+  char *args[] = {text};
+  epi_view_send(w, s, cmd, 1, args);
+}
+
 static void on_step(GtkWidget *b, gpointer u)
 {
   epi_view_window *w = u;
-  char n[32];
-  snprintf(n, sizeof n, "%s", gtk_entry_get_text(GTK_ENTRY(w->step_n)));
-  char *args[] = {n};
-  epi_view_send(w, &w->step, "step", 1, args);
+  send_entry(w, &w->step, "step", w->step_n);
 }
 
 static void on_checkpoint(GtkWidget *b, gpointer u)
 {
   epi_view_window *w = u;
-  char name[300];
-  snprintf(name, sizeof name, "%s", gtk_entry_get_text(GTK_ENTRY(w->ck_name)));
-  char *args[] = {name};
-  epi_view_send(w, &w->checkpoint, "checkpoint", 1, args);
+  send_entry(w, &w->checkpoint, "checkpoint", w->ck_name);
 }
 
-static GtkWidget *reply_label(void)
+GtkWidget *epi_view_reply_label(void)
 {
   GtkWidget *l = gtk_label_new("");
   gtk_label_set_xalign(GTK_LABEL(l), 0);
@@ -220,7 +223,7 @@ static void run_line(GtkWidget *grid, int row, GtkWidget *a, GtkWidget *b, epi_v
                      const char *what)
 {
   s->what = what;
-  s->reply = reply_label();
+  s->reply = epi_view_reply_label();
   gtk_grid_attach(GTK_GRID(grid), a, 0, row, 1, 1);
   if (b) gtk_grid_attach(GTK_GRID(grid), b, 1, row, 1, 1);
   gtk_grid_attach(GTK_GRID(grid), s->reply, 2, row, 1, 1);

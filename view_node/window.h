@@ -49,6 +49,8 @@ struct epi_view_window {
 /* Send cmd with its arguments for s: its label says "sent" or why it was not sent. */
 int epi_view_send(epi_view_window *w, epi_view_sender *s, const char *cmd, int nargs,
                   char *const *args);
+/* A label for the replies beside a control (wraps, selectable: a reason can be copied). */
+GtkWidget *epi_view_reply_label(void);
 /* Show text in a reply label: ok green, refused red, else grey. */
 void epi_view_label_set(GtkWidget *label, int ok, const char *text);
 
