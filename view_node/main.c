@@ -324,6 +324,7 @@ static void *draw_loop(void *u)
     struct timespec ts = {0, 20 * 1000 * 1000}; /* a new due state is drawn within 20 ms */
     nanosleep(&ts, NULL);
   }
+  if (g_recv_failed) epi_view_window_post_quit(V->win); /* main() then says why */
   return NULL;
 }
 #endif

@@ -71,5 +71,7 @@ void epi_view_window_post_frame(epi_view_window *w, cairo_surface_t *frame, long
                                 const char *run_id);
 void epi_view_window_post_params(epi_view_window *w);
 void epi_view_window_post_reply(epi_view_window *w, const epi_reply_t *r);
+/* From any thread: close the window (the bus failed). */
+void epi_view_window_post_quit(epi_view_window *w);
 
 #endif

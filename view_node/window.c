@@ -281,6 +281,14 @@ static gboolean on_signal(gpointer u)
   return G_SOURCE_CONTINUE;
 }
 
+static gboolean quit_idle(gpointer u)
+{
+  on_signal(u);
+  return G_SOURCE_REMOVE;
+}
+
+void epi_view_window_post_quit(epi_view_window *w) { g_idle_add(quit_idle, w); }
+
 epi_view_window *epi_view_window_alloc(int *argc, char ***argv, const epi_view_bus *bus,
                                        long size, char *err, size_t errlen)
 {
