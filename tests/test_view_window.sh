@@ -7,6 +7,7 @@
 #   - Ctrl+F finds params.K, 0.3 typed into its entry is taken by the run (simctl get);
 #   - -1 is refused: the reply's reason is shown beside the entry (red on the screen, and
 #     on stderr) and the entry springs back to 0.3 (its text read from the X selection);
+#   - K's slider spans the schema's range: its end (End key) sets K = 10;
 #   - Checkpoint (Alt+C) writes the file in the run's --checkpoint-dir, and a second one of
 #     the same name is refused with sim_node's reason;
 #   - Resume / Pause (Alt+R, Alt+P); a run faster than the view makes it drop frames, and
@@ -95,6 +96,18 @@ unshare -n bash -c '
     sleep 0.3
     timeout 10 xclip -o -selection primary >"$T/K_entry" 2>"$T/xclip.err"
     "$B/simctl" get params.K >"$T/K_after" 2>&1
+    # the slider spans the range of the schema: its end (End key) is K = 10, the top of
+    # [0, 10]; then back to 0.3 through the entry before the run goes on
+    keys key shift+Tab
+    keys key End
+    poll 30 "\"$B/simctl\" get params.K --timeout 5 2>/dev/null | grep -q \"^params.K = 10\$\"" &&
+      echo 10 >"$T/K_slider"
+    keys key Tab
+    keys key ctrl+a
+    keys type --delay 30 0.3
+    keys key Return
+    poll 30 "\"$B/simctl\" get params.K --timeout 5 2>/dev/null | grep -q \"^params.K = 0.3\$\"" &&
+      echo 0.3 >"$T/K_back"
     # checkpoint: written into the checkpoint directory; the same name again is refused
     keys key alt+c
     poll 30 "[ -s \"$T/ck/view.ckpt\" ]"
@@ -139,6 +152,8 @@ check "the entry springs back: it reads 0.3 (X selection: $(cat "$T/K_entry" 2>/
 check "the run kept K = 0.3" 'grep -q "^params.K = 0.3$" "$T/K_after"'
 "$PY" "$S/tests/py/view_shot.py" refusal "$T/accepted.png" "$T/refused.png" 500 &&
   ok "the refusal is on the screen (red text beside the control)" || fail "no refusal on the screen"
+check "K's slider spans its range: its end set K = 10 (the top of [0, 10])" '[ -s "$T/K_slider" ]'
+check "and K back to 0.3 through the entry" '[ -s "$T/K_back" ]'
 check "Checkpoint (Alt+C) wrote view.ckpt into --checkpoint-dir" '[ -s "$T/ck/view.ckpt" ]'
 check "a second checkpoint of that name is refused with sim_node's reason" \
   'grep -q "view_node: checkpoint: refused: .*exists" "$T/view.err"'
