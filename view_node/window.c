@@ -38,8 +38,10 @@ int epi_view_send(epi_view_window *w, epi_view_sender *s, const char *cmd, int n
     return -1;
   }
   s->pending = id;
-  snprintf(text, sizeof text, "sent %s%s%s, waiting for the reply", cmd, nargs ? " " : "",
-           nargs ? args[nargs - 1] : "");
+  size_t used = (size_t)snprintf(text, sizeof text, "sent: %s", cmd);
+  for (int i = 0; i < nargs && used < sizeof text; i++)
+    used += (size_t)snprintf(text + used, sizeof text - used, " %s", args[i]);
+  if (used < sizeof text) snprintf(text + used, sizeof text - used, "; waiting for the reply");
   epi_view_label_set(s->reply, -1, text);
   return 0;
 }
