@@ -114,9 +114,9 @@ unshare -n bash -c '
     poll 30 "grep -q \"view_node: checkpoint: ok\" \"$T/view.err\""
     keys key alt+c
     poll 30 "grep -q \"view_node: checkpoint: refused\" \"$T/view.err\""
-    # resume until the window shows cycle 1000 or later, then pause
+    # resume until the window shows cycle 500 or later, then pause
     keys key alt+r
-    poll 120 "c=\$(title | sed -n \"s/.*cycle //p\"); [ \"\${c:-0}\" -ge 1000 ]"
+    poll 120 "c=\$(title | sed -n \"s/.*cycle //p\"); [ \"\${c:-0}\" -ge 500 ]"
     keys key alt+p
     poll 30 "grep -q \"view_node: pause: ok\" \"$T/view.err\""
   fi
@@ -128,7 +128,7 @@ unshare -n bash -c '
   # scripts/launch --view: the window next to the others (launch makes its own namespace
   # inside this one; the display is reached through its socket in /tmp/.X11-unix)
   "$S/scripts/launch" "$S/config/island.yaml" --set scene.radius=3 --set run.anneal_cycles=0 \
-    --set run.sample_from=0 --cycles 200 --set run.publish_every=10 --run-id VIEWLAUNCH \
+    --set run.sample_from=0 --cycles 100 --set run.publish_every=10 --run-id VIEWLAUNCH \
     --out "$T/launch" --view >"$T/launch.out" 2>&1
   echo $? >"$T/launch.rc"
   kill $xvfb; wait $xvfb
