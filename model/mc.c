@@ -276,7 +276,9 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     }
     s = &ahead[2];                                              /* k + 3 */
     if ((size_t)s->d.v < m->nv && !s->skip) {
-      prefetch_ring_vertices(m, s->d.v);
+      const epi_move_type *t = o->move[s->d.kind];
+      if (t->prefetch_positions) t->prefetch_positions(m, s->d.v);
+      else prefetch_ring_vertices(m, s->d.v);
       if (o->move[s->d.kind]->other_end) {
         s->w = o->move[s->d.kind]->other_end(m, s->d.v, s->d.u);
         if (s->w >= 0) prefetch_vertex(m, s->w);

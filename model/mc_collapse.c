@@ -139,4 +139,5 @@ static int32_t other_end(const epi_mesh *m, int32_t v, const double *u_ahead)
 }
 
 /* one uniform ahead: the one that picks the edge (the cycle prefetches its other end) */
-const epi_move_type epi_move_collapse = {"collapse", 1, propose, apply, NULL, other_end};
+const epi_move_type epi_move_collapse = {"collapse", 1, propose, apply, NULL, other_end,
+                                         NULL};

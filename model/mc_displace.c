@@ -233,4 +233,26 @@ static void apply(epi_mesh *m, const epi_proposal *prop)
   epi_prop_store_eval(m, prop);
 }
 
-const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL};
+/* The positions displace_cell reads: in each cell around v, v's two ring neighbours and
+ * theirs (the rest of the ring is not read). */
+static void prefetch_positions(const epi_mesh *m, int32_t v)
+{
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) {
+    const int32_t c = vc->cell[q];
+    const int n = m->cell[c].n;
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    int k = 0;
+    while (k < n && r[k].v != v) k++;
+    if (k == n || n < 3) continue;
+    const int km = k ? k - 1 : n - 1, kmm = km ? km - 1 : n - 1;
+    const int kp = k + 1 == n ? 0 : k + 1, kpp = kp + 1 == n ? 0 : kp + 1;
+    __builtin_prefetch(&m->vxy[2 * r[kmm].v]);
+    __builtin_prefetch(&m->vxy[2 * r[km].v]);
+    __builtin_prefetch(&m->vxy[2 * r[kp].v]);
+    __builtin_prefetch(&m->vxy[2 * r[kpp].v]);
+  }
+}
+
+const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL,
+                                         prefetch_positions};

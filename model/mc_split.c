@@ -129,4 +129,5 @@ static void apply(epi_mesh *m, const epi_proposal *prop)
   epi_prop_store_eval(m, prop);
 }
 
-const epi_move_type epi_move_split = {"split", 0, propose, apply, epi_split_impossible, NULL};
+const epi_move_type epi_move_split = {"split", 0, propose, apply, epi_split_impossible, NULL,
+                                     NULL};
