@@ -102,14 +102,16 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
     return EPI_EMESH; /* an inner junction across the tissue: merging would pinch it */
   prop->ncell = ncell;
 
-  double asum[2] = {0.0, 0.0}, dE = 0.0;
+  epi_angle_acc acc;
+  epi_angle_acc_init(&acc);
+  double dE = 0.0;
   for (int k = 0; k < ncell; k++) {
     int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, cells[k], prop->ring[k], prop->n[k],
-                                &prop->eval[k], asum);
+                                &prop->eval[k], &acc);
     if (rc) return rc;
     dE += prop->eval[k].energy - m->cell[cells[k]].energy;
   }
-  if (!epi_angles_ok(asum[0], outline)) return EPI_EMESH;
+  if (!epi_angles_close(&acc, 0, outline)) return EPI_EMESH;
   if (outline && !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, ox, oy))
     return EPI_EMESH;
   prop->dE = dE;

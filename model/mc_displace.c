@@ -169,16 +169,17 @@ int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_
   const int nc = prop->ncell;
   const int outline = epi_mesh_vertex_on_outline(m, v);
   const int need_angles = angles_needed(nc, outline);
-  double asum[2] = {0.0, 0.0};
+  epi_angle_acc acc;
+  epi_angle_acc_init(&acc);
   double dE = 0.0;
   for (int q = 0; q < nc; q++) {
     const int32_t c = prop->cell[q];
     int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, c, epi_mesh_ring(m, (size_t)c), m->cell[c].n,
-                                &prop->eval[q], need_angles ? asum : NULL);
+                                &prop->eval[q], need_angles ? &acc : NULL);
     if (rc) return rc;
     dE += prop->eval[q].energy - m->cell[c].energy;
   }
-  if (need_angles && !epi_angles_ok(asum[0], outline)) return EPI_EMESH;
+  if (need_angles && !epi_angles_close(&acc, 0, outline)) return EPI_EMESH;
   if (outline && !displace_outline_ok(m, &ov, prop, ox, oy)) return EPI_EMESH;
   prop->dE = dE;
   return EPI_OK;

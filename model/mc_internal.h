@@ -29,12 +29,23 @@ static inline void epi_pos_lookup(const epi_mesh *m, const epi_pos_override *ov,
 void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const epi_ring_slot *ring, int n,
                      double rx, double ry, double *x, double *y);
 
+/* The interior angles at the (up to two) modified vertices of a proposal, one per cell
+ * evaluated, in the order of evaluation: for vertex t, entry i holds the edge vectors from
+ * the vertex to its next (a) and previous (b) ring vertex in that cell; the angle is
+ * atan2(a x b, a . b).  Filled by epi_prop_eval_cell, judged by epi_angles_close. */
+typedef struct {
+  int n[2];
+  double ax[2][EPI_PROP_MAXC], ay[2][EPI_PROP_MAXC], bx[2][EPI_PROP_MAXC], by[2][EPI_PROP_MAXC];
+} epi_angle_acc;
+
+static inline void epi_angle_acc_init(epi_angle_acc *acc) { acc->n[0] = acc->n[1] = 0; }
+
 /* Evaluate cell k of the proposal from a ring (vertex ids and neighbour slots): convexity check
- * then energy.  Returns 0 or EPI_EMESH. Also accumulates, for the vertices in ov, the
- * interior angle they make in this cell (angle_sum[0/1]). */
+ * then energy.  Returns 0 or EPI_EMESH. Also records into acc (unless NULL), for the
+ * vertices in ov, the interior angle they make in this cell. */
 int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_override *ov,
                        double rx, double ry, int32_t c, const epi_ring_slot *ring, int n,
-                       epi_cell_eval *out, double *angle_sum);
+                       epi_cell_eval *out, epi_angle_acc *acc);
 
 /* The angles around a modified vertex must close once: sum < 3 pi for an interior vertex
  * (the sum is a multiple of 2 pi), sum < 2 pi for an outline vertex (the outside sector
@@ -44,6 +55,10 @@ static inline int epi_angles_ok(double sum, int on_outline)
   const double pi = 3.14159265358979323846;
   return on_outline ? (sum < 2.0 * pi - 1e-12) : (sum < 3.0 * pi);
 }
+
+/* epi_angles_ok on the sum of vertex t's recorded angles, the same verdict bit for bit, mostly
+ * without atan2 (mc_valid.c). */
+int epi_angles_close(const epi_angle_acc *acc, int t, int on_outline);
 
 /* Outline check: the free edges at the vertices in ov (new positions) must not cross any
  * edge of the cells near the proposal that the proposal does not touch, and those vertices

@@ -96,14 +96,17 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
   if (cells_v > EPI_MAX_VCELLS || cells_w > EPI_MAX_VCELLS) return EPI_ECAP;
   prop->ncell = ncell;
 
-  double asum[2] = {0.0, 0.0}, dE = 0.0;
+  epi_angle_acc acc;
+  epi_angle_acc_init(&acc);
+  double dE = 0.0;
   for (int k = 0; k < ncell; k++) {
     int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, prop->cell[k], prop->ring[k], prop->n[k],
-                                &prop->eval[k], asum);
+                                &prop->eval[k], &acc);
     if (rc) return rc;
     dE += prop->eval[k].energy - m->cell[prop->cell[k]].energy;
   }
-  if (!epi_angles_ok(asum[0], outline_v) || !epi_angles_ok(asum[1], outline_w)) return EPI_EMESH;
+  if (!epi_angles_close(&acc, 0, outline_v) || !epi_angles_close(&acc, 1, outline_w))
+    return EPI_EMESH;
   if ((outline_v || outline_w) &&
       !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, ox, oy))
     return EPI_EMESH;

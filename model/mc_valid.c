@@ -37,7 +37,7 @@ static int epi_ring_fits_box(const epi_box *b, const double *x, const double *y,
 
 int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_override *ov,
                        double rx, double ry, int32_t c, const epi_ring_slot *ring, int n,
-                       epi_cell_eval *out, double *angle_sum)
+                       epi_cell_eval *out, epi_angle_acc *acc)
 {
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   if (n < 3) return EPI_EMESH;
@@ -47,16 +47,57 @@ int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_ove
   if (!epi_cell_evaluate(x, y, ring, n, m->cell[c].J, m->cell[c].K, p, &m->box, has_basal,
                          has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out))
     return EPI_EMESH; /* not convex */
-  if (angle_sum) {
+  if (acc) {
     for (int k = 0; k < n; k++) {
       int t = (ring[k].v == ov->id[0]) ? 0 : (ring[k].v == ov->id[1]) ? 1 : -1;
-      if (t < 0) continue;
-      int kn = (k + 1) % n, kp = (k + n - 1) % n;
-      double ax = x[kn] - x[k], ay = y[kn] - y[k], bx = x[kp] - x[k], by = y[kp] - y[k];
-      angle_sum[t] += atan2(ax * by - ay * bx, ax * bx + ay * by);
+      if (t < 0 || acc->n[t] >= EPI_PROP_MAXC) continue;
+      const int kn = k + 1 == n ? 0 : k + 1, kp = k ? k - 1 : n - 1;
+      const int i = acc->n[t]++;
+      acc->ax[t][i] = x[kn] - x[k];
+      acc->ay[t][i] = y[kn] - y[k];
+      acc->bx[t][i] = x[kp] - x[k];
+      acc->by[t][i] = y[kp] - y[k];
     }
   }
   return EPI_OK;
+}
+
+/* The sum of the angles as the moves have always computed it (atan2 each, in order). */
+static double angle_sum(const epi_angle_acc *acc, int t)
+{
+  double sum = 0.0;
+  for (int i = 0; i < acc->n[t]; i++) {
+    const double ax = acc->ax[t][i], ay = acc->ay[t][i], bx = acc->bx[t][i], by = acc->by[t][i];
+    sum += atan2(ax * by - ay * bx, ax * bx + ay * by);
+  }
+  return sum;
+}
+
+/* Around an interior vertex the sum is 2 pi W, W the number of times the fan of its edges
+ * winds, up to the rounding of the atan2s (~1e-15): the verdict sum < 3 pi is W == 1.  W is
+ * exact without atan2 when (1) the fan closes: every "previous" direction b of one cell is
+ * the "next" direction a of another (the same doubles: every cell unwraps the shared vertex
+ * from the same reference), so the angles telescope, and (2) every angle lies in (0, pi):
+ * a x b > 0 beyond its rounding.  Then each cell's angle, a counter-clockwise turn of less
+ * than pi from a to b, passes the +x direction at most once, exactly when a points below the
+ * x axis and b does not, and W is the number of such cells.  Anything else (an outline
+ * vertex, whose sum is not a multiple of 2 pi; an angle near 0 or pi; a fan that does not
+ * close) takes the atan2 sum. */
+int epi_angles_close(const epi_angle_acc *acc, int t, int on_outline)
+{
+  const int n = acc->n[t];
+  if (on_outline || n < 2) return epi_angles_ok(angle_sum(acc, t), on_outline);
+  int w = 0;
+  for (int i = 0; i < n; i++) {
+    const double ax = acc->ax[t][i], ay = acc->ay[t][i], bx = acc->bx[t][i], by = acc->by[t][i];
+    const double p = ax * by, q = ay * bx;
+    if (!(p - q > 1e-14 * (fabs(p) + fabs(q)))) return epi_angles_ok(angle_sum(acc, t), 0);
+    int closes = 0;
+    for (int j = 0; j < n && !closes; j++) closes = acc->ax[t][j] == bx && acc->ay[t][j] == by;
+    if (!closes) return epi_angles_ok(angle_sum(acc, t), 0);
+    w += (ay < 0.0 && by >= 0.0);
+  }
+  return w == 1;
 }
 
 #define NEAR_CAP 96
