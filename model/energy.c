@@ -15,7 +15,7 @@ int epi_cell_evaluate(const double *x, const double *y, const epi_ring_slot *rin
   const epi_term_cell tc = {J, K, box, bx, by};
   out->energy = epi_terms_energy(&mz, &tc, p, has_basal);
   double cx = mz.cx, cy = mz.cy;
-  epi_box_wrap(box, &cx, &cy);
+  epi_box_wrap_cheap(box, &cx, &cy);
   out->area = mz.area;
   out->perim = mz.perim;
   out->shared_len = mz.shared_len;

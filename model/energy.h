@@ -16,6 +16,16 @@ typedef struct {
   double shared_len, sum_l2; /* the measures a displacement updates (epi_cell) */
 } epi_cell_eval;
 
+/* epi_box_wrap, bit for bit, without its divisions for a coordinate already inside the box
+ * (nearly always, for a centroid or a vertex that moved by < dr): x in [0, l (1 - 1e-12))
+ * has x / l < 1 after rounding, so floor gives 0 and x - l * 0 is x. */
+static inline void epi_box_wrap_cheap(const epi_box *b, double *x, double *y)
+{
+  const int in_x = !epi_box_wraps_x(b) || (*x >= 0.0 && *x < b->lx * (1.0 - 1e-12));
+  const int in_y = !epi_box_wraps_y(b) || (*y >= 0.0 && *y < b->ly * (1.0 - 1e-12));
+  if (!(in_x && in_y)) epi_box_wrap(b, x, y);
+}
+
 /* Write an evaluation into a cell's cache fields. */
 static inline void epi_cell_store_eval(epi_cell *cell, const epi_cell_eval *e)
 {

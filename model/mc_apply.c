@@ -33,7 +33,7 @@ void epi_prop_rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const 
 
 void epi_mesh_set_position(epi_mesh *m, int32_t v, double x, double y)
 {
-  epi_box_wrap(&m->box, &x, &y);
+  epi_box_wrap_cheap(&m->box, &x, &y);
   m->vxy[2 * v] = x;
   m->vxy[2 * v + 1] = y;
 }

@@ -114,7 +114,7 @@ static int displace_cell(const epi_mesh *m, const epi_params *p, int32_t c, int3
                             has_basal ? m->by[c] : 0.0};
   out->energy = epi_terms_energy(&mz, &tc, p, has_basal);
   double cx = mz.cx, cy = mz.cy;
-  epi_box_wrap(&m->box, &cx, &cy);
+  epi_box_wrap_cheap(&m->box, &cx, &cy);
   out->area = mz.area;
   out->perim = mz.perim;
   out->cx = cx;
