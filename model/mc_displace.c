@@ -114,7 +114,7 @@ static int displace_cell(const epi_mesh *m, const epi_params *p, int32_t c, int3
                             has_basal ? m->by[c] : 0.0};
   out->energy = epi_terms_energy(&mz, &tc, p, has_basal);
   double cx = mz.cx, cy = mz.cy;
-  epi_box_wrap(&m->box, &cx, &cy);
+  epi_box_wrap_cheap(&m->box, &cx, &cy);
   out->area = mz.area;
   out->perim = mz.perim;
   out->cx = cx;
@@ -169,16 +169,17 @@ int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_
   const int nc = prop->ncell;
   const int outline = epi_mesh_vertex_on_outline(m, v);
   const int need_angles = angles_needed(nc, outline);
-  double asum[2] = {0.0, 0.0};
+  epi_angle_acc acc;
+  epi_angle_acc_init(&acc);
   double dE = 0.0;
   for (int q = 0; q < nc; q++) {
     const int32_t c = prop->cell[q];
     int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, c, epi_mesh_ring(m, (size_t)c), m->cell[c].n,
-                                &prop->eval[q], need_angles ? asum : NULL);
+                                &prop->eval[q], need_angles ? &acc : NULL);
     if (rc) return rc;
     dE += prop->eval[q].energy - m->cell[c].energy;
   }
-  if (need_angles && !epi_angles_ok(asum[0], outline)) return EPI_EMESH;
+  if (need_angles && !epi_angles_close(&acc, 0, outline)) return EPI_EMESH;
   if (outline && !displace_outline_ok(m, &ov, prop, ox, oy)) return EPI_EMESH;
   prop->dE = dE;
   return EPI_OK;
@@ -233,4 +234,26 @@ static void apply(epi_mesh *m, const epi_proposal *prop)
   epi_prop_store_eval(m, prop);
 }
 
-const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL};
+/* The positions displace_cell reads: in each cell around v, v's two ring neighbours and
+ * theirs (the rest of the ring is not read). */
+static void prefetch_positions(const epi_mesh *m, int32_t v)
+{
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) {
+    const int32_t c = vc->cell[q];
+    const int n = m->cell[c].n;
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    int k = 0;
+    while (k < n && r[k].v != v) k++;
+    if (k == n || n < 3) continue;
+    const int km = k ? k - 1 : n - 1, kmm = km ? km - 1 : n - 1;
+    const int kp = k + 1 == n ? 0 : k + 1, kpp = kp + 1 == n ? 0 : kp + 1;
+    __builtin_prefetch(&m->vxy[2 * r[kmm].v]);
+    __builtin_prefetch(&m->vxy[2 * r[km].v]);
+    __builtin_prefetch(&m->vxy[2 * r[kp].v]);
+    __builtin_prefetch(&m->vxy[2 * r[kpp].v]);
+  }
+}
+
+const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL,
+                                         prefetch_positions};
