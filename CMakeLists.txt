@@ -125,11 +125,25 @@ target_include_directories(epi_io PUBLIC ${CMAKE_SOURCE_DIR}/io)
 target_link_libraries(epi_io PUBLIC epi_model epi_lcmtypes PkgConfig::YAML PkgConfig::LCM)
 
 # --- programs ----------------------------------------------------------------------------
+# The analysis (analysis_node/*.c but its entry point node_main.c) is a library: the program
+# analysis_node links it, and sim_node too, which runs it in-process for --with-analysis
+# (analysis_node/analysis_embed.h): one analysis, not a copy.
+file(GLOB EPI_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/analysis_node/*.c)
+list(REMOVE_ITEM EPI_ANALYSIS_SOURCES ${CMAKE_SOURCE_DIR}/analysis_node/node_main.c)
+add_library(epi_analysis STATIC ${EPI_ANALYSIS_SOURCES})
+target_include_directories(epi_analysis PUBLIC ${CMAKE_SOURCE_DIR}/analysis_node)
+target_link_libraries(epi_analysis PUBLIC epi_io PkgConfig::GLIB)
 foreach(prog sim_node analysis_node simctl)
   file(GLOB src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${prog}/*.c)
+  if(prog STREQUAL analysis_node)
+    set(src ${CMAKE_SOURCE_DIR}/analysis_node/node_main.c)
+  endif()
   if(src)
     add_executable(${prog} ${src})
     target_link_libraries(${prog} PRIVATE epi_io PkgConfig::GLIB)
+    if(NOT prog STREQUAL simctl)
+      target_link_libraries(${prog} PRIVATE epi_analysis)
+    endif()
     if(CAIRO_FOUND)
       target_link_libraries(${prog} PRIVATE PkgConfig::CAIRO)
       target_compile_definitions(${prog} PRIVATE EPI_HAVE_CAIRO=1)

@@ -13,6 +13,10 @@
  * could not be written or LCM failed, 2 = usage, 3 = the input had errors (damaged log,
  * undecodable or invalid messages); the outputs then hold what was valid; 4 = states were
  * lost or left unanalysed (stream_account.h).  See docs/analysis.md.
+ *
+ * The program's entry point is node_main.c; this file is analysis_node_run(), which
+ * sim_node --with-analysis also runs, in a thread of its own, on an in-process memq://
+ * (analysis_embed.h): one analysis, two ways to feed it.
  */
 #include <errno.h>
 #include <getopt.h>
@@ -29,6 +33,7 @@
 #include <sys/time.h>
 
 #include "analysis.h"
+#include "analysis_embed.h"
 #include "cli.h"
 #include "epi_params_t.h"
 #include "epi_profile_t.h"
@@ -614,7 +619,7 @@ static const char *scene_name(const node *N)
   }
 }
 
-int main(int argc, char **argv)
+int analysis_node_run(int argc, char **argv, const analysis_embed *emb)
 {
   node N;
   memset(&N, 0, sizeof N);
@@ -694,7 +699,7 @@ int main(int argc, char **argv)
   sigaddset(&sigs, SIGINT);
   sigaddset(&sigs, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &sigs, &old);
-  if (valid_events != 0) {
+  if (valid_events != 0 && !emb) {
     N.lcm = lcm_create(N.url);
     if (!N.lcm) {
       fprintf(stderr, "analysis_node: cannot open LCM URL %s\n", N.url ? N.url : "(default)");
@@ -709,6 +714,9 @@ int main(int argc, char **argv)
       node_release(&N, path);
       return 1;
     }
+  } else if (emb) { /* the embedder's: STATE/PARAMS in, PROFILE out */
+    N.lcm = emb->lcm;
+    N.lcm_pub = emb->pub;
   } else if (!path) {
     N.lcm_pub = N.lcm; /* a log being read cannot be published to */
   }
@@ -718,8 +726,10 @@ int main(int argc, char **argv)
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = 0; /* no SA_RESTART: a blocking read in lcm_handle returns on the signal */
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  if (!emb) { /* embedded, the signals are the embedder's: it says stop (emb->stop) */
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+  }
 
   if (N.lcm) {
     lcm_subscription_t *s1 = lcm_subscribe(N.lcm, N.ch_state, on_state, &N);
@@ -738,6 +748,7 @@ int main(int argc, char **argv)
       /* scripts wait for this line before they start publishing */
       fprintf(stderr, "analysis_node: listening on %s for %s and %s\n", N.url ? N.url : "(default)",
               N.ch_state, N.ch_params);
+      if (emb && emb->ready) emb->ready(emb->ctx);
       int64_t next_status = now_us() + (int64_t)(N.status_every * 1e6);
       while (!g_stop) {
         int r = lcm_handle_timeout(N.lcm, 100);
@@ -747,6 +758,7 @@ int main(int argc, char **argv)
           break;
         }
         if (r > 0) N.events++;
+        if (emb && (g_stop = emb->stop(emb->ctx)) != 0) break;
         if (N.acct.lost > N.acct.lost_warned && now_us() >= N.next_loss_line) {
           stream_account_warn_new_loss(&N.acct, stderr);
           N.next_loss_line = now_us() + 1000000;
@@ -807,6 +819,7 @@ int main(int argc, char **argv)
           (long long)N.acct.analysed, (long long)N.acct.lost, (long long)N.acct.unanalysed,
           N.acct.counted_all ? "" : " (the queue was not counted to its end)");
   int incomplete = stream_account_incomplete(&N.acct);
+  if (emb) N.lcm = N.lcm_pub = NULL; /* the embedder's to destroy */
   node_release(&N, path);
   if (rc) return 1;
   if (N.input_error[0] && !g_stop) return 3;

@@ -3,6 +3,7 @@
  *   sim_node CONFIG [--set key=value]... [--cycles N] [--seed S] [--lcm-url URL] [--quiet]
  *            [--checkpoint-out FILE] [--checkpoint-dir DIR [--checkpoint-overwrite]]
  *            [--record FILE] [--no-control]
+ *            [--with-analysis DIR [--analysis-arg OPT]... [--analysis-queue N]]
  *   sim_node --resume FILE [--cycles N] [--set key=value]... [--lcm-url URL] ...
  *
  * Live control (docs/control.md): unless the URL is a file:// log or --no-control is given,
@@ -10,7 +11,8 @@
  *
  * Exit status: 0 done (also after a `stop` request), 2 usage or configuration error (also a
  * scene larger than the machine's available memory, refused before allocating), 3 out of
- * memory (an allocation failed all the same), 1 other runtime failure (or a signal).
+ * memory (an allocation failed all the same), 1 other runtime failure (or a signal), 4 the
+ * in-process analysis (--with-analysis) lost states or left some unanalysed.
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -28,6 +30,7 @@
 #include "config.h"
 #include "log_writer.h"
 #include "mem_estimate.h"
+#include "sim_analysis.h"
 #include "sim_checkpoint.h"
 #include "sim_control.h"
 #include "sim_progress.h"
@@ -45,6 +48,7 @@ static void usage(FILE *f)
           "                [--lcm-url URL] [--quiet] [--print-config | --get KEY]\n"
           "                [--checkpoint-out FILE] [--checkpoint-dir DIR]\n"
           "                [--checkpoint-overwrite] [--record FILE] [--no-control] [--paused]\n"
+          "                [--with-analysis DIR [--analysis-arg OPT]... [--analysis-queue N]]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
           "       sim_node --help | --help-config | --version\n"
           "\n"
@@ -67,6 +71,15 @@ static void usage(FILE *f)
           "                   generator); --cycles N is the new total; --set only for live\n"
           "                   keys and lcm.url, lcm.prefix, run.id\n"
           "  --no-control     do not listen on <prefix>CONTROL\n"
+          "  --with-analysis DIR  run analysis_node's analysis in this process (a thread, fed\n"
+          "                   through LCM's memq://): DIR/profile.csv and DIR/summary.yaml\n"
+          "                   at the end, PROFILE on the bus; STATE then stays off the bus\n"
+          "                   (for large tissues: docs/throughput.md); with --record FILE\n"
+          "                   the states are kept in the log\n"
+          "  --analysis-arg OPT  one more analysis_node option for it (repeatable), e.g.\n"
+          "                   --analysis-arg=--from-cycle=100\n"
+          "  --analysis-queue N  states that may wait for it (default: 512 MB of them, 2 to\n"
+          "                   1000); one more is not queued and counted as lost\n"
           "  --paused         start paused (after publishing the first state): nothing runs\n"
           "                   until `simctl resume` or `simctl step N`\n"
           "  --print-config   print the effective configuration as YAML and exit\n"
@@ -79,6 +92,9 @@ typedef struct {
   const char *config_path;
   epi_cli_sets sets;
   const char *cycles, *seed, *lcm_url, *resume, *checkpoint_out, *checkpoint_dir, *record, *get;
+  const char *with_analysis;   /* --with-analysis DIR */
+  epi_cli_sets analysis_args;  /* --analysis-arg OPT... */
+  long analysis_queue;         /* --analysis-queue N (0: the default) */
   int quiet, print_config, no_control, paused, checkpoint_overwrite;
 } options;
 
@@ -87,7 +103,7 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
 {
   enum { O_HELP_CONFIG = 256, O_VERSION, O_PAUSED, O_NO_CONTROL, O_RESUME, O_CHECKPOINT_OUT,
          O_PRINT_CONFIG, O_GET, O_SET, O_CYCLES, O_SEED, O_LCM_URL, O_CHECKPOINT_DIR,
-         O_CHECKPOINT_OVERWRITE, O_RECORD };
+         O_CHECKPOINT_OVERWRITE, O_RECORD, O_WITH_ANALYSIS, O_ANALYSIS_ARG, O_ANALYSIS_QUEUE };
   static const struct option opts[] = {
       {"help", no_argument, NULL, 'h'},
       {"help-config", no_argument, NULL, O_HELP_CONFIG},
@@ -106,9 +122,13 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
       {"checkpoint-dir", required_argument, NULL, O_CHECKPOINT_DIR},
       {"checkpoint-overwrite", no_argument, NULL, O_CHECKPOINT_OVERWRITE},
       {"record", required_argument, NULL, O_RECORD},
+      {"with-analysis", required_argument, NULL, O_WITH_ANALYSIS},
+      {"analysis-arg", required_argument, NULL, O_ANALYSIS_ARG},
+      {"analysis-queue", required_argument, NULL, O_ANALYSIS_QUEUE},
       {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   epi_cli_sets_init(&o->sets);
+  epi_cli_sets_init(&o->analysis_args);
   opterr = 0;
   int c;
   while ((c = getopt_long(argc, argv, ":hq", opts, NULL)) != -1) {
@@ -132,6 +152,14 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     case O_CHECKPOINT_DIR: o->checkpoint_dir = optarg; break;
     case O_CHECKPOINT_OVERWRITE: o->checkpoint_overwrite = 1; break;
     case O_RECORD: o->record = optarg; break;
+    case O_WITH_ANALYSIS: o->with_analysis = optarg; break;
+    case O_ANALYSIS_ARG:
+      if (epi_cli_sets_add(&o->analysis_args, optarg)) return snprintf(err, errlen, "out of memory"), 2;
+      break;
+    case O_ANALYSIS_QUEUE:
+      if (epi_cli_parse_long("--analysis-queue", optarg, 1, 1000000, &o->analysis_queue, err, errlen))
+        return 2;
+      break;
     default: epi_cli_getopt_error(c, opts, argv, err, errlen); return 2;
     }
   }
@@ -150,6 +178,11 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     return snprintf(err, errlen, "missing CONFIG (a YAML file) or --resume FILE"), 2;
   if (o->checkpoint_overwrite && !o->checkpoint_dir)
     return snprintf(err, errlen, "--checkpoint-overwrite needs --checkpoint-dir DIR"), 2;
+  if (!o->with_analysis && (o->analysis_args.n || o->analysis_queue))
+    return snprintf(err, errlen, "%s needs --with-analysis DIR",
+                    o->analysis_args.n ? "--analysis-arg" : "--analysis-queue"), 2;
+  if (o->with_analysis && !*o->with_analysis)
+    return snprintf(err, errlen, "--with-analysis needs a directory (got an empty name)"), 2;
   return 0;
 }
 
@@ -243,12 +276,14 @@ int main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o, err, sizeof err);
   if (rc == -1) {
     epi_cli_sets_free(&o.sets);
+    epi_cli_sets_free(&o.analysis_args);
     return 0;
   }
   if (rc) {
     fprintf(stderr, "sim_node: %s\n", err);
     usage(stderr);
     epi_cli_sets_free(&o.sets);
+    epi_cli_sets_free(&o.analysis_args);
     return 2;
   }
   /* the one directory the bus may write checkpoints into, fixed now: renaming or replacing
@@ -260,6 +295,7 @@ int main(int argc, char **argv)
       fprintf(stderr, "sim_node: --checkpoint-dir %s: %s\n", o.checkpoint_dir,
               errno == ENOTDIR ? "not a directory" : strerror(errno));
       epi_cli_sets_free(&o.sets);
+      epi_cli_sets_free(&o.analysis_args);
       return 2;
     }
   }
@@ -279,6 +315,7 @@ int main(int argc, char **argv)
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);
     epi_cli_sets_free(&o.sets);
+    epi_cli_sets_free(&o.analysis_args);
     free(cfg);
     return 2;
   }
@@ -288,6 +325,7 @@ int main(int argc, char **argv)
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);
     epi_cli_sets_free(&o.sets);
+    epi_cli_sets_free(&o.analysis_args);
     free(cfg);
     if (rc) fprintf(stderr, "sim_node: %s\n", err);
     return rc ? (o.get ? 2 : 1) : 0;
@@ -321,6 +359,7 @@ int main(int argc, char **argv)
     epi_checkpoint_release(&ck);
     epi_cli_sets_free(&live);
     epi_cli_sets_free(&o.sets);
+    epi_cli_sets_free(&o.analysis_args);
     free(cfg);
     return 1;
   }
@@ -346,10 +385,10 @@ int main(int argc, char **argv)
     return config_error == SIM_RUN_OUT_OF_MEMORY ? 3 : config_error ? 2 : 1;
   }
   r->log = logw;
-  if (lcm) { /* before the run: a STATE larger than a subscriber's buffer is lost whole */
+  const long state_bytes = sim_run_state_size(r);
+  if (lcm && !o.with_analysis) { /* before the run: a STATE larger than a subscriber's buffer is lost whole */
     char warn[900];
-    long n = sim_run_state_size(r);
-    if (n > 0 && epi_udpm_check_message(url, (size_t)n, "STATE", warn, sizeof warn))
+    if (state_bytes > 0 && epi_udpm_check_message(url, (size_t)state_bytes, "STATE", warn, sizeof warn))
       fprintf(stderr, "sim_node: warning: %s\n", warn);
   }
 
@@ -366,6 +405,29 @@ int main(int argc, char **argv)
     else if (o.paused) sim_control_set_paused(ctl, 1);
     if (ctl && ckpt_dirfd >= 0)
       sim_control_set_checkpoint_dir(ctl, ckpt_dirfd, o.checkpoint_dir, o.checkpoint_overwrite);
+  }
+  sim_analysis *inproc = NULL;
+  if (o.with_analysis) { /* with the signals blocked: they stay this thread's */
+    long cap = o.analysis_queue ? o.analysis_queue : sim_analysis_default_capacity(state_bytes);
+    int usage_error = 0;
+    inproc = sim_analysis_start(o.with_analysis, r->cfg.lcm.prefix, r->run_id, &o.analysis_args,
+                                lcm, cap, &usage_error, err, sizeof err);
+    if (!inproc) {
+      fprintf(stderr, "sim_node: --with-analysis: %s\n", err);
+      pthread_sigmask(SIG_SETMASK, &old, NULL);
+      if (ctl) sim_control_free(ctl);
+      sim_run_free(r);
+      if (lcm) lcm_destroy(lcm);
+      epi_log_writer_close(logw, err, sizeof err);
+      epi_cli_sets_free(&o.analysis_args);
+      if (ckpt_dirfd >= 0) close(ckpt_dirfd);
+      return usage_error ? 2 : 1;
+    }
+    r->inproc = inproc;
+    if (!o.quiet)
+      fprintf(stderr, "sim_node: analysis in this process (outputs in %s), STATE off the bus; up "
+              "to %ld states (%.1f MB) may wait for it\n", o.with_analysis, cap,
+              cap * (state_bytes > 0 ? state_bytes : 0) / 1048576.0);
   }
   pthread_sigmask(SIG_SETMASK, &old, NULL);
 
@@ -386,11 +448,25 @@ int main(int argc, char **argv)
     fprintf(stderr, "sim_node: resumed from %s at cycle %lld (revision %d)\n", o.resume,
             (long long)r->cycle, r->revision);
   rc = run_loop(r, ctl, o.resume != NULL, &prog, err, sizeof err);
+  epi_cli_sets_free(&o.analysis_args);
   if (!o.quiet) sim_progress_final(&prog, r);
   if (!o.quiet)
     fprintf(stderr, "sim_node: cached cell measures resynced every %d cycles, largest drift "
             "corrected %.3g (relative)\n", EPI_MESH_RESYNC_EVERY, r->cache_drift);
   if (rc) fprintf(stderr, "sim_node: %s%s\n", rc == 3 ? "out of memory: " : "", err);
+  if (inproc) { /* the run has published its last state: the analysis finishes */
+    int64_t over = sim_analysis_overflowed(inproc);
+    r->inproc = NULL;
+    int arc = sim_analysis_finish(inproc, stop_requested);
+    if (over)
+      fprintf(stderr, "sim_node: %lld states were not given to the in-process analysis: its "
+              "queue was full (--analysis-queue; counted as lost in its summary.yaml)\n",
+              (long long)over);
+    if (arc)
+      fprintf(stderr, "sim_node: the in-process analysis ended with status %d (%s)\n", arc,
+              arc == 4 ? "states lost or left unanalysed" : "see its messages above");
+    if (!rc && arc) rc = arc == 4 ? 4 : 1; /* after the run's own error, printed above */
+  }
   if (o.checkpoint_out) {
     char cerr[1024];
     size_t bytes = 0;

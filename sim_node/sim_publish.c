@@ -12,6 +12,7 @@
 #include "epi_params_t.h"
 #include "epi_state_t.h"
 #include "log_writer.h"
+#include "sim_analysis.h"
 #include "sim_run.h"
 #include "state_msg.h"
 
@@ -22,11 +23,14 @@ static int64_t wall_utime(void)
   return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
-/* One encoded message into the checked log writer (a file:// URL, or --record) and/or to
- * the bus; a failed log write is an error that says why. */
+/* One encoded message into the checked log writer (a file:// URL, or --record), to the
+ * in-process analysis (--with-analysis: then a STATE does not go to the bus) and/or to the
+ * bus; a failed log write is an error that says why.  A STATE the analysis's full queue
+ * refuses is counted there (sim_analysis.h), not an error of the run. */
 static int emit(sim_run *r, const char *channel, const void *data, int n, int64_t utime,
                 char *err, size_t errlen)
 {
+  const int is_state = !strcmp(channel, r->chan_state);
   if (r->log) {
     char msg[900];
     if (epi_log_writer_write(r->log, channel, data, (size_t)n, utime, msg, sizeof msg) != 0) {
@@ -34,7 +38,12 @@ static int emit(sim_run *r, const char *channel, const void *data, int n, int64_
       return -1;
     }
   }
-  if (r->lcm && lcm_publish(r->lcm, channel, data, (unsigned)n) != 0) {
+  if (r->inproc && sim_analysis_offer(r->inproc, channel, data, (size_t)n, is_state) < 0) {
+    snprintf(err, errlen, "cycle %lld: handing %s to the in-process analysis failed",
+             (long long)r->cycle, channel);
+    return -1;
+  }
+  if (r->lcm && !(is_state && r->inproc) && lcm_publish(r->lcm, channel, data, (unsigned)n) != 0) {
     snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle, channel);
     return -1;
   }
@@ -72,7 +81,7 @@ long sim_run_state_size(sim_run *r)
 
 int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
 {
-  if (!r->lcm && !r->log) return 0;
+  if (!r->lcm && !r->log && !r->inproc) return 0;
   epi_state_t msg;
   int rc = epi_state_msg_fill(&msg, r->mesh, r->sub, r->cfg.substrate.contours, r->run_id,
                               r->seq_state, r->cycle, r->revision, sim_run_energy(r));
@@ -106,7 +115,7 @@ static size_t count_cell_entries(const sim_run *r)
 
 int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
 {
-  if (!r->lcm && !r->log) return 0;
+  if (!r->lcm && !r->log && !r->inproc) return 0;
   size_t nkeys = 0, i = 0;
   while (epi_config_next_numeric(&i)) nkeys++;
   size_t n = nkeys + count_cell_entries(r);

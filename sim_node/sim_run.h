@@ -45,6 +45,8 @@ typedef struct sim_run {
   struct epi_log_writer *log; /* borrowed: a file://...?mode=w URL is written here instead
                                * of lcm, or --record FILE beside it; every write checked
                                * (io/log_writer.h) */
+  struct sim_analysis *inproc; /* borrowed: --with-analysis; PARAMS and STATE go to it, and
+                                * STATE then not to lcm (sim_analysis.h) */
   char chan_state[EPI_CONFIG_PREFIX_LEN + 16];
   char chan_params[EPI_CONFIG_PREFIX_LEN + 16];
   int64_t seq_state, seq_params; /* next sequence number per channel */
