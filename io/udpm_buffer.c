@@ -37,7 +37,9 @@ int epi_udpm_check_message(const char *url, size_t msg_bytes, const char *what, 
   snprintf(msg, len,
            "a %s message is %.1f MB, more than the %.1f MB receive buffer a udpm subscriber "
            "gets here (asked: %ld bytes%s, net.core.rmem_max %ld): subscribers (analysis_node, "
-           "lcm-logger) will lose whole messages.  Instead: write a log (--lcm-url "
+           "lcm-logger) will lose whole messages.  Instead: analyse in this process "
+           "(sim_node --with-analysis DIR --record PATH, or scripts/launch --in-process: STATE "
+           "then stays off the bus, PROFILE goes on it), write a log (--lcm-url "
            "'file://PATH?mode=w', or --record PATH) and analyse it afterwards, publish less "
            "(run.publish_every, substrate.contours), or raise net.core.rmem_max outside the "
            "namespace and recv_buf_size in the URL (docs/throughput.md)",

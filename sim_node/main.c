@@ -387,7 +387,7 @@ int main(int argc, char **argv)
   r->log = logw;
   const long state_bytes = sim_run_state_size(r);
   if (lcm && !o.with_analysis) { /* before the run: a STATE larger than a subscriber's buffer is lost whole */
-    char warn[900];
+    char warn[1200];
     if (state_bytes > 0 && epi_udpm_check_message(url, (size_t)state_bytes, "STATE", warn, sizeof warn))
       fprintf(stderr, "sim_node: warning: %s\n", warn);
   }
@@ -455,9 +455,9 @@ int main(int argc, char **argv)
             "corrected %.3g (relative)\n", EPI_MESH_RESYNC_EVERY, r->cache_drift);
   if (rc) fprintf(stderr, "sim_node: %s%s\n", rc == 3 ? "out of memory: " : "", err);
   if (inproc) { /* the run has published its last state: the analysis finishes */
-    int64_t over = sim_analysis_overflowed(inproc);
+    int64_t over = 0;
     r->inproc = NULL;
-    int arc = sim_analysis_finish(inproc, stop_requested);
+    int arc = sim_analysis_finish(inproc, stop_requested, &over);
     if (over)
       fprintf(stderr, "sim_node: %lld states were not given to the in-process analysis: its "
               "queue was full (--analysis-queue; counted as lost in its summary.yaml)\n",

@@ -22,6 +22,11 @@ struct sim_analysis {
   atomic_long inflight; /* STATE messages queued and not yet handled by the analysis */
   long capacity;
   int64_t overflowed;
+  /* the last STATE refused, kept until the next one is queued: if it was the run's last,
+   * it is queued at the end all the same, or no subscriber could tell it was ever made */
+  char *held_channel;
+  void *held;
+  size_t held_n, held_cap;
   char chan_state[160];
   int argc;
   char **argv; /* the analysis's command line: pointers into args and the fixed options */
@@ -87,6 +92,7 @@ static void release(sim_analysis *a)
   pthread_mutex_destroy(&a->mu);
   pthread_cond_destroy(&a->cv);
   free(a->argv);
+  free(a->held);
   free(a);
 }
 
@@ -154,8 +160,18 @@ int sim_analysis_offer(sim_analysis *a, const char *channel, const void *data, s
   if (is_state) {
     if (atomic_load(&a->inflight) >= a->capacity) {
       a->overflowed++;
+      if (n > a->held_cap) {
+        void *p = realloc(a->held, n);
+        if (!p) return 1; /* not kept: a refused last state is then not known */
+        a->held = p;
+        a->held_cap = n;
+      }
+      memcpy(a->held, data, n);
+      a->held_n = n;
+      a->held_channel = (char *)channel;
       return 1;
     }
+    a->held_n = 0; /* a later state was queued: its seq shows the gap */
     atomic_fetch_add(&a->inflight, 1);
   }
   if (lcm_publish(a->memq, channel, data, (unsigned)n) != 0) {
@@ -165,13 +181,16 @@ int sim_analysis_offer(sim_analysis *a, const char *channel, const void *data, s
   return 0;
 }
 
-int64_t sim_analysis_overflowed(const sim_analysis *a) { return a->overflowed; }
-
-int sim_analysis_finish(sim_analysis *a, int sig)
+int sim_analysis_finish(sim_analysis *a, int sig, int64_t *overflowed)
 {
+  /* the run's last state, refused by a full queue: one over the capacity, now that no
+   * other follows */
+  if (a->held_n && lcm_publish(a->memq, a->held_channel, a->held, (unsigned)a->held_n) == 0)
+    a->overflowed--;
   atomic_store(&a->stop_sig, sig == SIGINT ? SIGINT : SIGTERM);
   pthread_join(a->thread, NULL);
   int rc = a->rc;
+  *overflowed = a->overflowed;
   release(a);
   return rc;
 }

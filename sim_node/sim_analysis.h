@@ -9,7 +9,7 @@
  *
  * Bounded: at most `capacity` STATE messages wait for the analysis (each is a copy of the
  * encoded state).  A STATE offered while the queue is full is not queued: it is counted
- * here (sim_analysis_overflowed) and, by its sequence gap, by the analysis as lost, which
+ * here (sim_analysis_finish) and, by its sequence gap, by the analysis as lost, which
  * makes its exit status 4.  PARAMS are always queued (they are small and every state needs
  * its revision).  The simulation never waits for the analysis.
  */
@@ -40,13 +40,12 @@ sim_analysis *sim_analysis_start(const char *dir, const char *prefix, const char
 int sim_analysis_offer(sim_analysis *a, const char *channel, const void *data, size_t n,
                        int is_state);
 
-/* STATE messages offered while the queue was full, so far. */
-int64_t sim_analysis_overflowed(const sim_analysis *a);
-
 /* The run is over: the analysis analyses what is queued (sig SIGTERM; within its
- * --drain-seconds) or only counts it (SIGINT), writes its outputs and ends.  Returns its
- * exit status (analysis_node's: 0, 1, 3 or 4), and frees everything. */
-int sim_analysis_finish(sim_analysis *a, int sig);
+ * --drain-seconds) or only counts it (SIGINT), writes its outputs and ends.  A last STATE
+ * the full queue refused is queued now (else no subscriber could know of it).  Returns its
+ * exit status (analysis_node's: 0, 1, 3 or 4) with *overflowed, the STATE messages never
+ * queued, and frees everything. */
+int sim_analysis_finish(sim_analysis *a, int sig, int64_t *overflowed);
 
 /* The default capacity for states of `state_bytes`: as many as fit in 512 MB, at least 2 and
  * at most 1000. */
