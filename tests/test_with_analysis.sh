@@ -70,8 +70,8 @@ unshare -n bash -c '
   "$B/epi_loginfo" "$T/L/bus.lcmlog" >"$T/Lbus.info" 2>&1
   check "launch --in-process: exit 0, 6 states analysed, none lost ($lrc, $(key "$T/L" states_analysed), $(key "$T/L" states_lost))" \
     "[ $lrc = 0 ] && [ \"$(key "$T/L" states_analysed)\" = 6 ] && [ \"$(key "$T/L" states_lost)\" = 0 ]" || tail -20 "$T/L.out"
-  check "launch --in-process: 6 STATE in run.lcmlog, PROFILE in bus.lcmlog" \
-    "[ \"$(channel "$T/L.info" STATE)\" = 6 ] && [ -n \"$(channel "$T/Lbus.info" PROFILE)\" ] && [ -z \"$(channel "$T/Lbus.info" STATE)\" ]"
+  check "launch --in-process: 6 STATE in run.lcmlog, a PROFILE per state and one at the end in bus.lcmlog ($(channel "$T/Lbus.info" PROFILE))" \
+    "[ \"$(channel "$T/L.info" STATE)\" = 6 ] && [ \"$(channel "$T/Lbus.info" PROFILE)\" = 7 ] && [ -z \"$(channel "$T/Lbus.info" STATE)\" ]"
 
   # 5. bad combinations: exit 2 and a message naming the option
   bad() {
