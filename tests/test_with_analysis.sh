@@ -62,6 +62,20 @@ unshare -n bash -c '
   check "received $rec + lost $lost = published $pub = 301" "[ \$((rec + lost)) = 301 ] && [ \"$pub\" = 301 ]"
   check "exit status 4 for the loss ($qrc)" "[ $qrc = 4 ]"
 
+  # 3b. a signal ends the run: the analysis counts its queue (SIGINT) and writes its summary;
+  # every published state is received (analysed or counted unanalysed) or lost
+  "$B/sim_node" "$cfg" "${base[@]}" --set run.id=WS --set run.publish_every=1 --cycles 1000000 \
+    --lcm-url "file://$T/s.lcmlog?mode=w" --with-analysis "$T/s" --analysis-queue 20 2>"$T/s.err" &
+  sp=$!
+  for _ in $(seq 200); do [ "$(grep -c "analysis_node: cycle" "$T/s.err")" -ge 1 ] && break; sleep 0.05; done
+  kill -INT $sp; wait $sp
+  src=$?
+  pub=$(key "$T/s" states_published) rec=$(key "$T/s" states_received) lost=$(key "$T/s" states_lost)
+  an=$(key "$T/s" states_analysed) un=$(key "$T/s" states_unanalysed)
+  nlog=$("$B/epi_loginfo" "$T/s.lcmlog" | sed -n "s/^  \"EPI_STATE\": {.*messages: \([0-9]*\).*/\1/p")
+  check "SIGINT: exit 1, summary written: published $pub = the log'"'"'s $nlog = received $rec + lost $lost; received = analysed $an + unanalysed $un" \
+    "[ $src = 1 ] && [ -n \"$pub\" ] && [ \"$pub\" = \"$nlog\" ] && [ \$((rec + lost)) = \"$pub\" ] && [ \$((an + un)) = \"$rec\" ]" || tail -5 "$T/s.err"
+
   # 4. scripts/launch --in-process: the log has the states, the bus log the profile
   "$S/scripts/launch" "$cfg" --in-process --set run.anneal_cycles=0 --set run.sample_from=0 \
     --set scene.nx=12 --set scene.ny=12 --cycles 100 --out "$T/L" >"$T/L.out" 2>&1
