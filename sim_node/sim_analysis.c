@@ -70,19 +70,19 @@ static void *thread_main(void *arg)
   return NULL;
 }
 
-/* The options sim_node sets itself, or that would end the process from the thread. */
+/* The options sim_node sets itself, or that would end the process from the thread; also
+ * as getopt_long's abbreviations ("--ou" is --out). */
 static const char *refused_option(const char *arg)
 {
   static const char *const fixed[] = {"--lcm-url", "--out", "--prefix", "--run-id",
-                                      "--profile-url"};
-  for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) {
-    size_t n = strlen(fixed[i]);
-    if (!strncmp(arg, fixed[i], n) && (arg[n] == 0 || arg[n] == '='))
-      return "sim_node sets it (--with-analysis DIR is --out; the input is the run itself, "
-             "PROFILE goes to sim_node's --lcm-url)";
-  }
-  if (!strncmp(arg, "-h", 2) || !strncmp(arg, "--h", 3) || !strncmp(arg, "--v", 3))
-    return "analysis_node --help and --version are the program's";
+                                      "--profile-url", "--help", "--version"};
+  const size_t len = strcspn(arg, "=");
+  if (!strncmp(arg, "-h", 2)) return "analysis_node --help is the program's";
+  for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
+    if (len > 2 && len <= strlen(fixed[i]) && !strncmp(arg, fixed[i], len))
+      return i >= 5 ? "analysis_node --help and --version are the program's"
+                    : "sim_node sets it (--with-analysis DIR is --out; the input is the run "
+                      "itself, PROFILE goes to sim_node's --lcm-url)";
   return NULL;
 }
 

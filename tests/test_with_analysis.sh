@@ -100,6 +100,7 @@ unshare -n bash -c '
   bad "--analysis-queue needs --with-analysis DIR" --analysis-queue 5
   bad "--analysis-arg .--out=x.: sim_node sets it" --with-analysis "$T/b1" --analysis-arg=--out=x
   bad "--analysis-arg .--help.: analysis_node --help" --with-analysis "$T/b2" --analysis-arg=--help
+  bad "--analysis-arg .--prof=x.: sim_node sets it" --with-analysis "$T/b6" --analysis-arg=--prof=x
   bad "analysis_node: unknown option .--bogus." --with-analysis "$T/b3" --analysis-arg=--bogus
   bad "--analysis-queue 0: out of range" --with-analysis "$T/b4" --analysis-queue 0
   bad "did not start" --with-analysis "$T/b5" --analysis-arg=--from-cycle=-3
