@@ -24,7 +24,9 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   w->sy = malloc(w->nc_cap * sizeof *w->sy);
   w->sp = malloc(w->nc_cap * sizeof *w->sp);
   w->grid = epi_cell_grid_alloc(w->nc_cap);
-  if (!w->cosj || !w->sinj || !w->pmax || !w->pmin || !w->sx || !w->sy || !w->sp || !w->grid) {
+  w->cone_half = malloc((EPI_CIL_CONE_BINS + 1) * sizeof *w->cone_half);
+  if (!w->cosj || !w->sinj || !w->pmax || !w->pmin || !w->sx || !w->sy || !w->sp || !w->grid ||
+      !w->cone_half) {
     epi_cil_free(w);
     return NULL;
   }
@@ -34,6 +36,12 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   }
   w->cosj[m] = w->cosj[0];
   w->sinj[m] = w->sinj[0];
+  /* cone_half[i] >= acos(g) m / (2 pi) for every g >= -1 + 2 i / BINS (acos decreases), with a
+   * margin far above the float rounding of the index and of the value */
+  for (int i = 0; i <= EPI_CIL_CONE_BINS; i++) {
+    double g = -1.0 + 2.0 * i / EPI_CIL_CONE_BINS;
+    w->cone_half[i] = (float)(acos(g < 1 ? g : 1) * w->inv_dphi * (1 + 1e-6) + 1e-3);
+  }
   return w;
 }
 
@@ -47,6 +55,7 @@ void epi_cil_free(epi_cil *w)
   free(w->sx);
   free(w->sy);
   free(w->sp);
+  free(w->cone_half);
   epi_cell_grid_free(w->grid);
   free(w);
 }
@@ -158,10 +167,11 @@ double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy,
   return retract_from(w, PB, Dx, Dy, j, len, sector_of(w, dx, dy));
 }
 
-/* The first guess of a sector in single precision, branch-free (fast_angle's polynomial;
- * float division and no unpredictable branches).  Only a guess: sector_exact confirms it
- * with the double-precision cross products, so its error (~1e-5 rad) is harmless. */
-static inline int sector_guess(float x, float y, float inv_dphi, int m)
+/* The direction of (x, y) in units of rays, in [0, m), in single precision (fast_angle's
+ * polynomial; float division and no unpredictable branches): error ~1e-5 rad, so only a
+ * guess of a sector (sector_exact confirms it with the double-precision cross products) or
+ * the centre of a cone (epi_cil_pair_cone keeps a ray of margin). */
+static inline float direction_f(float x, float y, float inv_dphi)
 {
   float ax = fabsf(x), ay = fabsf(y);
   float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
@@ -170,7 +180,17 @@ static inline int sector_guess(float x, float y, float inv_dphi, int m)
   r = ay > ax ? (float)M_PI_2 - r : r;
   r = x < 0 ? (float)M_PI - r : r;
   r = y < 0 ? 2.0f * (float)M_PI - r : r;
-  int k = (int)(r * inv_dphi);
+  return r * inv_dphi;
+}
+
+float epi_cil_direction(const epi_cil *w, double x, double y)
+{
+  return direction_f((float)x, (float)y, (float)w->inv_dphi);
+}
+
+static inline int sector_guess(float x, float y, float inv_dphi, int m)
+{
+  int k = (int)direction_f(x, y, inv_dphi);
   return k < 0 ? 0 : (k >= m ? m - 1 : k);
 }
 
@@ -212,6 +232,32 @@ int epi_cil_cone(const epi_cil *w, double pa, double la, double pb, double Dx, d
       while (j < 0) j += m;
       while (j >= m) j -= m;
       *j0 = j;
+      *nj = hi - lo + 1;
+    }
+  }
+  return 1;
+}
+
+int epi_cil_pair_cone(const epi_cil *w, double pa, double la, double pb, double D2,
+                      double D, float jc, int *j0, int *nj)
+{
+  /* epi_cil_cone's bound, without its two polynomial angles and a square root: the
+   * half-angle acos(gmin) from the table (an upper bound, rounded up), the centre given. */
+  const int m = w->m;
+  const double pb2 = pb * pb;
+  *j0 = 0;
+  *nj = m;
+  double L = D2 > pb2 ? sqrt(D2 - pb2) : la;
+  L = L < la ? la : (L > pa ? pa : L);
+  double gmin = (D2 + L * L - pb2) / (2 * L * D);
+  if (gmin >= 1) return 0;
+  if (gmin > -1) {
+    const float half = w->cone_half[(int)((gmin + 1) * (0.5 * EPI_CIL_CONE_BINS))];
+    /* floor and ceil by truncation of positive numbers: |jc| < m, half <= m / 2 */
+    int lo = (int)(jc - half + (float)m) - m - 1;
+    int hi = 2 * m - (int)(2.0f * (float)m - (jc + half)) + 1;
+    if (hi - lo + 1 < m) {
+      *j0 = lo < 0 ? lo + m : lo;
       *nj = hi - lo + 1;
     }
   }
@@ -261,13 +307,13 @@ typedef struct {
  * A's centre at (Dx, Dy) from B's, |D|^2 = D2 < (pa + pb)^2: shortens out[] (A's output). */
 static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
                        const double *PB, double pb, double Dx, double Dy, double D2,
-                       double *out, cil_counts *n)
+                       double D, float jc, double *out, cil_counts *n)
 {
   const int m = w->m;
   const double *cs = w->cosj, *sn = w->sinj;
   const double pb2 = pb * pb;
   int j0, nj;
-  if (!epi_cil_cone(w, pa, la, pb, Dx, Dy, D2, &j0, &nj)) return;
+  if (!epi_cil_pair_cone(w, pa, la, pb, D2, D, jc, &j0, &nj)) return;
   /* Stage 1, branch-free: the rays of the cone whose tips are within pb of B's centre (zero
    * rays have their tips at A's centre, never strictly inside B: skip them), with their
    * tips relative to B. */
@@ -362,9 +408,15 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
         if (D2 >= reach * reach) continue;
         const size_t b = (size_t)g->item[t];
         n.pairs += 2;
-        pair_apply(w, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2,
+        /* shared by the two ways: |D|, and the cones' centres (the direction of -D from
+         * A, and half a turn from it, the direction of D, from B) */
+        const double D = sqrt(D2);
+        const float jca = direction_f((float)-Dx, (float)-Dy, (float)w->inv_dphi);
+        const float jcb = jca + 0.5f * (float)m < (float)m ? jca + 0.5f * (float)m
+                                                            : jca - 0.5f * (float)m;
+        pair_apply(w, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2, D, jca,
                    P_out + a * m, &n);
-        pair_apply(w, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2,
+        pair_apply(w, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2, D, jcb,
                    P_out + b * m, &n);
       }
     }

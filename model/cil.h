@@ -25,6 +25,8 @@
 
 /* Largest number of rays per contour (params.m's range is [3, EPI_CIL_MAX_M]). */
 #define EPI_CIL_MAX_M 1024
+/* Bins of the cone's half-angle table over cos in [-1, 1] (epi_cil_pair_cone). */
+#define EPI_CIL_CONE_BINS 1024
 
 typedef struct {
   int m;
@@ -37,6 +39,7 @@ typedef struct {
   double *pmax;      /* [nc_cap]: largest ray of each cell in the last call */
   double *pmin;      /* [nc_cap]: shortest non-zero ray (INFINITY if none) */
   double *sx, *sy, *sp; /* [nc_cap]: centres and pmax in the grid's bin order */
+  float *cone_half;  /* [EPI_CIL_CONE_BINS + 1]: acos(-1 + 2 i / BINS) m / (2 pi), rounded up */
   size_t nc_cap;
   /* statistics of the last epi_cil_apply */
   size_t n_pairs;     /* pairs of cells close enough for their contours to overlap */
@@ -57,6 +60,9 @@ int epi_cil_sector(const epi_cil *w, double dx, double dy);
  * a cone's half-angle; exact decisions are left to cross products). */
 double epi_cil_angle_guess(double x, double y);
 
+/* The direction of (x, y) in units of rays, in [0, m), to ~1e-4 rays (single precision). */
+float epi_cil_direction(const epi_cil *w, double x, double y);
+
 /* 1 if the point d (relative to the contour's centre) is strictly inside the contour P[m]. */
 int epi_cil_contains(const epi_cil *w, const double *P, double dx, double dy);
 
@@ -76,6 +82,12 @@ double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy,
  * - epi_cil_cone: the rays j0, j0 + 1, ... (nj of them, mod m) of a cell A (largest ray pa,
  *   shortest non-zero la) that can end within pb of B's centre, A's centre being at D from
  *   B's (|D|^2 = D2); returns 0 when none can. */
+/* The cone of epi_cil_apply (issue 13): a superset of epi_cil_cone's rays, by the same bound
+ * on the half-angle, read from a table (rounded up) instead of a polynomial arctangent, about
+ * the centre jc = epi_cil_direction(w, -Dx, -Dy) computed once per pair of cells (the other
+ * way round it is half a turn away), with D = |D| = sqrt(D2).  Same returns. */
+int epi_cil_pair_cone(const epi_cil *w, double pa, double la, double pb, double D2,
+                      double D, float jc, int *j0, int *nj);
 int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
                     const double *cy, const double *P_in, double *P_out, int *busy);
 int epi_cil_cone(const epi_cil *w, double pa, double la, double pb, double Dx, double Dy,
