@@ -188,10 +188,22 @@ float epi_cil_direction(const epi_cil *w, double x, double y)
   return direction_f((float)x, (float)y, (float)w->inv_dphi);
 }
 
-static inline int sector_guess(float x, float y, float inv_dphi, int m)
+/* The guess of a sector as a float in [0, m - 1/2] (truncate it): direction_f's polynomial
+ * with every choice an arithmetic select (no control flow, so that GCC vectorises the loop
+ * over a pair's candidates: 4 at a time in SSE2); any sector is a valid guess. */
+static inline float sector_guess_f(float x, float y, float inv_dphi, float kmax)
 {
-  int k = (int)direction_f(x, y, inv_dphi);
-  return k < 0 ? 0 : (k >= m ? m - 1 : k);
+  float ax = fabsf(x), ay = fabsf(y);
+  float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  float a = mn / (mx + 1e-30f), s = a * a;
+  float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
+  float sw = ay > ax ? 1.0f : 0.0f, nx = x < 0 ? 1.0f : 0.0f, ny = y < 0 ? 1.0f : 0.0f;
+  r = r + sw * ((float)M_PI_2 - 2 * r);
+  r = r + nx * ((float)M_PI - 2 * r);
+  r = r + ny * (2.0f * (float)M_PI - 2 * r);
+  float k = r * inv_dphi;
+  k = k < kmax ? k : kmax;
+  return k > 0 ? k : 0;
 }
 
 /* The sector of d given a guess k: the guess if the cross products confirm it, else
@@ -331,7 +343,8 @@ static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
    * inside are appended branch-free. */
   int kin[EPI_CIL_MAX_M], jin[EPI_CIL_MAX_M], ni = 0;
   const float inv_f = (float)w->inv_dphi;
-  for (int q = 0; q < nc2; q++) kin[q] = sector_guess((float)tx[q], (float)ty[q], inv_f, m);
+  const float kmax = (float)m - 0.5f; /* truncates to m - 1 */
+  for (int q = 0; q < nc2; q++) kin[q] = (int)sector_guess_f((float)tx[q], (float)ty[q], inv_f, kmax);
   for (int q = 0; q < nc2; q++) {
     const double dx = tx[q], dy = ty[q];
     int k = sector_exact(w, dx, dy, kin[q]); /* kin[ni <= q] is overwritten behind q */
@@ -399,9 +412,11 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
     int32_t bins[9];
     int nb = epi_cell_grid_block(g, a, bins);
     for (int q = 0; q < nb; q++) {
-      for (int32_t t = g->start[bins[q]]; t < g->start[bins[q] + 1]; t++) {
+      /* only the cells after A in bin order (each bin is a run of that order) */
+      const int32_t t0 = g->start[bins[q]] > (int32_t)ta ? g->start[bins[q]] : (int32_t)ta + 1;
+      for (int32_t t = t0; t < g->start[bins[q] + 1]; t++) {
         const double pb = w->sp[t];
-        if ((size_t)t <= ta || pb == 0) continue;
+        if (pb == 0) continue;
         double Dx = ax - w->sx[t], Dy = ay - w->sy[t];
         epi_box_minimg(box, &Dx, &Dy);
         double reach = pa + pb, D2 = Dx * Dx + Dy * Dy;
