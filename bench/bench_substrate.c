@@ -7,7 +7,10 @@
  * refresh the step ends with).  Goal (issue 13): the step <= 2.0 us per cell per cycle at
  * m = 50 with noise, from 10^2 to 10^5 cells.  Contact inhibition is also timed with the
  * routine it replaced (the oracle), alternating, and the two outputs compared bit for bit
- * (exit status 2 if they differ).  Each figure is the median over the timed cycles.
+ * (exit status 2 if they differ).  Each figure is the median over the timed cycles, on the
+ * wall clock below 10^3 cells and on the thread's CPU clock from there on (see now()).
+ * Each row says whether the step meets its goal, and contact inhibition its own (new/old
+ * <= 1/3, "about 3x cheaper").
  *
  * usage: bench_substrate [max_cells]   (default 100000)
  */
@@ -28,12 +31,34 @@
 
 /* issue 13: the whole substrate step, us per cell per cycle at m = 50 with noise */
 #define GOAL_US 2.0
+/* issue 13: contact inhibition "about 3x cheaper" than the routine it replaced */
+#define GOAL_RATIO (1.0 / 3.0)
+
+/* The clock of a size: the wall clock for the small tissues (a call lasts well under a time
+ * slice, so a median over cycles skips the ones another process interrupted), the thread's
+ * CPU time from 10^3 cells on (a cycle there spans several time slices of a shared host,
+ * and a wall-clock median would count the other tenants' share); its cost per reading
+ * (1-5 us on this virtual machine), measured per size, is subtracted from every figure. */
+static clockid_t clock_id = CLOCK_MONOTONIC;
+static double clock_cost = 0;
 
 static double now(void)
 {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(clock_id, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static void clock_choose(size_t nc)
+{
+  clock_id = nc >= 1000 ? CLOCK_THREAD_CPUTIME_ID : CLOCK_MONOTONIC;
+  double d[201];
+  for (int i = 0; i < 201; i++) {
+    double t0 = now();
+    d[i] = now() - t0;
+  }
+  gsl_sort(d, 1, 201);
+  clock_cost = gsl_stats_median_from_sorted_data(d, 1, 201);
 }
 
 /* per-cycle timings */
@@ -43,7 +68,7 @@ static double time_oracle(epi_cil *ref, const epi_mesh *m, const double *in, dou
 {
   double t0 = now();
   epi_cil_apply_reference(ref, &m->box, m->nc, m->bx, m->by, in, out);
-  return now() - t0;
+  return now() - t0 - clock_cost;
 }
 
 static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
@@ -79,6 +104,7 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
    * first.  Every stage is timed per cycle and reported as the median over the cycles, and
    * the speed-up as the median of the per-cycle ratios: the host is shared, and a cycle that
    * lost the processor to another process moves a median much less than a sum. */
+  clock_choose(m->nc);
   epi_cil *ref = epi_cil_alloc(m->nc, p.m);
   const size_t nr = m->nc * (size_t)p.m;
   double *out_ref = malloc(nr * sizeof *out_ref), *in = malloc(nr * sizeof *in);
@@ -89,12 +115,12 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
   for (int i = 0; i < cycles; i++) {
     double t0 = now();
     epi_substrate_relax(s, &p, integ, rng);
-    t[T_RELAX][i] = now() - t0;
+    t[T_RELAX][i] = now() - t0 - clock_cost;
     memcpy(in, epi_substrate_rays(s), nr * sizeof *in); /* the oracle's input, not timed */
     if (i % 2) t[T_ORACLE][i] = time_oracle(ref, m, in, out_ref);
     double t1 = now();
     epi_substrate_contact(s, &m->box, m->bx, m->by);
-    t[T_CONTACT][i] = now() - t1;
+    t[T_CONTACT][i] = now() - t1 - clock_cost;
     if (i % 2 == 0) t[T_ORACLE][i] = time_oracle(ref, m, in, out_ref);
     differ |= memcmp(out_ref, epi_substrate_rays(s), nr * sizeof *out_ref) != 0;
     double t3 = now();
@@ -104,9 +130,9 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
     double t5 = now();
     epi_mesh_cache_refresh(m, &p);
     double t6 = now();
-    t[T_TRACTION][i] = t4 - t3;
-    t[T_BASAL][i] = t5 - t4;
-    t[T_CACHE][i] = t6 - t5;
+    t[T_TRACTION][i] = t4 - t3 - clock_cost;
+    t[T_BASAL][i] = t5 - t4 - clock_cost;
+    t[T_CACHE][i] = t6 - t5 - clock_cost;
     t[T_SUM][i] = t[T_RELAX][i] + t[T_CONTACT][i] + t[T_TRACTION][i] + t[T_BASAL][i] +
                   t[T_CACHE][i];
     t[T_RATIO][i] = t[T_CONTACT][i] / t[T_ORACLE][i];
@@ -116,7 +142,7 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
   for (int i = 0; i < cycles; i++) {
     double t7 = now();
     epi_substrate_step(s, m, &p, integ, rng);
-    t[T_STEP][i] = now() - t7;
+    t[T_STEP][i] = now() - t7 - clock_cost;
   }
   double med[NT];
   for (int k = 0; k < NT; k++) {
@@ -126,12 +152,14 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
   }
   const double f = 1e6 / m->nc;
   const int met = med[T_SUM] * f <= GOAL_US && med[T_STEP] * f <= GOAL_US;
-  printf("%-9s %7zu cells %5d cycles | relax %.3f  contact %.3f (oracle %.3f, new/old %.2f)  "
-         "traction %.3f  basal %.3f  cache %.3f | sum %.3f  step %.3f us/cell/cycle: goal "
-         "<= %.1f %s | %.1f rays retracted/cell%s\n",
-         epi_scene_kind_name(kind), m->nc, cycles, med[T_RELAX] * f, med[T_CONTACT] * f,
-         med[T_ORACLE] * f, med[T_RATIO], med[T_TRACTION] * f, med[T_BASAL] * f,
-         med[T_CACHE] * f, med[T_SUM] * f, med[T_STEP] * f, GOAL_US, met ? "met" : "NOT met",
+  const int met_c = med[T_RATIO] <= GOAL_RATIO;
+  printf("%-9s %7zu cells %5d cycles %s | relax %.3f  contact %.3f (oracle %.3f, new/old %.2f: "
+         "goal <= %.2f %s)  traction %.3f  basal %.3f  cache %.3f | sum %.3f  step %.3f "
+         "us/cell/cycle: goal <= %.1f %s | %.1f rays retracted/cell%s\n",
+         epi_scene_kind_name(kind), m->nc, cycles, clock_id == CLOCK_MONOTONIC ? "wall" : "cpu ",
+         med[T_RELAX] * f, med[T_CONTACT] * f, med[T_ORACLE] * f, med[T_RATIO], GOAL_RATIO,
+         met_c ? "met" : "NOT met", med[T_TRACTION] * f, med[T_BASAL] * f, med[T_CACHE] * f,
+         med[T_SUM] * f, med[T_STEP] * f, GOAL_US, met ? "met" : "NOT met",
          (double)retracted / cycles / m->nc, differ ? " | OUTPUT DIFFERS FROM THE ORACLE" : "");
   fflush(stdout);
   if (differ) exit(2);
