@@ -23,10 +23,11 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   w->sx = malloc(w->nc_cap * sizeof *w->sx);
   w->sy = malloc(w->nc_cap * sizeof *w->sy);
   w->sp = malloc(w->nc_cap * sizeof *w->sp);
+  w->copied = malloc(w->nc_cap);
   w->grid = epi_cell_grid_alloc(w->nc_cap);
   w->cone_half = malloc((EPI_CIL_CONE_BINS + 1) * sizeof *w->cone_half);
   if (!w->cosj || !w->sinj || !w->pmax || !w->pmin || !w->sx || !w->sy || !w->sp || !w->grid ||
-      !w->cone_half) {
+      !w->cone_half || !w->copied) {
     epi_cil_free(w);
     return NULL;
   }
@@ -56,6 +57,7 @@ void epi_cil_free(epi_cil *w)
   free(w->sy);
   free(w->sp);
   free(w->cone_half);
+  free(w->copied);
   epi_cell_grid_free(w->grid);
   free(w);
 }
@@ -286,6 +288,9 @@ static int reserve(epi_cil *w, size_t nc)
     if (!pm) return EPI_ENOMEM;
     *arr[i] = pm;
   }
+  uint8_t *cp = realloc(w->copied, nc);
+  if (!cp) return EPI_ENOMEM;
+  w->copied = cp;
   w->nc_cap = nc;
   return EPI_OK;
 }
@@ -365,8 +370,9 @@ static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
   }
 }
 
-int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
-                    const double *cy, const double *P_in, double *P_out, int *busy)
+/* epi_cil_prepare, with P_out filled from P_in (copy) or left for the caller to fill. */
+static int prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                   const double *cy, const double *P_in, double *P_out, int copy, int *busy)
 {
   const int m = w->m;
   const size_t nr = nc * (size_t)m;
@@ -376,7 +382,7 @@ int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   double pall;
   int rc = cell_reaches(w, nc, P_in, &pall);
   if (rc) return rc;
-  memcpy(P_out, P_in, nr * sizeof *P_out);
+  if (copy || pall == 0 || nc < 2) memcpy(P_out, P_in, nr * sizeof *P_out);
   if (pall == 0 || nc < 2) return EPI_OK;
   rc = epi_cell_grid_build(w->grid, box, nc, cx, cy, 2.0 * pall);
   if (rc) return rc;
@@ -392,13 +398,24 @@ int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   return EPI_OK;
 }
 
+int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                    const double *cy, const double *P_in, double *P_out, int *busy)
+{
+  return prepare(w, box, nc, cx, cy, P_in, P_out, 1, busy);
+}
+
 int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
                   const double *cy, const double *P_in, double *P_out)
 {
   const int m = w->m;
-  int busy, rc = epi_cil_prepare(w, box, nc, cx, cy, P_in, P_out, &busy);
+  int busy, rc = prepare(w, box, nc, cx, cy, P_in, P_out, 0, &busy);
   if (rc || !busy) return rc;
   const epi_cell_grid *g = w->grid;
+  /* P_out's rows are copied from P_in when first needed, while P_in's row is in cache
+   * anyway (at A's turn, or as a B before it), not in a pass of their own over memory:
+   * every cell has its turn as A, so every row is copied before the sweep ends. */
+  uint8_t *copied = w->copied;
+  memset(copied, 0, nc);
   /* Each pair of cells once, from the one earlier in bin order (the blocks are symmetric:
    * B is in A's block iff A is in B's), both ways: A's rays against B's contour and B's
    * against A's, with D(B, A) = -D(A, B) exactly (subtraction and the minimum image are odd
@@ -406,6 +423,10 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   cil_counts n = {0, 0, 0};
   for (size_t ta = 0; ta < nc; ta++) { /* A in bin order too: neighbours stay in cache */
     const size_t a = (size_t)g->item[ta];
+    if (!copied[a]) {
+      memcpy(P_out + a * m, P_in + a * m, (size_t)m * sizeof *P_out);
+      copied[a] = 1;
+    }
     const double pa = w->sp[ta];
     if (pa == 0) continue;
     const double ax = w->sx[ta], ay = w->sy[ta];
@@ -422,6 +443,10 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
         double reach = pa + pb, D2 = Dx * Dx + Dy * Dy;
         if (D2 >= reach * reach) continue;
         const size_t b = (size_t)g->item[t];
+        if (!copied[b]) {
+          memcpy(P_out + b * m, P_in + b * m, (size_t)m * sizeof *P_out);
+          copied[b] = 1;
+        }
         n.pairs += 2;
         /* shared by the two ways: |D|, and the cones' centres (the direction of -D from
          * A, and half a turn from it, the direction of D, from B) */

@@ -19,6 +19,7 @@
 #define EPI_CIL_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "box.h"
 #include "cell_grid.h"
@@ -39,6 +40,7 @@ typedef struct {
   double *pmax;      /* [nc_cap]: largest ray of each cell in the last call */
   double *pmin;      /* [nc_cap]: shortest non-zero ray (INFINITY if none) */
   double *sx, *sy, *sp; /* [nc_cap]: centres and pmax in the grid's bin order */
+  uint8_t *copied;   /* [nc_cap]: P_out's row already copied from P_in (epi_cil_apply) */
   float *cone_half;  /* [EPI_CIL_CONE_BINS + 1]: acos(-1 + 2 i / BINS) m / (2 pi), rounded up */
   size_t nc_cap;
   /* statistics of the last epi_cil_apply */
