@@ -169,12 +169,31 @@ double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy,
   return retract_from(w, PB, Dx, Dy, j, len, sector_of(w, dx, dy));
 }
 
-/* The direction of (x, y) in units of rays, in [0, m], in single precision: fast_angle's
- * polynomial with every choice an arithmetic select (no control flow, so that GCC vectorises
- * the loop over a pair's candidates, 4 at a time in SSE2).  Error ~1e-5 rad: only a guess of
- * a sector (sector_exact confirms it with the double-precision cross products; any sector
- * is a valid guess) or the centre of a cone (epi_cil_pair_cone keeps a ray of margin). */
+/* The direction of (x, y) in units of rays, in [0, m), in single precision (fast_angle's
+ * polynomial; float division and no unpredictable branches): error ~1e-5 rad, so only a
+ * guess of a sector (sector_exact confirms it with the double-precision cross products) or
+ * the centre of a cone (epi_cil_pair_cone keeps a ray of margin). */
 static inline float direction_f(float x, float y, float inv_dphi)
+{
+  float ax = fabsf(x), ay = fabsf(y);
+  float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  float a = mn / (mx > 0 ? mx : 1.0f), s = a * a;
+  float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
+  r = ay > ax ? (float)M_PI_2 - r : r;
+  r = x < 0 ? (float)M_PI - r : r;
+  r = y < 0 ? 2.0f * (float)M_PI - r : r;
+  return r * inv_dphi;
+}
+
+float epi_cil_direction(const epi_cil *w, double x, double y)
+{
+  return direction_f((float)x, (float)y, (float)w->inv_dphi);
+}
+
+/* The guess of a sector as a float in [0, m - 1/2] (truncate it): direction_f's polynomial
+ * with every choice an arithmetic select (no control flow, so that GCC vectorises the loop
+ * over a pair's candidates: 4 at a time in SSE2); any sector is a valid guess. */
+static inline float sector_guess_f(float x, float y, float inv_dphi, float kmax)
 {
   float ax = fabsf(x), ay = fabsf(y);
   float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
@@ -184,18 +203,7 @@ static inline float direction_f(float x, float y, float inv_dphi)
   r = r + sw * ((float)M_PI_2 - 2 * r);
   r = r + nx * ((float)M_PI - 2 * r);
   r = r + ny * (2.0f * (float)M_PI - 2 * r);
-  return r * inv_dphi;
-}
-
-float epi_cil_direction(const epi_cil *w, double x, double y)
-{
-  return direction_f((float)x, (float)y, (float)w->inv_dphi);
-}
-
-/* The guess of a sector as a float in [0, kmax] (truncate it; kmax = m - 1/2). */
-static inline float sector_guess_f(float x, float y, float inv_dphi, float kmax)
-{
-  float k = direction_f(x, y, inv_dphi);
+  float k = r * inv_dphi;
   k = k < kmax ? k : kmax;
   return k > 0 ? k : 0;
 }
@@ -341,8 +349,7 @@ static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
   int kin[EPI_CIL_MAX_M], jin[EPI_CIL_MAX_M], ni = 0;
   const float inv_f = (float)w->inv_dphi;
   const float kmax = (float)m - 0.5f; /* truncates to m - 1 */
-  for (int q = 0; q < nc2; q++)
-    kin[q] = (int)sector_guess_f((float)tx[q], (float)ty[q], inv_f, kmax);
+  for (int q = 0; q < nc2; q++) kin[q] = (int)sector_guess_f((float)tx[q], (float)ty[q], inv_f, kmax);
   for (int q = 0; q < nc2; q++) {
     const double dx = tx[q], dy = ty[q];
     int k = sector_exact(w, dx, dy, kin[q]); /* kin[ni <= q] is overwritten behind q */

@@ -62,7 +62,7 @@ int epi_cil_sector(const epi_cil *w, double dx, double dy);
  * a cone's half-angle; exact decisions are left to cross products). */
 double epi_cil_angle_guess(double x, double y);
 
-/* The direction of (x, y) in units of rays, in [0, m], to ~1e-4 rays (single precision). */
+/* The direction of (x, y) in units of rays, in [0, m), to ~1e-4 rays (single precision). */
 float epi_cil_direction(const epi_cil *w, double x, double y);
 
 /* 1 if the point d (relative to the contour's centre) is strictly inside the contour P[m]. */
