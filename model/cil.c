@@ -23,8 +23,11 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   w->sx = malloc(w->nc_cap * sizeof *w->sx);
   w->sy = malloc(w->nc_cap * sizeof *w->sy);
   w->sp = malloc(w->nc_cap * sizeof *w->sp);
+  w->copied = malloc(w->nc_cap);
   w->grid = epi_cell_grid_alloc(w->nc_cap);
-  if (!w->cosj || !w->sinj || !w->pmax || !w->pmin || !w->sx || !w->sy || !w->sp || !w->grid) {
+  w->cone_half = malloc((EPI_CIL_CONE_BINS + 1) * sizeof *w->cone_half);
+  if (!w->cosj || !w->sinj || !w->pmax || !w->pmin || !w->sx || !w->sy || !w->sp || !w->grid ||
+      !w->cone_half || !w->copied) {
     epi_cil_free(w);
     return NULL;
   }
@@ -34,6 +37,12 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   }
   w->cosj[m] = w->cosj[0];
   w->sinj[m] = w->sinj[0];
+  /* cone_half[i] >= acos(g) m / (2 pi) for every g >= -1 + 2 i / BINS (acos decreases), with a
+   * margin far above the float rounding of the index and of the value */
+  for (int i = 0; i <= EPI_CIL_CONE_BINS; i++) {
+    double g = -1.0 + 2.0 * i / EPI_CIL_CONE_BINS;
+    w->cone_half[i] = (float)(acos(g < 1 ? g : 1) * w->inv_dphi * (1 + 1e-6) + 1e-3);
+  }
   return w;
 }
 
@@ -47,6 +56,8 @@ void epi_cil_free(epi_cil *w)
   free(w->sx);
   free(w->sy);
   free(w->sp);
+  free(w->cone_half);
+  free(w->copied);
   epi_cell_grid_free(w->grid);
   free(w);
 }
@@ -158,10 +169,11 @@ double epi_cil_retract(const epi_cil *w, const double *PB, double Dx, double Dy,
   return retract_from(w, PB, Dx, Dy, j, len, sector_of(w, dx, dy));
 }
 
-/* The first guess of a sector in single precision, branch-free (fast_angle's polynomial;
- * float division and no unpredictable branches).  Only a guess: sector_exact confirms it
- * with the double-precision cross products, so its error (~1e-5 rad) is harmless. */
-static inline int sector_guess(float x, float y, float inv_dphi, int m)
+/* The direction of (x, y) in units of rays, in [0, m), in single precision (fast_angle's
+ * polynomial; float division and no unpredictable branches): error ~1e-5 rad, so only a
+ * guess of a sector (sector_exact confirms it with the double-precision cross products) or
+ * the centre of a cone (epi_cil_pair_cone keeps a ray of margin). */
+static inline float direction_f(float x, float y, float inv_dphi)
 {
   float ax = fabsf(x), ay = fabsf(y);
   float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
@@ -170,8 +182,30 @@ static inline int sector_guess(float x, float y, float inv_dphi, int m)
   r = ay > ax ? (float)M_PI_2 - r : r;
   r = x < 0 ? (float)M_PI - r : r;
   r = y < 0 ? 2.0f * (float)M_PI - r : r;
-  int k = (int)(r * inv_dphi);
-  return k < 0 ? 0 : (k >= m ? m - 1 : k);
+  return r * inv_dphi;
+}
+
+float epi_cil_direction(const epi_cil *w, double x, double y)
+{
+  return direction_f((float)x, (float)y, (float)w->inv_dphi);
+}
+
+/* The guess of a sector as a float in [0, m - 1/2] (truncate it): direction_f's polynomial
+ * with every choice an arithmetic select (no control flow, so that GCC vectorises the loop
+ * over a pair's candidates: 4 at a time in SSE2); any sector is a valid guess. */
+static inline float sector_guess_f(float x, float y, float inv_dphi, float kmax)
+{
+  float ax = fabsf(x), ay = fabsf(y);
+  float mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  float a = mn / (mx + 1e-30f), s = a * a;
+  float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
+  float sw = ay > ax ? 1.0f : 0.0f, nx = x < 0 ? 1.0f : 0.0f, ny = y < 0 ? 1.0f : 0.0f;
+  r = r + sw * ((float)M_PI_2 - 2 * r);
+  r = r + nx * ((float)M_PI - 2 * r);
+  r = r + ny * (2.0f * (float)M_PI - 2 * r);
+  float k = r * inv_dphi;
+  k = k < kmax ? k : kmax;
+  return k > 0 ? k : 0;
 }
 
 /* The sector of d given a guess k: the guess if the cross products confirm it, else
@@ -218,6 +252,32 @@ int epi_cil_cone(const epi_cil *w, double pa, double la, double pb, double Dx, d
   return 1;
 }
 
+int epi_cil_pair_cone(const epi_cil *w, double pa, double la, double pb, double D2,
+                      double D, float jc, int *j0, int *nj)
+{
+  /* epi_cil_cone's bound, without its two polynomial angles and a square root: the
+   * half-angle acos(gmin) from the table (an upper bound, rounded up), the centre given. */
+  const int m = w->m;
+  const double pb2 = pb * pb;
+  *j0 = 0;
+  *nj = m;
+  double L = D2 > pb2 ? sqrt(D2 - pb2) : la;
+  L = L < la ? la : (L > pa ? pa : L);
+  double gmin = (D2 + L * L - pb2) / (2 * L * D);
+  if (gmin >= 1) return 0;
+  if (gmin > -1) {
+    const float half = w->cone_half[(int)((gmin + 1) * (0.5 * EPI_CIL_CONE_BINS))];
+    /* floor and ceil by truncation of positive numbers: |jc| < m, half <= m / 2 */
+    int lo = (int)(jc - half + (float)m) - m - 1;
+    int hi = 2 * m - (int)(2.0f * (float)m - (jc + half)) + 1;
+    if (hi - lo + 1 < m) {
+      *j0 = lo < 0 ? lo + m : lo;
+      *nj = hi - lo + 1;
+    }
+  }
+  return 1;
+}
+
 /* Grow the per-cell arrays to nc cells. */
 static int reserve(epi_cil *w, size_t nc)
 {
@@ -228,6 +288,9 @@ static int reserve(epi_cil *w, size_t nc)
     if (!pm) return EPI_ENOMEM;
     *arr[i] = pm;
   }
+  uint8_t *cp = realloc(w->copied, nc);
+  if (!cp) return EPI_ENOMEM;
+  w->copied = cp;
   w->nc_cap = nc;
   return EPI_OK;
 }
@@ -261,13 +324,13 @@ typedef struct {
  * A's centre at (Dx, Dy) from B's, |D|^2 = D2 < (pa + pb)^2: shortens out[] (A's output). */
 static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
                        const double *PB, double pb, double Dx, double Dy, double D2,
-                       double *out, cil_counts *n)
+                       double D, float jc, double *out, cil_counts *n)
 {
   const int m = w->m;
   const double *cs = w->cosj, *sn = w->sinj;
   const double pb2 = pb * pb;
   int j0, nj;
-  if (!epi_cil_cone(w, pa, la, pb, Dx, Dy, D2, &j0, &nj)) return;
+  if (!epi_cil_pair_cone(w, pa, la, pb, D2, D, jc, &j0, &nj)) return;
   /* Stage 1, branch-free: the rays of the cone whose tips are within pb of B's centre (zero
    * rays have their tips at A's centre, never strictly inside B: skip them), with their
    * tips relative to B. */
@@ -285,7 +348,8 @@ static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
    * inside are appended branch-free. */
   int kin[EPI_CIL_MAX_M], jin[EPI_CIL_MAX_M], ni = 0;
   const float inv_f = (float)w->inv_dphi;
-  for (int q = 0; q < nc2; q++) kin[q] = sector_guess((float)tx[q], (float)ty[q], inv_f, m);
+  const float kmax = (float)m - 0.5f; /* truncates to m - 1 */
+  for (int q = 0; q < nc2; q++) kin[q] = (int)sector_guess_f((float)tx[q], (float)ty[q], inv_f, kmax);
   for (int q = 0; q < nc2; q++) {
     const double dx = tx[q], dy = ty[q];
     int k = sector_exact(w, dx, dy, kin[q]); /* kin[ni <= q] is overwritten behind q */
@@ -306,8 +370,9 @@ static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
   }
 }
 
-int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
-                    const double *cy, const double *P_in, double *P_out, int *busy)
+/* epi_cil_prepare, with P_out filled from P_in (copy) or left for the caller to fill. */
+static int prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                   const double *cy, const double *P_in, double *P_out, int copy, int *busy)
 {
   const int m = w->m;
   const size_t nr = nc * (size_t)m;
@@ -317,7 +382,7 @@ int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   double pall;
   int rc = cell_reaches(w, nc, P_in, &pall);
   if (rc) return rc;
-  memcpy(P_out, P_in, nr * sizeof *P_out);
+  if (copy || pall == 0 || nc < 2) memcpy(P_out, P_in, nr * sizeof *P_out);
   if (pall == 0 || nc < 2) return EPI_OK;
   rc = epi_cell_grid_build(w->grid, box, nc, cx, cy, 2.0 * pall);
   if (rc) return rc;
@@ -333,13 +398,24 @@ int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   return EPI_OK;
 }
 
+int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
+                    const double *cy, const double *P_in, double *P_out, int *busy)
+{
+  return prepare(w, box, nc, cx, cy, P_in, P_out, 1, busy);
+}
+
 int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
                   const double *cy, const double *P_in, double *P_out)
 {
   const int m = w->m;
-  int busy, rc = epi_cil_prepare(w, box, nc, cx, cy, P_in, P_out, &busy);
+  int busy, rc = prepare(w, box, nc, cx, cy, P_in, P_out, 0, &busy);
   if (rc || !busy) return rc;
   const epi_cell_grid *g = w->grid;
+  /* P_out's rows are copied from P_in when first needed, while P_in's row is in cache
+   * anyway (at A's turn, or as a B before it), not in a pass of their own over memory:
+   * every cell has its turn as A, so every row is copied before the sweep ends. */
+  uint8_t *copied = w->copied;
+  memset(copied, 0, nc);
   /* Each pair of cells once, from the one earlier in bin order (the blocks are symmetric:
    * B is in A's block iff A is in B's), both ways: A's rays against B's contour and B's
    * against A's, with D(B, A) = -D(A, B) exactly (subtraction and the minimum image are odd
@@ -347,24 +423,40 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   cil_counts n = {0, 0, 0};
   for (size_t ta = 0; ta < nc; ta++) { /* A in bin order too: neighbours stay in cache */
     const size_t a = (size_t)g->item[ta];
+    if (!copied[a]) {
+      memcpy(P_out + a * m, P_in + a * m, (size_t)m * sizeof *P_out);
+      copied[a] = 1;
+    }
     const double pa = w->sp[ta];
     if (pa == 0) continue;
     const double ax = w->sx[ta], ay = w->sy[ta];
     int32_t bins[9];
     int nb = epi_cell_grid_block(g, a, bins);
     for (int q = 0; q < nb; q++) {
-      for (int32_t t = g->start[bins[q]]; t < g->start[bins[q] + 1]; t++) {
+      /* only the cells after A in bin order (each bin is a run of that order) */
+      const int32_t t0 = g->start[bins[q]] > (int32_t)ta ? g->start[bins[q]] : (int32_t)ta + 1;
+      for (int32_t t = t0; t < g->start[bins[q] + 1]; t++) {
         const double pb = w->sp[t];
-        if ((size_t)t <= ta || pb == 0) continue;
+        if (pb == 0) continue;
         double Dx = ax - w->sx[t], Dy = ay - w->sy[t];
         epi_box_minimg(box, &Dx, &Dy);
         double reach = pa + pb, D2 = Dx * Dx + Dy * Dy;
         if (D2 >= reach * reach) continue;
         const size_t b = (size_t)g->item[t];
+        if (!copied[b]) {
+          memcpy(P_out + b * m, P_in + b * m, (size_t)m * sizeof *P_out);
+          copied[b] = 1;
+        }
         n.pairs += 2;
-        pair_apply(w, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2,
+        /* shared by the two ways: |D|, and the cones' centres (the direction of -D from
+         * A, and half a turn from it, the direction of D, from B) */
+        const double D = sqrt(D2);
+        const float jca = direction_f((float)-Dx, (float)-Dy, (float)w->inv_dphi);
+        const float jcb = jca + 0.5f * (float)m < (float)m ? jca + 0.5f * (float)m
+                                                            : jca - 0.5f * (float)m;
+        pair_apply(w, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2, D, jca,
                    P_out + a * m, &n);
-        pair_apply(w, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2,
+        pair_apply(w, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2, D, jcb,
                    P_out + b * m, &n);
       }
     }
