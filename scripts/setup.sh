@@ -15,6 +15,7 @@ packages=(
   libcairo2-dev                               # pictures
   iproute2 util-linux                         # ip, unshare: private network namespaces for tests
   parallel                                    # GNU parallel: parameter sweeps (scripts/sweep)
+  rsync                                       # sweep-run --executor ssh --transfer (parallel --transferfile/--return)
   gnuplot-nox                                 # plots: the figures (plots/*.gp), docs' error-vs-time
   datamash                                    # means over seeds (scripts/validate.sh)
   ffmpeg                                      # Movie 1 (scripts/movie)

@@ -3,12 +3,16 @@
  *
  *   epi_sweep plan SPEC [--out DIR] [--yaml | --count]
  *   epi_sweep run-one SPEC INDEX [--out DIR] [--bin DIR]
+ *   epi_sweep prepare SPEC INDEX [--out DIR]
+ *   epi_sweep run-dir RUNDIR [--bin DIR]
  *   epi_sweep collect SPEC [--out DIR]
  *   epi_sweep get SPEC name|title|out|plot|runs|points|seeds|keys|pictures|movie [--out DIR]
  *
  * plan lists the runs (index, key=value, seed, output directory); run-one runs one (sim_node
  * into DIR/runs/NNNN/run.lcmlog, then analysis_node; skipped when its marker says it is
- * complete); collect writes DIR/runs.csv, points.csv, profiles.csv (collect.h).  --bin is
+ * complete); prepare and run-dir are run-one's two halves, for hosts without shared storage
+ * (prepare writes RUNDIR/config.yaml and RUNDIR/pending where the spec is, run-dir runs what
+ * they say wherever RUNDIR was copied to); collect writes DIR/runs.csv, points.csv, profiles.csv (collect.h).  --bin is
  * where sim_node and analysis_node are (default $EPI_BUILD_DIR, else epi_sweep's own
  * directory).  Exit status: 0 fine, 1 a run failed or (collect) runs are missing, 2 usage
  * or a bad spec.
@@ -31,6 +35,8 @@ static void usage(FILE *f)
 {
   fputs("usage: epi_sweep plan SPEC [--out DIR] [--yaml | --count]\n"
         "       epi_sweep run-one SPEC INDEX [--out DIR] [--bin DIR]\n"
+        "       epi_sweep prepare SPEC INDEX [--out DIR]\n"
+        "       epi_sweep run-dir RUNDIR [--bin DIR]\n"
         "       epi_sweep collect SPEC [--out DIR]\n"
         "       epi_sweep get SPEC name|title|out|plot|runs|points|seeds|keys|pictures|movie\n"
         "SPEC is a sweep spec (config/paper/FIG.yaml; docs/figures.md has the format).\n",
@@ -110,10 +116,11 @@ int main(int argc, char **argv)
     return 2;
   }
   const char *cmd = args[0], *spec_path = args[1];
-  int want = !strcmp(cmd, "run-one") || !strcmp(cmd, "get") ? 3 : 2;
+  int want = !strcmp(cmd, "run-one") || !strcmp(cmd, "get") || !strcmp(cmd, "prepare") ? 3 : 2;
   if (strcmp(cmd, "plan") && strcmp(cmd, "run-one") && strcmp(cmd, "collect") &&
-      strcmp(cmd, "get")) {
-    fprintf(stderr, "epi_sweep: unknown command '%s', allowed plan, run-one, collect, get\n", cmd);
+      strcmp(cmd, "get") && strcmp(cmd, "prepare") && strcmp(cmd, "run-dir")) {
+    fprintf(stderr, "epi_sweep: unknown command '%s', allowed plan, run-one, prepare, run-dir, "
+            "collect, get\n", cmd);
     return 2;
   }
   if (nargs != want) {
@@ -122,8 +129,14 @@ int main(int argc, char **argv)
     usage(stderr);
     return 2;
   }
-  static epi_sweep_spec sp; /* large: not on the stack */
   char err[2048];
+  if (!strcmp(cmd, "run-dir")) { /* no spec: the directory holds the run */
+    int r = epi_sweep_run_dir(args[1], bindir, err, sizeof err);
+    if (r) fprintf(stderr, "epi_sweep: run %s failed: %s\n", args[1], err);
+    else printf("epi_sweep: run %s done\n", args[1]);
+    return r ? 1 : 0;
+  }
+  static epi_sweep_spec sp; /* large: not on the stack */
   if (epi_sweep_spec_load(&sp, spec_path, out, err, sizeof err)) {
     fprintf(stderr, "epi_sweep: %s\n", err);
     return 2;
@@ -136,18 +149,21 @@ int main(int argc, char **argv)
     if (rc) fprintf(stderr, "epi_sweep plan: %s\n", err);
   } else if (!strcmp(cmd, "get")) {
     rc = get_field(&sp, args[2]);
-  } else if (!strcmp(cmd, "run-one")) {
+  } else if (!strcmp(cmd, "run-one") || !strcmp(cmd, "prepare")) {
+    const int prep = !strcmp(cmd, "prepare");
     long index;
     if (epi_cli_parse_long("INDEX", args[2], 0, (long)sp.nruns - 1, &index, err, sizeof err)) {
-      fprintf(stderr, "epi_sweep run-one: %s (%s has %zu runs)\n", err, spec_path, sp.nruns);
+      fprintf(stderr, "epi_sweep %s: %s (%s has %zu runs)\n", cmd, err, spec_path, sp.nruns);
       rc = 2;
     } else {
       int skipped;
-      int r = epi_sweep_run_one(&sp, (size_t)index, bindir, &skipped, err, sizeof err);
+      int r = prep ? epi_sweep_run_prepare(&sp, (size_t)index, &skipped, err, sizeof err)
+                   : epi_sweep_run_one(&sp, (size_t)index, bindir, &skipped, err, sizeof err);
       char dir[EPI_SWEEP_PATH_LEN + 32];
       epi_sweep_spec_run_dir(&sp, (size_t)index, dir, sizeof dir);
       if (r) fprintf(stderr, "epi_sweep: run %ld failed: %s\n", index, err);
-      else printf("epi_sweep: run %ld %s: %s\n", index, skipped ? "already complete" : "done", dir);
+      else printf("epi_sweep: run %ld %s: %s\n", index,
+                  skipped ? "already complete" : prep ? "prepared" : "done", dir);
       rc = r ? 1 : 0;
     }
   } else {

@@ -97,12 +97,10 @@ static int failed(const char *dir, const char *prog, int rc, char *err, size_t e
   return 1;
 }
 
-int epi_sweep_run_one(const epi_sweep_spec *sp, size_t run, const char *bindir, int *skipped,
-                      char *err, size_t errlen)
+int epi_sweep_run_prepare(const epi_sweep_spec *sp, size_t run, int *skipped, char *err,
+                          size_t errlen)
 {
-  char dir[EPI_SWEEP_PATH_LEN + 32], path[EPI_SWEEP_PATH_LEN + 64], url[EPI_SWEEP_PATH_LEN + 96];
-  char sim[EPI_SWEEP_PATH_LEN], ana[EPI_SWEEP_PATH_LEN], simlog[EPI_SWEEP_PATH_LEN + 64],
-      analog[EPI_SWEEP_PATH_LEN + 64], conf[EPI_SWEEP_PATH_LEN + 64], from[32];
+  char dir[EPI_SWEEP_PATH_LEN + 32], path[EPI_SWEEP_PATH_LEN + 64];
   *skipped = 0;
   if (run >= sp->nruns) {
     snprintf(err, errlen, "run %zu: the spec has runs 0 .. %zu", run, sp->nruns - 1);
@@ -128,16 +126,42 @@ int epi_sweep_run_one(const epi_sweep_spec *sp, size_t run, const char *bindir, 
     return -1;
   }
   char *yaml = epi_config_to_yaml(cfg, err, errlen);
-  const long from_cycle = epi_sweep_spec_from_cycle(sp, cfg);
-  char *marker = yaml ? marker_text(cfg, from_cycle, err, errlen) : NULL;
+  char *marker = yaml ? marker_text(cfg, epi_sweep_spec_from_cycle(sp, cfg), err, errlen) : NULL;
   free(cfg);
-  snprintf(conf, sizeof conf, "%s/config.yaml", dir);
-  if (!marker || epi_sweep_write_file(conf, yaml, err, errlen)) {
-    free(yaml);
+  int rc = -1;
+  snprintf(path, sizeof path, "%s/config.yaml", dir);
+  if (marker && !epi_sweep_write_file(path, yaml, err, errlen)) {
+    snprintf(path, sizeof path, "%s/pending", dir);
+    rc = epi_sweep_write_file(path, marker, err, errlen) ? -1 : 0;
+  }
+  free(yaml);
+  free(marker);
+  return rc;
+}
+
+int epi_sweep_run_dir(const char *dir, const char *bindir, char *err, size_t errlen)
+{
+  char path[EPI_SWEEP_PATH_LEN + 64], url[EPI_SWEEP_PATH_LEN + 96], sim[EPI_SWEEP_PATH_LEN],
+      ana[EPI_SWEEP_PATH_LEN], simlog[EPI_SWEEP_PATH_LEN + 64], analog[EPI_SWEEP_PATH_LEN + 64],
+      conf[EPI_SWEEP_PATH_LEN + 64], pending[EPI_SWEEP_PATH_LEN + 64], from[32];
+  if (strlen(dir) >= EPI_SWEEP_PATH_LEN) {
+    snprintf(err, errlen, "run directory '%.64s...' is longer than %d bytes", dir,
+             EPI_SWEEP_PATH_LEN - 1);
+    return -1;
+  }
+  /* the window comes from the marker's last line, so the run is what prepare wrote */
+  snprintf(pending, sizeof pending, "%s/pending", dir);
+  char *marker = epi_sweep_read_file(pending, NULL);
+  const char *line = marker ? strstr(marker, "# analysis_node --from-cycle ") : NULL;
+  long from_cycle = -1;
+  if (!line || sscanf(line, "# analysis_node --from-cycle %ld", &from_cycle) != 1 || from_cycle < 0) {
+    snprintf(err, errlen, "%s: %s (epi_sweep prepare writes it)", pending,
+             marker ? "no '# analysis_node --from-cycle N' line" : strerror(errno));
     free(marker);
     return -1;
   }
-  free(yaml);
+  free(marker);
+  snprintf(conf, sizeof conf, "%s/config.yaml", dir);
   snprintf(sim, sizeof sim, "%s/sim_node", bindir);
   snprintf(ana, sizeof ana, "%s/analysis_node", bindir);
   snprintf(simlog, sizeof simlog, "%s/sim.log", dir);
@@ -145,20 +169,27 @@ int epi_sweep_run_one(const epi_sweep_spec *sp, size_t run, const char *bindir, 
   snprintf(url, sizeof url, "file://%s/run.lcmlog?mode=w", dir);
   char *sim_argv[] = {sim, conf, "--quiet", "--lcm-url", url, NULL};
   int rc = spawn_wait(sim_argv, simlog, err, errlen);
-  if (rc) {
-    free(marker);
-    return failed(dir, "sim_node", rc, err, errlen, simlog);
-  }
+  if (rc) return failed(dir, "sim_node", rc, err, errlen, simlog);
   snprintf(url, sizeof url, "file://%s/run.lcmlog?mode=r&speed=0", dir);
   snprintf(from, sizeof from, "%ld", from_cycle);
-  char *ana_argv[] = {ana, "--lcm-url", url, "--out", dir, "--from-cycle", from, NULL};
+  char *ana_argv[] = {ana, "--lcm-url", url, "--out", (char *)dir, "--from-cycle", from, NULL};
   rc = spawn_wait(ana_argv, analog, err, errlen);
-  if (rc) {
-    free(marker);
-    return failed(dir, "analysis_node", rc, err, errlen, analog);
-  }
+  if (rc) return failed(dir, "analysis_node", rc, err, errlen, analog);
+  /* the marker, last: a run is complete only once everything else is written */
   snprintf(path, sizeof path, "%s/complete", dir);
-  rc = epi_sweep_write_file(path, marker, err, errlen);
-  free(marker);
-  return rc ? -1 : 0;
+  if (rename(pending, path)) {
+    snprintf(err, errlen, "cannot rename %s to %s: %s", pending, path, strerror(errno));
+    return -1;
+  }
+  return 0;
+}
+
+int epi_sweep_run_one(const epi_sweep_spec *sp, size_t run, const char *bindir, int *skipped,
+                      char *err, size_t errlen)
+{
+  int rc = epi_sweep_run_prepare(sp, run, skipped, err, errlen);
+  if (rc || *skipped) return rc;
+  char dir[EPI_SWEEP_PATH_LEN + 32];
+  epi_sweep_spec_run_dir(sp, run, dir, sizeof dir);
+  return epi_sweep_run_dir(dir, bindir, err, errlen);
 }

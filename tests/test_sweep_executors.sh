@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # test_sweep_executors - one small sweep spec (2 island sizes x 2 seeds) through the three
 # executors of scripts/sweep-run: local GNU parallel, parallel over two "hosts" with a
-# stand-in ssh, and a 4-task Slurm array on a one-node Slurm started here (in a private
+# stand-in ssh (on shared storage, and with --transfer to hosts of their own directories),
+# and a 4-task Slurm array on a one-node Slurm started here (in a private
 # network namespace); collect's tables must be byte for byte the same.  Then: a rerun skips
 # the complete runs and rewrites the same tables; a failed run is reported with its index
 # and its log while the others complete, and a rerun completes only it.
@@ -65,6 +66,29 @@ STAND_IN_SSH_LOG="$T/ssh.log" "$S/scripts/sweep-run" "$T/small.yaml" --executor 
 check "ssh: exit 0" '[ $rc -eq 0 ]'
 check "ssh: both hosts ran runs" '[ "$(sort -u "$T/ssh.log" | wc -l)" -eq 2 ]'
 check "ssh: tables equal the local run's" 'same "$T/local" "$T/ssh"'
+
+# No shared storage: each "host" has its own home (the stand-in's STAND_IN_SSH_ROOT), the runs'
+# directories are copied there and back by rsync through the same stand-in.
+STAND_IN_SSH_ROOT="$T/hosts" STAND_IN_SSH_LOG="$T/tr-ssh.log" "$S/scripts/sweep-run" "$T/small.yaml" \
+  --executor ssh --transfer --sshloginfile "$T/logins" --ssh "$S/tests/stand-in-ssh" --out "$T/tr" \
+  >"$T/tr.out" 2>&1; rc=$?
+[ $rc -eq 0 ] || cat "$T/tr.out"
+check "ssh --transfer: exit 0" '[ $rc -eq 0 ]'
+check "ssh --transfer: the 4 runs ran as run-dir of a relative directory" '[ "$(grep -c "^epi_sweep: run runs/000[0-3] done" "$T/tr.out")" -eq 4 ]'
+check "ssh --transfer: both hosts ran runs" '[ "$(sort -u "$T/tr-ssh.log" | wc -l)" -eq 2 ]'
+check "ssh --transfer: the run directories came back (log, tables, marker; no pending)" \
+  '[ "$(ls "$T"/tr/runs/000[0-3]/complete "$T"/tr/runs/000[0-3]/run.lcmlog | wc -l)" -eq 8 ] && ! ls "$T"/tr/runs/*/pending 2>/dev/null'
+check "ssh --transfer: the hosts kept nothing (--cleanup)" '[ -z "$(find "$T/hosts" -type f)" ]'
+check "ssh --transfer: tables equal the local run's" 'same "$T/local" "$T/tr"'
+# the hosts' homes are apart from this directory: a run directory that is not copied there
+# is not found (so the check above would fail without --transferfile)
+STAND_IN_SSH_ROOT="$T/hosts" "$S/tests/stand-in-ssh" hostA "$B/epi_sweep" run-dir runs/0000 >"$T/tr-no.out" 2>&1; rc=$?
+check "a host does not see the local run directory (rc $rc)" '[ $rc -ne 0 ] && grep -q "runs/0000/pending" "$T/tr-no.out"'
+"$S/scripts/sweep-run" "$T/small.yaml" --executor ssh --transfer --sshloginfile "$T/logins" \
+  --ssh "$S/tests/stand-in-ssh" --out "$T/tr" >"$T/tr-again.out" 2>&1; rc=$?
+check "ssh --transfer: a rerun prepares nothing and ships nothing" '[ $rc -eq 0 ] && [ "$(grep -c "already complete" "$T/tr-again.out")" -eq 4 ] && ! grep -q "run-dir\|done$" "$T/tr-again.out"'
+"$S/scripts/sweep-run" "$T/small.yaml" --transfer --out "$T/tr" >"$T/tr-bad.out" 2>&1; rc=$?
+check "--transfer without --executor ssh is refused" '[ $rc -eq 2 ] && grep -q "transfer is for --executor ssh" "$T/tr-bad.out"'
 
 netns_available
 unshare -n bash -c '

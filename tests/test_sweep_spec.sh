@@ -57,7 +57,7 @@ grid: {params.gamma: [0.1, 3]}'; refused "a point that breaks a constraint betwe
 printf 'base: nope.yaml\n' >"$T/s.yaml"; refused "a missing base" 's.yaml:1:7: base: .*nope.yaml: cannot open'
 printf 'grid: {params.K: [0.2]\n' >"$T/s.yaml"; refused "a YAML syntax error" 's.yaml:[0-9]+:[0-9]+: YAML syntax error'
 "$sw" frobnicate "$T/s.yaml" 2>"$T/err"; rc=$?
-check "an unknown command is refused" '[ $rc -eq 2 ] && grep -q "unknown command .frobnicate., allowed plan, run-one, collect, get" "$T/err"'
+check "an unknown command is refused" '[ $rc -eq 2 ] && grep -q "unknown command .frobnicate., allowed plan, run-one, prepare, run-dir, collect, get" "$T/err"'
 spec 'grid: {params.K: [0.2]}'
 "$sw" run-one "$T/s.yaml" 1 --out "$T/o" 2>"$T/err"; rc=$?
 check "run-one of an index past the plan is refused" '[ $rc -eq 2 ] && grep -q "INDEX.*has 1 runs" "$T/err"'
