@@ -9,11 +9,15 @@ scene:
 params:
   J: 0.375
   K: 0.45
+  # sampling noise chi = K / 9 (docs/model.md, "The confluent sampling chi"): just above
+  # where junction removals start (chi ~ K / 11), so the sampled window keeps remodelling;
+  # 0.05 at K = 0.45, the islands' chi.  A run at another K sets chi with it.
+  chi: 0.05
 run:
   # Remodelled-scene protocol (docs/model.md, "Remodelled scenes"): chi falls from 0.07 to
   # params.chi over the first 20000 cycles (no basal layer here); the window from
   # run.sample_from on is what analysis_node averages by default.
-  cycles: 22000
+  cycles: 24000
   seed: 1
   publish_every: 20
   anneal_cycles: 20000

@@ -10,7 +10,7 @@ set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 for K in 0.2 0.45; do
   "$B/sim_node" "$S/config/confluent.yaml" --set params.K=$K --set scene.nx=12 --set scene.ny=12 \
-    --cycles 1000 --set run.publish_every=20 --seed 2 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 --lcm-url "file://$T/k$K.lcmlog?mode=w" ||
+    --cycles 1000 --set run.publish_every=20 --seed 2 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 --set params.chi=0.005 --lcm-url "file://$T/k$K.lcmlog?mode=w" ||
     { fail "sim_node K=$K"; continue; }
   mkdir -p "$T/k$K"
   "$B/analysis_node" --lcm-url "file://$T/k$K.lcmlog?speed=0" --out "$T/k$K" --from-cycle 400 2>"$T/k$K.err" ||

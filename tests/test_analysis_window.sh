@@ -11,7 +11,7 @@
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 sim() { # log publish_every cycles
-  "$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=12 --set scene.ny=12 --seed 5 --set run.anneal_cycles=0 --set run.sample_from=0 \
+  "$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=12 --set scene.ny=12 --seed 5 --set run.anneal_cycles=0 --set run.sample_from=0 --set params.chi=0.005 \
     --set run.publish_every=$2 --cycles $3 --quiet --lcm-url "file://$T/$1?mode=w" ||
     fail "sim_node $1"
 }

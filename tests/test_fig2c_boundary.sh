@@ -17,7 +17,7 @@ run() { # J K
   local d="$T/J$1-K$2"
   mkdir -p "$d"
   "$B/sim_node" "$S/config/confluent.yaml" --set params.J=$1 --set params.K=$2 --set scene.nx=12 \
-    --set scene.ny=12 --cycles 2000 --set run.publish_every=20 --seed 3 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 \
+    --set scene.ny=12 --cycles 2000 --set run.publish_every=20 --seed 3 --quiet --set run.anneal_cycles=0 --set run.sample_from=0 --set params.chi=0.005 \
     --lcm-url "file://$d.lcmlog?mode=w" &&
     "$B/analysis_node" --lcm-url "file://$d.lcmlog?speed=0" --out "$d" --from-cycle 500 2>"$d.err"
 }

@@ -5,15 +5,17 @@ name: fig2d
 title: "Fig. 2d: tension against K (confluent, J = 0.375)"
 base: ../confluent.yaml
 set: {scene.nx: 12, scene.ny: 12}
-grid:
-  params.K: {from: 0.2, to: 0.5, step: 0.05}
+# Protocol (docs/model.md, "The confluent sampling chi"): config/confluent.yaml's anneal of
+# chi from 0.07 over 20000 cycles to chi = K / 9, zipped with K, then 4000 cycles sampled.
 zip:
+  - params.K: [0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+    params.chi: [0.02222, 0.02778, 0.03333, 0.03889, 0.04444, 0.05, 0.05556]
   - substrate.enabled: [false, true, true, true]
     params.h0: [0.01, 0.01, 0.02, 0.01]
     params.s: [0.001, 0.001, 0.001, 0.002]
 seeds: {from: 1, count: 4}
-cycles: 2000
-analysis: {from_cycle: 500}
+cycles: {after_anneal: 4000}
+analysis: {from_cycle: {after_anneal: 0}}
 plot: ../../plots/fig2d.gp
 pictures:
   - {point: 0, color: tension}

@@ -4,12 +4,15 @@
 name: fig3b
 title: "Fig. 3b: area of n-sided cells (confluent, cases I-IV)"
 base: ../confluent.yaml
+# Protocol (docs/model.md, "The confluent sampling chi"): config/confluent.yaml's anneal of
+# chi from 0.07 over 20000 cycles to chi = K / 9, then 4000 cycles sampled.
 zip:
   - params.J: [0.375, 0.375, 0.075, 0.075]
     params.K: [0.2, 0.45, 0.5, 0.2]
+    params.chi: [0.02222, 0.05, 0.05556, 0.02222]
 seeds: {from: 1, count: 4}
-cycles: 4000
-analysis: {from_cycle: 1000}
+cycles: {after_anneal: 4000}
+analysis: {from_cycle: {after_anneal: 0}}
 plot: ../../plots/fig3b.gp
 pictures:
   - {point: 0, color: sides}
