@@ -13,20 +13,25 @@
 # Its plot (gnuplot) and picture (epi_render, seed 1) go to IMG (default docs/img/validation).
 # Runs are kept between calls (DIR default out/validate), so a second call only prints.
 #
-# Protocol (issue 10, item 1, its first try): every island, stripe and confluent state is
-# sampled after an anneal of chi from VALIDATE_ANNEAL_CHI (0.07) to VALIDATE_CHI (0.005) over
-# VALIDATE_ANNEAL (20000) cycles, the basal layer running, from cycle VALIDATE_FROM (21000) to
-# VALIDATE_CYCLES (26000).  All of it is passed with --set, so the shipped configurations'
-# own protocol (run.sample_from, run.anneal_substrate, params.chi) does not enter.
+# Protocol: each run is the shipped configuration's own (docs/model.md, "Remodelled scenes"):
+# its anneal of chi (run.anneal_cycles, run.anneal_chi), its basal-layer protocol
+# (run.anneal_substrate), its sampling chi (params.chi) and its window (analysis_node's default,
+# run.sample_from, to run.cycles).  Nothing of it is passed with --set, except for the frozen
+# comparison runs of Fig. 5a (no anneal, chi = 0.005, as docs/figures.md ran them before) and
+# when the environment shortens the protocol (tests): VALIDATE_ANNEAL (run.anneal_cycles),
+# VALIDATE_FROM (run.sample_from), VALIDATE_CYCLES (run.cycles), VALIDATE_CHI (params.chi).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${EPI_BUILD_DIR:-$here/build}"
 usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
-anneal="${VALIDATE_ANNEAL:-20000}" chi0="${VALIDATE_ANNEAL_CHI:-0.07}" chi="${VALIDATE_CHI:-0.005}"
-from="${VALIDATE_FROM:-21000}" cycles="${VALIDATE_CYCLES:-26000}"
-pinned=(--set "params.chi=$chi" --set run.anneal_substrate=run)
-protocol=(--set "run.anneal_cycles=$anneal" --set "run.anneal_chi=$chi0" "${pinned[@]}" --cycles "$cycles")
+protocol=()
+[ -n "${VALIDATE_ANNEAL:-}" ] && protocol+=(--set "run.anneal_cycles=$VALIDATE_ANNEAL")
+[ -n "${VALIDATE_FROM:-}" ] && protocol+=(--set "run.sample_from=$VALIDATE_FROM")
+[ -n "${VALIDATE_CHI:-}" ] && protocol+=(--set "params.chi=$VALIDATE_CHI")
+[ -n "${VALIDATE_CYCLES:-}" ] && protocol+=(--cycles "$VALIDATE_CYCLES")
+# the frozen square-lattice glass of the old configuration (Fig. 5a's comparison)
+frozen=(--set run.anneal_cycles=0 --set params.chi=0.005 --set run.sample_from=2000 --cycles 5000)
 
 all_sections=(fig2b fig2c fig2d fig3b fig4c fig4d fig4e fig4f fig5 fig6a fig6b suppl2a suppl2b
   suppl2c suppl2d movie1)
@@ -63,7 +68,8 @@ runs="$out/runs"
 mkdir -p "$runs" "$img"
 
 # ---- runs -----------------------------------------------------------------------------------
-# want TAG CONFIG FROM [sim_node arguments...]: TAG-s<seed> for every seed, sampled from FROM.
+# want TAG CONFIG FROM [sim_node arguments...]: TAG-s<seed> for every seed, sampled from FROM
+# ("-": the configuration's own window, run.sample_from).
 jobfile="$(mktemp)"
 trap 'rm -f "$jobfile"' EXIT
 want() {
@@ -71,6 +77,8 @@ want() {
   local s
   for s in $seeds; do
     [ -f "$runs/$tag-s$s/summary.yaml" ] && continue
+    # sections share runs: each at most once in a call (two at once would share a directory)
+    cut -f1 "$jobfile" | grep -qxF "$tag-s$s" && continue
     printf '%s\t%s\t%s\t%s\n' "$tag-s$s" "$config" "$fc" "$(printf '%q ' --seed "$s" "$@")" >>"$jobfile"
   done
 }
@@ -82,8 +90,10 @@ run_one() { # name config from args
   local name="$1" config="$2" fc="$3"; shift 3
   nice -n 10 "$build/sim_node" "$here/$config" "$@" --set run.progress_every=60 \
     --lcm-url "file://$d/run.lcmlog?mode=w" 2>"$d/sim.log" || { tail -1 "$d/sim.log" >&2; return 1; }
+  local window=()
+  [ "$fc" = - ] || window=(--from-cycle "$fc")
   nice -n 10 "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
-    --from-cycle "$fc" --out "$d" >"$d/analysis.log" 2>&1 || { tail -1 "$d/analysis.log" >&2; return 1; }
+    "${window[@]}" --out "$d" >"$d/analysis.log" 2>&1 || { tail -1 "$d/analysis.log" >&2; return 1; }
   if [[ "$name" != *-s1 ]]; then rm -f "$d/run.lcmlog"; fi
 }
 run_jobs() {
@@ -169,37 +179,40 @@ tmpd="$(mktemp -d)"
 trap 'rm -f "$jobfile"; rm -rf "$tmpd"' EXIT
 
 # ---- the scenes -----------------------------------------------------------------------------
-island=(config/island.yaml "$from" "${protocol[@]}")
-stripe=(config/stripe.yaml "$from" "${protocol[@]}")
-confl=(config/confluent.yaml "$from" "${protocol[@]}" --set scene.nx=12 --set scene.ny=12)
+island=(config/island.yaml - "${protocol[@]}")
+stripe=(config/stripe.yaml - "${protocol[@]}")
+confl=(config/confluent.yaml - "${protocol[@]}" --set scene.nx=12 --set scene.ny=12)
 fig2d_K="0.2 0.25 0.3 0.35 0.4 0.45"
 fig2c_J="0.075 0.225" fig2c_f="0.6 0.7 0.8 0.9" # K = f J around Eq. 24's 0.806 J; J = 0.375: Fig. 2d
 fig5_R="2 3 4 5 6 8 10"
 fig2c_K() { awk -v j="$1" -v f="$2" 'BEGIN { printf "%.4g", j * f }'; }
+# the confluent sampling chi, K / 9 (docs/model.md, "The confluent sampling chi")
+chi_of() { awk -v k="$1" 'BEGIN { printf "%.4g", k / 9 }'; }
 
-need_fig2b() { for K in 0.2 0.3 0.4; do want "confl-K$K" "${confl[@]}" --set params.K=$K; done; }
+need_fig2b() { for K in 0.2 0.3 0.4; do want "confl-K$K" "${confl[@]}" --set params.K=$K --set params.chi="$(chi_of $K)"; done; }
 need_fig2d() {
-  for K in $fig2d_K; do want "confl-K$K" "${confl[@]}" --set params.K=$K; done
+  for K in $fig2d_K; do want "confl-K$K" "${confl[@]}" --set params.K=$K --set params.chi="$(chi_of $K)"; done
   # the basal layer on, twice the paper's default motility, half the stiffness; the first two
   # seeds only (each such run costs about one radius-8 island)
   local seeds="$(cut -d' ' -f1-2 <<<"$seeds")"
   for K in 0.25 0.3 0.35; do
-    want "confl-sub-K$K" "${confl[@]}" --set params.K=$K --set substrate.enabled=true \
+    want "confl-sub-K$K" "${confl[@]}" --set params.K=$K --set params.chi="$(chi_of $K)" --set substrate.enabled=true \
       --set params.h0=0.02 --set params.s=0.0005
   done
 }
 need_fig2c() {
   local J f K
-  for K in $fig2d_K; do want "confl-K$K" "${confl[@]}" --set params.K=$K; done
+  for K in $fig2d_K; do want "confl-K$K" "${confl[@]}" --set params.K=$K --set params.chi="$(chi_of $K)"; done
   for J in $fig2c_J; do for f in $fig2c_f; do
-    want "confl-J$J-K$(fig2c_K "$J" "$f")" "${confl[@]}" --set params.J=$J --set params.K="$(fig2c_K "$J" "$f")"
+    K="$(fig2c_K "$J" "$f")"
+    want "confl-J$J-K$K" "${confl[@]}" --set params.J=$J --set params.K="$K" --set params.chi="$(chi_of "$K")"
   done; done
 }
 need_fig3b() {
-  want confl-K0.2 "${confl[@]}" --set params.K=0.2
-  want confl-K0.45 "${confl[@]}" --set params.K=0.45
-  want confl-J0.075-K0.5 "${confl[@]}" --set params.J=0.075 --set params.K=0.5
-  want confl-J0.075-K0.2 "${confl[@]}" --set params.J=0.075 --set params.K=0.2
+  want confl-K0.2 "${confl[@]}" --set params.K=0.2 --set params.chi="$(chi_of 0.2)"
+  want confl-K0.45 "${confl[@]}" --set params.K=0.45 --set params.chi="$(chi_of 0.45)"
+  want confl-J0.075-K0.5 "${confl[@]}" --set params.J=0.075 --set params.K=0.5 --set params.chi="$(chi_of 0.5)"
+  want confl-J0.075-K0.2 "${confl[@]}" --set params.J=0.075 --set params.K=0.2 --set params.chi="$(chi_of 0.2)"
 }
 need_island() { want island-R8 "${island[@]}"; want stripe "${stripe[@]}"; }
 need_fig4c() { need_island; }
@@ -212,8 +225,7 @@ need_fig5() {
   for R in $(tr ' ' '\n' <<<"$fig5_R" | sort -rn); do want "island-R$R" "${island[@]}" --set scene.radius=$R; done
   # the frozen state behind the old Fig. 5a numbers (docs/figures.md): no anneal, 5000 cycles
   for R in 10 8 6; do
-    want "frozen-R$R" config/island.yaml 2000 --cycles 5000 --set scene.radius=$R \
-      --set run.anneal_cycles=0 "${pinned[@]}"
+    want "frozen-R$R" config/island.yaml 2000 "${frozen[@]}" --set scene.radius=$R
   done
 }
 need_fig6a() {
@@ -231,28 +243,29 @@ need_suppl2c() {
 }
 need_suppl2d() {
   want island-R8 "${island[@]}"
-  want hyper-R8 config/island_hypercontractile.yaml "$from" "${protocol[@]}"
+  want hyper-R8 config/island_hypercontractile.yaml - "${protocol[@]}"
 }
-# Suppl. Movie 1: anneal while confined, release at cycle `from`; analyse the 1000 cycles
-# after release (early) and cycles from+2000..from+3000 (late) through a checkpoint.
+# Suppl. Movie 1: config/expanding_island.yaml anneals while confined and releases at
+# scene.release_cycle (R); one run to R + 3000, analysed over the 1000 cycles after the release
+# (early) and over R+2000..R+3000 (late).
+movie_protocol=("${protocol[@]}")
+[ -n "${VALIDATE_ANNEAL:-}" ] && movie_protocol+=(--set "scene.release_cycle=$VALIDATE_ANNEAL")
+release() { "$build/sim_node" "$here/config/expanding_island.yaml" "${movie_protocol[@]}" --get scene.release_cycle; }
 movie_runs() {
-  local s d
+  local s d R
+  R="$(release)"
   for s in $seeds; do
     d="$runs/expand-s$s"
     [ -f "$d/late/summary.yaml" ] && continue
     mkdir -p "$d/early" "$d/late"
     nice -n 10 "$build/sim_node" "$here/config/expanding_island.yaml" --seed "$s" \
-      --set "run.anneal_cycles=$anneal" --set "run.anneal_chi=$chi0" "${pinned[@]}" --set "scene.release_cycle=$from" \
-      --cycles $((from + 1000)) --set run.progress_every=60 --checkpoint-out "$d/early.ckpt" \
-      --lcm-url "file://$d/early/run.lcmlog?mode=w" 2>"$d/early/sim.log"
-    nice -n 10 "$build/analysis_node" --lcm-url "file://$d/early/run.lcmlog?mode=r&speed=0" \
-      --from-cycle "$from" --out "$d/early" >"$d/early/analysis.log" 2>&1
-    nice -n 10 "$build/sim_node" --resume "$d/early.ckpt" --cycles $((from + 3000)) \
-      --lcm-url "file://$d/late/run.lcmlog?mode=w" 2>"$d/late/sim.log"
-    nice -n 10 "$build/analysis_node" --lcm-url "file://$d/late/run.lcmlog?mode=r&speed=0" \
-      --from-cycle $((from + 2000)) --out "$d/late" >"$d/late/analysis.log" 2>&1
-    if [ "$s" != 1 ]; then rm -f "$d/early/run.lcmlog" "$d/late/run.lcmlog"; fi
-    rm -f "$d/early.ckpt"
+      "${movie_protocol[@]}" --cycles $((R + 3000)) --set run.progress_every=60 \
+      --lcm-url "file://$d/run.lcmlog?mode=w" 2>"$d/sim.log"
+    nice -n 10 "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
+      --from-cycle "$R" --to-cycle $((R + 1000)) --out "$d/early" >"$d/early/analysis.log" 2>&1
+    nice -n 10 "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
+      --from-cycle $((R + 2000)) --to-cycle $((R + 3000)) --out "$d/late" >"$d/late/analysis.log" 2>&1
+    if [ "$s" != 1 ]; then rm -f "$d/run.lcmlog"; fi
   done
 }
 need_movie1() { :; }
@@ -434,7 +447,9 @@ print_suppl2d() {
     "'$tmpd/s2d.dat' u 1:2:3 w yerrorlines t 'change', 0 lc 0 notitle"
 }
 print_movie1() {
-  hdr "Suppl. Movie 1: expanding island (10 x 10 at zeta 0.7, annealed while confined, released at cycle $from)"
+  local R
+  R="$(release)"
+  hdr "Suppl. Movie 1: expanding island (10 x 10 at zeta 0.7, annealed while confined, released at cycle $R)"
   local w s
   for w in early late; do
     echo "$w window:"
@@ -449,12 +464,10 @@ print_movie1() {
     rowtable "$t" cos2theta abscos offset
     echo "hexagon_fraction $(over "$t" hexagon_fraction)"
   done
-  local c log
+  local c log="$runs/expand-s1/run.lcmlog"
   for c in 0 200 1000 3000; do
-    log="$runs/expand-s1/early/run.lcmlog"
-    ((c <= 1000)) || log="$runs/expand-s1/late/run.lcmlog"
     if [ -f "$log" ]; then
-      nice -n 10 "$build/epi_render" "$log" "$img/movie1_$c.png" --cycle $((from + c)) --size 300 \
+      nice -n 10 "$build/epi_render" "$log" "$img/movie1_$c.png" --cycle $((R + c)) --size 300 \
         --color aspect >/dev/null
     fi
   done
@@ -534,6 +547,6 @@ if ((do_run)); then
   if [[ " ${sections[*]} " == *" movie1 "* ]]; then movie_runs; fi
 fi
 if ((do_print)); then
-  echo "protocol: chi annealed from $chi0 to $chi over $anneal cycles (basal layer running), sampled from cycle $from to $cycles; seeds: $seeds"
+  echo "protocol: the configurations' own (docs/model.md, \"Remodelled scenes\")${protocol[*]:+, with ${protocol[*]}}; seeds: $seeds"
   for s in "${sections[@]}"; do "print_$s"; done
 fi
