@@ -20,11 +20,15 @@
 # comparison runs of Fig. 5a (no anneal, chi = 0.005, as docs/figures.md ran them before) and
 # when the environment shortens the protocol (tests): VALIDATE_ANNEAL (run.anneal_cycles),
 # VALIDATE_FROM (run.sample_from), VALIDATE_CYCLES (run.cycles), VALIDATE_CHI (params.chi).
+# Simulations run under `nice -n VALIDATE_NICE` (default 10: minutes-long runs on a shared
+# host); the confluent sheets are seconds of CPU each and may run at 0.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${EPI_BUILD_DIR:-$here/build}"
 usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
+nice_n="${VALIDATE_NICE:-10}"
+[[ "$nice_n" =~ ^-?[0-9]+$ ]] || { echo "validate.sh: VALIDATE_NICE '$nice_n': an integer (nice -n)" >&2; exit 2; }
 protocol=()
 [ -n "${VALIDATE_ANNEAL:-}" ] && protocol+=(--set "run.anneal_cycles=$VALIDATE_ANNEAL")
 [ -n "${VALIDATE_FROM:-}" ] && protocol+=(--set "run.sample_from=$VALIDATE_FROM")
@@ -88,18 +92,18 @@ run_one() { # name config from args
   mkdir -p "$d"
   eval "set -- \"\$1\" \"\$2\" \"\$3\" $4"
   local name="$1" config="$2" fc="$3"; shift 3
-  nice -n 10 "$build/sim_node" "$here/$config" "$@" --set run.progress_every=60 \
+  nice -n "$nice_n" "$build/sim_node" "$here/$config" "$@" --set run.progress_every=60 \
     --lcm-url "file://$d/run.lcmlog?mode=w" 2>"$d/sim.log" || { tail -1 "$d/sim.log" >&2; return 1; }
   local window=()
   [ "$fc" = - ] || window=(--from-cycle "$fc")
-  nice -n 10 "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
+  nice -n "$nice_n" "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
     "${window[@]}" --out "$d" >"$d/analysis.log" 2>&1 || { tail -1 "$d/analysis.log" >&2; return 1; }
   if [[ "$name" != *-s1 ]]; then rm -f "$d/run.lcmlog"; fi
 }
 run_jobs() {
   [ -s "$jobfile" ] || return 0
   echo "validate.sh: $(wc -l <"$jobfile") runs to do, $jobs at a time" >&2
-  export runs build here
+  export runs build here nice_n
   parallel --will-cite --halt now,fail=1 -j "$jobs" --colsep '\t' \
     "$(declare -f run_one); run_one {1} {2} {3} {4}" :::: "$jobfile"
   : >"$jobfile"
@@ -157,7 +161,7 @@ dat() { rowstat "$1" "$2" | awk '{ print $1, $2, $3 }' >"$3"; }
 # picture TAG FILE [epi_render options]: the last state of seed 1
 picture() {
   local log="$runs/$1-s1/run.lcmlog" o="$2"; shift 2
-  if [ -f "$log" ]; then nice -n 10 "$build/epi_render" "$log" "$img/$o" --size 300 "$@" >/dev/null; fi
+  if [ -f "$log" ]; then nice -n "$nice_n" "$build/epi_render" "$log" "$img/$o" --size 300 "$@" >/dev/null; fi
 }
 # plot FILE.png TITLE XLABEL YLABEL "gnuplot plot arguments" ["gnuplot settings"]
 plot() {
@@ -175,6 +179,10 @@ plot $5
 EOF
 }
 hdr() { printf '\n== %s\n' "$*"; }
+# rates TAG: how much the sampled window remodels (issue 10), over the seeds of TAG
+rates() {
+  echo "$1 window: junction removals $(over "$1" junction_removals_per_cell_per_1000), T1 $(over "$1" t1_per_cell_per_1000) per cell per 1000 cycles; interior hexagons $(over "$1" interior_hexagon_fraction)"
+}
 tmpd="$(mktemp -d)"
 trap 'rm -f "$jobfile"; rm -rf "$tmpd"' EXIT
 
@@ -258,12 +266,12 @@ movie_runs() {
     d="$runs/expand-s$s"
     [ -f "$d/late/summary.yaml" ] && continue
     mkdir -p "$d/early" "$d/late"
-    nice -n 10 "$build/sim_node" "$here/config/expanding_island.yaml" --seed "$s" \
+    nice -n "$nice_n" "$build/sim_node" "$here/config/expanding_island.yaml" --seed "$s" \
       "${movie_protocol[@]}" --cycles $((R + 3000)) --set run.progress_every=60 \
       --lcm-url "file://$d/run.lcmlog?mode=w" 2>"$d/sim.log"
-    nice -n 10 "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
+    nice -n "$nice_n" "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
       --from-cycle "$R" --to-cycle $((R + 1000)) --out "$d/early" >"$d/early/analysis.log" 2>&1
-    nice -n 10 "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
+    nice -n "$nice_n" "$build/analysis_node" --lcm-url "file://$d/run.lcmlog?mode=r&speed=0" \
       --from-cycle $((R + 2000)) --to-cycle $((R + 3000)) --out "$d/late" >"$d/late/analysis.log" 2>&1
     if [ "$s" != 1 ]; then rm -f "$d/run.lcmlog"; fi
   done
@@ -293,6 +301,7 @@ print_fig2d() {
   : >"$tmpd/fig2d.dat"
   for K in $fig2d_K; do
     echo "K=$K mean_tension $(over confl-K$K mean_tension)  tension_positive_fraction $(over confl-K$K tension_positive_fraction)"
+    rates "confl-K$K"
     echo "$K $(over confl-K$K mean_tension | awk '{ print $1, $3 }')" >>"$tmpd/fig2d.dat"
   done
   echo "T = 0 at K = $(for K in $fig2d_K; do echo "$K confl-K$K"; done | crossing mean_tension) (Eq. 24, hexagons: 0.302)"
@@ -330,6 +339,7 @@ print_fig3b() {
   for t in "I confl-K0.2" "II confl-K0.45" "III confl-J0.075-K0.5" "IV confl-J0.075-K0.2"; do
     set -- $t
     echo "case $1: lewis_slope $(over "$2" lewis_slope)  hexagon_fraction $(over "$2" hexagon_fraction)"
+    rates "$2"
     for s in $seeds; do
       if [ -f "$runs/$2-s$s/summary.yaml" ]; then
         awk '/^area_ratio:/ { a = 1; next } a && /^  [0-9]+:/ { sub(":", "", $1); print $1, $2; next } a { exit }' \
@@ -358,6 +368,7 @@ print_fig4c() {
   echo "island, radius 8:"; rowtable island-R8 traction stress n_cells
   echo "stripe, 24 x 10:"; rowtable stripe traction stress n_cells
   echo "centre stress: island $(over island-R8 center_stress), stripe $(over stripe center_stress); edge traction: island $(over island-R8 edge_traction), stripe $(over stripe edge_traction)"
+  rates island-R8; rates stripe
   profile_plot fig4c_traction.png "Fig. 4c: traction per row" "Tr = <F_p . r_hat>" traction island-R8:island stripe:stripe
   profile_plot fig4c_stress.png "Fig. 4c: monolayer stress, Eq. 26" "sigma" stress island-R8:island stripe:stripe
   picture island-R8 fig4_island.png --color row
@@ -398,6 +409,7 @@ crosstalk() {
   for tt in "$@"; do
     local t="${tt%%:*}"
     echo "$t: edge_traction $(over $t edge_traction)  center_stress $(over $t center_stress)  center_tension $(over $t center_tension)  bulk_tension $(over $t bulk_tension)  mean_tension $(over $t mean_tension)"
+    rates "$t"
     rowtable "$t" traction offset tension
   done
   profile_plot "${f}_traction.png" "Fig. ${f#fig} i: traction" "Tr" traction "$@"
@@ -432,6 +444,7 @@ print_suppl2d() {
   hdr "Suppl. Fig. 2d: four central cells at K = 0.54 (island, radius 8)"
   echo "uniform K = 0.45:"; rowtable island-R8 tension
   echo "four central cells at 1.2 K:"; rowtable hyper-R8 tension
+  rates island-R8; rates hyper-R8
   # the difference per row, seed by seed (same seeds, same protocol)
   local s
   for s in $seeds; do
@@ -463,11 +476,12 @@ print_movie1() {
     done
     rowtable "$t" cos2theta abscos offset
     echo "hexagon_fraction $(over "$t" hexagon_fraction)"
+    rates "$t"
   done
   local c log="$runs/expand-s1/run.lcmlog"
   for c in 0 200 1000 3000; do
     if [ -f "$log" ]; then
-      nice -n 10 "$build/epi_render" "$log" "$img/movie1_$c.png" --cycle $((R + c)) --size 300 \
+      nice -n "$nice_n" "$build/epi_render" "$log" "$img/movie1_$c.png" --cycle $((R + c)) --size 300 \
         --color aspect >/dev/null
     fi
   done
@@ -526,11 +540,11 @@ print_fig5() {
   hdr "Fig. 5a,b: centre stress and centre tension against island radius"
   local R
   : >"$tmpd/fig5.dat"
-  echo "| radius | rows | cells | centre stress (Eq. 26) | centre tension | edge traction |"
-  echo "|---|---|---|---|---|---|"
+  echo "| radius | rows | cells | centre stress (Eq. 26) | centre tension | edge traction | removals / cell / 1000 |"
+  echo "|---|---|---|---|---|---|---|"
   for R in $fig5_R; do
     local t="island-R$R"
-    echo "| $R | $(over $t rows | awk '{ print $1 }') | $(rowstat $t n_cells | awk '{ n += $2 } END { printf "%.0f", n }') | $(over $t center_stress) | $(over $t center_tension) | $(over $t edge_traction) |"
+    echo "| $R | $(over $t rows | awk '{ print $1 }') | $(rowstat $t n_cells | awk '{ n += $2 } END { printf "%.0f", n }') | $(over $t center_stress) | $(over $t center_tension) | $(over $t edge_traction) | $(over $t junction_removals_per_cell_per_1000) |"
     echo "$R $(over $t center_stress | awk '{ print $1, $3 }') $(over $t center_tension | awk '{ print $1, $3 }')" >>"$tmpd/fig5.dat"
   done
   print_fig5_why

@@ -6,6 +6,6 @@ base: ../island.yaml
 grid:
   params.K: [0.3, 0.45, 0.6]
 seeds: {from: 1, count: 4}
-cycles: {after_anneal: 6000}   # counted from the end of an anneal of chi, if the base has one
-analysis: {from_cycle: {after_anneal: 2000}}
+cycles: {after_anneal: 16000}   # the base's protocol: 10000 cycles of basal burn-in after the anneal, then 6000 sampled
+analysis: {from_cycle: {after_anneal: 10000}}   # run.sample_from of config/island.yaml (docs/model.md)
 plot: ../../plots/fig6.gp
