@@ -15,7 +15,7 @@ set -m # job control: a background launch must not ignore SIGINT
 export LC_ALL=C EPI_BUILD_DIR="$B"
 netns_available
 run=("$S/scripts/launch" "$S/config/confluent.yaml" --set scene.nx=12 --set scene.ny=12
-  --set run.publish_every=1 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 300)
+  --set run.publish_every=1 --set run.anneal_cycles=0 --set run.sample_from=0 --set params.chi=0.005 --cycles 300)
 sum() { echo $(( $(key "$1" states_analysed) + $(key "$1" states_unanalysed) + $(key "$1" states_lost) )); }
 
 # 1. drained
