@@ -189,6 +189,16 @@ foreach(f ${EPI_BENCH_SOURCES})
   add_executable(${name} ${f})
   target_link_libraries(${name} PRIVATE epi_testlib)
 endforeach()
+# bench_analysis (issue 15) times sim_node's cycle against analysis_node's analysis of one
+# state in one process: sim_node/sim_run.c and the analysis sources it needs built into it.
+if(TARGET bench_analysis)
+  target_sources(bench_analysis PRIVATE ${CMAKE_SOURCE_DIR}/sim_node/sim_run.c
+    ${CMAKE_SOURCE_DIR}/analysis_node/analysis.c ${CMAKE_SOURCE_DIR}/analysis_node/remodel.c
+    ${CMAKE_SOURCE_DIR}/analysis_node/state_check.c)
+  target_include_directories(bench_analysis PRIVATE ${CMAKE_SOURCE_DIR}/sim_node
+    ${CMAKE_SOURCE_DIR}/analysis_node)
+  target_compile_definitions(bench_analysis PRIVATE EPI_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+endif()
 # The floor kernel of issue 13 (../shared/anchors/mclimit.c, outside the tree and not copied
 # into it): built with GSL's taus2 when present, and run by bench_mc in alternating blocks.
 set(EPI_MCLIMIT_SRC ${CMAKE_SOURCE_DIR}/../shared/anchors/mclimit.c)

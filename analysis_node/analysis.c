@@ -110,6 +110,27 @@ static void cell_quantities(const epi_mesh *m, const epi_rows *rows, const epi_s
   }
 }
 
+/* The finite-difference cross-check of the analytic tensions T[] (the protocol of Fig. 2a,
+ * refined): on at most ANALYSIS_FD_SAMPLE junctions of the state, every stride-th from an
+ * offset that moves on by one with each state, so that a run's states check different
+ * junctions (and a tissue of at most that many junctions has all of them checked, every
+ * state).  The analytic value is exact; this checks it, at a cost of ~50 cell evaluations
+ * per junction, which on all junctions was most of the analysis (docs/throughput.md). */
+static void fd_check(analysis *A, const epi_mesh *m, const epi_params *p,
+                     const epi_junction *js, size_t nj, const double *T)
+{
+  const size_t stride = nj > ANALYSIS_FD_SAMPLE ? (nj + ANALYSIS_FD_SAMPLE - 1) / ANALYSIS_FD_SAMPLE : 1;
+  for (size_t i = (size_t)(A->states % (int64_t)stride); i < nj; i += stride) {
+    double Tfd;
+    if (epi_tension_fd_refined(m, p, &js[i], FD_DL0, FD_DLMIN, FD_RTOL, &Tfd, NULL))
+      A->fd_unconverged++;
+    double d = fabs(Tfd - T[i]);
+    if (d > A->fd_max_diff) A->fd_max_diff = d;
+    A->fd_sum_diff += d;
+    A->fd_n++;
+  }
+}
+
 int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p, char *err,
                        size_t errlen)
 {
@@ -130,11 +151,12 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
     goto out;
   }
   const int nr = rows->nrows; /* this state's rows: series of deeper rows get no entry */
-  /* one buffer: 7 per-cell arrays, then per-row sums */
-  buf = malloc((7 * nc + 4 * (size_t)(nr ? nr : 1)) * sizeof *buf);
   size_t nj = epi_mesh_junctions(m, NULL, 0);
+  /* one buffer: 7 per-cell arrays, per-row sums, the tensions, the cells' gradients */
+  const size_t nrs = (size_t)(nr ? nr : 1);
+  buf = malloc((7 * nc + 4 * nrs + nj + epi_tension_work_size(m) + 1) * sizeof *buf);
   js = malloc((nj ? nj : 1) * sizeof *js);
-  int *cnt = malloc((size_t)(nr ? nr : 1) * sizeof *cnt);
+  int *cnt = malloc(nrs * sizeof *cnt);
   if (!buf || !js || !cnt) {
     free(cnt);
     snprintf(err, errlen, "out of memory");
@@ -146,6 +168,7 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
                     buf + 4 * nc, buf + 5 * nc, buf + 6 * nc};
   cell_quantities(m, rows, msg, &ca);
   double *rowmean = buf + 7 * nc, *sigma = rowmean + nr, *tsum = sigma + nr, *tcnt = tsum + nr;
+  double *tens = buf + 7 * nc + 4 * nrs, *work = tens + nj;
 
   /* Row means of the per-cell quantities; rows this state lacks get NaN (count 0). */
   struct {
@@ -170,20 +193,21 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
     if (rows->row[c] >= 1 && rows->row[c] <= nr) cnt[rows->row[c] - 1]++;
   for (int r = 0; r < nr; r++) series_push(&A->row[AQ_NCELLS][r], cnt[r]);
 
-  /* Junctional tension: analytic value; the refined finite difference checks it.  A
-   * junction belongs to the row of its inner cell (the larger row number). */
+  /* Junctional tension: the analytic value, each cell's gradient computed once (exact: the
+   * same numbers as junction by junction); the refined finite difference checks it on a
+   * sample (fd_check).  A junction belongs to the row of its inner cell (the larger row
+   * number). */
+  if (epi_tension_analytic_all(m, p, js, nj, tens, work)) {
+    snprintf(err, errlen, "a junction does not belong to the mesh");
+    free(cnt);
+    goto out;
+  }
+  fd_check(A, m, p, js, nj, tens);
   for (int r = 0; r < nr; r++) tsum[r] = tcnt[r] = 0.0;
   double all = 0.0, bulk = 0.0;
   size_t npos = 0, nbulk = 0;
   for (size_t i = 0; i < nj; i++) {
-    double T, Tfd;
-    epi_tension_analytic(m, p, &js[i], &T, NULL);
-    if (epi_tension_fd_refined(m, p, &js[i], FD_DL0, FD_DLMIN, FD_RTOL, &Tfd, NULL))
-      A->fd_unconverged++;
-    double d = fabs(Tfd - T);
-    if (d > A->fd_max_diff) A->fd_max_diff = d;
-    A->fd_sum_diff += d;
-    A->fd_n++;
+    const double T = tens[i];
     all += T;
     npos += T > 0.0;
     int r1 = rows->row[js[i].c1], r2 = rows->row[js[i].c2];

@@ -91,6 +91,10 @@ void analysis_profile_release(epi_profile_t *prof);
  * any output may be NULL. */
 void analysis_series_stats(const analysis_series *s, double *mean, double *sem, double *tau);
 
+/* Junctions per state whose analytic tension the refined finite difference checks
+ * (analysis.c, fd_check; summary.yaml's tension_fd_*). */
+#define ANALYSIS_FD_SAMPLE 128
+
 /* Polygon classes with at least this many cells (pooled) enter the Lewis fit. */
 #define ANALYSIS_LEWIS_MIN_COUNT 10
 

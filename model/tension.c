@@ -118,32 +118,83 @@ static int junction_valid(const epi_mesh *m, const epi_junction *j)
   return 1;
 }
 
-int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junction *j,
-                         double *T, double *dEdl)
+/* dE_T/dl along the pull of j (a -= u dl/2, b += u dl/2) from the vertex gradients of the
+ * cells around a and b: g[q] holds cell cells[q]'s gradient by ring slot, x then y
+ * (EPI_MAX_SIDES each).  One sum, in one order, for the single and the batch evaluation. */
+static double pull_derivative(const epi_mesh *m, const epi_junction *j, double ux, double uy,
+                              const int32_t *cells, int ncell, const double *const *g)
 {
-  if (!junction_valid(m, j)) return EPI_EINVAL;
-  double ux, uy;
-  junction_dir(m, j, &ux, &uy);
-  int32_t cells[2 * EPI_MAX_VCELLS];
-  int ncell = affected_cells(m, j, cells);
-  const int has_basal = m->bx != NULL;
   double d = 0.0;
   for (int q = 0; q < ncell; q++) {
     size_t c = (size_t)cells[q];
-    double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES], gx[EPI_MAX_SIDES] = {0}, gy[EPI_MAX_SIDES] = {0};
-    int n = epi_mesh_cell_unwrap(m, c, x, y);
     const epi_ring_slot *ring = epi_mesh_ring(m, c);
-    epi_cell_energy_gradient(x, y, ring, n, m->cell[c].J, m->cell[c].K, p, &m->box, has_basal,
-                             has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx, gy);
-    for (int k = 0; k < n; k++) {
+    const double *gx = g[q], *gy = g[q] + EPI_MAX_SIDES;
+    for (int k = 0; k < m->cell[c].n; k++) {
       double gu = gx[k] * ux + gy[k] * uy;
       if (ring[k].v == j->a) d -= 0.5 * gu; /* a moves by -u dl/2 */
       if (ring[k].v == j->b) d += 0.5 * gu; /* b moves by +u dl/2 */
     }
   }
+  return d;
+}
+
+/* Cell c's energy gradient by ring slot into g (x in g[0..EPI_MAX_SIDES), y after). */
+static void cell_gradient(const epi_mesh *m, const epi_params *p, size_t c, double *g)
+{
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  double *gx = g, *gy = g + EPI_MAX_SIDES;
+  memset(g, 0, 2 * EPI_MAX_SIDES * sizeof *g);
+  int n = epi_mesh_cell_unwrap(m, c, x, y);
+  const int has_basal = m->bx != NULL;
+  epi_cell_energy_gradient(x, y, epi_mesh_ring(m, c), n, m->cell[c].J, m->cell[c].K, p, &m->box,
+                           has_basal, has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx,
+                           gy);
+}
+
+/* T_e from the gradients g of the cells around its ends (affected_cells order). */
+static double tension_from(const epi_mesh *m, const epi_params *p, const epi_junction *j,
+                           const int32_t *cells, int ncell, const double *const *g, double *dEdl)
+{
+  double ux, uy;
+  junction_dir(m, j, &ux, &uy);
+  double d = pull_derivative(m, j, ux, uy, cells, ncell, g);
   if (dEdl) *dEdl = d;
   /* E_rest = E_T - own terms: dE_rest/dl = dE_T/dl - sum_i (-J_i + 2 K_i l). */
-  *T = epi_junction_line_tension(m, p, j) - d;
+  return epi_junction_line_tension(m, p, j) - d;
+}
+
+int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junction *j,
+                         double *T, double *dEdl)
+{
+  if (!junction_valid(m, j)) return EPI_EINVAL;
+  int32_t cells[2 * EPI_MAX_VCELLS];
+  int ncell = affected_cells(m, j, cells);
+  double buf[2 * EPI_MAX_VCELLS][2 * EPI_MAX_SIDES];
+  const double *g[2 * EPI_MAX_VCELLS];
+  for (int q = 0; q < ncell; q++) {
+    cell_gradient(m, p, (size_t)cells[q], buf[q]);
+    g[q] = buf[q];
+  }
+  *T = tension_from(m, p, j, cells, ncell, g, dEdl);
+  return EPI_OK;
+}
+
+size_t epi_tension_work_size(const epi_mesh *m) { return m->nc * 2 * EPI_MAX_SIDES; }
+
+int epi_tension_analytic_all(const epi_mesh *m, const epi_params *p, const epi_junction *js,
+                             size_t nj, double *T, double *work)
+{
+  for (size_t i = 0; i < nj; i++)
+    if (!junction_valid(m, &js[i])) return EPI_EINVAL;
+  /* every cell once: a cell is around the ends of about 3 n junctions */
+  for (size_t c = 0; c < m->nc; c++) cell_gradient(m, p, c, work + c * 2 * EPI_MAX_SIDES);
+  for (size_t i = 0; i < nj; i++) {
+    int32_t cells[2 * EPI_MAX_VCELLS];
+    int ncell = affected_cells(m, &js[i], cells);
+    const double *g[2 * EPI_MAX_VCELLS];
+    for (int q = 0; q < ncell; q++) g[q] = work + (size_t)cells[q] * 2 * EPI_MAX_SIDES;
+    T[i] = tension_from(m, p, &js[i], cells, ncell, g, NULL);
+  }
   return EPI_OK;
 }
 

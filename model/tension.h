@@ -66,6 +66,14 @@ double epi_junction_line_tension(const epi_mesh *m, const epi_params *p, const e
 int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junction *j,
                          double *T, double *dEdl);
 
+/* Analytic T_e of the junctions js[0..nj) into T[]: the values of epi_tension_analytic, bit
+ * for bit, with each cell's energy gradient computed once per mesh instead of once for each
+ * junction around it (about 3 n times).  work: epi_tension_work_size(m) doubles (the
+ * gradients by cell and ring slot).  Returns 0 or EPI_EINVAL (a junction not of m). */
+size_t epi_tension_work_size(const epi_mesh *m);
+int epi_tension_analytic_all(const epi_mesh *m, const epi_params *p, const epi_junction *js,
+                             size_t nj, double *T, double *work);
+
 /* Forward-difference T_e with pull dl > 0 (the protocol of Fig. 2a). */
 int epi_tension_fd(const epi_mesh *m, const epi_params *p, const epi_junction *j, double dl,
                    double *T);

@@ -150,6 +150,22 @@ static void test_perturbed_v_curve(void)
     epi_tension_fd_refined(m, &p, &js[i], 1e-2, 1e-8, 1e-6, &Tr, NULL);
     worst_refined = fmax(worst_refined, fabs(Tr - T));
   }
+  /* all at once (each cell's gradient computed once): the same doubles, bit for bit */
+  double *Tall = malloc(nj * sizeof *Tall), *work = malloc(epi_tension_work_size(m) * sizeof *work);
+  CHECK(epi_tension_analytic_all(m, &p, js, nj, Tall, work) == 0, "analytic_all runs");
+  size_t differ = 0;
+  for (size_t i = 0; i < nj; i++) {
+    double T;
+    epi_tension_analytic(m, &p, &js[i], &T, NULL);
+    differ += memcmp(&T, &Tall[i], sizeof T) != 0;
+  }
+  CHECK_EQ_INT((int)differ, 0, "epi_tension_analytic_all equals epi_tension_analytic bit for bit (%zu junctions)", nj);
+  epi_junction bad = js[0];
+  bad.a = (int32_t)m->nv; /* not a vertex of m */
+  CHECK(epi_tension_analytic_all(m, &p, &bad, 1, Tall, work) == EPI_EINVAL,
+        "analytic_all refuses a junction that is not of the mesh");
+  free(Tall);
+  free(work);
   CHECK_EQ_INT(bad_shape, 0, "every junction shows the V-shaped error curve");
   CHECK(worst_min < 1e-6, "minimum of the V below 1e-6 for every junction (worst %.3g)", worst_min);
   CHECK(worst_refined < 1e-5, "refined FD within 1e-5 of analytic (worst %.3g)", worst_refined);
