@@ -58,6 +58,8 @@ void analysis_free(analysis *A)
   free(A->hexagons.v);
   free(A->cycle.v);
   epi_rows_free(A->rows);
+  free(A->scratch);
+  free(A->junctions);
   free(A);
 }
 
@@ -75,6 +77,26 @@ static int ensure_rows(analysis *A, int nrows)
     for (int r = A->nrows; r < nrows; r++) memset(&nr[r], 0, sizeof nr[r]);
   }
   A->nrows = nrows;
+  return 0;
+}
+
+/* The scratch of one state, kept in A from state to state (grown, never shrunk): at 10^4
+ * cells a state needs a few MB, which malloc returned to the kernel after each state and
+ * had to fault in again for the next (15% of the analysis).  0, or -1 when out of memory. */
+static int reserve_scratch(analysis *A, size_t ndouble, size_t njunction)
+{
+  if (ndouble > A->scratch_cap) {
+    double *q = realloc(A->scratch, ndouble * sizeof *q);
+    if (!q) return -1;
+    A->scratch = q;
+    A->scratch_cap = ndouble;
+  }
+  if (njunction > A->junctions_cap) {
+    epi_junction *q = realloc(A->junctions, njunction * sizeof *q);
+    if (!q) return -1;
+    A->junctions = q;
+    A->junctions_cap = njunction;
+  }
   return 0;
 }
 
@@ -138,8 +160,6 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   if (!m) return -1;
   int rc = -1;
   size_t nc = m->nc;
-  double *buf = NULL;
-  epi_junction *js = NULL;
   if (epi_rows_compute(A->rows, m)) {
     snprintf(err, errlen, "out of memory");
     goto out;
@@ -154,10 +174,11 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   size_t nj = epi_mesh_junctions(m, NULL, 0);
   /* one buffer: 7 per-cell arrays, per-row sums, the tensions, the cells' gradients */
   const size_t nrs = (size_t)(nr ? nr : 1);
-  buf = malloc((7 * nc + 4 * nrs + nj + epi_tension_work_size(m) + 1) * sizeof *buf);
-  js = malloc((nj ? nj : 1) * sizeof *js);
+  int fail = reserve_scratch(A, 7 * nc + 4 * nrs + nj + epi_tension_work_size(m), nj + 1);
+  double *buf = A->scratch;
+  epi_junction *js = A->junctions;
   int *cnt = malloc(nrs * sizeof *cnt);
-  if (!buf || !js || !cnt) {
+  if (fail || !cnt) {
     free(cnt);
     snprintf(err, errlen, "out of memory");
     goto out;
@@ -244,8 +265,6 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   A->states++;
   rc = 0;
 out:
-  free(buf);
-  free(js);
   epi_mesh_free(m);
   return rc;
 }

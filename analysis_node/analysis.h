@@ -19,6 +19,7 @@
 #include "polygon_stats.h"
 #include "remodel.h"
 #include "rows.h"
+#include "tension.h"
 
 /* per-row quantities, one time series each */
 enum {
@@ -58,6 +59,10 @@ typedef struct {
   int boundary;                    /* of the last state (0 periodic, 1 stripe, 2 open) */
   int has_traction;                /* some state carried a substrate layer */
   epi_rows *rows;                  /* scratch */
+  double *scratch;                 /* analysis_add_state's per-cell arrays, kept from state */
+  size_t scratch_cap;              /* to state (elements) */
+  epi_junction *junctions;         /* the state's junctions (scratch as well) */
+  size_t junctions_cap;
 } analysis;
 
 analysis *analysis_alloc(void);

@@ -85,13 +85,19 @@ static epi_term_cell term_cell(const epi_mesh *m, size_t c)
   return tc;
 }
 
-double epi_junction_line_tension(const epi_mesh *m, const epi_params *p, const epi_junction *j)
+/* e's own line tension at its length l. */
+static double line_tension_at(const epi_mesh *m, const epi_params *p, const epi_junction *j,
+                              double l)
 {
-  double l = epi_junction_length(m, j);
   const int has_basal = m->bx != NULL;
   const epi_term_cell t1 = term_cell(m, (size_t)j->c1), t2 = term_cell(m, (size_t)j->c2);
   return epi_terms_edge_tension(l, 1, &t1, p, has_basal) +
          epi_terms_edge_tension(l, 1, &t2, p, has_basal);
+}
+
+double epi_junction_line_tension(const epi_mesh *m, const epi_params *p, const epi_junction *j)
+{
+  return line_tension_at(m, p, j, epi_junction_length(m, j));
 }
 
 /* The distinct cells around a or b (at most 2 EPI_MAX_VCELLS). */
@@ -120,7 +126,8 @@ static int junction_valid(const epi_mesh *m, const epi_junction *j)
 
 /* dE_T/dl along the pull of j (a -= u dl/2, b += u dl/2) from the vertex gradients of the
  * cells around a and b: g[q] holds cell cells[q]'s gradient by ring slot, x then y
- * (EPI_MAX_SIDES each).  One sum, in one order, for the single and the batch evaluation. */
+ * (EPI_MAX_SIDES each).  One sum, in one order (the cells in turn, in each the slots of a
+ * and b in ring order), for the single and the batch evaluation. */
 static double pull_derivative(const epi_mesh *m, const epi_junction *j, double ux, double uy,
                               const int32_t *cells, int ncell, const double *const *g)
 {
@@ -129,10 +136,20 @@ static double pull_derivative(const epi_mesh *m, const epi_junction *j, double u
     size_t c = (size_t)cells[q];
     const epi_ring_slot *ring = epi_mesh_ring(m, c);
     const double *gx = g[q], *gy = g[q] + EPI_MAX_SIDES;
+    int ka = -1, kb = -1;
     for (int k = 0; k < m->cell[c].n; k++) {
-      double gu = gx[k] * ux + gy[k] * uy;
-      if (ring[k].v == j->a) d -= 0.5 * gu; /* a moves by -u dl/2 */
-      if (ring[k].v == j->b) d += 0.5 * gu; /* b moves by +u dl/2 */
+      if (ring[k].v == j->a) ka = k;
+      if (ring[k].v == j->b) kb = k;
+    }
+    /* a moves by -u dl/2, b by +u dl/2 */
+    const double ga = ka >= 0 ? gx[ka] * ux + gy[ka] * uy : 0.0;
+    const double gb = kb >= 0 ? gx[kb] * ux + gy[kb] * uy : 0.0;
+    if (ka >= 0 && (kb < 0 || ka < kb)) {
+      d -= 0.5 * ga;
+      if (kb >= 0) d += 0.5 * gb;
+    } else if (kb >= 0) {
+      d += 0.5 * gb;
+      if (ka >= 0) d -= 0.5 * ga;
     }
   }
   return d;
@@ -143,8 +160,9 @@ static void cell_gradient(const epi_mesh *m, const epi_params *p, size_t c, doub
 {
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   double *gx = g, *gy = g + EPI_MAX_SIDES;
-  memset(g, 0, 2 * EPI_MAX_SIDES * sizeof *g);
   int n = epi_mesh_cell_unwrap(m, c, x, y);
+  memset(gx, 0, (size_t)n * sizeof *gx); /* the terms add into the n slots of the ring */
+  memset(gy, 0, (size_t)n * sizeof *gy);
   const int has_basal = m->bx != NULL;
   epi_cell_energy_gradient(x, y, epi_mesh_ring(m, c), n, m->cell[c].J, m->cell[c].K, p, &m->box,
                            has_basal, has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx,
@@ -156,11 +174,11 @@ static double tension_from(const epi_mesh *m, const epi_params *p, const epi_jun
                            const int32_t *cells, int ncell, const double *const *g, double *dEdl)
 {
   double ux, uy;
-  junction_dir(m, j, &ux, &uy);
+  const double l = junction_dir(m, j, &ux, &uy);
   double d = pull_derivative(m, j, ux, uy, cells, ncell, g);
   if (dEdl) *dEdl = d;
   /* E_rest = E_T - own terms: dE_rest/dl = dE_T/dl - sum_i (-J_i + 2 K_i l). */
-  return epi_junction_line_tension(m, p, j) - d;
+  return line_tension_at(m, p, j, l) - d;
 }
 
 int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junction *j,
