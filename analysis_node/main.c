@@ -30,6 +30,7 @@
 
 #include "analysis.h"
 #include "cli.h"
+#include "control_client.h"
 #include "epi_params_t.h"
 #include "epi_profile_t.h"
 #include "epi_state_t.h"
@@ -93,7 +94,26 @@ typedef struct {
   char input_error[600];
   char self_instance[EPI_INSTANCE_LEN]; /* this process, in the PROFILE it publishes */
   analysis *A;
+  /* started late on a live bus: the parameters in force asked of sim_node (a control `get`,
+   * as simctl sends) instead of waiting for its next PARAMS; the states that arrive
+   * meanwhile wait, in order, for the reply (params_ask below) */
+  int can_ask;             /* a live URL: there is a sim_node to ask */
+  char ch_control[128], ch_reply[128], client[96];
+  struct {
+    int active;            /* a request is out */
+    int64_t request_id, deadline_us;
+    int32_t revision;      /* the revision the waiting states need */
+    int32_t asked_for;     /* the last revision asked for (-1: none): asked once each */
+  } ask;
+  epi_state_t *waiting;    /* decoded states waiting for the reply (owned) */
+  size_t nwaiting;
+  int64_t params_from_get; /* PARAMS revisions taken from a reply */
 } node;
+
+/* States that wait for the reply to a `get` at most; the wait ends earlier on the reply, a
+ * PARAMS of the revision, or ASK_TIMEOUT_US. */
+#define ASK_MAX_WAITING 256
+#define ASK_TIMEOUT_US 3000000
 
 static volatile sig_atomic_t g_stop = 0, g_signals = 0;
 static void on_signal(int sig)
@@ -180,6 +200,34 @@ static void undecodable(node *N, const char *at, const char *why)
   N->rejected++;
 }
 
+static void ask_done(node *N, const char *why);
+static void ask_start(node *N, const epi_state_t *msg);
+static void wait_for_params(node *N, epi_state_t *msg);
+
+/* A PARAMS message of the run followed (from <prefix>PARAMS or a reply to a `get`): its
+ * configuration into the revision table and the provenance. */
+static void add_params(node *N, const epi_params_t *msg, const char *at)
+{
+  char err[700];
+  epi_config *cfg = malloc(sizeof *cfg);
+  if (!cfg) {
+    input_problem(N, "%s: out of memory", at);
+  } else if (analysis_config_from_msg(msg, cfg, err, sizeof err) != 0) {
+    input_problem(N, "%s: %s", at, err);
+    N->rejected++;
+  } else {
+    param_rev pr = {msg->revision, cfg->params, cfg->scene.kind, cfg->scene.zeta,
+                    cfg->run.sample_from};
+    if (rev_table_add(&N->revs, &pr) ||
+        provenance_add_params(&N->prov, (size_t)(rev_table_find(&N->revs, msg->revision) - N->revs.v),
+                              msg->revision, msg->config_yaml))
+      input_problem(N, "%s: out of memory", at);
+  }
+  free(cfg);
+  /* the states waiting for this revision can go on */
+  if (N->ask.active && rev_table_find(&N->revs, N->ask.revision)) ask_done(N, NULL);
+}
+
 static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
   node *N = user;
@@ -191,24 +239,7 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
     undecodable(N, at, why);
     return;
   }
-  if (follow(N, msg.run_id, msg.instance)) {
-    char err[700];
-    epi_config *cfg = malloc(sizeof *cfg);
-    if (!cfg) {
-      input_problem(N, "%s: out of memory", at);
-    } else if (analysis_config_from_msg(&msg, cfg, err, sizeof err) != 0) {
-      input_problem(N, "%s: %s", at, err);
-      N->rejected++;
-    } else {
-      param_rev pr = {msg.revision, cfg->params, cfg->scene.kind, cfg->scene.zeta,
-                      cfg->run.sample_from};
-      if (rev_table_add(&N->revs, &pr) ||
-          provenance_add_params(&N->prov, (size_t)(rev_table_find(&N->revs, msg.revision) - N->revs.v),
-                                msg.revision, msg.config_yaml))
-        input_problem(N, "%s: out of memory", at);
-    }
-    free(cfg);
-  }
+  if (follow(N, msg.run_id, msg.instance)) add_params(N, &msg, at);
   epi_params_t_decode_cleanup(&msg);
 }
 
@@ -250,6 +281,136 @@ static int split_select(node *N, int32_t rev)
   N->parts[N->nparts++] = (struct split_part){rev, A};
   N->A = A;
   return 0;
+}
+
+/* A state of the stream, counted (on_state), into the window and the analysis, or counted
+ * where it goes instead. */
+static void analyse_state(node *N, const epi_state_t *msg, const char *at)
+{
+  char err[512];
+  if (N->to_cycle >= 0 && msg->cycle > N->to_cycle) {
+    N->after_window++;
+    return;
+  }
+  const param_rev *pr = rev_table_find(&N->revs, msg->param_revision);
+  if (!pr) {
+    if (N->no_params++ == 0)
+      fprintf(stderr, "analysis_node: %s: no PARAMS revision %d seen yet; skipping such states\n",
+              at, msg->param_revision);
+    return;
+  }
+  if (msg->cycle < from_cycle(N, pr)) {
+    N->burn_in++;
+    return;
+  }
+  if (N->revision_opt >= 0 && msg->param_revision != N->revision_opt) {
+    N->other_revision++;
+    return;
+  }
+  if (N->split && split_select(N, msg->param_revision)) {
+    input_problem(N, "%s: out of memory", at);
+    return;
+  }
+  if (state_check_run(msg, pr->kind, N->A->states ? N->run_nc : 0, err, sizeof err)) {
+    reject_state(N, at, msg, err);
+    return;
+  }
+  if (analysis_add_state(N->A, msg, &pr->params, err, sizeof err) != 0) {
+    reject_state(N, at, msg, err);
+    return;
+  }
+  N->run_nc = msg->nc;
+  provenance_note_state(&N->prov, (size_t)(pr - N->revs.v), msg->cycle);
+  if (N->publish_every > 0 && N->A->states % N->publish_every == 0) publish_profile(N);
+}
+
+/* ---- started late: the parameters in force from sim_node ------------------------------
+ * A STATE names its PARAMS revision; sim_node publishes PARAMS at its start, on a change and
+ * every run.params_every cycles, so an analysis started (or restarted) during a run would
+ * skip every state until the next one.  It asks instead, as `simctl get` does (a control
+ * `get` of everything, addressed to the run and the process of the state: io/control_client.h),
+ * and the reply carries the revision in force with its configuration, as PARAMS does. */
+
+static void ask_start(node *N, const epi_state_t *msg)
+{
+  epi_control_t q;
+  epi_control_request(&q, "get", "", msg->run_id, msg->instance, N->client);
+  N->ask.asked_for = msg->param_revision; /* once per revision, answered or not */
+  if (epi_control_t_publish(N->lcm, N->ch_control, &q) != 0) {
+    fprintf(stderr, "analysis_node: could not ask for the parameters on %s\n", N->ch_control);
+    return;
+  }
+  N->ask.active = 1;
+  N->ask.request_id = q.request_id;
+  N->ask.revision = msg->param_revision;
+  N->ask.deadline_us = now_us() + ASK_TIMEOUT_US;
+  fprintf(stderr, "analysis_node: state seq %lld needs PARAMS revision %d of run %s, not "
+          "received yet: asking sim_node (a control get on %s)\n", (long long)msg->seq,
+          msg->param_revision, msg->run_id, N->ch_control);
+}
+
+/* msg (decoded; now owned here) waits for the reply; too many waiting end the wait. */
+static void wait_for_params(node *N, epi_state_t *msg)
+{
+  epi_state_t *w = realloc(N->waiting, (N->nwaiting + 1) * sizeof *w);
+  if (!w) {
+    input_problem(N, "state seq %lld: out of memory", (long long)msg->seq);
+    epi_state_t_decode_cleanup(msg);
+    return;
+  }
+  N->waiting = w;
+  N->waiting[N->nwaiting++] = *msg;
+  if (N->nwaiting >= ASK_MAX_WAITING) ask_done(N, "too many states waiting for it");
+}
+
+/* The wait is over (why: NULL when the revision arrived): the waiting states, in order. */
+static void ask_done(node *N, const char *why)
+{
+  if (!N->ask.active) return;
+  N->ask.active = 0;
+  if (why)
+    fprintf(stderr, "analysis_node: no PARAMS revision %d from a control get: %s; %zu waiting "
+            "states go on without it\n", N->ask.revision, why, N->nwaiting);
+  for (size_t i = 0; i < N->nwaiting; i++) {
+    char at[200];
+    snprintf(at, sizeof at, "state seq %lld (waited for PARAMS)", (long long)N->waiting[i].seq);
+    if (N->count_only)
+      N->acct.unanalysed++;
+    else
+      analyse_state(N, &N->waiting[i], at);
+    epi_state_t_decode_cleanup(&N->waiting[i]);
+  }
+  free(N->waiting);
+  N->waiting = NULL;
+  N->nwaiting = 0;
+}
+
+static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+  node *N = user;
+  (void)channel;
+  epi_reply_t r;
+  if (!N->ask.active ||
+      epi_msg_decode_reply(rbuf->data, rbuf->data_size, &r, NULL, NULL, 0)) /* not ours */
+    return;
+  if (!epi_control_reply_matches(&r, N->ask.request_id, N->client)) {
+    epi_reply_t_decode_cleanup(&r);
+    return;
+  }
+  epi_params_t p;
+  char why[300];
+  if (epi_control_reply_as_params(&r, &p)) {
+    snprintf(why, sizeof why, "sim_node refused: %.200s", r.reason);
+    ask_done(N, why);
+  } else {
+    fprintf(stderr, "analysis_node: PARAMS revision %d of run %s from a control get (sim_node "
+            "at cycle %lld)\n", p.revision, p.run_id, (long long)p.cycle);
+    N->params_from_get++;
+    add_params(N, &p, "the reply to a control get");
+    snprintf(why, sizeof why, "run %s is at revision %d now", r.run_id, r.revision);
+    ask_done(N, why); /* (does nothing when add_params ended the wait) */
+  }
+  epi_reply_t_decode_cleanup(&r);
 }
 
 static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
@@ -303,40 +464,15 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     N->acct.unanalysed++;
     goto done;
   }
-  if (N->to_cycle >= 0 && msg.cycle > N->to_cycle) {
-    N->after_window++;
-    goto done;
+  /* a revision not received yet: ask sim_node for it, and keep the states until it comes */
+  if (!N->ask.active && N->can_ask && !rev_table_find(&N->revs, msg.param_revision) &&
+      msg.param_revision != N->ask.asked_for)
+    ask_start(N, &msg);
+  if (N->ask.active) {
+    wait_for_params(N, &msg); /* msg is the waiting list's now */
+    return;
   }
-  const param_rev *pr = rev_table_find(&N->revs, msg.param_revision);
-  if (!pr) {
-    if (N->no_params++ == 0)
-      fprintf(stderr, "analysis_node: %s: no PARAMS revision %d seen yet; skipping such states\n",
-              at, msg.param_revision);
-    goto done;
-  }
-  if (msg.cycle < from_cycle(N, pr)) {
-    N->burn_in++;
-    goto done;
-  }
-  if (N->revision_opt >= 0 && msg.param_revision != N->revision_opt) {
-    N->other_revision++;
-    goto done;
-  }
-  if (N->split && split_select(N, msg.param_revision)) {
-    input_problem(N, "%s: out of memory", at);
-    goto done;
-  }
-  if (state_check_run(&msg, pr->kind, N->A->states ? N->run_nc : 0, err, sizeof err)) {
-    reject_state(N, at, &msg, err);
-    goto done;
-  }
-  if (analysis_add_state(N->A, &msg, &pr->params, err, sizeof err) != 0) {
-    reject_state(N, at, &msg, err);
-    goto done;
-  }
-  N->run_nc = msg.nc;
-  provenance_note_state(&N->prov, (size_t)(pr - N->revs.v), msg.cycle);
-  if (N->publish_every > 0 && N->A->states % N->publish_every == 0) publish_profile(N);
+  analyse_state(N, &msg, at);
 done:
   epi_state_t_decode_cleanup(&msg);
 }
@@ -546,6 +682,16 @@ static void print_status(node *N)
   analysis_profile_release(&prof);
 }
 
+/* No reply in time (no sim_node, e.g. a log played into the bus, or an older one). */
+static void ask_check_timeout(node *N)
+{
+  if (N->ask.active && now_us() >= N->ask.deadline_us) {
+    char why[64];
+    snprintf(why, sizeof why, "no reply within %.0f s", ASK_TIMEOUT_US / 1e6);
+    ask_done(N, why);
+  }
+}
+
 /* After SIGTERM on a live URL: analyse what LCM has queued for at most --drain-seconds, then
  * (or at once after SIGINT or a second signal) only count the rest as received but not
  * analysed, for at most DRAIN_COUNT_US more.  The queue is empty when nothing has come for
@@ -571,6 +717,7 @@ static void drain(node *N)
       next_status = t + (int64_t)(N->status_every * 1e6);
     }
     int r = lcm_handle_timeout(N->lcm, 100);
+    ask_check_timeout(N);
     if (r == 0) break;
     if (r < 0) {
       if (errno == EINTR) continue; /* a further signal: counting now */
@@ -647,6 +794,10 @@ int main(int argc, char **argv)
   snprintf(N.ch_state, sizeof N.ch_state, "%sSTATE", N.prefix);
   snprintf(N.ch_params, sizeof N.ch_params, "%sPARAMS", N.prefix);
   snprintf(N.ch_profile, sizeof N.ch_profile, "%sPROFILE", N.prefix);
+  snprintf(N.ch_control, sizeof N.ch_control, "%sCONTROL", N.prefix);
+  snprintf(N.ch_reply, sizeof N.ch_reply, "%sREPLY", N.prefix);
+  epi_control_client_name(N.client, sizeof N.client, "analysis_node");
+  N.ask.asked_for = -1;
   struct stat st;
   if (stat(N.out, &st) != 0 || !S_ISDIR(st.st_mode)) {
     if (mkdir(N.out, 0777) != 0) {
@@ -728,6 +879,11 @@ int main(int argc, char **argv)
      * and the sequence gap counts them as lost.  Bounded: each is a whole state in memory */
     lcm_subscription_set_queue_capacity(s1, (int)N.queue_capacity);
     lcm_subscription_set_queue_capacity(s2, 100000);
+    if (!path) { /* live: a sim_node to ask for the parameters in force (ask_start) */
+      lcm_subscription_t *s3 = lcm_subscribe(N.lcm, N.ch_reply, on_reply, &N);
+      if (s3) lcm_subscription_set_queue_capacity(s3, 1000); /* replies to others too */
+      N.can_ask = s3 != NULL;
+    }
     if (path) {
       /* one event per lcm_handle; -1 at the end of the log */
       while (!g_stop && N.events < valid_events) {
@@ -747,6 +903,7 @@ int main(int argc, char **argv)
           break;
         }
         if (r > 0) N.events++;
+        ask_check_timeout(&N);
         if (N.acct.lost > N.acct.lost_warned && now_us() >= N.next_loss_line) {
           stream_account_warn_new_loss(&N.acct, stderr);
           N.next_loss_line = now_us() + 1000000;
@@ -760,6 +917,7 @@ int main(int argc, char **argv)
     }
   }
 
+  ask_done(&N, "the analysis ended first"); /* states still waiting: on without it */
   if (N.no_params)
     input_problem(&N, "%lld states skipped: their PARAMS revision was never received",
                   (long long)N.no_params);

@@ -18,7 +18,7 @@
  * it.  The ratio is analysis / (2 cycles): the goal is met when it is <= 1.
  *
  *   bench_analysis [--cells N] [--rounds R] [--warm W] [--config-dir DIR]
- *   (defaults: 10000 cells, 20 rounds, 50 warm-up cycles, the source tree's config/)
+ *   (defaults: 10000 cells, 40 rounds, 50 warm-up cycles, the source tree's config/)
  */
 #include <getopt.h>
 #include <math.h>
@@ -188,7 +188,7 @@ fail:
 
 int main(int argc, char **argv)
 {
-  long cells = 10000, rounds = 20, warm = 50;
+  long cells = 10000, rounds = 40, warm = 50;
   const char *dir = EPI_CONFIG_DIR;
   static const struct option opts[] = {{"cells", required_argument, 0, 'c'},
                                        {"rounds", required_argument, 0, 'r'},

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "control_client.h"
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
 #include "instance.h"
@@ -60,7 +61,7 @@ static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     c->malformed++;
     return;
   }
-  if (r.request_id != c->want_id || strcmp(r.client, c->client) != 0) {
+  if (!epi_control_reply_matches(&r, c->want_id, c->client)) {
     epi_reply_t_decode_cleanup(&r);
     return;
   }
@@ -150,14 +151,6 @@ static int is_number(const char *s)
   if (!*s) return 0;
   strtod(s, &end);
   return *end == 0;
-}
-
-static int64_t fresh_id(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return (((int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec) ^ ((int64_t)getpid() << 40)) &
-         INT64_MAX;
 }
 
 /* Shortest %g that reads back to the same double. */
@@ -297,9 +290,7 @@ int main(int argc, char **argv)
 
   ctx c;
   memset(&c, 0, sizeof c);
-  char host[64] = "host";
-  gethostname(host, sizeof host - 1);
-  snprintf(c.client, sizeof c.client, "simctl-%s-%ld", host, (long)getpid());
+  epi_control_client_name(c.client, sizeof c.client, "simctl");
   snprintf(c.chan_control, sizeof c.chan_control, "%sCONTROL", prefix);
   snprintf(c.chan_reply, sizeof c.chan_reply, "%sREPLY", prefix);
   url = epi_cli_lcm_url(url);
@@ -326,7 +317,7 @@ int main(int argc, char **argv)
     probe.command = "get";
     probe.name = "run.id";
     probe.value = probe.path = "";
-    probe.request_id = fresh_id();
+    probe.request_id = epi_control_fresh_id();
     probe.seq = 0;
     probe.run_id = target;
     probe.instance = "";
@@ -361,7 +352,7 @@ int main(int argc, char **argv)
   q.instance = target_inst;
   q.run_id = target;
   q.seq = 1;
-  q.request_id = fresh_id();
+  q.request_id = epi_control_fresh_id();
   int got = ask(&c, &q, timeout, 0);
   if (got < 0) goto done;
   if (!got) {
