@@ -161,8 +161,7 @@ static void cell_gradient(const epi_mesh *m, const epi_params *p, size_t c, doub
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
   double *gx = g, *gy = g + EPI_MAX_SIDES;
   int n = epi_mesh_cell_unwrap(m, c, x, y);
-  memset(gx, 0, (size_t)n * sizeof *gx); /* the terms add into the n slots of the ring */
-  memset(gy, 0, (size_t)n * sizeof *gy);
+  for (int k = 0; k < n; k++) gx[k] = gy[k] = 0.0; /* the terms add into the ring's slots */
   const int has_basal = m->bx != NULL;
   epi_cell_energy_gradient(x, y, epi_mesh_ring(m, c), n, m->cell[c].J, m->cell[c].K, p, &m->box,
                            has_basal, has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx,
