@@ -159,13 +159,17 @@ static double pull_derivative(const epi_mesh *m, const epi_junction *j, double u
 static void cell_gradient(const epi_mesh *m, const epi_params *p, size_t c, double *g)
 {
   double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
-  double *gx = g, *gy = g + EPI_MAX_SIDES;
+  /* the terms add into the slots: zeroed and copied out at a fixed size, which the compiler
+   * does in a few vector stores (a variable-size zeroing became two memset calls, 10% of
+   * the batch) */
+  double gx[EPI_MAX_SIDES] = {0}, gy[EPI_MAX_SIDES] = {0};
   int n = epi_mesh_cell_unwrap(m, c, x, y);
-  for (int k = 0; k < n; k++) gx[k] = gy[k] = 0.0; /* the terms add into the ring's slots */
   const int has_basal = m->bx != NULL;
   epi_cell_energy_gradient(x, y, epi_mesh_ring(m, c), n, m->cell[c].J, m->cell[c].K, p, &m->box,
                            has_basal, has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx,
                            gy);
+  memcpy(g, gx, sizeof gx);
+  memcpy(g + EPI_MAX_SIDES, gy, sizeof gy);
 }
 
 /* T_e from the gradients g of the cells around its ends (affected_cells order). */
