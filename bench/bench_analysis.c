@@ -75,7 +75,7 @@ static int scene_config(epi_config *cfg, const char *dir, const char *scene, lon
     snprintf(a, sizeof a, "%ld", lround(sqrt((double)cells)));
     set[n++] = (kv){"scene.nx", a};
     set[n++] = (kv){"scene.ny", a};
-  } else { /* a hexagon of radius r has 3 r (r + 1) + 1 cells */
+  } else { /* about 3 r (r + 1) + 1 cells at radius r */
     snprintf(a, sizeof a, "%ld", lround((-3.0 + sqrt(9.0 + 12.0 * (double)(cells - 1))) / 6.0));
     set[n++] = (kv){"scene.radius", a};
   }
