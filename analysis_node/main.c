@@ -106,13 +106,14 @@ typedef struct {
     int32_t asked_for;     /* the last revision asked for (-1: none): asked once each */
   } ask;
   epi_state_t *waiting;    /* decoded states waiting for the reply (owned) */
-  size_t nwaiting;
+  size_t nwaiting, waiting_bytes;
   int64_t params_from_get; /* PARAMS revisions taken from a reply */
 } node;
 
-/* States that wait for the reply to a `get` at most; the wait ends earlier on the reply, a
- * PARAMS of the revision, or ASK_TIMEOUT_US. */
+/* States (and their bytes) that wait for the reply to a `get` at most; the wait ends
+ * earlier on the reply, a PARAMS of the revision, or ASK_TIMEOUT_US. */
 #define ASK_MAX_WAITING 256
+#define ASK_MAX_WAITING_BYTES ((size_t)64 << 20)
 #define ASK_TIMEOUT_US 3000000
 
 static volatile sig_atomic_t g_stop = 0, g_signals = 0;
@@ -202,7 +203,7 @@ static void undecodable(node *N, const char *at, const char *why)
 
 static void ask_done(node *N, const char *why);
 static void ask_start(node *N, const epi_state_t *msg);
-static void wait_for_params(node *N, epi_state_t *msg);
+static void wait_for_params(node *N, epi_state_t *msg, size_t bytes);
 
 /* A PARAMS message of the run followed (from <prefix>PARAMS or a reply to a `get`): its
  * configuration into the revision table and the provenance. */
@@ -349,8 +350,9 @@ static void ask_start(node *N, const epi_state_t *msg)
           msg->param_revision, msg->run_id, N->ch_control);
 }
 
-/* msg (decoded; now owned here) waits for the reply; too many waiting end the wait. */
-static void wait_for_params(node *N, epi_state_t *msg)
+/* msg (decoded from `bytes` bytes; now owned here) waits for the reply; too many waiting
+ * end the wait. */
+static void wait_for_params(node *N, epi_state_t *msg, size_t bytes)
 {
   epi_state_t *w = realloc(N->waiting, (N->nwaiting + 1) * sizeof *w);
   if (!w) {
@@ -360,7 +362,9 @@ static void wait_for_params(node *N, epi_state_t *msg)
   }
   N->waiting = w;
   N->waiting[N->nwaiting++] = *msg;
-  if (N->nwaiting >= ASK_MAX_WAITING) ask_done(N, "too many states waiting for it");
+  N->waiting_bytes += bytes;
+  if (N->nwaiting >= ASK_MAX_WAITING || N->waiting_bytes >= ASK_MAX_WAITING_BYTES)
+    ask_done(N, "too many states waiting for it");
 }
 
 /* The wait is over (why: NULL when the revision arrived): the waiting states, in order. */
@@ -382,7 +386,7 @@ static void ask_done(node *N, const char *why)
   }
   free(N->waiting);
   N->waiting = NULL;
-  N->nwaiting = 0;
+  N->nwaiting = N->waiting_bytes = 0;
 }
 
 static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
@@ -469,7 +473,7 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
       msg.param_revision != N->ask.asked_for)
     ask_start(N, &msg);
   if (N->ask.active) {
-    wait_for_params(N, &msg); /* msg is the waiting list's now */
+    wait_for_params(N, &msg, rbuf->data_size); /* msg is the waiting list's now */
     return;
   }
   analyse_state(N, &msg, at);
