@@ -5,8 +5,8 @@
 # 12 x 12 cells and 300 cycles (301 states; the analysis is several times slower than the
 # simulation, so a backlog builds up):
 #   1. launch lets analysis_node drain its queue (--drain 120, for a loaded machine): all 301 states analysed, none lost, exit 0;
-#   2. with --drain 0 the queue is counted, not analysed: states_unanalysed > 0, and
-#      analysed + unanalysed + lost = published = 301; launch says so and exits 4;
+#   2. with --drain 0 (and 3000 cycles) the queue is counted, not analysed: states_unanalysed
+#      > 0, and analysed + unanalysed + lost = published = 3001; launch says so and exits 4;
 #   3. Ctrl-C while the analysis drains a long backlog stops everything within 2 s, with
 #      the rest counted as unanalysed.
 set -u
@@ -27,14 +27,16 @@ rc=$?
   { fail "drained: exit $rc, analysed $(key "$T/a" states_analysed), lost $(key "$T/a" states_lost), published $(key "$T/a" states_published)"; tail -5 "$T/a.out"; }
 echo "note: $(grep "drained the queue in" "$T/a/analysis_node.log" || echo "the analysis kept up: nothing to drain")"
 
-# 2. not drained: counted
-"${run[@]}" --out "$T/b" --run-id B --drain 0 >"$T/b.out" 2>&1
+# 2. not drained: counted.  (3000 cycles: since issue 15's item 2 a 12 x 12 state is analysed
+# in about 4 cycles' time, so the backlog of 300 cycles no longer outlasts the 0.5 s launch
+# waits after sim_node ends; bench_analysis --cells 144)
+"${run[@]}" --out "$T/b" --run-id B --drain 0 --cycles 3000 >"$T/b.out" 2>&1
 rc=$?
 un=$(key "$T/b" states_unanalysed)
-[ "$rc" = 4 ] && [ "${un:-0}" -gt 0 ] && [ "$(key "$T/b" states_published)" = 301 ] && [ "$(sum "$T/b")" = 301 ] &&
-  ok "--drain 0: $un states received but not analysed, $(key "$T/b" states_analysed) analysed, $(key "$T/b" states_lost) lost, of 301; exit 4" ||
+[ "$rc" = 4 ] && [ "${un:-0}" -gt 0 ] && [ "$(key "$T/b" states_published)" = 3001 ] && [ "$(sum "$T/b")" = 3001 ] &&
+  ok "--drain 0: $un states received but not analysed, $(key "$T/b" states_analysed) analysed, $(key "$T/b" states_lost) lost, of 3001; exit 4" ||
   { fail "--drain 0: exit $rc, unanalysed ${un:-?}, published $(key "$T/b" states_published), analysed+unanalysed+lost $(sum "$T/b")"; tail -5 "$T/b.out"; }
-grep -q "launch: of 301 states published, analysis_node received .* ${un:-x} received but not analysed" "$T/b.out" &&
+grep -q "launch: of 3001 states published, analysis_node received .* ${un:-x} received but not analysed" "$T/b.out" &&
   ok "launch reports the numbers" || { fail "no launch report"; tail -3 "$T/b.out"; }
 
 # 3. Ctrl-C during a long drain
