@@ -55,6 +55,8 @@ void analysis_free(analysis *A)
   for (int t = 0; t < AT_N; t++) free(A->tissue[t].v);
   free(A->cycle.v);
   epi_rows_free(A->rows);
+  free(A->scratch);
+  free(A->junctions);
   free(A);
 }
 
@@ -72,6 +74,26 @@ static int ensure_rows(analysis *A, int nrows)
     for (int r = A->nrows; r < nrows; r++) memset(&nr[r], 0, sizeof nr[r]);
   }
   A->nrows = nrows;
+  return 0;
+}
+
+/* The scratch of one state, kept in A from state to state (grown, never shrunk): at 10^4
+ * cells a state needs a few MB, which malloc returned to the kernel after each state and
+ * had to fault in again for the next (15% of the analysis).  0, or -1 when out of memory. */
+static int reserve_scratch(analysis *A, size_t ndouble, size_t njunction)
+{
+  if (ndouble > A->scratch_cap) {
+    double *q = realloc(A->scratch, ndouble * sizeof *q);
+    if (!q) return -1;
+    A->scratch = q;
+    A->scratch_cap = ndouble;
+  }
+  if (njunction > A->junctions_cap) {
+    epi_junction *q = realloc(A->junctions, njunction * sizeof *q);
+    if (!q) return -1;
+    A->junctions = q;
+    A->junctions_cap = njunction;
+  }
   return 0;
 }
 
@@ -107,6 +129,27 @@ static void cell_quantities(const epi_mesh *m, const epi_rows *rows, const epi_s
   }
 }
 
+/* The finite-difference cross-check of the analytic tensions T[] (the protocol of Fig. 2a,
+ * refined): on at most ANALYSIS_FD_SAMPLE junctions of the state, every stride-th from an
+ * offset that moves on by one with each state, so that a run's states check different
+ * junctions (and a tissue of at most that many junctions has all of them checked, every
+ * state).  The analytic value is exact; this checks it, at a cost of ~50 cell evaluations
+ * per junction, which on all junctions was most of the analysis (docs/throughput.md). */
+static void fd_check(analysis *A, const epi_mesh *m, const epi_params *p,
+                     const epi_junction *js, size_t nj, const double *T)
+{
+  const size_t stride = nj > ANALYSIS_FD_SAMPLE ? (nj + ANALYSIS_FD_SAMPLE - 1) / ANALYSIS_FD_SAMPLE : 1;
+  for (size_t i = (size_t)(A->states % (int64_t)stride); i < nj; i += stride) {
+    double Tfd;
+    if (epi_tension_fd_refined(m, p, &js[i], FD_DL0, FD_DLMIN, FD_RTOL, &Tfd, NULL))
+      A->fd_unconverged++;
+    double d = fabs(Tfd - T[i]);
+    if (d > A->fd_max_diff) A->fd_max_diff = d;
+    A->fd_sum_diff += d;
+    A->fd_n++;
+  }
+}
+
 int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p, char *err,
                        size_t errlen)
 {
@@ -114,8 +157,6 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   if (!m) return -1;
   int rc = -1;
   size_t nc = m->nc;
-  double *buf = NULL;
-  epi_junction *js = NULL;
   if (epi_rows_compute(A->rows, m)) {
     snprintf(err, errlen, "out of memory");
     goto out;
@@ -127,13 +168,15 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
     goto out;
   }
   const int nr = rows->nrows; /* this state's rows: series of deeper rows get no entry */
-  /* one buffer: 7 per-cell arrays, a hook's scratch, the junctions' tensions, the row
-   * values of a hook */
   size_t nj = epi_mesh_junctions(m, NULL, 0);
-  buf = malloc((8 * nc + nj + (size_t)(nr ? nr : 1)) * sizeof *buf);
-  js = malloc((nj ? nj : 1) * sizeof *js);
-  int *cnt = malloc(((size_t)(nr ? nr : 1) + nj) * sizeof *cnt);
-  if (!buf || !js || !cnt) {
+  /* one buffer, kept from state to state (reserve_scratch): 7 per-cell arrays, a hook's
+   * scratch, the junctions' tensions, the row values of a hook, the cells' gradients */
+  const size_t nrs = (size_t)(nr ? nr : 1);
+  int fail = reserve_scratch(A, 8 * nc + nj + nrs + epi_tension_work_size(m), nj + 1);
+  double *buf = A->scratch;
+  epi_junction *js = A->junctions;
+  int *cnt = malloc((nrs + nj) * sizeof *cnt);
+  if (fail || !cnt) {
     free(cnt);
     snprintf(err, errlen, "out of memory");
     goto out;
@@ -143,20 +186,20 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   cell_arrays ca = {buf,          buf + nc,     buf + 2 * nc, buf + 3 * nc,
                     buf + 4 * nc, buf + 5 * nc, buf + 6 * nc};
   cell_quantities(m, rows, msg, &ca);
-  double *scratch = buf + 7 * nc, *T = scratch + nc, *v = T + nj;
-  int *jrow = cnt + (nr ? nr : 1);
+  double *scratch = buf + 7 * nc, *T = scratch + nc, *v = T + nj, *work = v + nrs;
+  int *jrow = cnt + nrs;
 
-  /* Junctional tension: analytic value; the refined finite difference checks it.  A
-   * junction belongs to the row of its inner cell (the larger row number). */
+  /* Junctional tension: the analytic value, each cell's gradient computed once (exact: the
+   * same numbers as junction by junction); the refined finite difference checks it on a
+   * sample (fd_check).  A junction belongs to the row of its inner cell (the larger row
+   * number). */
+  if (epi_tension_analytic_all(m, p, js, nj, T, work)) {
+    snprintf(err, errlen, "a junction does not belong to the mesh");
+    free(cnt);
+    goto out;
+  }
+  fd_check(A, m, p, js, nj, T);
   for (size_t i = 0; i < nj; i++) {
-    double Tfd;
-    epi_tension_analytic(m, p, &js[i], &T[i], NULL);
-    if (epi_tension_fd_refined(m, p, &js[i], FD_DL0, FD_DLMIN, FD_RTOL, &Tfd, NULL))
-      A->fd_unconverged++;
-    double d = fabs(Tfd - T[i]);
-    if (d > A->fd_max_diff) A->fd_max_diff = d;
-    A->fd_sum_diff += d;
-    A->fd_n++;
     int r1 = rows->row[js[i].c1], r2 = rows->row[js[i].c2];
     jrow[i] = r1 > r2 ? r1 : r2;
   }
@@ -188,8 +231,6 @@ int analysis_add_state(analysis *A, const epi_state_t *msg, const epi_params *p,
   A->states++;
   rc = 0;
 out:
-  free(buf);
-  free(js);
   epi_mesh_free(m);
   return rc;
 }

@@ -20,6 +20,7 @@
 #include "polygon_stats.h"
 #include "remodel.h"
 #include "rows.h"
+#include "tension.h"
 
 typedef struct analysis {
   int nrows;                       /* rows with series so far */
@@ -35,6 +36,10 @@ typedef struct analysis {
   int boundary;                    /* of the last state (0 periodic, 1 stripe, 2 open) */
   int has_traction;                /* some state carried a substrate layer */
   epi_rows *rows;                  /* scratch */
+  double *scratch;                 /* analysis_add_state's per-cell arrays, kept from state */
+  size_t scratch_cap;              /* to state (elements) */
+  epi_junction *junctions;         /* the state's junctions (scratch as well) */
+  size_t junctions_cap;
 } analysis;
 
 analysis *analysis_alloc(void);
@@ -63,6 +68,10 @@ void analysis_result_release(analysis_result *R);
 /* Mean, blocked standard error and tau_int (in states) of the non-NaN entries of a series;
  * any output may be NULL. */
 void analysis_series_stats(const analysis_series *s, double *mean, double *sem, double *tau);
+
+/* Junctions per state whose analytic tension the refined finite difference checks
+ * (analysis.c, fd_check; summary.yaml's tension_fd_*). */
+#define ANALYSIS_FD_SAMPLE 128
 
 /* Polygon classes with at least this many cells (pooled) enter the Lewis fit. */
 #define ANALYSIS_LEWIS_MIN_COUNT 10

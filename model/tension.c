@@ -85,13 +85,19 @@ static epi_term_cell term_cell(const epi_mesh *m, size_t c)
   return tc;
 }
 
-double epi_junction_line_tension(const epi_mesh *m, const epi_params *p, const epi_junction *j)
+/* e's own line tension at its length l. */
+static double line_tension_at(const epi_mesh *m, const epi_params *p, const epi_junction *j,
+                              double l)
 {
-  double l = epi_junction_length(m, j);
   const int has_basal = m->bx != NULL;
   const epi_term_cell t1 = term_cell(m, (size_t)j->c1), t2 = term_cell(m, (size_t)j->c2);
   return epi_terms_edge_tension(l, 1, &t1, p, has_basal) +
          epi_terms_edge_tension(l, 1, &t2, p, has_basal);
+}
+
+double epi_junction_line_tension(const epi_mesh *m, const epi_params *p, const epi_junction *j)
+{
+  return line_tension_at(m, p, j, epi_junction_length(m, j));
 }
 
 /* The distinct cells around a or b (at most 2 EPI_MAX_VCELLS). */
@@ -118,32 +124,98 @@ static int junction_valid(const epi_mesh *m, const epi_junction *j)
   return 1;
 }
 
+/* dE_T/dl along the pull of j (a -= u dl/2, b += u dl/2) from the vertex gradients of the
+ * cells around a and b: g[q] holds cell cells[q]'s gradient by ring slot, x then y
+ * (EPI_MAX_SIDES each).  One sum, in one order (the cells in turn, in each the slots of a
+ * and b in ring order), for the single and the batch evaluation. */
+static double pull_derivative(const epi_mesh *m, const epi_junction *j, double ux, double uy,
+                              const int32_t *cells, int ncell, const double *const *g)
+{
+  double d = 0.0;
+  for (int q = 0; q < ncell; q++) {
+    size_t c = (size_t)cells[q];
+    const epi_ring_slot *ring = epi_mesh_ring(m, c);
+    const double *gx = g[q], *gy = g[q] + EPI_MAX_SIDES;
+    int ka = -1, kb = -1;
+    for (int k = 0; k < m->cell[c].n; k++) {
+      if (ring[k].v == j->a) ka = k;
+      if (ring[k].v == j->b) kb = k;
+    }
+    /* a moves by -u dl/2, b by +u dl/2 */
+    const double ga = ka >= 0 ? gx[ka] * ux + gy[ka] * uy : 0.0;
+    const double gb = kb >= 0 ? gx[kb] * ux + gy[kb] * uy : 0.0;
+    if (ka >= 0 && (kb < 0 || ka < kb)) {
+      d -= 0.5 * ga;
+      if (kb >= 0) d += 0.5 * gb;
+    } else if (kb >= 0) {
+      d += 0.5 * gb;
+      if (ka >= 0) d -= 0.5 * ga;
+    }
+  }
+  return d;
+}
+
+/* Cell c's energy gradient by ring slot into g (x in g[0..EPI_MAX_SIDES), y after). */
+static void cell_gradient(const epi_mesh *m, const epi_params *p, size_t c, double *g)
+{
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  /* the terms add into the slots: zeroed and copied out at a fixed size, which the compiler
+   * does in a few vector stores (a variable-size zeroing became two memset calls, 10% of
+   * the batch) */
+  double gx[EPI_MAX_SIDES] = {0}, gy[EPI_MAX_SIDES] = {0};
+  int n = epi_mesh_cell_unwrap(m, c, x, y);
+  const int has_basal = m->bx != NULL;
+  epi_cell_energy_gradient(x, y, epi_mesh_ring(m, c), n, m->cell[c].J, m->cell[c].K, p, &m->box,
+                           has_basal, has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx,
+                           gy);
+  memcpy(g, gx, sizeof gx);
+  memcpy(g + EPI_MAX_SIDES, gy, sizeof gy);
+}
+
+/* T_e from the gradients g of the cells around its ends (affected_cells order). */
+static double tension_from(const epi_mesh *m, const epi_params *p, const epi_junction *j,
+                           const int32_t *cells, int ncell, const double *const *g, double *dEdl)
+{
+  double ux, uy;
+  const double l = junction_dir(m, j, &ux, &uy);
+  double d = pull_derivative(m, j, ux, uy, cells, ncell, g);
+  if (dEdl) *dEdl = d;
+  /* E_rest = E_T - own terms: dE_rest/dl = dE_T/dl - sum_i (-J_i + 2 K_i l). */
+  return line_tension_at(m, p, j, l) - d;
+}
+
 int epi_tension_analytic(const epi_mesh *m, const epi_params *p, const epi_junction *j,
                          double *T, double *dEdl)
 {
   if (!junction_valid(m, j)) return EPI_EINVAL;
-  double ux, uy;
-  junction_dir(m, j, &ux, &uy);
   int32_t cells[2 * EPI_MAX_VCELLS];
   int ncell = affected_cells(m, j, cells);
-  const int has_basal = m->bx != NULL;
-  double d = 0.0;
+  double buf[2 * EPI_MAX_VCELLS][2 * EPI_MAX_SIDES];
+  const double *g[2 * EPI_MAX_VCELLS];
   for (int q = 0; q < ncell; q++) {
-    size_t c = (size_t)cells[q];
-    double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES], gx[EPI_MAX_SIDES] = {0}, gy[EPI_MAX_SIDES] = {0};
-    int n = epi_mesh_cell_unwrap(m, c, x, y);
-    const epi_ring_slot *ring = epi_mesh_ring(m, c);
-    epi_cell_energy_gradient(x, y, ring, n, m->cell[c].J, m->cell[c].K, p, &m->box, has_basal,
-                             has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, gx, gy);
-    for (int k = 0; k < n; k++) {
-      double gu = gx[k] * ux + gy[k] * uy;
-      if (ring[k].v == j->a) d -= 0.5 * gu; /* a moves by -u dl/2 */
-      if (ring[k].v == j->b) d += 0.5 * gu; /* b moves by +u dl/2 */
-    }
+    cell_gradient(m, p, (size_t)cells[q], buf[q]);
+    g[q] = buf[q];
   }
-  if (dEdl) *dEdl = d;
-  /* E_rest = E_T - own terms: dE_rest/dl = dE_T/dl - sum_i (-J_i + 2 K_i l). */
-  *T = epi_junction_line_tension(m, p, j) - d;
+  *T = tension_from(m, p, j, cells, ncell, g, dEdl);
+  return EPI_OK;
+}
+
+size_t epi_tension_work_size(const epi_mesh *m) { return m->nc * 2 * EPI_MAX_SIDES; }
+
+int epi_tension_analytic_all(const epi_mesh *m, const epi_params *p, const epi_junction *js,
+                             size_t nj, double *T, double *work)
+{
+  for (size_t i = 0; i < nj; i++)
+    if (!junction_valid(m, &js[i])) return EPI_EINVAL;
+  /* every cell once: a cell is around the ends of about 3 n junctions */
+  for (size_t c = 0; c < m->nc; c++) cell_gradient(m, p, c, work + c * 2 * EPI_MAX_SIDES);
+  for (size_t i = 0; i < nj; i++) {
+    int32_t cells[2 * EPI_MAX_VCELLS];
+    int ncell = affected_cells(m, &js[i], cells);
+    const double *g[2 * EPI_MAX_VCELLS];
+    for (int q = 0; q < ncell; q++) g[q] = work + (size_t)cells[q] * 2 * EPI_MAX_SIDES;
+    T[i] = tension_from(m, p, &js[i], cells, ncell, g, NULL);
+  }
   return EPI_OK;
 }
 

@@ -19,7 +19,7 @@
 #include <time.h>
 
 #include "cli.h"
-#include "control_request.h"
+#include "control_client.h" /* and control_request.h */
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
 #include "instance.h"
@@ -58,7 +58,7 @@ static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     c->malformed++;
     return;
   }
-  if (r.request_id != c->want_id || strcmp(r.client, c->client) != 0) {
+  if (!epi_control_reply_matches(&r, c->want_id, c->client)) {
     epi_reply_t_decode_cleanup(&r);
     return;
   }
