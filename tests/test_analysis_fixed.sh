@@ -5,7 +5,9 @@
 # name this build and this input (the version and the input URL).  Those files are what
 # analysis_node wrote at commit 60905d2, before the change, except the four tension_fd_*
 # lines: the finite-difference cross-check of the tension now runs on at most
-# ANALYSIS_FD_SAMPLE (128) junctions per state (docs/analysis.md), here 583 of 1165.
+# ANALYSIS_FD_SAMPLE (128) junctions per state (docs/analysis.md), here 583 of 1165, and the
+# `# units:` comment lines of profile.csv, one per observable since the table of observables
+# (analysis_node/observables.h) writes them.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 D="$S/tests/data"
