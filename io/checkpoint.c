@@ -325,6 +325,13 @@ static int unpack(const epi_checkpoint_t *msg, const char *what, epi_checkpoint 
 {
   if (msg->nc <= 0 || msg->nv < 0 || msg->nv > msg->nv_cap || msg->nc > INT32_MAX / EPI_MAX_SIDES)
     FAIL("nc %d, nv %d of capacity %d: out of range", msg->nc, msg->nv, msg->nv_cap);
+  /* The vertex capacity is the one number that no array of the file backs (the mesh is
+   * allocated for it): a tissue never has more than EPI_MAX_SIDES vertices per cell, and the
+   * scenes allocate about 3 per cell (scene.c), so a larger capacity is a damaged file, not a
+   * reason to allocate gigabytes. */
+  if ((int64_t)msg->nv_cap > (int64_t)EPI_MAX_SIDES * msg->nc + 64)
+    FAIL("vertex capacity %d for %d cells: out of range (at most %d per cell + 64)", msg->nv_cap,
+         msg->nc, EPI_MAX_SIDES);
   if (msg->cycle < 0 || msg->seq_state < 0 || msg->seq_params < 0 || msg->revision < 0)
     FAIL("cycle %lld, revision %d, sequence numbers %lld, %lld: negative",
          (long long)msg->cycle, msg->revision, (long long)msg->seq_state,

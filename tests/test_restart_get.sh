@@ -13,10 +13,12 @@ unshare -n bash -c '
   set -u
   . "$S/tests/lib.sh"
   netns_lo
+  # (20000 cycles, some seconds even on a fast host: the run must still be going when the
+  # late analysis subscribes, 0.7 s in)
   sim() { # sim RECORD [options]: the island run, PARAMS only at its start
     local rec=$1
     shift
-    "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 4000 \
+    "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 20000 \
       --set run.publish_every=10 --set run.params_every=0 --set run.id=R \
       --set run.anneal_cycles=0 --set run.sample_from=0 --quiet --record "$rec" "$@"
   }
@@ -35,9 +37,9 @@ unshare -n bash -c '
     ok "every state received analysed ($(key "$T/a" states_analysed)), none skipped for want of PARAMS" ||
     { fail "received $(key "$T/a" states_received), analysed $(key "$T/a" states_analysed)"; cat "$T/a.err"; }
   lost=$(key "$T/a" states_lost)
-  check "the $lost states before its first are lost, of 401 published (exit 4: $ra)" \
-    "[ \"$lost\" -gt 0 ] && [ \"$(key "$T/a" states_published)\" = 401 ] &&
-     [ \$(( $(key "$T/a" states_received) + lost )) = 401 ] && [ \"$(key "$T/a" first_cycle)\" = \$((10 * lost)) ] &&
+  check "the $lost states before its first are lost, of 2001 published (exit 4: $ra)" \
+    "[ \"$lost\" -gt 0 ] && [ \"$(key "$T/a" states_published)\" = 2001 ] &&
+     [ \$(( $(key "$T/a" states_received) + lost )) = 2001 ] && [ \"$(key "$T/a" first_cycle)\" = \$((10 * lost)) ] &&
      [ $ra = 4 ]"
   "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?speed=0" --out "$T/rec" 2>"$T/rec.err"
   sha() { sed -n "s/^ *config_sha256: *//p" "$1/summary.yaml" | tr -d "\""; }
