@@ -33,9 +33,12 @@ def decode_checkpoint(data, what="checkpoint"):
     data = bytes(data)
     if data[:8] == _LEGACY_MAGIC:
         ver = struct.unpack("=I", data[8:12])[0] if len(data) >= 12 else 0
+        # as the C reader says it (io/checkpoint.c; docs/clients.md says why)
         raise CheckpointError("%s: checkpoint version %d, this reader reads version %d "
-                              "(epi.checkpoint_t): the binary layout of earlier programs is not "
-                              "converted" % (what, ver, checkpoint_t.VERSION))
+                              "(epi.checkpoint_t): a checkpoint of the binary layout of earlier "
+                              "programs is not converted; finish that run with the program that "
+                              "wrote it, or start it again (docs/clients.md)"
+                              % (what, ver, checkpoint_t.VERSION))
     if data[:8] != checkpoint_t._get_packed_fingerprint():
         raise CheckpointError("%s: not an epi.checkpoint_t (fingerprint 0x%s)"
                               % (what, data[:8].hex()))
