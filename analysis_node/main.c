@@ -629,7 +629,21 @@ bad:
   return -1;
 }
 
-static int write_outputs(node *N, const char *scene, const char *dir, long only)
+/* States analysed in all: with --split-revisions, over every revision's analysis (N->A is
+ * only the one of the last state's revision). */
+static int64_t analysed_total(const node *N)
+{
+  if (!N->split || N->nparts == 0) return N->A->states;
+  int64_t n = 0;
+  for (size_t i = 0; i < N->nparts; i++) n += N->parts[i].A->states;
+  return n;
+}
+
+/* The output of N->A in dir: of revision `only` (-1: all).  other_revision: states of the
+ * other revisions, not in this output (--revision skipped them; --split-revisions analysed
+ * them into their own). */
+static int write_outputs(node *N, const char *scene, const char *dir, long only,
+                         int64_t other_revision)
 {
   analysis_result R;
   char err[600];
@@ -641,13 +655,16 @@ static int write_outputs(node *N, const char *scene, const char *dir, long only)
   const param_rev *last = rev_table_last(&N->revs);
   long from = N->from_cycle >= 0 ? N->from_cycle : last ? from_cycle(N, last) : 0;
   N->prov.from_cycle = from; /* the window's start as applied, not the option's -1 */
+  /* the stream's account with this output's own count of states analysed (a copy: with
+   * --split-revisions each revision's output has its own, the run's stays the total) */
+  stream_account acct = N->acct;
+  acct.analysed = N->A->states;
   output_meta meta = {scene,       N->run_id,      N->dropped,    N->rejected,
                       N->burn_in,  N->other_run,   from,          N->input_error,
                       NULL,        NAN,            NAN,
                       N->first_rejected_cycle, N->instance, N->other_instance,
                       (const char(*)[64])N->others, N->n_others, &N->prov, only,
-                      N->other_revision, &N->acct};
-  N->acct.analysed = N->A->states;
+                      other_revision, &acct};
   summary_extra ex;
   if (summary_extra_compute(&ex, N->A, &R, last ? &last->params : NULL, last ? last->zeta : NAN,
                             &meta) != 0) {
@@ -710,7 +727,7 @@ static void ask_check_timeout(node *N)
 #define DRAIN_COUNT_US 1000000
 static void drain(node *N)
 {
-  int64_t t0 = now_us(), count_end = 0, analysed0 = N->A->states;
+  int64_t t0 = now_us(), count_end = 0, analysed0 = analysed_total(N);
   int64_t next_status = t0 + (int64_t)(N->status_every * 1e6);
   int64_t deadline = g_stop == SIGINT ? t0 : t0 + (int64_t)N->drain_seconds * 1000000;
   for (;;) {
@@ -736,10 +753,10 @@ static void drain(node *N)
     }
     N->events++;
   }
-  if (N->count_only || N->A->states > analysed0)
+  if (N->count_only || analysed_total(N) > analysed0)
     fprintf(stderr, "analysis_node: drained the queue in %.1f s: %lld states analysed, %lld "
             "counted but not analysed\n", (now_us() - t0) / 1e6,
-            (long long)(N->A->states - analysed0), (long long)N->acct.unanalysed);
+            (long long)(analysed_total(N) - analysed0), (long long)N->acct.unanalysed);
 }
 
 /* Everything main allocated (also on the early error paths: nothing leaks). */
@@ -942,8 +959,10 @@ int analysis_node_run(int argc, char **argv, const analysis_embed *emb)
   if (N.reported > MAX_REPORTED)
     fprintf(stderr, "analysis_node: %d problems in all (first %d shown)\n", N.reported, MAX_REPORTED);
   int rc = 0;
+  N.acct.analysed = analysed_total(&N); /* the run's: every revision's states */
+  int64_t first = N.A->first_cycle, last = N.A->last_cycle;
   if (!N.split) {
-    rc = write_outputs(&N, scene_name(&N), N.out, N.revision_opt) ? 1 : 0;
+    rc = write_outputs(&N, scene_name(&N), N.out, N.revision_opt, N.other_revision) ? 1 : 0;
   } else {
     /* one output per revision, DIR/rev-R/, each with only its revision's provenance */
     for (size_t i = 0; i < N.nparts; i++) {
@@ -955,7 +974,14 @@ int analysis_node_run(int argc, char **argv, const analysis_embed *emb)
         continue;
       }
       N.A = N.parts[i].A;
-      if (write_outputs(&N, scene_name(&N), dir, N.parts[i].rev)) rc = 1;
+      /* before its warnings, which follow */
+      fprintf(stderr, "analysis_node: revision %d: %lld states analysed (cycles %lld..%lld), "
+              "in %s\n", N.parts[i].rev, (long long)N.A->states, (long long)N.A->first_cycle,
+              (long long)N.A->last_cycle, dir);
+      if (write_outputs(&N, scene_name(&N), dir, N.parts[i].rev, N.acct.analysed - N.A->states))
+        rc = 1;
+      if (i == 0 || N.A->first_cycle < first) first = N.A->first_cycle;
+      if (i == 0 || N.A->last_cycle > last) last = N.A->last_cycle;
     }
     if (N.nparts == 0) fprintf(stderr, "analysis_node: --split-revisions: no state analysed, nothing written\n");
   }
@@ -973,12 +999,13 @@ int analysis_node_run(int argc, char **argv, const analysis_embed *emb)
              (long long)N.first_rejected_cycle);
   fprintf(stderr,
           "analysis_node: run %s: %lld states analysed (cycles %lld..%lld), %lld dropped, "
-          "%lld rejected, %lld before --from-cycle, %lld of other runs%s%s; wrote %s/profile.csv\n"
+          "%lld rejected, %lld before --from-cycle, %lld of other runs%s%s; wrote %s/%s\n"
           "analysis_node: states: %lld published, %lld received, %lld analysed, %lld lost, "
           "%lld received but not analysed%s\n",
-          N.have_run ? N.run_id : "(none)", (long long)N.A->states, (long long)N.A->first_cycle,
-          (long long)N.A->last_cycle, (long long)N.dropped, (long long)N.rejected,
+          N.have_run ? N.run_id : "(none)", (long long)N.acct.analysed, (long long)first,
+          (long long)last, (long long)N.dropped, (long long)N.rejected,
           (long long)N.burn_in, (long long)N.other_run, first_rej, others, N.out,
+          N.split ? "rev-R/profile.csv for each revision R" : "profile.csv",
           (long long)stream_account_published(&N.acct), (long long)N.acct.received,
           (long long)N.acct.analysed, (long long)N.acct.lost, (long long)N.acct.unanalysed,
           N.acct.counted_all ? "" : " (the queue was not counted to its end)");

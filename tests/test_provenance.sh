@@ -97,6 +97,20 @@ check "--split-revisions: exit 0, rev-0 and rev-1 with $n0 and $n1 states" \
   '[ $? -eq 0 ] && [ "$(key "$T/split/rev-0" cycles_analyzed)" = "$n0" ] && [ "$(key "$T/split/rev-1" cycles_analyzed)" = "$n1" ]'
 check "--split-revisions: rev-1 is the --revision 1 analysis (numbers below the header)" \
   'cmp -s <(grep -v "^#" "$T/split/rev-1/profile.csv") <(grep -v "^#" "$T/r1/profile.csv")'
+# each revision's output counts its own states, the states of the other revision beside them
+# (they add up to the states received), and the run's totals on stderr are of both
+check "--split-revisions: rev-0 states_analysed $(key "$T/split/rev-0" states_analysed) = $n0, other_revision_states $(key "$T/split/rev-0" other_revision_states) = $n1" \
+  '[ "$(key "$T/split/rev-0" states_analysed)" = "$n0" ] && [ "$(key "$T/split/rev-0" other_revision_states)" = "$n1" ]'
+check "--split-revisions: rev-1 states_analysed $(key "$T/split/rev-1" states_analysed) = $n1, other_revision_states $(key "$T/split/rev-1" other_revision_states) = $n0" \
+  '[ "$(key "$T/split/rev-1" states_analysed)" = "$n1" ] && [ "$(key "$T/split/rev-1" other_revision_states)" = "$n0" ]'
+check "--split-revisions: both received $((n0 + n1)) states" \
+  '[ "$(key "$T/split/rev-0" states_received)" = $((n0 + n1)) ] && [ "$(key "$T/split/rev-1" states_received)" = $((n0 + n1)) ]'
+check "--split-revisions: stderr, a line per revision ($(grep -c "^analysis_node: revision [01]:" "$T/split.err"))" \
+  'grep -q "^analysis_node: revision 0: $n0 states analysed (cycles 0\.\.[0-9]*), in $T/split/rev-0$" "$T/split.err" &&
+   grep -q "^analysis_node: revision 1: $n1 states analysed (cycles [0-9]*\.\.200), in $T/split/rev-1$" "$T/split.err"'
+check "--split-revisions: stderr, the run's $((n0 + n1)) states analysed ($(grep "^analysis_node: states:" "$T/split.err"))" \
+  'grep -q "^analysis_node: run .*: $((n0 + n1)) states analysed (cycles 0\.\.200)" "$T/split.err" &&
+   grep -q "^analysis_node: states: $((n0 + n1)) published, $((n0 + n1)) received, $((n0 + n1)) analysed, 0 lost" "$T/split.err"'
 "$B/analysis_node" --revision 1 --split-revisions --lcm-url "file://$T/steer.lcmlog?speed=0" --out "$T/x" 2>"$T/x.err"
 check "--revision with --split-revisions: exit 2" '[ $? -eq 2 ] && grep -q "exclude each other" "$T/x.err"'
 "$B/analysis_node" --revision=-1 --lcm-url "file://$T/one.lcmlog?speed=0" --out "$T/x" 2>"$T/x.err"
