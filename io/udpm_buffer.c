@@ -28,14 +28,22 @@ long epi_udpm_recv_buffer(const char *url, long *requested, long *rmem_max)
   return *requested < *rmem_max ? *requested : *rmem_max;
 }
 
-int epi_udpm_check_message(const char *url, size_t msg_bytes, const char *what, char *msg,
-                           size_t len)
+/* n bytes as a person reads them: kB below 1 MB (a 7 kB buffer is not "0.0 MB") */
+static const char *human(double n, char *buf, size_t len)
 {
-  long req, max;
-  long buf = epi_udpm_recv_buffer(url, &req, &max);
-  if (buf <= 0 || msg_bytes <= (size_t)buf) return 0;
+  if (n >= 1048576.0) snprintf(buf, len, "%.1f MB", n / 1048576.0);
+  else snprintf(buf, len, "%.1f kB", n / 1024.0);
+  return buf;
+}
+
+/* The warning for a message of msg_bytes over a buffer of buf bytes (req, max as
+ * epi_udpm_recv_buffer gives them). */
+static void warning(const char *url, size_t msg_bytes, long buf, long req, long max,
+                    const char *what, char *msg, size_t len)
+{
+  char a[32], b[32];
   snprintf(msg, len,
-           "a %s message is %.1f MB, more than the %.1f MB receive buffer a udpm subscriber "
+           "a %s message is %s (%zu bytes), more than the %s receive buffer a udpm subscriber "
            "gets here (asked: %ld bytes%s, net.core.rmem_max %ld): subscribers (analysis_node, "
            "lcm-logger) will lose whole messages.  Instead: analyse in this process "
            "(sim_node --with-analysis DIR --record PATH, or scripts/launch --in-process: STATE "
@@ -43,7 +51,35 @@ int epi_udpm_check_message(const char *url, size_t msg_bytes, const char *what, 
            "'file://PATH?mode=w', or --record PATH) and analyse it afterwards, publish less "
            "(run.publish_every, substrate.contours), or raise net.core.rmem_max outside the "
            "namespace and recv_buf_size in the URL (docs/throughput.md)",
-           what, msg_bytes / 1048576.0, buf / 1048576.0, req,
-           url && strstr(url, "recv_buf_size=") ? " (recv_buf_size)" : " (rmem_default)", max);
+           what, human((double)msg_bytes, a, sizeof a), msg_bytes, human((double)buf, b, sizeof b),
+           req, url && strstr(url, "recv_buf_size=") ? " (recv_buf_size)" : " (rmem_default)",
+           max);
+}
+
+int epi_udpm_check_message(const char *url, size_t msg_bytes, const char *what, char *msg,
+                           size_t len)
+{
+  long req, max;
+  long buf = epi_udpm_recv_buffer(url, &req, &max);
+  if (buf <= 0 || msg_bytes <= (size_t)buf) return 0;
+  warning(url, msg_bytes, buf, req, max, what, msg, len);
+  return 1;
+}
+
+void epi_udpm_watch_init(epi_udpm_watch *w, const char *url)
+{
+  memset(w, 0, sizeof *w);
+  w->url = url;
+  w->buffer = epi_udpm_recv_buffer(url, &w->requested, &w->rmem_max);
+}
+
+int epi_udpm_watch_check(epi_udpm_watch *w, size_t msg_bytes, const char *what, char *msg,
+                         size_t len)
+{
+  if (w->buffer <= 0 || w->warned) return 0;
+  if (w->checked++ == 0) w->first_bytes = msg_bytes;
+  if (msg_bytes <= (size_t)w->buffer) return 0;
+  w->warned = 1;
+  warning(w->url, msg_bytes, w->buffer, w->requested, w->rmem_max, what, msg, len);
   return 1;
 }

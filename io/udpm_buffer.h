@@ -20,4 +20,24 @@ long epi_udpm_recv_buffer(const char *url, long *requested, long *rmem_max);
 int epi_udpm_check_message(const char *url, size_t msg_bytes, const char *what, char *msg,
                            size_t len);
 
+/* The messages of one publisher over a run: a tissue's STATE grows as it remodels (the
+ * vertices and ring entries that splits add: a confluent 8 x 8 sheet's first state is 6507
+ * bytes, the one 10 cycles later 7851), so the first message's size does not tell whether
+ * a later one fits.  Each message is checked against the buffer read once at the start,
+ * and the warning is given once, at the first message larger than it. */
+typedef struct {
+  const char *url;            /* borrowed */
+  long buffer;                /* epi_udpm_recv_buffer (<= 0: nothing to check) */
+  long requested, rmem_max;
+  size_t first_bytes;         /* the first message checked */
+  long checked;               /* messages checked */
+  int warned;
+} epi_udpm_watch;
+
+void epi_udpm_watch_init(epi_udpm_watch *w, const char *url);
+/* 1 and the warning in msg (as epi_udpm_check_message) when msg_bytes is the first message
+ * of the run larger than the buffer; else 0 (also for every message after the warning). */
+int epi_udpm_watch_check(epi_udpm_watch *w, size_t msg_bytes, const char *what, char *msg,
+                         size_t len);
+
 #endif

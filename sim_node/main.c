@@ -385,11 +385,15 @@ int main(int argc, char **argv)
     return config_error == SIM_RUN_OUT_OF_MEMORY ? 3 : config_error ? 2 : 1;
   }
   r->log = logw;
+  /* cfg is freed: a URL taken from its lcm.url is the run's copy from here on (url pointed
+   * into cfg, and was read after the free) */
+  if (!(o.lcm_url && *o.lcm_url)) url = epi_cli_lcm_url(r->cfg.lcm.url);
   const long state_bytes = sim_run_state_size(r);
-  if (lcm && !o.with_analysis) { /* before the run: a STATE larger than a subscriber's buffer is lost whole */
-    char warn[1200];
-    if (state_bytes > 0 && epi_udpm_check_message(url, (size_t)state_bytes, "STATE", warn, sizeof warn))
-      fprintf(stderr, "sim_node: warning: %s\n", warn);
+  if (lcm && !o.with_analysis) {
+    /* a STATE larger than a subscriber's buffer is lost whole: said before the run (also
+     * when resumed, whose first STATE comes later), and again if a later one grows past it */
+    epi_udpm_watch_init(&r->udpm, url);
+    sim_run_check_state_size(r, state_bytes);
   }
 
   /* LCM's receive thread must not take our signals: block them while it starts. */

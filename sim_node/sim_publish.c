@@ -79,6 +79,16 @@ long sim_run_state_size(sim_run *r)
   return n;
 }
 
+void sim_run_check_state_size(sim_run *r, long n)
+{
+  char warn[1200];
+  if (n <= 0 || !epi_udpm_watch_check(&r->udpm, (size_t)n, "STATE", warn, sizeof warn)) return;
+  if (r->udpm.checked == 1) fprintf(stderr, "sim_node: warning: %s\n", warn);
+  else /* the first fitted: the tissue's states grew as it remodelled */
+    fprintf(stderr, "sim_node: warning: cycle %lld: the STATE grew past the buffer (the run's "
+            "first was %zu bytes): %s\n", (long long)r->cycle, r->udpm.first_bytes, warn);
+}
+
 int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
 {
   if (!r->lcm && !r->log && !r->inproc) return 0;
@@ -97,6 +107,7 @@ int sim_run_publish_state(sim_run *r, char *err, size_t errlen)
     snprintf(err, errlen, "cycle %lld: out of memory for the counters", (long long)r->cycle);
     return rc;
   }
+  if (r->lcm && !r->inproc) sim_run_check_state_size(r, epi_state_t_encoded_size(&msg));
   EMIT(epi_state_t, r, r->chan_state, &msg, rc, err, errlen);
   epi_state_msg_release(&msg);
   if (rc) return rc;

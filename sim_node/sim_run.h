@@ -22,6 +22,7 @@
 #include "mc.h"
 #include "mesh.h"
 #include "substrate.h"
+#include "udpm_buffer.h"
 
 typedef struct sim_run {
   epi_config cfg;     /* effective configuration (live changes land here) */
@@ -52,6 +53,9 @@ typedef struct sim_run {
   int64_t seq_state, seq_params; /* next sequence number per channel */
   int64_t seq_state_first;        /* this process's first STATE seq (0; resumed: the checkpoint's) */
   double cache_drift; /* largest drift the scheduled cache resyncs corrected (this process) */
+  /* every STATE that goes on a udpm bus against a subscriber's receive buffer: warned at
+   * the first larger one (main.c sets it up; zeroed: nothing checked) */
+  epi_udpm_watch udpm;
 } sim_run;
 
 /* Build the scene (with its overrides), the basal layer if enabled and the generator.
@@ -93,6 +97,9 @@ int sim_run_set(sim_run *r, const char *key, const char *value, char *err, size_
 int sim_run_publish_state(sim_run *r, char *err, size_t errlen);
 /* The encoded size of the STATE message the run would publish now (-1: out of memory). */
 long sim_run_state_size(sim_run *r);
+/* A STATE of n bytes checked against r->udpm: the warning on stderr, once, at the first
+ * STATE larger than a udpm subscriber's buffer (sim_run_publish_state checks each). */
+void sim_run_check_state_size(sim_run *r, long n);
 int sim_run_publish_params(sim_run *r, char *err, size_t errlen);
 
 #endif
