@@ -651,9 +651,12 @@ static int write_outputs(node *N, const char *scene, const char *dir, long only,
     fprintf(stderr, "analysis_node: out of memory\n");
     return -1;
   }
-  /* the window's start as applied: --from-cycle, else the last PARAMS' run.sample_from */
-  const param_rev *last = rev_table_last(&N->revs);
-  long from = N->from_cycle >= 0 ? N->from_cycle : last ? from_cycle(N, last) : 0;
+  /* the parameters of this output's revision (--revision R, --split-revisions), else of
+   * the last PARAMS: a revision's K0 must not be computed from another's J */
+  const param_rev *pr = only >= 0 ? rev_table_find(&N->revs, (int32_t)only) : NULL;
+  if (!pr) pr = rev_table_last(&N->revs);
+  /* the window's start as applied: --from-cycle, else that revision's run.sample_from */
+  long from = N->from_cycle >= 0 ? N->from_cycle : pr ? from_cycle(N, pr) : 0;
   N->prov.from_cycle = from; /* the window's start as applied, not the option's -1 */
   /* the stream's account with this output's own count of states analysed (a copy: with
    * --split-revisions each revision's output has its own, the run's stays the total) */
@@ -666,7 +669,7 @@ static int write_outputs(node *N, const char *scene, const char *dir, long only,
                       (const char(*)[64])N->others, N->n_others, &N->prov, only,
                       other_revision, &acct};
   summary_extra ex;
-  if (summary_extra_compute(&ex, N->A, &R, last ? &last->params : NULL, last ? last->zeta : NAN,
+  if (summary_extra_compute(&ex, N->A, &R, pr ? &pr->params : NULL, pr ? pr->zeta : NAN,
                             &meta) != 0) {
     fprintf(stderr, "analysis_node: out of memory\n");
     analysis_result_release(&R);

@@ -1,8 +1,9 @@
 # test_provenance.sh - issue 12 item 1: profile.csv and summary.yaml say what made them
 # (version, run id, instance, input, window options, and each PARAMS revision's cycles, state
-# count, configuration and its SHA-256), and a run steered live (simctl set params.K 0.3
+# count, configuration and its SHA-256), and a run steered live (simctl set params.J 0.3
 # in the middle, inside a private network namespace) gives a summary with two revisions and
-# a warning; --revision R and --split-revisions separate them.
+# a warning; --revision R and --split-revisions separate them, each output with its own
+# state counts and its own revision's J in K0 (k0_hexagon).
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C
@@ -42,7 +43,7 @@ check "the recorded config is one sim_node takes (K $("$B/sim_node" "$T/one.yaml
   '[ "$("$B/sim_node" "$T/one.yaml" --get params.K)" = 0.45 ]'
 check "one revision: no span warning" '! grep -q "parameter revisions" "$T/one.err"'
 
-# ---- K steered live in the middle of a run ----------------------------------------------
+# ---- J steered live in the middle of a run ----------------------------------------------
 unshare -n bash -c '
   set -u
   . "$S/tests/lib.sh"
@@ -56,7 +57,7 @@ unshare -n bash -c '
   [ $ok = 1 ] || echo "simctl step failed" >>"$T/steer.fail"
   # wait until the step is done (the reply says "cycle 100, revision 0, paused")
   for _ in $(seq 100); do "$B/simctl" --timeout 1 get params.K 2>/dev/null | grep -q "cycle 100, revision 0, paused" && break; sleep 0.05; done
-  "$B/simctl" set params.K 0.3 >/dev/null || echo "simctl set failed" >>"$T/steer.fail"
+  "$B/simctl" set params.J 0.3 >/dev/null || echo "simctl set failed" >>"$T/steer.fail"
   "$B/simctl" resume >/dev/null || echo "simctl resume failed" >>"$T/steer.fail"
   wait $sim || echo "sim_node exit $?" >>"$T/steer.fail"
   true
@@ -74,13 +75,14 @@ r = p["revisions"]
 assert p["revisions_in_window"] == 2 and [x["revision"] for x in r] == [0, 1], p
 assert sum(x["states"] for x in r) == s["cycles_analyzed"], r
 assert r[0]["last_cycle"] < r[1]["first_cycle"], r
-assert yaml.safe_load(r[0]["config"])["params"]["K"] == 0.45, r[0]["config"]
-assert yaml.safe_load(r[1]["config"])["params"]["K"] == 0.3, r[1]["config"]
+assert yaml.safe_load(r[0]["config"])["params"]["J"] == 0.375, r[0]["config"]
+assert yaml.safe_load(r[1]["config"])["params"]["J"] == 0.3, r[1]["config"]
+assert [yaml.safe_load(x["config"])["params"]["K"] for x in r] == [0.45, 0.45], r
 assert r[0]["config_sha256"] != r[1]["config_sha256"]
 assert any("spans 2 parameter revisions" in w for w in s["warnings"]), s["warnings"]
 print("ok %d+%d states" % (r[0]["states"], r[1]["states"]))
 PY
-check "steered: summary.yaml reports two revisions (K 0.45, then 0.3) and the warning ($(tail -1 "$T/both.py"))" \
+check "steered: summary.yaml reports two revisions (J 0.375, then 0.3) and the warning ($(tail -1 "$T/both.py"))" \
   '[ "$(tail -1 "$T/both.py" | cut -c1-2)" = ok ]'
 check "steered: profile.csv names both revisions" \
   '[ "$(grep -c "^# revision [01]: cycles" "$T/both/profile.csv")" = 2 ]'
@@ -103,6 +105,12 @@ check "--split-revisions: rev-0 states_analysed $(key "$T/split/rev-0" states_an
   '[ "$(key "$T/split/rev-0" states_analysed)" = "$n0" ] && [ "$(key "$T/split/rev-0" other_revision_states)" = "$n1" ]'
 check "--split-revisions: rev-1 states_analysed $(key "$T/split/rev-1" states_analysed) = $n1, other_revision_states $(key "$T/split/rev-1" other_revision_states) = $n0" \
   '[ "$(key "$T/split/rev-1" states_analysed)" = "$n1" ] && [ "$(key "$T/split/rev-1" other_revision_states)" = "$n0" ]'
+# K0 (Eq. 24) of each revision from its own J: rev-0 as the unsteered run (J 0.375), rev-1
+# as --revision 1 (J 0.3); before, every output took the last revision's
+check "--split-revisions: rev-0 k0_hexagon $(key "$T/split/rev-0" k0_hexagon) is J 0.375's ($(key "$T/one" k0_hexagon))" \
+  '[ -n "$(key "$T/one" k0_hexagon)" ] && [ "$(key "$T/split/rev-0" k0_hexagon)" = "$(key "$T/one" k0_hexagon)" ]'
+check "--split-revisions: rev-1 k0_hexagon $(key "$T/split/rev-1" k0_hexagon) is J 0.3's ($(key "$T/r1" k0_hexagon)), not J 0.375's" \
+  '[ "$(key "$T/split/rev-1" k0_hexagon)" = "$(key "$T/r1" k0_hexagon)" ] && [ "$(key "$T/split/rev-1" k0_hexagon)" != "$(key "$T/one" k0_hexagon)" ]'
 check "--split-revisions: both received $((n0 + n1)) states" \
   '[ "$(key "$T/split/rev-0" states_received)" = $((n0 + n1)) ] && [ "$(key "$T/split/rev-1" states_received)" = $((n0 + n1)) ]'
 check "--split-revisions: stderr, a line per revision ($(grep -c "^analysis_node: revision [01]:" "$T/split.err"))" \
