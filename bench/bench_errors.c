@@ -5,7 +5,12 @@
  *
  *  1. burn-in, detected: MSER-5 (model/equilibration.h) on each seed's whole series of each
  *     estimate; a cut counts when what it drops differs from the rest (|z| > 4, as
- *     analysis_node's warning).  The burn-in is the latest such cut over seeds and estimates.
+ *     analysis_node's warning).  --start latest (the default): the burn-in is the latest
+ *     such cut over seeds and estimates, one start for all; --start each: each estimate's
+ *     windows start at its own latest cut over the seeds (an estimate that drifts for long,
+ *     such as an island's hexagon fraction while it keeps ordering, then does not cut the
+ *     others' windows short); --start CYCLE: every window starts there (e.g. the shipped
+ *     run.sample_from, to measure the protocol as it is; the cuts are still reported).
  *  2. windows [burn, burn + L] for L = Lmax, Lmax/2, ... (at least --min-states states);
  *     per window and seed: mean, blocked standard error and tau_int (model/blocking.h);
  *     over the seeds: the mean of those, and the spread (standard deviation) of the seed
@@ -25,7 +30,7 @@
  *     (e_shortest / target)^2, whose mean has that error.
  *
  * usage: bench_errors [--label NAME] [--sim-cpu S] [--analysis-cpu S] [--min-states N]
- *                     [--csv PATH] SERIES.csv ...
+ *                     [--start latest|each|CYCLE] [--csv PATH] SERIES.csv ...
  * Prints the burn-in and a markdown table; --csv appends one line per estimate and window:
  *   label,estimate,cycles,cpu_s,mean,sem,tau_cycles,spread,rel_sem,rel_spread,seeds
  */
@@ -123,6 +128,7 @@ int main(int argc, char **argv)
   const char *label = "run", *csv = NULL;
   double sim_cpu = 0.0, an_cpu = 0.0;
   long min_states = 20;
+  const char *start = "latest";
   series S[MAX_SEEDS];
   int ns = 0;
   for (int i = 1; i < argc; i++) {
@@ -131,6 +137,7 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[i], "--sim-cpu") && i + 1 < argc) sim_cpu = atof(argv[++i]);
     else if (!strcmp(argv[i], "--analysis-cpu") && i + 1 < argc) an_cpu = atof(argv[++i]);
     else if (!strcmp(argv[i], "--min-states") && i + 1 < argc) min_states = atol(argv[++i]);
+    else if (!strcmp(argv[i], "--start") && i + 1 < argc) start = argv[++i];
     else if (argv[i][0] == '-') {
       fprintf(stderr, "bench_errors: unknown option '%s' (see the comment at the top of "
                       "bench/bench_errors.c)\n", argv[i]);
@@ -146,12 +153,27 @@ int main(int argc, char **argv)
     fprintf(stderr, "bench_errors: give the series of at least 2 seeds\n");
     return 2;
   }
+  double start_cycle = NAN;
+  if (strcmp(start, "latest") && strcmp(start, "each")) {
+    char *end;
+    start_cycle = strtod(start, &end);
+    if (*end || end == start || !(start_cycle >= 0)) {
+      fprintf(stderr, "bench_errors: --start '%s': allowed are latest, each or a cycle >= 0\n",
+              start);
+      return 2;
+    }
+  }
   size_t nmax = 0;
   for (int k = 0; k < ns; k++) nmax = S[k].n > nmax ? S[k].n : nmax;
   double *x = malloc((nmax + 1) * sizeof *x), *c = malloc((nmax + 1) * sizeof *c);
   double first = S[0].cycle[0], last = S[0].cycle[S[0].n - 1];
   for (int k = 1; k < ns; k++) last = fmin(last, S[k].cycle[S[k].n - 1]);
   const double interval = (S[0].cycle[S[0].n - 1] - first) / (double)(S[0].n - 1);
+  if (!isnan(start_cycle) && !(start_cycle >= first && start_cycle < last)) {
+    fprintf(stderr, "bench_errors: --start %s is outside the series' cycles %.0f..%.0f\n", start,
+            first, last);
+    return 2;
+  }
 
   /* 1. burn-in */
   printf("## %s: %d seeds, cycles %.0f..%.0f, a state every %.0f cycles\n\n", label, ns, first,
@@ -160,7 +182,7 @@ int main(int argc, char **argv)
          "half the run means the run has no stationary part):\n\n", BURN_Z);
   printf("| estimate | significant cuts | no stationary part | latest cut (cycle) | largest |z| |\n"
          "|---|---|---|---|---|\n");
-  double burn = first;
+  double burn = first, cut[MAX_EST];
   int usable[MAX_EST];
   for (int e = 0; e < nest; e++) {
     int nsig = 0, nseen = 0, nlimit = 0;
@@ -178,6 +200,7 @@ int main(int argc, char **argv)
       }
     }
     usable[e] = nseen == ns;
+    cut[e] = latest;
     if (!usable[e]) {
       printf("| %s | (no values) | | | |\n", est_name[e]);
       continue;
@@ -186,33 +209,43 @@ int main(int argc, char **argv)
            zmax);
     burn = fmax(burn, latest);
   }
-  printf("\nBurn-in used: %.0f cycles.\n\n", burn);
-
-  /* 2./3. windows */
-  double lmax = last - burn;
-  int nwin = 0;
-  double L[32];
-  for (double l = lmax; l / interval + 1 >= (double)min_states && nwin < 32; l /= 2)
-    L[nwin++] = floor(l / interval) * interval;
+  double from[MAX_EST];
+  for (int e = 0; e < nest; e++)
+    from[e] = !isnan(start_cycle) ? start_cycle : !strcmp(start, "each") ? cut[e] : burn;
+  if (!isnan(start_cycle)) {
+    printf("\nLatest cut over the estimates: %.0f cycles. Windows start at cycle %.0f "
+           "(--start).\n\n", burn, start_cycle);
+  } else if (!strcmp(start, "each")) {
+    printf("\nLatest cut over the estimates: %.0f cycles. Each estimate's windows start at its "
+           "own latest cut (--start each).\n\n", burn);
+  } else {
+    printf("\nBurn-in used: %.0f cycles.\n\n", burn);
+  }
   FILE *out = csv ? fopen(csv, "a") : NULL;
   if (csv && !out) {
     fprintf(stderr, "bench_errors: %s: cannot append\n", csv);
     return 1;
   }
-  printf("| estimate | cycles | CPU s | mean | blocked sem | spread over seeds | tau_int (cycles) |"
-         " rel. error (spread) |\n|---|---|---|---|---|---|---|---|\n");
+  printf("| estimate | from cycle | cycles | CPU s | mean | blocked sem | spread over seeds | tau_int (cycles) |"
+         " rel. error (spread) |\n|---|---|---|---|---|---|---|---|---|\n");
   double need5[MAX_EST], need1[MAX_EST], need5b[MAX_EST], need1b[MAX_EST], slope[MAX_EST];
-  double seeds5[MAX_EST], seeds1[MAX_EST], cost_short = 0.0;
+  double seeds5[MAX_EST], seeds1[MAX_EST], cost_short[MAX_EST];
   for (int e = 0; e < nest; e++) {
     double logl[32], logs[32];
     int nfit = 0;
+    cost_short[e] = NAN;
     need5[e] = need1[e] = need5b[e] = need1b[e] = slope[e] = seeds5[e] = seeds1[e] = NAN;
     if (!usable[e]) continue;
+    /* windows [from, from + L], L halving from the longest (at least min_states states) */
+    int nwin = 0;
+    double L[32];
+    for (double l = last - from[e]; l / interval + 1 >= (double)min_states && nwin < 32; l /= 2)
+      L[nwin++] = floor(l / interval) * interval;
     for (int w = nwin - 1; w >= 0; w--) {
       double means[MAX_SEEDS], sems[MAX_SEEDS], taus[MAX_SEEDS];
       size_t nst = 0;
       for (int k = 0; k < ns; k++) {
-        size_t n = take(&S[k], e, burn, burn + L[w], x, NULL);
+        size_t n = take(&S[k], e, from[e], from[e] + L[w], x, NULL);
         epi_blocking_result b;
         epi_blocking_analyse(x, n, &b);
         means[k] = b.mean;
@@ -223,17 +256,17 @@ int main(int argc, char **argv)
       double mu = gsl_stats_mean(means, 1, ns), spread = gsl_stats_sd(means, 1, ns);
       double sem = gsl_stats_mean(sems, 1, ns), tau = gsl_stats_mean(taus, 1, ns);
       /* the run starts at cycle 0: an anneal before the series' first cycle costs too */
-      double cpu = (burn + L[w]) * sim_cpu + (double)nst * an_cpu;
+      double cpu = (from[e] + L[w]) * sim_cpu + (double)nst * an_cpu;
       double rs = spread / fabs(mu), rb = sem / fabs(mu);
-      printf("| %s | %.0f | %.1f | %.5g | %.2g | %.2g | %.3g | %.2g%% |\n", est_name[e], L[w], cpu,
-             mu, sem, spread, tau, 100 * rs);
+      printf("| %s | %.0f | %.0f | %.1f | %.5g | %.2g | %.2g | %.3g | %.2g%% |\n", est_name[e],
+             from[e], L[w], cpu, mu, sem, spread, tau, 100 * rs);
       if (out)
         fprintf(out, "%s,%s,%.0f,%.4g,%.8g,%.4g,%.4g,%.4g,%.4g,%.4g,%d\n", label, est_name[e], L[w],
                 cpu, mu, sem, tau, spread, rb, rs, ns);
       if (spread > 0.0) logl[nfit] = log(L[w]), logs[nfit++] = log(spread);
       if (w == nwin - 1) {
         seeds5[e] = ceil(pow(rs / 0.05, 2)), seeds1[e] = ceil(pow(rs / 0.01, 2));
-        cost_short = cpu;
+        cost_short[e] = cpu;
       }
       if (w == 0) {
         need5[e] = L[w] * pow(rs / 0.05, 2), need1[e] = L[w] * pow(rs / 0.01, 2);
@@ -246,20 +279,20 @@ int main(int argc, char **argv)
       slope[e] = c1;
     }
   }
-  printf("\nCycles (after the burn-in) for a relative error of 5%% and 1%%, extrapolated from the "
-         "longest window as L (e / target)^2, where the spread over seeds falls with L (slope of "
-         "log spread against log L below -1/4); otherwise independent runs (seeds) of the "
-         "shortest window (%.1f CPU s each):\n\n| estimate | slope | 5%% (seed spread) | "
-         "1%% (seed spread) | 5%% (blocked sem) | 1%% (blocked sem) |\n|---|---|---|---|---|---|\n",
-         cost_short);
+  printf("\nCycles (after the window's start) for a relative error of 5%% and 1%%, extrapolated "
+         "from the longest window as L (e / target)^2, where the spread over seeds falls with L "
+         "(slope of log spread against log L below -1/4); otherwise independent runs (seeds) of "
+         "the shortest window (its CPU s each, last column):\n\n| estimate | from cycle | slope | "
+         "5%% (seed spread) | 1%% (seed spread) | 5%% (blocked sem) | 1%% (blocked sem) | CPU s of "
+         "the shortest window |\n|---|---|---|---|---|---|---|---|\n");
   for (int e = 0; e < nest; e++) {
     if (!usable[e]) continue;
     if (slope[e] < -0.25)
-      printf("| %s | %.2f | %.3g cycles | %.3g cycles | %.3g | %.3g |\n", est_name[e], slope[e],
-             need5[e], need1[e], need5b[e], need1b[e]);
+      printf("| %s | %.0f | %.2f | %.3g cycles | %.3g cycles | %.3g | %.3g | %.1f |\n", est_name[e],
+             from[e], slope[e], need5[e], need1[e], need5b[e], need1b[e], cost_short[e]);
     else
-      printf("| %s | %.2f | %.0f runs | %.0f runs | (%.3g) | (%.3g) |\n", est_name[e], slope[e],
-             seeds5[e], seeds1[e], need5b[e], need1b[e]);
+      printf("| %s | %.0f | %.2f | %.0f runs | %.0f runs | (%.3g) | (%.3g) | %.1f |\n", est_name[e],
+             from[e], slope[e], seeds5[e], seeds1[e], need5b[e], need1b[e], cost_short[e]);
   }
   printf("\n");
   if (out) fclose(out);
