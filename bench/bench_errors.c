@@ -32,7 +32,11 @@
  * usage: bench_errors [--label NAME] [--sim-cpu S] [--analysis-cpu S] [--min-states N]
  *                     [--start latest|each|CYCLE] [--csv PATH] SERIES.csv ...
  * Prints the burn-in and a markdown table; --csv appends one line per estimate and window:
- *   label,estimate,cycles,cpu_s,mean,sem,tau_cycles,spread,rel_sem,rel_spread,seeds
+ *   label,estimate,cycles,cpu_s,mean,sem,tau_cycles,spread,rel_sem,rel_spread,seeds,from,
+ *   drift,drift_z
+ * (drift: the mean over seeds of the window's second half minus its first; drift_z: that over
+ * its standard error from the seeds, which are independent: a test of stationarity that,
+ * unlike the within-run checks of analysis_node, needs no autocorrelation time).
  */
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_statistics_double.h>
@@ -227,7 +231,8 @@ int main(int argc, char **argv)
     return 1;
   }
   printf("| estimate | from cycle | cycles | CPU s | mean | blocked sem | spread over seeds | tau_int (cycles) |"
-         " rel. error (spread) |\n|---|---|---|---|---|---|---|---|---|\n");
+         " rel. error (spread) | drift (2nd - 1st half) | its z over seeds |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n");
   double need5[MAX_EST], need1[MAX_EST], need5b[MAX_EST], need1b[MAX_EST], slope[MAX_EST];
   double seeds5[MAX_EST], seeds1[MAX_EST], cost_short[MAX_EST];
   for (int e = 0; e < nest; e++) {
@@ -242,7 +247,7 @@ int main(int argc, char **argv)
     for (double l = last - from[e]; l / interval + 1 >= (double)min_states && nwin < 32; l /= 2)
       L[nwin++] = floor(l / interval) * interval;
     for (int w = nwin - 1; w >= 0; w--) {
-      double means[MAX_SEEDS], sems[MAX_SEEDS], taus[MAX_SEEDS];
+      double means[MAX_SEEDS], sems[MAX_SEEDS], taus[MAX_SEEDS], drifts[MAX_SEEDS];
       size_t nst = 0;
       for (int k = 0; k < ns; k++) {
         size_t n = take(&S[k], e, from[e], from[e] + L[w], x, NULL);
@@ -252,17 +257,25 @@ int main(int argc, char **argv)
         sems[k] = b.sem;
         taus[k] = b.tau_int * interval;
         nst = n;
+        /* the window's second half minus its first, per seed */
+        size_t h = n / 2;
+        drifts[k] = h ? gsl_stats_mean(x + (n - h), 1, h) - gsl_stats_mean(x, 1, h) : NAN;
       }
+      /* drift over the seeds: the seeds are independent, so its z needs no tau_int, unlike
+       * analysis_node's within-run checks; it tests those checks on this protocol */
+      double dmu = gsl_stats_mean(drifts, 1, ns), dsd = gsl_stats_sd(drifts, 1, ns);
+      double dz = dsd > 0.0 ? dmu / (dsd / sqrt((double)ns)) : dmu == 0.0 ? 0.0 : NAN;
       double mu = gsl_stats_mean(means, 1, ns), spread = gsl_stats_sd(means, 1, ns);
       double sem = gsl_stats_mean(sems, 1, ns), tau = gsl_stats_mean(taus, 1, ns);
       /* the run starts at cycle 0: an anneal before the series' first cycle costs too */
       double cpu = (from[e] + L[w]) * sim_cpu + (double)nst * an_cpu;
       double rs = spread / fabs(mu), rb = sem / fabs(mu);
-      printf("| %s | %.0f | %.0f | %.1f | %.5g | %.2g | %.2g | %.3g | %.2g%% |\n", est_name[e],
-             from[e], L[w], cpu, mu, sem, spread, tau, 100 * rs);
+      printf("| %s | %.0f | %.0f | %.1f | %.5g | %.2g | %.2g | %.3g | %.2g%% | %+.2g%% | %.1f |\n",
+             est_name[e], from[e], L[w], cpu, mu, sem, spread, tau, 100 * rs, 100 * dmu / fabs(mu),
+             dz);
       if (out)
-        fprintf(out, "%s,%s,%.0f,%.4g,%.8g,%.4g,%.4g,%.4g,%.4g,%.4g,%d\n", label, est_name[e], L[w],
-                cpu, mu, sem, tau, spread, rb, rs, ns);
+        fprintf(out, "%s,%s,%.0f,%.4g,%.8g,%.4g,%.4g,%.4g,%.4g,%.4g,%d,%.0f,%.4g,%.3g\n", label,
+                est_name[e], L[w], cpu, mu, sem, tau, spread, rb, rs, ns, from[e], dmu, dz);
       if (spread > 0.0) logl[nfit] = log(L[w]), logs[nfit++] = log(spread);
       if (w == nwin - 1) {
         seeds5[e] = ceil(pow(rs / 0.05, 2)), seeds1[e] = ceil(pow(rs / 0.01, 2));
