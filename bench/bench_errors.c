@@ -11,7 +11,8 @@
  *     such as an island's hexagon fraction while it keeps ordering, then does not cut the
  *     others' windows short); --start CYCLE: every window starts there (e.g. the shipped
  *     run.sample_from, to measure the protocol as it is; the cuts are still reported).
- *  2. windows [burn, burn + L] for L = Lmax, Lmax/2, ... (at least --min-states states);
+ *  2. windows [burn, burn + L] for L = Lmax, Lmax/2, ... (at least --min-states states;
+ *     Lmax = the rest of the series, or --longest L, e.g. the shipped window's length);
  *     per window and seed: mean, blocked standard error and tau_int (model/blocking.h);
  *     over the seeds: the mean of those, and the spread (standard deviation) of the seed
  *     means, which is the true error of one run of that length.
@@ -30,7 +31,7 @@
  *     (e_shortest / target)^2, whose mean has that error.
  *
  * usage: bench_errors [--label NAME] [--sim-cpu S] [--analysis-cpu S] [--min-states N]
- *                     [--start latest|each|CYCLE] [--csv PATH] SERIES.csv ...
+ *                     [--start latest|each|CYCLE] [--longest CYCLES] [--csv PATH] SERIES.csv ...
  * Prints the burn-in and a markdown table; --csv appends one line per estimate and window:
  *   label,estimate,cycles,cpu_s,mean,sem,tau_cycles,spread,rel_sem,rel_spread,seeds,from,
  *   drift,drift_z
@@ -133,6 +134,7 @@ int main(int argc, char **argv)
   double sim_cpu = 0.0, an_cpu = 0.0;
   long min_states = 20;
   const char *start = "latest";
+  double longest = INFINITY;
   series S[MAX_SEEDS];
   int ns = 0;
   for (int i = 1; i < argc; i++) {
@@ -142,6 +144,14 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[i], "--analysis-cpu") && i + 1 < argc) an_cpu = atof(argv[++i]);
     else if (!strcmp(argv[i], "--min-states") && i + 1 < argc) min_states = atol(argv[++i]);
     else if (!strcmp(argv[i], "--start") && i + 1 < argc) start = argv[++i];
+    else if (!strcmp(argv[i], "--longest") && i + 1 < argc) {
+      char *end;
+      longest = strtod(argv[++i], &end);
+      if (*end || !(longest > 0)) {
+        fprintf(stderr, "bench_errors: --longest '%s': give a number of cycles > 0\n", argv[i]);
+        return 2;
+      }
+    }
     else if (argv[i][0] == '-') {
       fprintf(stderr, "bench_errors: unknown option '%s' (see the comment at the top of "
                       "bench/bench_errors.c)\n", argv[i]);
@@ -244,7 +254,7 @@ int main(int argc, char **argv)
     /* windows [from, from + L], L halving from the longest (at least min_states states) */
     int nwin = 0;
     double L[32];
-    for (double l = last - from[e]; l / interval + 1 >= (double)min_states && nwin < 32; l /= 2)
+    for (double l = fmin(last - from[e], longest); l / interval + 1 >= (double)min_states && nwin < 32; l /= 2)
       L[nwin++] = floor(l / interval) * interval;
     for (int w = nwin - 1; w >= 0; w--) {
       double means[MAX_SEEDS], sems[MAX_SEEDS], taus[MAX_SEEDS], drifts[MAX_SEEDS];
