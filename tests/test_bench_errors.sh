@@ -24,8 +24,9 @@ rc=$?
 check "--start latest: exit $rc" '[ "$rc" = 0 ] && grep -q "^Burn-in used: " "$T/latest.md"'
 cut=$(awk -F'|' '$2 ~ /^ flat / && $3 ~ / of 8 / { gsub(/ /, "", $5); print $5 }' "$T/latest.md")
 # MSER-5 cuts at the transient's end or, in a correlated series, at a later excursion (here
-# up to 1500 cycles = 8 tau_int later); never before the end
-check "the transient's latest cut ($cut) is at cycle 2000..4000" 'num "$cut" ">=" 2000 && num "$cut" "<=" 4000'
+# 1500 cycles = 8 tau_int later with these seeds; 5000 leaves room for other awks), never
+# before the end
+check "the transient's latest cut ($cut) is at cycle 2000..5000" 'num "$cut" ">=" 2000 && num "$cut" "<=" 5000'
 check "ramp: MSER finds no stationary part in some seed" \
   'awk -F"|" "\$2 ~ /^ ramp / { split(\$4, n, \" \"); exit !(n[1] > 0) }" "$T/latest.md"'
 be --start each >"$T/each.md"
