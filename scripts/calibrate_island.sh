@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# calibrate_island.sh - the sweeps behind docs/calibration.md (gamma, rho, chi on the island).
+# calibrate_island.sh - the sweeps behind docs/calibration.md (gamma, rho, chi, c on the island).
 # usage: scripts/calibrate_island.sh [BUILD_DIR] [remodelled|summarise]   (default: build)
 #   ~2 minutes per sweep on the frozen lattice; then the remodelled island (the protocol of
-#   config/island.yaml), every point at seeds $SEEDS (default "1 2 3 4"), ~25 s CPU per run
-#   on an idle host; "remodelled" runs only that last part.  POINTS (default: all of them,
-#   below) picks which of its points to run, e.g. POINTS="defaults gamma=0.3".  "summarise"
-#   reads such per-run lines (of an interrupted run's output, say) on stdin and prints only
-#   the table over the seeds.
+#   config/island.yaml), every point at seeds $SEEDS (default "1 2 3 4"), ~18 s CPU per run
+#   (7 points x 4 seeds: ~8 CPU minutes); "remodelled" runs only that last part.  POINTS
+#   (default: all of them, below) picks which of its points to run, e.g. POINTS="defaults
+#   gamma=0.3".  "summarise" reads such per-run lines (of an interrupted run's output, or of
+#   runs split over several processes) on stdin and prints only the table over the seeds.
 # Prints one summary line per run (see bench/calib_island.c for the columns); the full per-row
 # table of the defaults is printed first; the remodelled part ends with a table of the mean
 # and standard error over the seeds of each point.
