@@ -6,6 +6,24 @@
 
 #include "mesh.h" /* error codes */
 
+/* One way of a pair of cells: cell X's rays PX against cell Y's contour PY, with X's centre
+ * at (Dx, Dy) from Y's; out is X's output row. */
+typedef struct {
+  const double *PX, *PY;
+  double *out;
+  double Dx, Dy;
+} cil_way;
+
+/* The candidates of several ways (all the pairs of one cell A's turn), so that the sector
+ * tests and the retractions run as long loops instead of a few iterations per pair (the
+ * branches that end short loops mispredict, and the vectorised guesses need many). */
+struct epi_cil_batch {
+  int n, nways;
+  cil_way way[EPI_CIL_BATCH];
+  int cj[EPI_CIL_BATCH], cw[EPI_CIL_BATCH], kin[EPI_CIL_BATCH];
+  double tx[EPI_CIL_BATCH], ty[EPI_CIL_BATCH];
+};
+
 epi_cil *epi_cil_alloc(size_t nc, int m)
 {
   if (m < 3 || m > EPI_CIL_MAX_M) return NULL;
@@ -24,10 +42,11 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   w->sy = malloc(w->nc_cap * sizeof *w->sy);
   w->sp = malloc(w->nc_cap * sizeof *w->sp);
   w->copied = malloc(w->nc_cap);
+  w->batch = malloc(sizeof *w->batch);
   w->grid = epi_cell_grid_alloc(w->nc_cap);
   w->cone_half = malloc((EPI_CIL_CONE_BINS + 1) * sizeof *w->cone_half);
   if (!w->cosj || !w->sinj || !w->pmax || !w->pmin || !w->sx || !w->sy || !w->sp || !w->grid ||
-      !w->cone_half || !w->copied) {
+      !w->cone_half || !w->copied || !w->batch) {
     epi_cil_free(w);
     return NULL;
   }
@@ -58,6 +77,7 @@ void epi_cil_free(epi_cil *w)
   free(w->sp);
   free(w->cone_half);
   free(w->copied);
+  free(w->batch);
   epi_cell_grid_free(w->grid);
   free(w);
 }
@@ -315,59 +335,77 @@ static int cell_reaches(epi_cil *w, size_t nc, const double *P_in, double *pall)
   return EPI_OK;
 }
 
+#ifndef CIL_FLUSH
+#define CIL_FLUSH 1024
+#endif
 /* Counts of one call, kept in registers while the pairs are processed. */
 typedef struct {
   size_t pairs, inside, retracted;
 } cil_counts;
 
-/* A's rays PA (largest pa, shortest non-zero la) against B's contour PB (largest pb), with
- * A's centre at (Dx, Dy) from B's, |D|^2 = D2 < (pa + pb)^2: shortens out[] (A's output). */
-static void pair_apply(const epi_cil *w, const double *PA, double pa, double la,
-                       const double *PB, double pb, double Dx, double Dy, double D2,
-                       double D, float jc, double *out, cil_counts *n)
+/* Stage 1 of a way, branch-free: the rays of X's cone (largest ray px, shortest non-zero lx)
+ * whose tips are within py (Y's largest ray) of Y's centre, with the tips relative to Y
+ * (zero rays have their tips at X's centre, never strictly inside Y: skipped).  |D|^2 = D2
+ * < (px + py)^2.  The batch has room for m more candidates. */
+static void way_candidates(const epi_cil *w, epi_cil_batch *bt, const double *PX, double px,
+                           double lx, const double *PY, double py, double Dx, double Dy,
+                           double D2, double D, float jc, double *out)
 {
   const int m = w->m;
   const double *cs = w->cosj, *sn = w->sinj;
-  const double pb2 = pb * pb;
+  const double py2 = py * py;
   int j0, nj;
-  if (!epi_cil_pair_cone(w, pa, la, pb, D2, D, jc, &j0, &nj)) return;
-  /* Stage 1, branch-free: the rays of the cone whose tips are within pb of B's centre (zero
-   * rays have their tips at A's centre, never strictly inside B: skip them), with their
-   * tips relative to B. */
-  int cand[EPI_CIL_MAX_M], nc2 = 0;
-  double tx[EPI_CIL_MAX_M], ty[EPI_CIL_MAX_M];
+  if (!epi_cil_pair_cone(w, px, lx, py, D2, D, jc, &j0, &nj)) return;
+  const int g = bt->nways;
+  int n = bt->n;
   for (int q = 0, j = j0; q < nj; q++, j = j + 1 == m ? 0 : j + 1) {
-    double L = PA[j];
+    double L = PX[j];
     double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
-    cand[nc2] = j;
-    tx[nc2] = dx;
-    ty[nc2] = dy;
-    nc2 += (dx * dx + dy * dy < pb2) & (L > 0);
+    bt->cj[n] = j;
+    bt->cw[n] = g;
+    bt->tx[n] = dx;
+    bt->ty[n] = dy;
+    n += (dx * dx + dy * dy < py2) & (L > 0);
   }
-  /* Stage 2: each candidate's sector (guess, confirmed) and the inside test; the tips
-   * inside are appended branch-free. */
-  int kin[EPI_CIL_MAX_M], jin[EPI_CIL_MAX_M], ni = 0;
+  if (n == bt->n) return;
+  bt->n = n;
+  bt->way[g] = (cil_way){PX, PY, out, Dx, Dy};
+  bt->nways = g + 1;
+}
+
+/* Stages 2 and 3 of the batch: each candidate's sector in Y (guess, confirmed) and the
+ * inside test, the tips inside kept in order (branch-free); then their retractions, a tip
+ * inside several contours keeping the shortest length.  Empties the batch. */
+static void batch_flush(const epi_cil *w, epi_cil_batch *bt, cil_counts *n)
+{
+  const int m = w->m, nb = bt->n;
   const float inv_f = (float)w->inv_dphi;
   const float kmax = (float)m - 0.5f; /* truncates to m - 1 */
-  for (int q = 0; q < nc2; q++) kin[q] = (int)sector_guess_f((float)tx[q], (float)ty[q], inv_f, kmax);
-  for (int q = 0; q < nc2; q++) {
+  int *kin = bt->kin, *cj = bt->cj, *cw = bt->cw;
+  const double *tx = bt->tx, *ty = bt->ty;
+  for (int q = 0; q < nb; q++) kin[q] = (int)sector_guess_f((float)tx[q], (float)ty[q], inv_f, kmax);
+  int ni = 0;
+  for (int q = 0; q < nb; q++) {
     const double dx = tx[q], dy = ty[q];
-    int k = sector_exact(w, dx, dy, kin[q]); /* kin[ni <= q] is overwritten behind q */
-    jin[ni] = cand[q];
+    const int g = cw[q];
+    int k = sector_exact(w, dx, dy, kin[q]); /* the arrays' [ni <= q] are overwritten behind q */
+    cj[ni] = cj[q];
+    cw[ni] = g;
     kin[ni] = k;
-    ni += edge_side(w, PB, k, dx, dy) > 0;
+    ni += edge_side(w, bt->way[g].PY, k, dx, dy) > 0;
   }
-  /* Stage 3: the retractions; a tip inside several contours keeps the shortest length. */
   n->inside += (size_t)ni;
   for (int q = 0; q < ni; q++) {
-    const int j = jin[q];
-    const double L = PA[j];
-    double Ln = retract_from(w, PB, Dx, Dy, j, L, kin[q]);
-    if (Ln < out[j]) {
-      n->retracted += out[j] == L;
-      out[j] = Ln;
+    const cil_way *wy = &bt->way[cw[q]];
+    const int j = cj[q];
+    const double L = wy->PX[j];
+    double Ln = retract_from(w, wy->PY, wy->Dx, wy->Dy, j, L, kin[q]);
+    if (Ln < wy->out[j]) {
+      n->retracted += wy->out[j] == L;
+      wy->out[j] = Ln;
     }
   }
+  bt->n = bt->nways = 0;
 }
 
 /* epi_cil_prepare, with P_out filled from P_in (copy) or left for the caller to fill. */
@@ -421,6 +459,10 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
    * against A's, with D(B, A) = -D(A, B) exactly (subtraction and the minimum image are odd
    * functions in floating point). */
   cil_counts n = {0, 0, 0};
+  epi_cil_batch *bt = w->batch;
+  bt->n = bt->nways = 0;
+  /* room for the two ways of a pair (2 m candidates, and as many ways at most) */
+  const int flush_at = CIL_FLUSH > 2 * m ? CIL_FLUSH : EPI_CIL_BATCH;
   for (size_t ta = 0; ta < nc; ta++) { /* A in bin order too: neighbours stay in cache */
     const size_t a = (size_t)g->item[ta];
     if (!copied[a]) {
@@ -454,13 +496,15 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
         const float jca = direction_f((float)-Dx, (float)-Dy, (float)w->inv_dphi);
         const float jcb = jca + 0.5f * (float)m < (float)m ? jca + 0.5f * (float)m
                                                             : jca - 0.5f * (float)m;
-        pair_apply(w, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2, D, jca,
-                   P_out + a * m, &n);
-        pair_apply(w, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2, D, jcb,
-                   P_out + b * m, &n);
+        if (bt->n + 2 * m > flush_at) batch_flush(w, bt, &n);
+        way_candidates(w, bt, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2, D,
+                       jca, P_out + a * m);
+        way_candidates(w, bt, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2, D,
+                       jcb, P_out + b * m);
       }
     }
   }
+  batch_flush(w, bt, &n);
   w->n_pairs = n.pairs;
   w->n_inside = n.inside;
   w->n_retracted = n.retracted;

@@ -29,6 +29,10 @@
 /* Bins of the cone's half-angle table over cos in [-1, 1] (epi_cil_pair_cone). */
 #define EPI_CIL_CONE_BINS 1024
 
+/* Candidates held by epi_cil_apply between flushes (at least 2 EPI_CIL_MAX_M). */
+#define EPI_CIL_BATCH 4096
+typedef struct epi_cil_batch epi_cil_batch;
+
 typedef struct {
   int m;
   double dphi;       /* 2 pi / m */
@@ -41,6 +45,7 @@ typedef struct {
   double *pmin;      /* [nc_cap]: shortest non-zero ray (INFINITY if none) */
   double *sx, *sy, *sp; /* [nc_cap]: centres and pmax in the grid's bin order */
   uint8_t *copied;   /* [nc_cap]: P_out's row already copied from P_in (epi_cil_apply) */
+  epi_cil_batch *batch; /* epi_cil_apply's candidates (cil.c) */
   float *cone_half;  /* [EPI_CIL_CONE_BINS + 1]: acos(-1 + 2 i / BINS) m / (2 pi), rounded up */
   size_t nc_cap;
   /* statistics of the last epi_cil_apply */
