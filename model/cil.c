@@ -6,6 +6,12 @@
 
 #include "mesh.h" /* error codes */
 
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define EPI_CIL_HAVE_AVX2 1
+#else
+#define EPI_CIL_HAVE_AVX2 0
+#endif
+
 /* One way of a pair of cells: cell X's rays PX against cell Y's contour PY, with X's centre
  * at (Dx, Dy) from Y's; out is X's output row. */
 typedef struct {
@@ -20,7 +26,9 @@ typedef struct {
 struct epi_cil_batch {
   int n, nways;
   cil_way way[EPI_CIL_BATCH];
-  int cj[EPI_CIL_BATCH], cw[EPI_CIL_BATCH], kin[EPI_CIL_BATCH];
+  const double *P;    /* P_in: every PY is P + a multiple of m */
+  int cj[EPI_CIL_BATCH], cw[EPI_CIL_BATCH], kin[EPI_CIL_BATCH], flag[EPI_CIL_BATCH];
+  ptrdiff_t yo[EPI_CIL_BATCH]; /* PY - P of the candidate's way */
   double tx[EPI_CIL_BATCH], ty[EPI_CIL_BATCH];
 };
 
@@ -30,6 +38,9 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   epi_cil *w = calloc(1, sizeof *w);
   if (!w) return NULL;
   w->m = m;
+#if EPI_CIL_HAVE_AVX2
+  w->simd = __builtin_cpu_supports("avx2") != 0;
+#endif
   w->dphi = 2.0 * M_PI / m;
   w->sin_dphi = sin(w->dphi);
   w->inv_dphi = m / (2.0 * M_PI);
@@ -357,12 +368,14 @@ static void way_candidates(const epi_cil *w, epi_cil_batch *bt, const double *PX
   int j0, nj;
   if (!epi_cil_pair_cone(w, px, lx, py, D2, D, jc, &j0, &nj)) return;
   const int g = bt->nways;
+  const ptrdiff_t yo = PY - bt->P;
   int n = bt->n;
   for (int q = 0, j = j0; q < nj; q++, j = j + 1 == m ? 0 : j + 1) {
     double L = PX[j];
     double dx = Dx + L * cs[j], dy = Dy + L * sn[j];
     bt->cj[n] = j;
     bt->cw[n] = g;
+    bt->yo[n] = yo;
     bt->tx[n] = dx;
     bt->ty[n] = dy;
     n += (dx * dx + dy * dy < py2) & (L > 0);
@@ -373,26 +386,80 @@ static void way_candidates(const epi_cil *w, epi_cil_batch *bt, const double *PX
   bt->nways = g + 1;
 }
 
-/* Stages 2 and 3 of the batch: each candidate's sector in Y (guess, confirmed) and the
- * inside test, the tips inside kept in order (branch-free); then their retractions, a tip
- * inside several contours keeping the shortest length.  Empties the batch. */
-static void batch_flush(const epi_cil *w, epi_cil_batch *bt, cil_counts *n)
+/* Stage 2 of the batch, without control flow so that GCC vectorises both loops: each
+ * candidate's sector guessed (kin) and confirmed, and the inside test in it (flag 1 inside,
+ * 0 outside, 2 the guess not confirmed: rare, batch_flush decides).  Every lane does the
+ * scalar code's IEEE operations in the same order (no contraction into FMA: ISO C mode
+ * has -ffp-contract=off, and AVX2 does not enable FMA), so both builds below give the same
+ * bits. */
+static inline __attribute__((always_inline)) void batch_sectors_body(const epi_cil *w,
+                                                                     epi_cil_batch *bt)
 {
   const int m = w->m, nb = bt->n;
   const float inv_f = (float)w->inv_dphi;
   const float kmax = (float)m - 0.5f; /* truncates to m - 1 */
-  int *kin = bt->kin, *cj = bt->cj, *cw = bt->cw;
+  int *kin = bt->kin, *flag = bt->flag;
   const double *tx = bt->tx, *ty = bt->ty;
   for (int q = 0; q < nb; q++) kin[q] = (int)sector_guess_f((float)tx[q], (float)ty[q], inv_f, kmax);
-  int ni = 0;
+  const double *c = w->cosj, *sn = w->sinj, *P = bt->P;
+  const double sdp = w->sin_dphi;
+  const ptrdiff_t *yo = bt->yo;
   for (int q = 0; q < nb; q++) {
     const double dx = tx[q], dy = ty[q];
-    const int g = cw[q];
-    int k = sector_exact(w, dx, dy, kin[q]); /* the arrays' [ni <= q] are overwritten behind q */
-    cj[ni] = cj[q];
-    cw[ni] = g;
+    const int k = kin[q], k1 = k + 1 - m * (k + 1 == m);
+    const double c0 = c[k], s0 = sn[k], c1 = c[k + 1], s1 = sn[k + 1];
+    /* sector_exact's test, then edge_side's expressions */
+    const int ok = (c0 * dy - s0 * dx >= 0) & (c1 * dy - s1 * dx < 0) &
+                   (dx * dx + dy * dy > 1e-200);
+    const double pk = P[yo[q] + k], pk1 = P[yo[q] + k1];
+    const double ex = pk1 * c1 - pk * c0, ey = pk1 * s1 - pk * s0;
+    const int in = ex * dy - ey * dx + pk * pk1 * sdp > 0;
+    flag[q] = ok * in + 2 * (1 - ok);
+  }
+}
+
+static void batch_sectors_base(const epi_cil *w, epi_cil_batch *bt)
+{
+  batch_sectors_body(w, bt);
+}
+
+#if EPI_CIL_HAVE_AVX2
+/* The same for processors with AVX2 (w->simd): 4 doubles a lane, and gathers for the
+ * sectors' table entries and rays, which baseline x86-64 (SSE2) lacks, so GCC leaves the
+ * second loop scalar there. */
+__attribute__((target("avx2"))) static void batch_sectors_avx2(const epi_cil *w,
+                                                               epi_cil_batch *bt)
+{
+  batch_sectors_body(w, bt);
+}
+#endif
+
+/* Stages 2 and 3 of the batch: each candidate's sector in Y and the inside test
+ * (batch_sectors_*), the tips inside kept in order (branch-free); then their retractions,
+ * a tip inside several contours keeping the shortest length.  Empties the batch. */
+static void batch_flush(const epi_cil *w, epi_cil_batch *bt, cil_counts *n)
+{
+  const int nb = bt->n;
+  int *kin = bt->kin, *cj = bt->cj, *cw = bt->cw, *flag = bt->flag;
+  const double *tx = bt->tx, *ty = bt->ty, *P = bt->P;
+  const ptrdiff_t *yo = bt->yo;
+#if EPI_CIL_HAVE_AVX2
+  if (w->simd)
+    batch_sectors_avx2(w, bt);
+  else
+#endif
+    batch_sectors_base(w, bt);
+  int ni = 0;
+  for (int q = 0; q < nb; q++) {
+    int k = kin[q], in = flag[q];
+    if (in == 2) { /* sector_exact's fallback */
+      k = sector_of(w, tx[q], ty[q]);
+      in = edge_side(w, P + yo[q], k, tx[q], ty[q]) > 0;
+    }
+    cj[ni] = cj[q]; /* the arrays' [ni <= q] are overwritten behind q */
+    cw[ni] = cw[q];
     kin[ni] = k;
-    ni += edge_side(w, bt->way[g].PY, k, dx, dy) > 0;
+    ni += in;
   }
   n->inside += (size_t)ni;
   for (int q = 0; q < ni; q++) {
@@ -461,6 +528,7 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   cil_counts n = {0, 0, 0};
   epi_cil_batch *bt = w->batch;
   bt->n = bt->nways = 0;
+  bt->P = P_in;
   /* room for the two ways of a pair (2 m candidates, and as many ways at most) */
   const int flush_at = CIL_FLUSH > 2 * m ? CIL_FLUSH : EPI_CIL_BATCH;
   for (size_t ta = 0; ta < nc; ta++) { /* A in bin order too: neighbours stay in cache */

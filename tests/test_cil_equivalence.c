@@ -6,7 +6,9 @@
  *   basal centre r_b must be equal (memcmp) after every cycle, and so must the counts of
  *   pairs, tips inside and rays retracted;
  * - the two routines on the same input each cycle also give the same output, so a
- *   difference is reported at the first cycle where it happens.
+ *   difference is reported at the first cycle where it happens; on a processor with AVX2
+ *   the new routine runs there with its vectorised sector tests (epi_cil.simd) on even
+ *   cycles and with the baseline code on odd ones, so both builds of it are compared.
  */
 #include <gsl/gsl_rng.h>
 #include <math.h>
@@ -80,7 +82,9 @@ static void scene(epi_scene_kind kind, const char *name)
   if (!ref || !fresh || !out_ref || !out_new) exit(1);
   int first_bad = -1, same_input_bad = -1, counts_bad = -1;
   double retracted = 0;
+  const int have_simd = fresh->simd;
   for (int cyc = 0; cyc < CYCLES && first_bad < 0; cyc++) {
+    fresh->simd = have_simd && cyc % 2 == 0;
     epi_mc_cycle(a.mesh, &p, &o, a.rng, &a.st);
     epi_mc_cycle(b.mesh, &p, &o, b.rng, &b.st);
     if (epi_substrate_step(a.sub, a.mesh, &p, EPI_INTEGRATOR_EXACT, a.rng)) exit(1);
@@ -118,6 +122,9 @@ static void scene(epi_scene_kind kind, const char *name)
         "cycle %d)", name, same_input_bad);
   CHECK(counts_bad < 0, "%s: same pairs / inside / retracted counts (first difference at "
         "cycle %d)", name, counts_bad);
+  testlib_note("%s: the new routine's sector tests %s", name,
+               have_simd ? "in AVX2 (even cycles, and the trajectory) and baseline (odd cycles)"
+                         : "in baseline code only (no AVX2 on this processor)");
   /* the comparison means something only if contact inhibition was busy */
   CHECK(retracted / CYCLES > 5, "%s: %.1f rays retracted per cell per cycle (> 5)", name,
         retracted / CYCLES);
