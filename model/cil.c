@@ -20,9 +20,10 @@ typedef struct {
   double Dx, Dy;
 } cil_way;
 
-/* The candidates of several ways (all the pairs of one cell A's turn), so that the sector
- * tests and the retractions run as long loops instead of a few iterations per pair (the
- * branches that end short loops mispredict, and the vectorised guesses need many). */
+/* The candidates of many ways (the pairs of several cells' turns, until CIL_FLUSH), so that
+ * the sector tests and the retractions run as long loops instead of a few iterations per
+ * pair (the branches that end short loops mispredict, and the vectorised guesses need many).
+ * About 320 KB, once per workspace. */
 struct epi_cil_batch {
   int n, nways;
   cil_way way[EPI_CIL_BATCH];
@@ -346,9 +347,10 @@ static int cell_reaches(epi_cil *w, size_t nc, const double *P_in, double *pall)
   return EPI_OK;
 }
 
-#ifndef CIL_FLUSH
+/* The batch is flushed before it could exceed this many candidates (~16 cells' turns at
+ * m = 50; 256 and 4000 measured slower, docs/performance.md), or EPI_CIL_BATCH when 2 m
+ * rays do not fit. */
 #define CIL_FLUSH 1024
-#endif
 /* Counts of one call, kept in registers while the pairs are processed. */
 typedef struct {
   size_t pairs, inside, retracted;
