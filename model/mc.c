@@ -1,4 +1,7 @@
 /* mc.c - the Metropolis driver: choose a vertex and a move, evaluate, accept, apply. */
+/* GSL's own inline gsl_rng_uniform and gsl_rng_uniform_int (the same generator calls, one
+ * function call fewer per draw; an attempt draws 4-5 numbers). */
+#define HAVE_INLINE 1
 #include "mc.h"
 
 #include <math.h>
@@ -82,12 +85,19 @@ typedef struct {
   double u[EPI_MOVE_MAX_AHEAD];
 } attempt_draw;
 
-static attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, gsl_rng *rng)
+/* The sum of the table's weights, in the order draw_attempt has always summed them. */
+static double weight_sum(const epi_mc_opts *o)
+{
+  double wsum = 0.0;
+  for (int k = 0; k < o->nmoves; k++) wsum += o->weight[k];
+  return wsum;
+}
+
+/* wsum: weight_sum(o). */
+static attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, double wsum, gsl_rng *rng)
 {
   attempt_draw d;
   d.v = v;
-  double wsum = 0.0;
-  for (int k = 0; k < o->nmoves; k++) wsum += o->weight[k];
   const double u = gsl_rng_uniform(rng) * wsum;
   /* the first move whose cumulative weight exceeds u (the last if rounding leaves none) */
   double acc = 0.0;
@@ -126,7 +136,8 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
                    epi_mc_stats *st)
 {
   if (m->nv == 0) return 0;
-  const attempt_draw d = draw_attempt((int32_t)gsl_rng_uniform_int(rng, m->nv), o, rng);
+  const attempt_draw d =
+      draw_attempt((int32_t)gsl_rng_uniform_int(rng, m->nv), o, weight_sum(o), rng);
   return attempt(m, p, o, rng, st, &d);
 }
 
@@ -249,46 +260,53 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
   /* Attempts are drawn EPI_MC_AHEAD attempts ahead, each vertex (uniform: among all the
    * vertices there are when it is drawn; blocked: among those of the current block) by
    * vertex_source_next; one whose id no longer exists (removed by a junction removal in
-   * between) is drawn again uniformly.  Slot q holds attempt k + q. */
+   * between) is drawn again uniformly.  ahead[] is a ring: attempt k + q is in slot
+   * (k + q) mod EPI_MC_AHEAD, and slot k mod EPI_MC_AHEAD takes attempt k + EPI_MC_AHEAD
+   * once attempt k is out of it. */
+  const double wsum = weight_sum(o);
   vertex_source src;
   vertex_source_init(&src, m, o, rng);
   pipeline_slot ahead[EPI_MC_AHEAD];
   for (int t = 0; t < EPI_MC_AHEAD; t++) {
-    ahead[t].d = draw_attempt(vertex_source_next(&src, m, rng), o, rng);
+    ahead[t].d = draw_attempt(vertex_source_next(&src, m, rng), o, wsum, rng);
     ahead[t].w = -1;
     ahead[t].skip = 0;
     prefetch_vertex(m, ahead[t].d.v);
   }
+  _Static_assert(EPI_MC_AHEAD == 5, "the stages below are k + 1 .. k + 5");
+  static const uint8_t mod5[2 * EPI_MC_AHEAD] = {0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
+  int i0 = 0; /* slot of attempt k */
   for (size_t k = 0; k < n; k++) {
-    attempt_draw d = ahead[0].d;
-    memmove(ahead, ahead + 1, (EPI_MC_AHEAD - 1) * sizeof ahead[0]);
-    pipeline_slot *s = &ahead[EPI_MC_AHEAD - 1];
-    s->d = draw_attempt(vertex_source_next(&src, m, rng), o, rng);
+    const int i1 = mod5[i0 + 1], i2 = mod5[i0 + 2], i3 = mod5[i0 + 3], i4 = mod5[i0 + 4];
+    attempt_draw d = ahead[i0].d;
+    pipeline_slot *s = &ahead[i0];                              /* k + 5 */
+    s->d = draw_attempt(vertex_source_next(&src, m, rng), o, wsum, rng);
     s->w = -1;
     s->skip = 0;
-    prefetch_vertex(m, s->d.v);                                 /* k + 5 */
-    s = &ahead[3];                                              /* k + 4 */
+    prefetch_vertex(m, s->d.v);
+    s = &ahead[i4];                                             /* k + 4 */
     if ((size_t)s->d.v < m->nv) {
       /* most splits are refused from the cell count alone: their cells are not needed */
       const epi_move_type *t = o->move[s->d.kind];
       s->skip = t->skip && t->skip(m, s->d.v);
       if (!s->skip) prefetch_cells(m, s->d.v);
     }
-    s = &ahead[2];                                              /* k + 3 */
+    s = &ahead[i3];                                             /* k + 3 */
     if ((size_t)s->d.v < m->nv && !s->skip) {
       const epi_move_type *t = o->move[s->d.kind];
       if (t->prefetch_positions) t->prefetch_positions(m, s->d.v);
       else prefetch_ring_vertices(m, s->d.v);
-      if (o->move[s->d.kind]->other_end) {
-        s->w = o->move[s->d.kind]->other_end(m, s->d.v, s->d.u);
+      if (t->other_end) {
+        s->w = t->other_end(m, s->d.v, s->d.u);
         if (s->w >= 0) prefetch_vertex(m, s->w);
       }
     }
-    s = &ahead[1];                                              /* k + 2 */
+    s = &ahead[i2];                                             /* k + 2 */
     if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_cells(m, s->w);
-    s = &ahead[0];                                              /* k + 1 */
+    s = &ahead[i1];                                             /* k + 1 */
     if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_ring_vertices(m, s->w);
     while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
     attempt(m, p, o, rng, st, &d);
+    i0 = i1;
   }
 }

@@ -6,73 +6,108 @@
  * measures.  The full evaluation of every cell around v (epi_displace_eval_full) stays as
  * the oracle (tests/test_mc_incremental.c) and as the fallback where the local rule cannot
  * decide (a cell that might span half a periodic box). */
+/* GSL's inline gsl_rng_uniform (as mc.c) */
+#define HAVE_INLINE 1
 #include <math.h>
 #include <string.h>
 
 #include "energy_terms.h"
 #include "mc_internal.h"
 
-/* Position of vertex id relative to (cx, cy), minimum image. */
-static inline void rel(const epi_mesh *m, int32_t id, double cx, double cy, double *x, double *y)
+/* The box as the displacement reads it, copied once per attempt (the proposal's stores could
+ * otherwise alias it, and the compiler would reload it after each). */
+typedef struct {
+  double lx, ly, hx, hy; /* periods and half periods */
+  double nhx, nhy;        /* -hx, -hy */
+  double period;         /* the smallest wrapping period, or INFINITY */
+} disp_box;
+
+static inline void disp_box_init(const epi_box *b, disp_box *d)
 {
-  double dx = m->vxy[2 * id] - cx, dy = m->vxy[2 * id + 1] - cy;
-  epi_box_minimg(&m->box, &dx, &dy);
+  d->lx = b->lx;
+  d->ly = b->ly;
+  d->hx = 0.5 * b->lx;
+  d->hy = 0.5 * b->ly;
+  d->nhx = -d->hx;
+  d->nhy = -d->hy;
+  d->period = b->kind == EPI_BOX_OPEN ? INFINITY
+              : epi_box_wraps_y(b)    ? (b->lx < b->ly ? b->lx : b->ly) /* fmin: a call */
+                                      : b->lx;
+}
+
+/* epi_box_minimg_1d, bit for bit.  For |d| <= l it takes at most one step (from d > l/2,
+ * d - l >= -l/2 after rounding, and the other way round), here without its loops: every
+ * position and cached centroid is in the box [0, l], so their differences are. */
+static inline double mi(double d, double l, double h, double nh)
+{
+  if (__builtin_expect(!(fabs(d) <= l), 0)) return epi_box_minimg_1d(d, l);
+  return d > h ? d - l : (d < nh ? d + l : d);
+}
+
+/* Position of vertex id relative to (ox, oy), minimum image (epi_box_minimg) in a box of
+ * kind `kind` (a constant where it is inlined). */
+static inline __attribute__((always_inline)) void rel(const double *vxy, int32_t id, double ox,
+                                                      double oy, const disp_box *b,
+                                                      epi_box_kind kind, double *x, double *y)
+{
+  double dx = vxy[2 * id] - ox, dy = vxy[2 * id + 1] - oy;
+  if (kind != EPI_BOX_OPEN) dx = mi(dx, b->lx, b->hx, b->nhx);
+  if (kind == EPI_BOX_PERIODIC) dy = mi(dy, b->ly, b->hy, b->nhy);
   *x = dx;
   *y = dy;
 }
 
 /* The rule of epi_ring_measure at one vertex: the turn from the incoming edge (px, py) to
- * the outgoing (ex, ey) must be a left turn (or straight and not a spike); *up counts the
- * edges where the ring goes from downwards to upwards (once for a ring that winds once). */
-static inline int turn_ok(double px, double py, double ex, double ey, int *up)
+ * the outgoing (ex, ey) must be a left turn (or straight and not a spike). */
+static inline int turn_ok(double px, double py, double ex, double ey)
 {
   const double turn = px * ey - py * ex, dot = px * ex + py * ey;
   const double tol = EPI_STRAIGHT_TOL * (px * px + py * py + ex * ex + ey * ey);
-  *up += (py < 0.0 && ey >= 0.0);
   return !(turn < -tol || (turn <= tol && dot <= 0.0));
 }
 
-/* The smallest box period that wraps, or INFINITY. */
-static inline double wrap_period(const epi_box *b)
-{
-  if (b->kind == EPI_BOX_OPEN) return INFINITY;
-  return epi_box_wraps_y(b) ? fmin(b->lx, b->ly) : b->lx;
-}
+/* The ring goes from downwards to upwards at a vertex (counted once for a ring that winds
+ * once, epi_ring_measure).  Either sign is as likely: no branch (&, not &&). */
+static inline int turns_up(double py, double ey) { return (py < 0.0) & (ey >= 0.0); }
 
 enum { LOCAL_OK = 0, LOCAL_INVALID = 1, LOCAL_UNDECIDED = 2 };
 
 /* Cell c with v moved by (ddx, ddy): the new measures from the cache, the validity at v and
- * its two ring neighbours, and the energy.  Adds v's interior angle into *angle when not
- * NULL. */
-static int displace_cell(const epi_mesh *m, const epi_params *p, int32_t c, int32_t v,
-                         double ddx, double ddy, epi_cell_eval *out, double *angle)
+ * its two ring neighbours, and the energy.  Also the edge vectors at v's new position to its
+ * next and previous ring vertex (ang[0..3], for the angle closure) and whether an edge at v
+ * is free (*free_at_v). */
+static inline __attribute__((always_inline)) int
+displace_cell(const epi_mesh *m, const epi_params *p, const disp_box *b, epi_box_kind kind,
+              int32_t c, int32_t v, double ddx, double ddy, epi_cell_eval *out, double *ang,
+              int *free_at_v)
 {
   const epi_cell *cell = &m->cell[c];
   const int n = cell->n;
   if (n < 3) return LOCAL_INVALID;
   const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-  int k = 0;
-  while (r[k].v != v) k++;
-  const int km = k ? k - 1 : n - 1, kmm = km ? km - 1 : n - 1;
-  const int kp = k + 1 == n ? 0 : k + 1, kpp = kp + 1 == n ? 0 : kp + 1;
+  const int k = epi_ring_find(r, n, v);
+  if (k < 0) return LOCAL_INVALID; /* not in a valid mesh */
+  const int km = epi_ring_prev(k, n), kmm = epi_ring_prev(km, n);
+  const int kp = epi_ring_next(k, n), kpp = epi_ring_next(kp, n);
   /* the frame: the cached centroid, about which the old first moment is zero */
   const double ox = cell->ax, oy = cell->ay;
+  const double *vxy = m->vxy;
   double ax, ay, px, py, vx, vy, qx, qy, bx, by;
-  rel(m, r[kmm].v, ox, oy, &ax, &ay);
-  rel(m, r[km].v, ox, oy, &px, &py);
-  rel(m, v, ox, oy, &vx, &vy);
-  rel(m, r[kp].v, ox, oy, &qx, &qy);
-  rel(m, r[kpp].v, ox, oy, &bx, &by);
+  rel(vxy, r[kmm].v, ox, oy, b, kind, &ax, &ay);
+  rel(vxy, r[km].v, ox, oy, b, kind, &px, &py);
+  rel(vxy, v, ox, oy, b, kind, &vx, &vy);
+  rel(vxy, r[kp].v, ox, oy, b, kind, &qx, &qy);
+  rel(vxy, r[kpp].v, ox, oy, b, kind, &bx, &by);
   const double wx = vx + ddx, wy = vy + ddy; /* v's new position */
 
   /* convexity and winding at p, v, q: the turns elsewhere are unchanged */
-  int up_old = 0, up_new = 0;
-  turn_ok(px - ax, py - ay, vx - px, vy - py, &up_old);
-  turn_ok(vx - px, vy - py, qx - vx, qy - vy, &up_old);
-  turn_ok(qx - vx, qy - vy, bx - qx, by - qy, &up_old);
-  const int convex = turn_ok(px - ax, py - ay, wx - px, wy - py, &up_new) &
-                     turn_ok(wx - px, wy - py, qx - wx, qy - wy, &up_new) &
-                     turn_ok(qx - wx, qy - wy, bx - qx, by - qy, &up_new);
+  const int up_old = turns_up(py - ay, vy - py) + turns_up(vy - py, qy - vy) +
+                     turns_up(qy - vy, by - qy);
+  const int up_new = turns_up(py - ay, wy - py) + turns_up(wy - py, qy - wy) +
+                     turns_up(qy - wy, by - qy);
+  const int convex = turn_ok(px - ax, py - ay, wx - px, wy - py) &
+                     turn_ok(wx - px, wy - py, qx - wx, qy - wy) &
+                     turn_ok(qx - wx, qy - wy, bx - qx, by - qy);
   if (!convex || up_new != up_old) return LOCAL_INVALID;
 
   /* the two edges' old and new contributions */
@@ -86,6 +121,8 @@ static int displace_cell(const epi_mesh *m, const epi_params *p, int32_t c, int3
   const double m2a = (wx - px) * (wx - px) + (wy - py) * (wy - py);
   const double m2b = (qx - wx) * (qx - wx) + (qy - wy) * (qy - wy);
   const double dla = sqrt(m2a) - sqrt(l2a), dlb = sqrt(m2b) - sqrt(l2b);
+  const int shared_a = r[km].nbr != EPI_FREE, shared_b = r[k].nbr != EPI_FREE;
+  *free_at_v |= !(shared_a && shared_b);
   epi_ring_measures mz;
   mz.a2 = a2;
   mz.area = 0.5 * a2;
@@ -99,15 +136,14 @@ static int displace_cell(const epi_mesh *m, const epi_params *p, int32_t c, int3
   mz.y0 = oy;
   mz.sx = dsx;
   mz.sy = dsy;
-  mz.shared_len = cell->shared_len + ((r[km].nbr != EPI_FREE ? dla : 0.0) +
-                                      (r[k].nbr != EPI_FREE ? dlb : 0.0));
+  mz.shared_len = cell->shared_len + ((shared_a ? dla : 0.0) + (shared_b ? dlb : 0.0));
   mz.sum_l2 = cell->sum_l2 + ((m2a - l2a) + (m2b - l2b));
   mz.perim = cell->perim + (dla + dlb);
   mz.free_len = mz.perim - mz.shared_len;
   mz.convex = 1;
   /* minimum-image geometry: the cell must span less than half a wrapping period; its width
    * is at most half its perimeter, so below one period it does */
-  if (!(mz.perim < wrap_period(&m->box))) return LOCAL_UNDECIDED;
+  if (!(mz.perim < b->period)) return LOCAL_UNDECIDED;
 
   const int has_basal = m->bx != NULL;
   const epi_term_cell tc = {cell->J, cell->K, &m->box, has_basal ? m->bx[c] : 0.0,
@@ -121,10 +157,10 @@ static int displace_cell(const epi_mesh *m, const epi_params *p, int32_t c, int3
   out->cy = cy;
   out->shared_len = mz.shared_len;
   out->sum_l2 = mz.sum_l2;
-  if (angle) {
-    const double ex = qx - wx, ey = qy - wy, fx = px - wx, fy = py - wy;
-    *angle += atan2(ex * fy - ey * fx, ex * fx + ey * fy);
-  }
+  ang[0] = qx - wx;
+  ang[1] = qy - wy;
+  ang[2] = px - wx;
+  ang[3] = py - wy;
   return LOCAL_OK;
 }
 
@@ -185,31 +221,53 @@ int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_
   return EPI_OK;
 }
 
-int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
-                      double nx, double ny, epi_proposal *prop)
+/* epi_displace_eval in a box of kind `kind` (a constant where it is inlined). */
+static inline __attribute__((always_inline)) int
+displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v, double nx,
+              double ny, epi_proposal *prop, epi_box_kind kind)
 {
   if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
   displace_init(m, v, nx, ny, prop);
+  disp_box b;
+  disp_box_init(&m->box, &b);
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
   const int nc = prop->ncell;
-  const int outline = epi_mesh_vertex_on_outline(m, v);
-  const int need_angles = angles_needed(nc, outline);
-  double asum = 0.0, dE = 0.0;
+  double ang[EPI_MAX_VCELLS][4], dE = 0.0;
+  int free_at_v = 0;
   for (int q = 0; q < nc; q++) {
     const int32_t c = prop->cell[q];
-    int rc = displace_cell(m, p, c, v, nx - ox, ny - oy, &prop->eval[q],
-                           need_angles ? &asum : NULL);
+    int rc = displace_cell(m, p, &b, kind, c, v, nx - ox, ny - oy, &prop->eval[q], ang[q],
+                           &free_at_v);
     if (rc == LOCAL_UNDECIDED) return epi_displace_eval_full(m, p, o, v, nx, ny, prop);
     if (rc) return EPI_EMESH;
     dE += prop->eval[q].energy - m->cell[c].energy;
   }
-  if (need_angles && !epi_angles_ok(asum, outline)) return EPI_EMESH;
+  /* v is on the outline when an edge at it is free (epi_mesh_vertex_on_outline) */
+  const int outline = kind != EPI_BOX_PERIODIC && free_at_v;
+  if (angles_needed(nc, outline)) {
+    double asum = 0.0;
+    for (int q = 0; q < nc; q++) {
+      const double *a = ang[q];
+      asum += atan2(a[0] * a[3] - a[1] * a[2], a[0] * a[2] + a[1] * a[3]);
+    }
+    if (!epi_angles_ok(asum, outline)) return EPI_EMESH;
+  }
   if (outline) {
     const epi_pos_override ov = {{v, -1}, {nx, 0.0}, {ny, 0.0}};
     if (!displace_outline_ok(m, &ov, prop, ox, oy)) return EPI_EMESH;
   }
   prop->dE = dE;
   return EPI_OK;
+}
+
+int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+                      double nx, double ny, epi_proposal *prop)
+{
+  switch (m->box.kind) {
+  case EPI_BOX_PERIODIC: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC);
+  case EPI_BOX_STRIPE: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE);
+  default: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN);
+  }
 }
 
 int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
@@ -235,7 +293,10 @@ static void apply(epi_mesh *m, const epi_proposal *prop)
 }
 
 /* The positions displace_cell reads: in each cell around v, v's two ring neighbours and
- * theirs (the rest of the ring is not read). */
+ * theirs (the rest of the ring is not read); and the second line of each cell record
+ * (shared_len, sum_l2), which the cycle's prefetch of the cells (three attempts earlier)
+ * leaves out: prefetched there, with the first, it made displacements 30% slower at 10^4
+ * cells; here 9% faster (docs/performance.md). */
 static void prefetch_positions(const epi_mesh *m, int32_t v)
 {
   const epi_vertex_cells *vc = &m->vcells[v];
@@ -243,11 +304,11 @@ static void prefetch_positions(const epi_mesh *m, int32_t v)
     const int32_t c = vc->cell[q];
     const int n = m->cell[c].n;
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    int k = 0;
-    while (k < n && r[k].v != v) k++;
-    if (k == n || n < 3) continue;
-    const int km = k ? k - 1 : n - 1, kmm = km ? km - 1 : n - 1;
-    const int kp = k + 1 == n ? 0 : k + 1, kpp = kp + 1 == n ? 0 : kp + 1;
+    const int k = epi_ring_find(r, n, v);
+    __builtin_prefetch((const char *)&m->cell[c] + 64);
+    if (k < 0 || n < 3) continue;
+    const int km = epi_ring_prev(k, n), kmm = epi_ring_prev(km, n);
+    const int kp = epi_ring_next(k, n), kpp = epi_ring_next(kp, n);
     __builtin_prefetch(&m->vxy[2 * r[kmm].v]);
     __builtin_prefetch(&m->vxy[2 * r[km].v]);
     __builtin_prefetch(&m->vxy[2 * r[kp].v]);

@@ -211,10 +211,7 @@ epi_mesh *epi_mesh_tile(const epi_mesh *m, int kx, int ky)
 
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v)
 {
-  const epi_ring_slot *r = epi_mesh_ring(m, c);
-  for (int k = 0; k < m->cell[c].n; k++)
-    if (r[k].v == v) return k;
-  return -1;
+  return epi_ring_find(epi_mesh_ring(m, c), m->cell[c].n, v);
 }
 
 int epi_mesh_link(epi_mesh *m)

@@ -62,6 +62,7 @@ typedef struct {
 
 _Static_assert(sizeof(epi_vertex_cells) == 32, "epi_vertex_cells is half a cache line");
 _Static_assert(sizeof(epi_cell) == 128, "epi_cell is one 128-byte pair of cache lines");
+_Static_assert(EPI_MAX_SIDES >= 8, "epi_ring_find reads 8 slots");
 
 typedef struct {
   epi_box box;
@@ -126,6 +127,27 @@ int epi_mesh_reorder_vertices(epi_mesh *m);
 epi_mesh *epi_mesh_tile(const epi_mesh *m, int kx, int ky);
 /* How often (in MC cycles) sim_node reorders; part of the trajectory, so fixed. */
 #define EPI_MESH_REORDER_EVERY 100
+
+/* Slot of vertex v in the ring r of n slots (the first, in a valid ring the only one), or -1.
+ * The MC looks up the moved vertex in each of its cells at every attempt, at a slot that is
+ * uniform in the ring: a loop that stops at the match mispredicts its exit nearly every time,
+ * so the first 8 slots (one cache line; slots up to EPI_MAX_SIDES are always allocated) are
+ * compared all at once. */
+static inline int epi_ring_find(const epi_ring_slot *r, int n, int32_t v)
+{
+  unsigned hit = 0;
+  for (int k = 0; k < 8; k++) hit |= (unsigned)(r[k].v == v) << k;
+  hit &= (unsigned)((1ull << n) - 1u); /* slots n.. are stale (n <= EPI_MAX_SIDES < 64) */
+  if (hit) return __builtin_ctz(hit);
+  for (int k = 8; k < n; k++)
+    if (r[k].v == v) return k;
+  return -1;
+}
+
+/* The slot before and after slot k in a ring of n, without a branch (k is as likely to be
+ * any slot: a branch on k == 0 mispredicts). */
+static inline int epi_ring_prev(int k, int n) { return k - 1 + (k == 0) * n; }
+static inline int epi_ring_next(int k, int n) { return (k + 1) * (k + 1 != n); }
 
 /* Slot of vertex v in cell c's ring, or -1. */
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v);
