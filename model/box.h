@@ -32,6 +32,16 @@ static inline double epi_box_minimg_1d(double d, double l)
   return d;
 }
 
+/* epi_box_minimg_1d, bit for bit, without its loops where one step is exact: for |d| <= l
+ * (the difference of two points of the box [0, l], which every position and cached centroid
+ * is in) it takes at most one step (from d > l/2, d - l >= -l/2 after rounding, and the
+ * other way round).  h = l/2.  The MC's hot paths (mc_displace.c, mc_valid.c). */
+static inline double epi_box_minimg_near(double d, double l, double h)
+{
+  if (__builtin_expect(!(fabs(d) <= l), 0)) return epi_box_minimg_1d(d, l);
+  return d > h ? d - l : (d < -h ? d + l : d);
+}
+
 static inline void epi_box_minimg(const epi_box *b, double *dx, double *dy)
 {
   if (b->kind != EPI_BOX_OPEN) *dx = epi_box_minimg_1d(*dx, b->lx);

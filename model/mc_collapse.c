@@ -87,16 +87,19 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
       prop->pair[1] = r[first].nbr;
       if (n - 1 < 3) return EPI_EMESH;
     }
+    /* the ring without slot `first`, w renamed v; without branches on the slots (the
+     * position of `first` is as likely to be any) */
     int len = 0;
     for (int t = 0; t < n; t++) {
-      if (t == first) continue;
-      nr[len++] = (epi_ring_slot){(r[t].v == w) ? v : r[t].v, r[t].nbr};
+      nr[len] = (epi_ring_slot){(r[t].v == w) ? v : r[t].v, r[t].nbr};
+      len += t != first; /* nr[len] is overwritten by the next slot */
     }
     (void)second;
     prop->cell[k] = c;
     prop->n[k] = (uint8_t)len;
     for (int t = 0; t < len; t++)
-      if (nr[t].v == v && (nr[t].nbr == EPI_FREE || nr[(t + len - 1) % len].nbr == EPI_FREE)) outline = 1;
+      outline |= (nr[t].v == v) &
+                 ((nr[t].nbr == EPI_FREE) | (nr[epi_ring_prev(t, len)].nbr == EPI_FREE));
   }
   if (!edge_free && epi_mesh_vertex_on_outline(m, v) && epi_mesh_vertex_on_outline(m, w))
     return EPI_EMESH; /* an inner junction across the tissue: merging would pinch it */

@@ -18,7 +18,6 @@
  * otherwise alias it, and the compiler would reload it after each). */
 typedef struct {
   double lx, ly, hx, hy; /* periods and half periods */
-  double nhx, nhy;        /* -hx, -hy */
   double period;         /* the smallest wrapping period, or INFINITY */
 } disp_box;
 
@@ -28,20 +27,9 @@ static inline void disp_box_init(const epi_box *b, disp_box *d)
   d->ly = b->ly;
   d->hx = 0.5 * b->lx;
   d->hy = 0.5 * b->ly;
-  d->nhx = -d->hx;
-  d->nhy = -d->hy;
   d->period = b->kind == EPI_BOX_OPEN ? INFINITY
               : epi_box_wraps_y(b)    ? (b->lx < b->ly ? b->lx : b->ly) /* fmin: a call */
                                       : b->lx;
-}
-
-/* epi_box_minimg_1d, bit for bit.  For |d| <= l it takes at most one step (from d > l/2,
- * d - l >= -l/2 after rounding, and the other way round), here without its loops: every
- * position and cached centroid is in the box [0, l], so their differences are. */
-static inline double mi(double d, double l, double h, double nh)
-{
-  if (__builtin_expect(!(fabs(d) <= l), 0)) return epi_box_minimg_1d(d, l);
-  return d > h ? d - l : (d < nh ? d + l : d);
 }
 
 /* Position of vertex id relative to (ox, oy), minimum image (epi_box_minimg) in a box of
@@ -51,8 +39,8 @@ static inline __attribute__((always_inline)) void rel(const double *vxy, int32_t
                                                       epi_box_kind kind, double *x, double *y)
 {
   double dx = vxy[2 * id] - ox, dy = vxy[2 * id + 1] - oy;
-  if (kind != EPI_BOX_OPEN) dx = mi(dx, b->lx, b->hx, b->nhx);
-  if (kind == EPI_BOX_PERIODIC) dy = mi(dy, b->ly, b->hy, b->nhy);
+  if (kind != EPI_BOX_OPEN) dx = epi_box_minimg_near(dx, b->lx, b->hx);
+  if (kind == EPI_BOX_PERIODIC) dy = epi_box_minimg_near(dy, b->ly, b->hy);
   *x = dx;
   *y = dy;
 }

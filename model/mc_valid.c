@@ -6,16 +6,31 @@
 #include "geometry.h"
 #include "mc_internal.h"
 
-void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const epi_ring_slot *ring, int n,
-                     double rx, double ry, double *x, double *y)
+/* epi_ring_unwrap in a box of kind `kind` (a constant where it is inlined); the periods are
+ * read once (the stores into x, y could alias them). */
+static inline __attribute__((always_inline)) void
+ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const epi_ring_slot *ring, int n,
+            double rx, double ry, double *x, double *y, epi_box_kind kind)
 {
+  const double lx = m->box.lx, ly = m->box.ly, hx = 0.5 * lx, hy = 0.5 * ly;
   for (int k = 0; k < n; k++) {
     double px, py;
     epi_pos_lookup(m, ov, ring[k].v, &px, &py);
     double dx = px - rx, dy = py - ry;
-    epi_box_minimg(&m->box, &dx, &dy);
+    if (kind != EPI_BOX_OPEN) dx = epi_box_minimg_near(dx, lx, hx);
+    if (kind == EPI_BOX_PERIODIC) dy = epi_box_minimg_near(dy, ly, hy);
     x[k] = rx + dx;
     y[k] = ry + dy;
+  }
+}
+
+void epi_ring_unwrap(const epi_mesh *m, const epi_pos_override *ov, const epi_ring_slot *ring, int n,
+                     double rx, double ry, double *x, double *y)
+{
+  switch (m->box.kind) {
+  case EPI_BOX_PERIODIC: ring_unwrap(m, ov, ring, n, rx, ry, x, y, EPI_BOX_PERIODIC); break;
+  case EPI_BOX_STRIPE: ring_unwrap(m, ov, ring, n, rx, ry, x, y, EPI_BOX_STRIPE); break;
+  default: ring_unwrap(m, ov, ring, n, rx, ry, x, y, EPI_BOX_OPEN); break;
   }
 }
 
@@ -48,16 +63,23 @@ int epi_prop_eval_cell(const epi_mesh *m, const epi_params *p, const epi_pos_ove
                          has_basal ? m->bx[c] : 0.0, has_basal ? m->by[c] : 0.0, out))
     return EPI_EMESH; /* not convex */
   if (acc) {
+    /* the slots of ov's vertices, as masks (a loop that branches on every slot's id
+     * mispredicts at the matches), then their entries in ring order, each vertex's own */
+    unsigned hit[2] = {0, 0};
     for (int k = 0; k < n; k++) {
-      int t = (ring[k].v == ov->id[0]) ? 0 : (ring[k].v == ov->id[1]) ? 1 : -1;
-      if (t < 0 || acc->n[t] >= EPI_PROP_MAXC) continue;
-      const int kn = k + 1 == n ? 0 : k + 1, kp = k ? k - 1 : n - 1;
-      const int i = acc->n[t]++;
-      acc->ax[t][i] = x[kn] - x[k];
-      acc->ay[t][i] = y[kn] - y[k];
-      acc->bx[t][i] = x[kp] - x[k];
-      acc->by[t][i] = y[kp] - y[k];
+      hit[0] |= (unsigned)(ring[k].v == ov->id[0]) << k;
+      hit[1] |= (unsigned)(ring[k].v == ov->id[1] && ring[k].v != ov->id[0]) << k;
     }
+    for (int t = 0; t < 2; t++)
+      for (unsigned h = hit[t]; h && acc->n[t] < EPI_PROP_MAXC; h &= h - 1) {
+        const int k = __builtin_ctz(h);
+        const int kn = epi_ring_next(k, n), kp = epi_ring_prev(k, n);
+        const int i = acc->n[t]++;
+        acc->ax[t][i] = x[kn] - x[k];
+        acc->ay[t][i] = y[kn] - y[k];
+        acc->bx[t][i] = x[kp] - x[k];
+        acc->by[t][i] = y[kp] - y[k];
+      }
   }
   return EPI_OK;
 }

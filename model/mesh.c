@@ -310,11 +310,13 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
     int32_t c = vc->cell[q];
     int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    int32_t cand[2] = {r[(s + 1) % n].v, r[(s + n - 1) % n].v};
+    /* the ring neighbours of slot s without the divisions of % (s < 0: not in a valid mesh) */
+    const int sn = s >= 0 ? epi_ring_next(s, n) : (s + 1) % n;
+    const int sp = s >= 0 ? epi_ring_prev(s, n) : (s + n - 1) % n;
+    int32_t cand[2] = {r[sn].v, r[sp].v};
     for (int t = 0; t < 2; t++) {
       int seen = 0;
-      for (int e = 0; e < d; e++)
-        if (out[e] == cand[t]) seen = 1;
+      for (int e = 0; e < d; e++) seen |= out[e] == cand[t]; /* no branch per entry */
       if (!seen && d < EPI_MAX_VCELLS + 1) out[d++] = cand[t];
     }
   }

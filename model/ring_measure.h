@@ -74,7 +74,7 @@ static inline int epi_ring_measure(const double *x, const double *y, const epi_r
     double turn = px * ey - py * ex, dot = px * ex + py * ey;
     double tol = EPI_STRAIGHT_TOL * (px * px + py * py + l2);
     if (turn < -tol || (turn <= tol && dot <= 0.0)) convex = 0;
-    if (py < 0.0 && ey >= 0.0) up_crossings++;
+    up_crossings += (py < 0.0) & (ey >= 0.0); /* no branch: either sign is as likely */
     px = ex;
     py = ey;
   }
