@@ -433,50 +433,38 @@ __attribute__((noinline)) static void profile_run(epi_mesh *m, const epi_params 
   for (int k = 0; k < cycles; k++) epi_mc_cycle(m, p, o, rng, st);
 }
 
-static int profile(const char *what, int cycles)
+/* --profile on the relaxed base tissue (as main's); p: the defaults, o: the default table;
+ * what: "displacement" or "mix". */
+static void profile(const epi_mesh *base, const epi_params *p, epi_mc_opts o, const char *what,
+                   int cycles)
 {
   const int disp = !strcmp(what, "displacement");
-  if ((!disp && strcmp(what, "mix")) || cycles < 1) {
-    fprintf(stderr, "bench_mc: --profile %s %d: expected displacement or mix and cycles >= 1\n",
-            what, cycles);
-    return 2;
-  }
-  epi_params p;
-  epi_params_set_defaults(&p);
-  epi_mc_opts o;
-  epi_mc_opts_set_defaults(&o);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, 2);
-  epi_mesh *base = relaxed_base(&p, &o, rng);
-  epi_mesh *m = tiled_tissue(base, 3, &p);
+  epi_mesh *m = tiled_tissue(base, 3, p);
   if (disp) o.weight[EPI_MOVE_SPLIT] = o.weight[EPI_MOVE_COLLAPSE] = 0.0;
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 3);
   epi_mc_stats st;
   memset(&st, 0, sizeof st);
   const double c0 = cpu_now();
-  profile_run(m, &p, &o, rng, cycles, &st);
+  profile_run(m, p, &o, rng, cycles, &st);
   const double n = (double)(st.attempted[0] + st.attempted[1] + st.attempted[2]);
   printf("bench_mc --profile %s: %zu cells, %.0f attempts in profile_run, %.1f ns/attempt (CPU)\n",
          what, m->nc, n, 1e9 * (cpu_now() - c0) / n);
   epi_mesh_free(m);
-  epi_mesh_free(base);
   gsl_rng_free(rng);
-  return 0;
 }
 
 int main(int argc, char **argv)
 {
-  if (argc > 1 && !strcmp(argv[1], "--profile")) {
-    if (argc != 4) {
-      fprintf(stderr, "usage: bench_mc [max_cells] | bench_mc --profile displacement|mix CYCLES\n");
-      return 2;
-    }
-    return profile(argv[2], atoi(argv[3]));
+  const int prof = argc > 1 && !strcmp(argv[1], "--profile");
+  if (prof && (argc != 4 || (strcmp(argv[2], "displacement") && strcmp(argv[2], "mix")) ||
+               atoi(argv[3]) < 1)) {
+    fprintf(stderr, "bench_mc: usage: bench_mc [max_cells] | bench_mc --profile "
+                    "displacement|mix CYCLES (CYCLES >= 1)\n");
+    return 2;
   }
-  long max_cells = argc > 1 ? atol(argv[1]) : 1100000;
+  long max_cells = argc > 1 && !prof ? atol(argv[1]) : 1100000;
   const int copies[] = {1, 3, 10, 32}; /* 1024, 9216, 102400, 1048576 cells */
-  printf("bench_mc: confluent periodic monolayer, K=0.45 J=0.375, 1/3 of each move; k x k "
-         "copies of a %d x %d tissue relaxed for %d cycles\n", BASE_SIDE, BASE_SIDE, BASE_CYCLES);
   epi_params p;
   epi_params_set_defaults(&p);
   epi_mc_opts o;
@@ -484,6 +472,14 @@ int main(int argc, char **argv)
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 2);
   epi_mesh *base = relaxed_base(&p, &o, rng);
+  if (prof) {
+    profile(base, &p, o, argv[2], atoi(argv[3]));
+    epi_mesh_free(base);
+    gsl_rng_free(rng);
+    return 0;
+  }
+  printf("bench_mc: confluent periodic monolayer, K=0.45 J=0.375, 1/3 of each move; k x k "
+         "copies of a %d x %d tissue relaxed for %d cycles\n", BASE_SIDE, BASE_SIDE, BASE_CYCLES);
   epi_mesh *small = tiled_tissue(base, 1, &p); /* the yardstick of flatness */
 #ifdef EPI_MCLIMIT
   if (max_cells >= 9216) goals_floor(base);
