@@ -211,10 +211,7 @@ epi_mesh *epi_mesh_tile(const epi_mesh *m, int kx, int ky)
 
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v)
 {
-  const epi_ring_slot *r = epi_mesh_ring(m, c);
-  for (int k = 0; k < m->cell[c].n; k++)
-    if (r[k].v == v) return k;
-  return -1;
+  return epi_ring_find(epi_mesh_ring(m, c), m->cell[c].n, v);
 }
 
 int epi_mesh_link(epi_mesh *m)
@@ -313,11 +310,13 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
     int32_t c = vc->cell[q];
     int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    int32_t cand[2] = {r[(s + 1) % n].v, r[(s + n - 1) % n].v};
+    /* the ring neighbours of slot s without the divisions of % (s < 0: not in a valid mesh) */
+    const int sn = s >= 0 ? epi_ring_next(s, n) : (s + 1) % n;
+    const int sp = s >= 0 ? epi_ring_prev(s, n) : (s + n - 1) % n;
+    int32_t cand[2] = {r[sn].v, r[sp].v};
     for (int t = 0; t < 2; t++) {
       int seen = 0;
-      for (int e = 0; e < d; e++)
-        if (out[e] == cand[t]) seen = 1;
+      for (int e = 0; e < d; e++) seen |= out[e] == cand[t]; /* no branch per entry */
       if (!seen && d < EPI_MAX_VCELLS + 1) out[d++] = cand[t];
     }
   }
