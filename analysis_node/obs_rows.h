@@ -1,5 +1,5 @@
 /* obs_rows.h - the hooks of the shipped per-row observables (their table: observables.h).
- * Included by observables.c only. */
+ * Included through observables.h, by observables.c only. */
 #ifndef EPI_ANALYSIS_OBS_ROWS_H
 #define EPI_ANALYSIS_OBS_ROWS_H
 

@@ -1,5 +1,5 @@
 /* obs_tissue.h - the hooks of the shipped per-tissue observables (their table:
- * observables.h).  Included by observables.c only. */
+ * observables.h).  Included through observables.h, by observables.c only. */
 #ifndef EPI_ANALYSIS_OBS_TISSUE_H
 #define EPI_ANALYSIS_OBS_TISSUE_H
 

@@ -1,4 +1,6 @@
-/* observables.c - the tables of observables.h, with their hooks (obs_rows.h, obs_tissue.h). */
+/* observables.c - the tables of observables.h, with their hooks (the headers listed at the
+ * end of observables.h: obs_rows.h, obs_tissue.h). */
+#define ANALYSIS_OBS_HOOKS
 #include "observables.h"
 
 #include <math.h>
@@ -6,8 +8,6 @@
 #include <string.h>
 
 #include "analysis.h"
-#include "obs_rows.h"
-#include "obs_tissue.h"
 
 #define ROW(name, unit, per_state, at_end, flags) {#name, unit, per_state, at_end, flags},
 const analysis_row_observable analysis_observables_row[AQ_N] = {ANALYSIS_OBS_ROWS(ROW)};

@@ -21,8 +21,9 @@
  * The hooks of the shipped observables are in obs_rows.h and obs_tissue.h; a new one is a
  * header of its own (tests/examples/obs_area.h is the worked example of
  * docs/contributing.md) whose line goes into ANALYSIS_OBS_ROWS or ANALYSIS_OBS_TISSUE, with
- * its #include in observables.c.  The order of the tables is the order of the columns and
- * keys.  Only observables.c expands the hooks; everything else sees the names (AQ_name,
+ * its #include in the hooks' list at the end of this file: one file and one line here.
+ * The order of the tables is the order of the columns and keys.  Only observables.c expands
+ * the hooks (it defines ANALYSIS_OBS_HOOKS); everything else sees the names (AQ_name,
  * AT_name) and the tables of analysis_observables_row / _tissue.
  */
 #ifndef EPI_ANALYSIS_OBSERVABLES_H
@@ -237,5 +238,13 @@ typedef struct {
 int analysis_observables_columns(analysis_column *cols);
 /* "traction" or "traction_sem" */
 void analysis_column_name(const analysis_column *c, char *buf, size_t len);
+
+/* The hooks' headers, one per file of observables, for observables.c alone (it defines
+ * ANALYSIS_OBS_HOOKS): here, after the types they use, so that registering an observable
+ * is its line in a table above and its #include below, in this one file. */
+#ifdef ANALYSIS_OBS_HOOKS
+#include "obs_rows.h"
+#include "obs_tissue.h"
+#endif
 
 #endif

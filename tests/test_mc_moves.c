@@ -57,7 +57,9 @@ int main(void)
   for (int c = 0; c < 300; c++) epi_mc_cycle(m, &p, &o, rng, &st);
   uint64_t n = 0;
   for (int i = 0; i < o.nmoves; i++) n += st.attempted[i];
-  const double wsum = 3.5;
+  double wsum = 0.0; /* every registered move at weight 1, and the fourth at 0.5 */
+  for (int i = 0; i < o.nmoves; i++) wsum += o.weight[i];
+  CHECK(fabs(wsum - (EPI_NMOVES + 0.5)) < 1e-12, "weights sum to %g", wsum);
   for (int i = 0; i < o.nmoves; i++) {
     const double want = o.weight[i] / wsum, z = sds(st.attempted[i], n, want);
     CHECK(z < 5.0, "move %s drawn %.4f of %llu attempts, weight says %.4f (%.1f sd)",

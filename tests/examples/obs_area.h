@@ -8,8 +8,8 @@
  * In the tree this file would be analysis_node/obs_area.h, registered by one line
  *   X(area, "apical cell area (model area)", obs_area, analysis_obs_end_mean, ANALYSIS_OBS_SEM)
  * in ANALYSIS_OBS_ROWS (analysis_node/observables.h), one in ANALYSIS_OBS_TISSUE for
- * mean_area, and its #include in observables.c; the example build does the same through
- * ANALYSIS_OBS_EXTRA_ROWS and _TISSUE (the last lines below). */
+ * mean_area, and its #include in the hooks' list at the end of observables.h; the example
+ * build does the same through ANALYSIS_OBS_EXTRA_ROWS and _TISSUE (the last lines below). */
 #ifndef EPI_ANALYSIS_OBS_AREA_H
 #define EPI_ANALYSIS_OBS_AREA_H
 
