@@ -25,7 +25,12 @@
 static inline double epi_terms_energy(const epi_ring_measures *m, const epi_term_cell *tc,
                                       const epi_params *p, int has_basal)
 {
-  double e = 0.0;
+  /* -0.0, not 0.0: it is the identity of IEEE addition (-0.0 + x == x for every x, +0.0 and
+   * NaN included; 0.0 + -0.0 is +0.0), so the compiler drops the first addition and the sum
+   * is the hand-written one: on displacements the table then costs no instruction
+   * (docs/performance.md, "Cost of the term table").  The sum equals 0.0's bit for bit
+   * but when every term is -0.0 (then it is -0.0, not +0.0: equal energies all the same). */
+  double e = -0.0;
 #define EPI_TERM_ADD_ENERGY(term, unused) e += epi_term_##term##_energy(m, tc EPI_TERM_ARGS(term));
   EPI_TERMS_APICAL(EPI_TERM_ADD_ENERGY, _)
   if (has_basal) {
