@@ -68,7 +68,7 @@ void epi_mc_apply(epi_mesh *m, const epi_proposal *prop) { epi_mc_apply_counted(
 
 void epi_mc_apply_counted(epi_mesh *m, const epi_proposal *prop, epi_mc_stats *st)
 {
-  if (prop->kind == EPI_MOVE_SPLIT || prop->kind == EPI_MOVE_COLLAPSE)
+  if (prop->type == &epi_move_split || prop->type == &epi_move_collapse)
     epi_mc_t1_account(m, prop, st);
   prop->type->apply(m, prop);
 }

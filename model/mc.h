@@ -123,8 +123,8 @@ int epi_mc_opts_find_move(const epi_mc_opts *o, const char *name);
 
 /* A proposal, evaluated but not yet applied (see epi_mc_propose). */
 typedef struct epi_proposal {
-  const epi_move_type *type;  /* what made it, and applies it */
-  epi_move_kind kind;
+  const epi_move_type *type;  /* what made it, and applies it (its identity: a move's
+                                 propose sets only this, no index of the registry) */
   int32_t v, w;  /* displace: v; split: v becomes v1 and w = nv the new v2;
                     collapse: v is kept (moved to the midpoint), w is removed */
   double pv[2];  /* new position of v */

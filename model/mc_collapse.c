@@ -55,7 +55,6 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   double dx = m->vxy[2 * w] - ox, dy = m->vxy[2 * w + 1] - oy;
   epi_box_minimg(&m->box, &dx, &dy);
   prop->type = &epi_move_collapse;
-  prop->kind = EPI_MOVE_COLLAPSE;
   prop->v = v;
   prop->w = w;
   prop->pair[0] = prop->pair[1] = EPI_FREE; /* set below from the rings with the edge */

@@ -150,7 +150,6 @@ static int displace_outline_ok(const epi_mesh *m, const epi_pos_override *ov, ep
 static void displace_init(const epi_mesh *m, int32_t v, double nx, double ny, epi_proposal *prop)
 {
   prop->type = &epi_move_displace;
-  prop->kind = EPI_MOVE_DISPLACE;
   prop->v = v;
   prop->w = -1;
   prop->pv[0] = nx;

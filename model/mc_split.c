@@ -47,7 +47,6 @@ int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
   uy /= un;
   const int32_t w = (int32_t)m->nv;
   prop->type = &epi_move_split;
-  prop->kind = EPI_MOVE_SPLIT;
   prop->v = v;
   prop->w = w;
   prop->pair[0] = faces[a];

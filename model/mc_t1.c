@@ -52,7 +52,7 @@ void epi_mc_t1_account(epi_mesh *m, const epi_proposal *prop, epi_mc_stats *st)
   const int32_t a = prop->pair[0], b = prop->pair[1];
   if (a < 0 || b < 0 || a == b) return; /* at the outline: no pair of cells */
   const epi_ring_slot *r;
-  if (prop->kind == EPI_MOVE_COLLAPSE) {
+  if (prop->type == &epi_move_collapse) {
     /* still neighbours elsewhere (possible in small periodic boxes)? then nothing is lost */
     const int n = prop_ring(prop, a, &r);
     if (n < 0 || ring_has_nbr(r, n, b)) return;
@@ -60,7 +60,7 @@ void epi_mc_t1_account(epi_mesh *m, const epi_proposal *prop, epi_mc_stats *st)
     m->lost_with[b] = a;
     return;
   }
-  if (prop->kind != EPI_MOVE_SPLIT) return;
+  if (prop->type != &epi_move_split) return;
   /* a new pair of neighbours? (the current ring of a, before the move) */
   if (ring_has_nbr(epi_mesh_ring(m, (size_t)a), m->cell[a].n, b)) return;
   if (lost_pair(m, a, b)) {
