@@ -28,6 +28,7 @@ packages=(
   libxml2-utils                               # xmllint: the VTK export's schema check
   libgtk-3-dev                                # view_node's window (optional: headless without)
   xvfb xdotool imagemagick xclip              # test_view_window: X server, keys, screenshot, text
+  valgrind                                    # scripts/ab-mc: instructions per MC attempt (callgrind)
 )
 
 missing=()
