@@ -37,7 +37,11 @@ check(np.array_equal(ck.cell_area, last.area) and np.array_equal(ck.cell_J, last
       "cached areas and J bit for bit")
 check(ck.nb == last.nb and np.array_equal(ck.basal_x, last.basal_x), "basal centres (%d)" % ck.nb)
 counters = dict(zip(last.counter_name, last.counter))
-check(list(ck.move_name) == ["displace", "split", "collapse"], "the moves by name: %s" % list(ck.move_name))
+# every registered move (STATE names their counters in the registry's order), the shipped
+# three first: a move added to the registry is not a format break, nor a failure here
+registered = [n[len("mc.attempted."):] for n in last.counter_name if n.startswith("mc.attempted.")]
+check(list(ck.move_name) == registered and registered[:3] == ["displace", "split", "collapse"],
+      "the moves by name: %s, STATE's %s" % (list(ck.move_name), registered))
 for k, name in enumerate(ck.move_name):
     for what, vals in (("attempted", ck.move_attempted), ("invalid", ck.move_invalid),
                        ("accepted", ck.move_accepted)):
