@@ -260,6 +260,12 @@ int main(void)
   check_registry();
   epi_params p;
   epi_params_set_defaults(&p);
+  /* a term that ships off (its parameter 0 by default: the trajectories stay bit for bit,
+   * docs/contributing.md) is checked switched on, at 0.1 or its range's maximum */
+#define SWITCH_ON(name, scope, def, lo, hi, lo_open, live, help) \
+  if (p.name == 0.0) p.name = fmin(0.1, (hi));
+  EPI_TERMS_PARAMS(SWITCH_ON)
+#undef SWITCH_ON
   p.a0 = 1.1; /* the area term's gradient is not zero at a = a0 */
   gsl_rng *rng = test_rng(11);
 
