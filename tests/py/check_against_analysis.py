@@ -118,8 +118,11 @@ if "mean_area" in S:
     ma = float(np.mean([np.mean(s.area) for s in states]))
     check("mean cell area %.12g = summary %s (the example observable)" % (ma, S["mean_area"]),
           close(ma, float(S["mean_area"])))
-check("the rows' cell counts add up to the cells of a state (%d)" % s0.nc,
-      sum(int(r["n_cells"]) for r in prof) == s0.nc)
+# n_cells is each row's mean count over the states, rounded: the means add up to nc, the
+# rounded ones to within half a cell per row (exactly nc only as the trajectory happens)
+ncount = sum(int(r["n_cells"]) for r in prof)
+check("the rows' cell counts add up to the cells of a state (%d; %d, within %d rows / 2)"
+      % (s0.nc, ncount, len(prof)), abs(ncount - s0.nc) <= len(prof) // 2)
 
 # the PROFILE message is profile.csv
 msgs = [m for m in epi.read_log(prof_log) if m.kind == "profile"] if prof_log != "-" else []
