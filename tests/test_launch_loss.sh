@@ -77,12 +77,20 @@ grep -q "launch: of $pub states published, analysis_node received .* ${un:-x} re
   ok "launch reports the numbers" || { fail "no launch report"; tail -3 "$T/b.out"; }
 kernel_bound "$T/b" 3001 "$d0"
 
-# 3. Ctrl-C during a long drain
+# 3. Ctrl-C during a long drain.  The analysis keeps up with sim_node on an idle host (issue
+# 15), so a backlog is made on purpose: both run on one CPU and the analysis at nice 19, so
+# that it gets ~1.5% of that CPU while sim_node runs and drains the backlog after it ends.
+slow="$T/slowbin"
+mkdir -p "$slow"
+cpu=$(taskset -pc $$ | awk -F'[:,-] *' '{ print $NF+0 }')
+printf '#!/bin/sh\nexec taskset -c %s "%s/sim_node" "$@"\n' "$cpu" "$B" >"$slow/sim_node"
+printf '#!/bin/sh\nexec nice -n 19 taskset -c %s "%s/analysis_node" "$@"\n' "$cpu" "$B" >"$slow/analysis_node"
+ln -s "$B/simctl" "$slow/simctl"
+chmod +x "$slow/sim_node" "$slow/analysis_node"
 d0=$(kdrops)
-"${run[@]}" --out "$T/c" --run-id C --cycles 1500 --drain 600 >"$T/c.out" 2>&1 &
+EPI_BUILD_DIR="$slow" "${run[@]}" --out "$T/c" --run-id C --cycles 1500 --drain 600 >"$T/c.out" 2>&1 &
 lp=$!
 for _ in $(seq 1200); do grep -q "run C done" "$T/c.out" 2>/dev/null && break; grep -q "sim_node: done" "$T/c/sim_node.log" 2>/dev/null && break; sleep 0.1; done
-sleep 0.8 # sim_node has ended: launch waits for the draining analysis
 if ! kill -0 $lp 2>/dev/null || grep -q "drained the queue in" "$T/c/analysis_node.log" 2>/dev/null; then
   # the analysis kept up with sim_node on this host: there was no drain to interrupt
   fail "no drain to interrupt: the analysis finished before the Ctrl-C ($(grep "drained the queue in" "$T/c/analysis_node.log"))"
