@@ -14,6 +14,9 @@ plot for [p = 0:1] profiles using "row":(at(p, "tension")):"tension_sem" with ye
 stats profiles using "row" nooutput
 nr = int(STATS_max)
 array T0[nr]; array S0[nr]; array T1[nr]; array S1[nr]
+# a row that only one of the two points has (the centre cell of an island with one row more)
+# stays NaN, and its change is not drawn
+do for [i = 1:nr] { T0[i] = NaN; S0[i] = NaN; T1[i] = NaN; S1[i] = NaN }
 stats profiles using (column("point") == 0 ? (T0[int(column("row"))] = column("tension"), S0[int(column("row"))] = column("tension_sem")) : \
                       (T1[int(column("row"))] = column("tension"), S1[int(column("row"))] = column("tension_sem"))) nooutput
 set title "change with the 4 central cells at 1.2 K"
