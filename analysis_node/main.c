@@ -246,7 +246,23 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *channel, void *use
     undecodable(N, at, why);
     return;
   }
-  if (follow(N, msg.run_id, msg.instance)) add_params(N, &msg, at);
+  if (follow(N, msg.run_id, msg.instance)) {
+    add_params(N, &msg, at);
+    int64_t seq_last, published;
+    int e = analysis_params_end(&msg, &seq_last, &published, why, sizeof why);
+    if (e < 0) {
+      input_problem(N, "%s: %s", at, why);
+      N->rejected++;
+    } else if (e > 0 && N->acct.last_seq >= 0 && seq_last - N->acct.last_seq > SEQ_TRACK_MAX_JUMP) {
+      /* as an implausible STATE seq (seq_track.h): not 2^50 lost states */
+      input_problem(N, "%s: PARAMS %s = %lld is more than %lld past the last state received "
+                    "(seq %lld): not this stream's end; ignored", at, "end.state_seq_last",
+                    (long long)seq_last, (long long)SEQ_TRACK_MAX_JUMP, (long long)N->acct.last_seq);
+      N->rejected++;
+    } else if (e > 0) {
+      stream_account_end(&N->acct, seq_last, published);
+    }
+  }
   epi_params_t_decode_cleanup(&msg);
 }
 
@@ -961,6 +977,17 @@ int analysis_node_run(int argc, char **argv, const analysis_embed *emb)
                   (long long)N.no_params);
   if (N.reported > MAX_REPORTED)
     fprintf(stderr, "analysis_node: %d problems in all (first %d shown)\n", N.reported, MAX_REPORTED);
+  /* the states lost after the last one received (io/end_of_run.h) */
+  N.dropped += stream_account_close(&N.acct, N.seq.received);
+  if (N.have_run && !N.acct.end_seen)
+    fprintf(stderr, "analysis_node: run %s: the stream ended without sim_node's end-of-run count "
+            "(sim_node killed, the message lost, or a log older than it): states lost after "
+            "the last one received (seq %lld) are not counted, so %lld lost is a lower bound\n",
+            N.run_id, (long long)N.acct.last_seq, (long long)N.acct.lost);
+  else if (N.acct.tail_lost > 0)
+    fprintf(stderr, "analysis_node: run %s: LOST %lld states after the last one received (seq "
+            "%lld of %lld, sim_node's end-of-run count)\n", N.run_id,
+            (long long)N.acct.tail_lost, (long long)N.acct.last_seq, (long long)N.acct.end_seq_last);
   int rc = 0;
   N.acct.analysed = analysed_total(&N); /* the run's: every revision's states */
   int64_t first = N.A->first_cycle, last = N.A->last_cycle;

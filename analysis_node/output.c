@@ -206,6 +206,9 @@ int output_write_summary(const char *dir, const analysis *A, const analysis_resu
     y_int(&w, "states_analysed", meta->stream->analysed);
     y_int(&w, "states_lost", meta->stream->lost);
     y_int(&w, "states_unanalysed", meta->stream->unanalysed);
+    /* false: no end-of-run count from sim_node (io/end_of_run.h), states_lost a lower bound */
+    y_key(&w, "end_of_run_seen");
+    epi_yaml_out_scalar(&w, meta->stream->end_seen ? "true" : "false", YAML_PLAIN_SCALAR_STYLE);
     if (!meta->stream->counted_all) y_str(&w, "states_counted", "incomplete: the queue was not counted to its end");
   }
   y_int(&w, "rejected", meta->rejected);

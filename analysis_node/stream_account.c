@@ -22,6 +22,26 @@ int64_t stream_account_published(const stream_account *s)
   return s->received + s->lost;
 }
 
+void stream_account_end(stream_account *s, int64_t seq_last, int64_t published)
+{
+  if (s->end_seen && seq_last <= s->end_seq_last) return;
+  s->end_seen = 1;
+  s->end_seq_last = seq_last;
+  s->end_published = published;
+}
+
+int64_t stream_account_close(stream_account *s, int64_t refused_since)
+{
+  if (!s->end_seen) return 0;
+  /* nothing received: the announcement's own first seq is where the stream started */
+  int64_t before = s->last_seq >= 0 ? s->last_seq : s->end_seq_last - s->end_published;
+  int64_t tail = s->end_seq_last - before - refused_since;
+  if (tail <= 0) return 0;
+  s->lost += tail;
+  s->tail_lost += tail;
+  return tail;
+}
+
 int stream_account_incomplete(const stream_account *s)
 {
   return s->lost > 0 || s->unanalysed > 0 || !s->counted_all;

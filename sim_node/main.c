@@ -261,6 +261,8 @@ static int run_loop(sim_run *r, sim_control *ctl, int resumed, sim_progress *pro
   /* leave the last state in the log / on the bus before going (stop, signal, or a
    * run.cycles lowered below the current cycle) */
   if (last_state != r->cycle && (prc = sim_run_publish_state(r, err, errlen))) return oom_or_1(prc);
+  /* then how many STATEs there were: a subscriber counts the ones lost after its last */
+  if ((prc = sim_run_publish_end(r, err, errlen))) return oom_or_1(prc);
   if (stop_requested) {
     snprintf(err, errlen, "interrupted by signal %d at cycle %lld of %ld (state published)",
              (int)stop_requested, (long long)r->cycle, r->cfg.run.cycles);

@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "epi_params_t.h"
+#include "end_of_run.h"
 #include "epi_state_t.h"
 #include "log_writer.h"
 #include "sim_analysis.h"
@@ -124,7 +125,36 @@ static size_t count_cell_entries(const sim_run *r)
   return n;
 }
 
-int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
+/* The end-of-run PARAMS again, the same bytes, on the bus only (a log or the in-process
+ * analysis has it once): a datagram can be lost like a STATE, and the last STATEs, just
+ * before it, are the likeliest to overflow a receive buffer, so the copies are spaced. */
+static int repeat_on_bus(sim_run *r, const epi_params_t *msg, char *err, size_t errlen)
+{
+  int n = epi_params_t_encoded_size(msg);
+  void *b = n > 0 ? malloc((size_t)n) : NULL;
+  if (!b || epi_params_t_encode(b, 0, n, msg) != n) {
+    free(b);
+    snprintf(err, errlen, "cycle %lld: cannot encode the %s message", (long long)r->cycle,
+             r->chan_params);
+    return EPI_ENOMEM;
+  }
+  int rc = 0;
+  long gap_us = EPI_END_OF_RUN_GAP_US;
+  for (int rep = 1; rep < EPI_END_OF_RUN_REPEATS && !rc; rep++, gap_us *= 4) {
+    const struct timespec gap = {gap_us / 1000000, gap_us % 1000000 * 1000L};
+    nanosleep(&gap, NULL);
+    if (lcm_publish(r->lcm, r->chan_params, b, (unsigned)n) != 0) {
+      snprintf(err, errlen, "cycle %lld: publishing %s failed", (long long)r->cycle,
+               r->chan_params);
+      rc = -1;
+    }
+  }
+  free(b);
+  return rc;
+}
+
+/* PARAMS; end: with the end-of-run values (io/end_of_run.h), sent again on the bus */
+static int publish_params(sim_run *r, int end, char *err, size_t errlen)
 {
   if (!r->lcm && !r->log && !r->inproc) return 0;
   size_t nkeys = 0, i = 0;
@@ -132,7 +162,7 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
   /* ... then the MC counters by name, as STATE has them (mc.h: mc.attempted.<move>, ...,
    * mc.t1): a new move is a new name, not a format change.  They are not keys: readers
    * that take PARAMS as a configuration skip them (epi_config_key_find). */
-  size_t n = nkeys + count_cell_entries(r) + EPI_MC_NCOUNTERS;
+  size_t n = nkeys + count_cell_entries(r) + EPI_MC_NCOUNTERS + (end ? 2 : 0);
 
   epi_params_t msg;
   memset(&msg, 0, sizeof msg);
@@ -170,6 +200,12 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
     msg.name[k] = (char *)epi_mc_stats_counter_name(c);
     msg.value[k++] = (double)epi_mc_stats_counter(&r->stats, c); /* exact below 2^53 */
   }
+  if (end) { /* seq numbers are exact as doubles below 2^53 */
+    msg.name[k] = (char *)EPI_END_STATES_PUBLISHED;
+    msg.value[k++] = (double)(r->seq_state - r->seq_state_first);
+    msg.name[k] = (char *)EPI_END_STATE_SEQ_LAST;
+    msg.value[k++] = (double)(r->seq_state - 1);
+  }
   msg.utime = wall_utime();
   msg.run_id = r->run_id;
   msg.instance = r->instance;
@@ -179,6 +215,8 @@ int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
   msg.n = (int32_t)k;
   EMIT(epi_params_t, r, r->chan_params, &msg, rc, err, errlen);
   if (rc) goto done;
+  if (end && r->lcm) rc = repeat_on_bus(r, &msg, err, errlen);
+  if (rc) goto done;
   r->seq_params++;
 done:
   free(msg.name);
@@ -186,4 +224,14 @@ done:
   free(names);
   free(msg.config_yaml);
   return rc;
+}
+
+int sim_run_publish_params(sim_run *r, char *err, size_t errlen)
+{
+  return publish_params(r, 0, err, errlen);
+}
+
+int sim_run_publish_end(sim_run *r, char *err, size_t errlen)
+{
+  return publish_params(r, 1, err, errlen);
 }

@@ -101,5 +101,8 @@ long sim_run_state_size(sim_run *r);
  * STATE larger than a udpm subscriber's buffer (sim_run_publish_state checks each). */
 void sim_run_check_state_size(sim_run *r, long n);
 int sim_run_publish_params(sim_run *r, char *err, size_t errlen);
+/* The run's last PARAMS, with how many STATEs it published (io/end_of_run.h): at the end
+ * of the run, after its last STATE.  0, or nonzero with a message. */
+int sim_run_publish_end(sim_run *r, char *err, size_t errlen);
 
 #endif

@@ -129,7 +129,7 @@ int main(void)
   if (!CHECK(netns_run(cmd, out, sizeof out) == 0, "batch run: %s", out)) return testlib_summary();
   events E = {0};
   netns_log_each(base, NULL, keep, &E);
-  CHECK_EQ_INT(E.n, 202, "events of the batch run (1 PARAMS + 201 STATE)");
+  CHECK_EQ_INT(E.n, 203, "events of the batch run (1 PARAMS + 201 STATE + the end PARAMS)");
 
   epi_log_writer *w = epi_log_writer_open(crafted, err, sizeof err);
   if (!CHECK(w != NULL, "%s", err)) return testlib_summary();

@@ -286,7 +286,9 @@ static void split_run(const char *name, const char *config, const char *sets, in
     CHECK(!strcmp(a.config_yaml, b.config_yaml), "%s: same configuration", name);
     CHECK(!strcmp(a.run_id, b.run_id) && a.revision == b.revision, "%s: run id, revision", name);
     CHECK_EQ_INT(a.seq_state, b.seq_state, "%s: STATE sequence continues", name);
-    CHECK_EQ_INT(a.seq_params + 1, b.seq_params, "%s: PARAMS announced once more on resume", name);
+    /* the first part's end-of-run PARAMS (io/end_of_run.h) and the resumed one's start */
+    CHECK_EQ_INT(a.seq_params + 2, b.seq_params,
+                 "%s: PARAMS announced once more at the first part's end and once on resume", name);
     CHECK(!memcmp(&a.stats, &b.stats, sizeof a.stats), "%s: MC statistics", name);
     CHECK(!memcmp(&a.mc_opts, &b.mc_opts, sizeof a.mc_opts), "%s: MC options", name);
     CHECK(arrays_equal(a.mesh, b.mesh), "%s: mesh and its cache bit for bit", name);

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "end_of_run.h"
 #include "epi_params_t.h"
 #include "epi_state_t.h"
 #include "testlib.h"
@@ -37,6 +38,8 @@ typedef struct {
   int n_cells_K;    /* "cells.<id>.K" entries */
   double cell_K;    /* the value of the last one */
   double params_K;  /* "params.K" */
+  int end;          /* the end-of-run PARAMS (io/end_of_run.h) */
+  double end_published;
 } logmsg;
 
 typedef struct {
@@ -109,6 +112,7 @@ static int read_log(const char *path, logfile *out)
           if (!strncmp(p.name[i], "cells.", 6) && ends_with(p.name[i], ".K"))
             m->n_cells_K++, m->cell_K = p.value[i];
           if (!strcmp(p.name[i], "params.K")) m->params_K = p.value[i];
+          if (!strcmp(p.name[i], EPI_END_STATES_PUBLISHED)) m->end = 1, m->end_published = p.value[i];
         }
         p.utime = 0;
         p.run_id[0] = 0;
@@ -183,7 +187,7 @@ typedef struct {
 static void check_one_log(const scenario *s, const logfile *l, const char *what)
 {
   int64_t seq_state = 0, seq_params = 0;
-  int states = 0, params = 0;
+  int states = 0, params = 0, ends = 0;
   const char *id = l->n ? l->m[0].run_id : "";
   CHECK(l->undecodable == 0, "%s: %d undecodable events", what, l->undecodable);
   CHECK(id[0] != 0, "%s: run id is set", what);
@@ -201,9 +205,16 @@ static void check_one_log(const scenario *s, const logfile *l, const char *what)
     } else {
       CHECK_EQ_INT(m->seq, seq_params, "%s: PARAMS seq", what);
       seq_params++;
-      CHECK_EQ_INT(m->cycle, (int64_t)params * s->params_every, "%s: PARAMS %d cycle", what,
-                   params);
-      params++;
+      if (m->end) { /* the end-of-run count: last, at the last cycle, every STATE */
+        CHECK(i + 1 == l->n, "%s: the end-of-run PARAMS is the last message", what);
+        CHECK_EQ_INT(m->cycle, s->cycles, "%s: end-of-run PARAMS cycle", what);
+        CHECK_EQ_INT((long)m->end_published, states, "%s: end.states_published", what);
+        ends++;
+      } else {
+        CHECK_EQ_INT(m->cycle, (int64_t)params * s->params_every, "%s: PARAMS %d cycle", what,
+                     params);
+        params++;
+      }
       CHECK_EQ_INT(m->n_cells_K, s->cells_K, "%s: cells.<id>.K entries", what);
       if (s->cells_K) CHECK_REL(m->cell_K, 1.2 * m->params_K, 1e-15, "%s: cell K = 1.2 K", what);
       /* the effective configuration loads back */
@@ -219,7 +230,8 @@ static void check_one_log(const scenario *s, const logfile *l, const char *what)
   int want_states = (s->cycles + s->publish_every - 1) / s->publish_every + 1;
   int want_params = (s->cycles - 1) / s->params_every + 1;
   CHECK_EQ_INT(states, want_states, "%s: number of STATE messages", what);
-  CHECK_EQ_INT(params, want_params, "%s: number of PARAMS messages", what);
+  CHECK_EQ_INT(params, want_params, "%s: number of PARAMS messages (but the end's)", what);
+  CHECK_EQ_INT(ends, 1, "%s: one end-of-run PARAMS", what);
   CHECK(l->n > 0 && !l->m[0].is_state, "%s: PARAMS comes first", what);
 }
 

@@ -47,6 +47,19 @@ kernel_bound() {
   [ "$miss" -le "$d" ] && [ "$(key "$1" states_lost)" -le "$miss" ] &&
     ok "$(basename "$1"): every state missing ($miss) is a datagram the kernel dropped ($d)" ||
     fail "$(basename "$1"): $miss states not received, $(key "$1" states_lost) counted lost, but the kernel dropped only $d datagrams"
+  # with sim_node's end-of-run count every missing state is counted, those after the last
+  # one received too (io/end_of_run.h); without it launch exits 4 (not asserted here: the
+  # kernel may drop its copies too)
+  if [ "$(key "$1" end_of_run_seen)" = true ]; then
+    [ "$(key "$1" states_lost)" = "$miss" ] && [ "$(key "$1" states_published)" = "$2" ] &&
+      ok "$(basename "$1"): end of run seen: all $2 states published, the $miss missing counted lost" ||
+      fail "$(basename "$1"): end of run seen, but $(key "$1" states_lost) lost of $miss missing, $(key "$1" states_published) published of $2"
+  else
+    echo "note: $1: sim_node's end-of-run count not received"
+    grep -q "did not receive sim_node's end-of-run count" "$1.out" &&
+      ok "$(basename "$1"): launch says the end of run was not seen" ||
+      fail "$(basename "$1"): end of run not seen, and launch does not say so"
+  fi
 }
 
 # 1. drained
@@ -54,7 +67,7 @@ d0=$(kdrops)
 "${run[@]}" --out "$T/a" --run-id A --drain 120 >"$T/a.out" 2>&1
 rc=$?
 lost=$(key "$T/a" states_lost)
-want=$([ "${lost:-0}" = 0 ] && echo 0 || echo 4)
+want=$([ "${lost:-0}" = 0 ] && [ "$(key "$T/a" end_of_run_seen)" = true ] && echo 0 || echo 4)
 [ "$rc" = "$want" ] && [ "$(key "$T/a" states_analysed)" = "$(key "$T/a" states_received)" ] &&
   [ "$(key "$T/a" states_unanalysed)" = 0 ] && [ "$(sum "$T/a")" = "$(key "$T/a" states_published)" ] &&
   ok "drained: every state received analysed ($(key "$T/a" states_analysed) of 301, $lost lost), exit $rc" ||

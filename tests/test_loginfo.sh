@@ -16,7 +16,8 @@ cat "$T/a.lcmlog" "$T/b.lcmlog" >"$T/ab.lcmlog"
 check "loginfo exits 0 on a good log" '[ $rc -eq 0 ] && [ ! -s "$T/err" ]'
 check "11 states on EPI_STATE, typed by fingerprint" \
   'grep -q "\"EPI_STATE\": {type: epi.state_t, messages: 11," "$T/info.yaml"'
-check "2 PARAMS messages" 'grep -q "\"EPI_PARAMS\": {type: epi.params_t, messages: 2," "$T/info.yaml"'
+# each process's first and its end-of-run PARAMS (io/end_of_run.h)
+check "4 PARAMS messages" 'grep -q "\"EPI_PARAMS\": {type: epi.params_t, messages: 4," "$T/info.yaml"'
 check "a rate from the timestamps" 'grep "EPI_STATE" "$T/info.yaml" | grep -q "rate_hz: [0-9]"'
 check "the run id" 'grep -q "^  \"li\":$" "$T/info.yaml"'
 check "first and last cycle" 'grep -q "first_cycle: 0$" "$T/info.yaml" && grep -q "last_cycle: 200$" "$T/info.yaml"'
@@ -42,7 +43,7 @@ done
 check "today's PROFILE: epi.profile_t, no version named" \
   'grep "\"EPI_PROFILE\": {type: epi.profile_t, messages: 3" "$T/p3.yaml" | grep -qv version'
 n_events=$(sed -n 's/^events: //p' "$T/info.yaml")
-check "13 events" '[ "$n_events" = 13 ]'
+check "15 events" '[ "$n_events" = 15 ]'
 
 # a gap: drop the third state event from the first log (events are STATE/PARAMS in order)
 python3 - "$T/a.lcmlog" "$T/gap.lcmlog" <<'PY'
@@ -79,9 +80,9 @@ size=$(stat -c %s "$T/ab.lcmlog")
 head -c $((size - 100)) "$T/ab.lcmlog" >"$T/trunc.lcmlog"
 "$I" "$T/trunc.lcmlog" >"$T/out" 2>"$T/err"; rc=$?
 check "a truncated log exits 1 naming the offset and event" \
-  '[ $rc -eq 1 ] && grep -q "damaged log at offset [0-9]* (event 12): truncated event" "$T/err"'
+  '[ $rc -eq 1 ] && grep -q "damaged log at offset [0-9]* (event 14): truncated event" "$T/err"'
 check "the summary of what came before is still printed, marked damaged" \
-  'grep -q "^damaged: " "$T/out" && grep -q "^events: 12$" "$T/out"'
+  'grep -q "^damaged: " "$T/out" && grep -q "^events: 14$" "$T/out"'
 first=$(python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(); cl,dl=struct.unpack('>ii',d[20:28]); print(28+cl+dl)" "$T/ab.lcmlog")
 { head -c "$first" "$T/ab.lcmlog"; printf 'JUNKJUNK'; tail -c +$((first + 1)) "$T/ab.lcmlog"; } >"$T/junk.lcmlog"
 "$I" "$T/junk.lcmlog" >/dev/null 2>"$T/err"; rc=$?

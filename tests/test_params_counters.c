@@ -95,7 +95,9 @@ int main(void)
   static states_seen St;
   netns_log_each(log, "EPI_PARAMS", on_params, &P);
   netns_log_each(log, "EPI_STATE", on_state, &St);
-  CHECK(P.n == 2 && P.cycle[0] == 0 && P.cycle[1] == 100, "PARAMS at cycles 0 and 100 (%d)", P.n);
+  /* and the end-of-run PARAMS at the last cycle (io/end_of_run.h), with the final counters */
+  CHECK(P.n == 3 && P.cycle[0] == 0 && P.cycle[1] == 100 && P.cycle[2] == 200,
+        "PARAMS at cycles 0, 100 and 200 (%d)", P.n);
 
   epi_mc_opts reg;
   epi_mc_opts_set_defaults(&reg);
@@ -127,7 +129,7 @@ int main(void)
   }
   double v0 = -1, v1 = -1;
   CHECK(find(&P, 0, "mc.attempted.displace", &v0) && v0 == 0, "nothing attempted at cycle 0");
-  CHECK(P.n == 2 && find(&P, 1, "mc.attempted.displace", &v1) && v1 > 1000,
+  CHECK(P.n == 3 && find(&P, 1, "mc.attempted.displace", &v1) && v1 > 1000,
         "displacements attempted by cycle 100 (%.0f)", v1);
 
   snprintf(cmd, sizeof cmd, "'%s/epi_loginfo' '%s' >'%s' 2>&1", B, log, out);
@@ -137,12 +139,12 @@ int main(void)
   size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
   text[n] = 0;
   if (f) fclose(f);
-  CHECK_STR(text, "mc_counters:  # cumulative, in the last PARAMS (cycle 100)", "loginfo: the section");
-  for (int k = 0; P.n == 2 && k < reg.nmoves; k++) {
+  CHECK_STR(text, "mc_counters:  # cumulative, in the last PARAMS (cycle 200)", "loginfo: the section");
+  for (int k = 0; P.n == 3 && k < reg.nmoves; k++) {
     char line[200];
     double v = -1;
     snprintf(line, sizeof line, "mc.accepted.%s", reg.move[k]->name);
-    find(&P, 1, line, &v);
+    find(&P, 2, line, &v);
     snprintf(line, sizeof line, "      mc.accepted.%s: %.17g\n", reg.move[k]->name, v);
     CHECK_STR(text, line, "loginfo lists mc.accepted.%s", reg.move[k]->name);
   }

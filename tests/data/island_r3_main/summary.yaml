@@ -11,6 +11,7 @@ states_received: 11
 states_analysed: 11
 states_lost: 0
 states_unanalysed: 0
+end_of_run_seen: false
 rejected: 0
 other_run_messages: 0
 rows: 3
