@@ -144,4 +144,48 @@ static __attribute__((unused)) long netns_log_each(const char *path, const char 
   return n;
 }
 
+/* A log's events kept in memory (netns_log_each with netns_events_keep), to write edited
+ * copies of it; at most NETNS_EVENTS_MAX. */
+#define NETNS_EVENTS_MAX 512
+typedef struct {
+  int n;
+  lcm_eventlog_event_t *ev[NETNS_EVENTS_MAX];
+} netns_events;
+
+static __attribute__((unused)) void netns_events_keep(const lcm_eventlog_event_t *ev, void *user)
+{
+  netns_events *e = user;
+  if (e->n >= NETNS_EVENTS_MAX) return;
+  lcm_eventlog_event_t *c = malloc(sizeof *c);
+  *c = *ev;
+  c->channel = strdup(ev->channel);
+  c->data = malloc((size_t)ev->datalen);
+  memcpy(c->data, ev->data, (size_t)ev->datalen);
+  e->ev[e->n++] = c;
+}
+
+static __attribute__((unused)) void netns_events_free(netns_events *e)
+{
+  for (int i = 0; i < e->n; i++) {
+    free(e->ev[i]->channel);
+    free(e->ev[i]->data);
+    free(e->ev[i]);
+  }
+  e->n = 0;
+}
+
+/* A batch run of an island of radius 4 (run id R, a STATE every 5 cycles, PARAMS only at
+ * the start and the end, no annealing) into the log `path`: sim_node's exit status, its
+ * output in out. */
+static __attribute__((unused)) int netns_island_log(const char *B, const char *S, const char *path,
+                                                    int cycles, char *out, size_t outlen)
+{
+  char cmd[1400];
+  snprintf(cmd, sizeof cmd, "'%s/sim_node' '%s/config/island.yaml' --set scene.radius=4 --cycles %d "
+           "--set run.publish_every=5 --set run.params_every=0 --set run.id=R --quiet "
+           "--set run.anneal_cycles=0 --set run.sample_from=0 "
+           "--lcm-url 'file://%s?mode=w' 2>&1", B, S, cycles, path);
+  return netns_run(cmd, out, outlen);
+}
+
 #endif

@@ -28,23 +28,6 @@
 
 static const char *B, *S;
 
-typedef struct {
-  int n;
-  lcm_eventlog_event_t *ev[256];
-} events;
-
-static void keep(const lcm_eventlog_event_t *ev, void *user)
-{
-  events *e = user;
-  if (e->n >= 256) return;
-  lcm_eventlog_event_t *c = malloc(sizeof *c);
-  *c = *ev;
-  c->channel = strdup(ev->channel);
-  c->data = malloc((size_t)ev->datalen);
-  memcpy(c->data, ev->data, (size_t)ev->datalen);
-  e->ev[e->n++] = c;
-}
-
 static void put(epi_log_writer *w, const char *chan, const epi_state_t *m)
 {
   char err[600];
@@ -119,16 +102,13 @@ int main(void)
   if (!B || !S) return fprintf(stderr, "FAIL: EPI_BUILD_DIR / EPI_SOURCE_DIR not set\n"), 1;
   char T[] = "/tmp/test_analysis_reject.XXXXXX";
   if (!mkdtemp(T)) return 1;
-  char base[300], crafted[300], cmd[1200], out[4096], err[600];
+  char base[300], crafted[300], out[4096], err[600];
   snprintf(base, sizeof base, "%s/base.lcmlog", T);
   snprintf(crafted, sizeof crafted, "%s/crafted.lcmlog", T);
-  snprintf(cmd, sizeof cmd, "'%s/sim_node' '%s/config/island.yaml' --set scene.radius=4 --cycles 1000 "
-           "--set run.publish_every=5 --set run.params_every=0 --set run.id=R --quiet "
-           "--set run.anneal_cycles=0 --set run.sample_from=0 "
-           "--lcm-url 'file://%s?mode=w' 2>&1", B, S, base);
-  if (!CHECK(netns_run(cmd, out, sizeof out) == 0, "batch run: %s", out)) return testlib_summary();
-  events E = {0};
-  netns_log_each(base, NULL, keep, &E);
+  if (!CHECK(netns_island_log(B, S, base, 1000, out, sizeof out) == 0, "batch run: %s", out))
+    return testlib_summary();
+  netns_events E = {0};
+  netns_log_each(base, NULL, netns_events_keep, &E);
   CHECK_EQ_INT(E.n, 203, "events of the batch run (1 PARAMS + 201 STATE + the end PARAMS)");
 
   epi_log_writer *w = epi_log_writer_open(crafted, err, sizeof err);
@@ -249,11 +229,7 @@ int main(void)
   free(a);
   free(b);
   free(msg);
-  for (int i = 0; i < E.n; i++) {
-    free(E.ev[i]->channel);
-    free(E.ev[i]->data);
-    free(E.ev[i]);
-  }
+  netns_events_free(&E);
   testlib_scratch_done(T);
   return testlib_summary();
 }

@@ -30,34 +30,6 @@
 
 static const char *B, *S;
 
-#define MAXEV 512
-typedef struct {
-  int n;
-  lcm_eventlog_event_t *ev[MAXEV];
-} events;
-
-static void keep(const lcm_eventlog_event_t *ev, void *user)
-{
-  events *e = user;
-  if (e->n >= MAXEV) return;
-  lcm_eventlog_event_t *c = malloc(sizeof *c);
-  *c = *ev;
-  c->channel = strdup(ev->channel);
-  c->data = malloc((size_t)ev->datalen);
-  memcpy(c->data, ev->data, (size_t)ev->datalen);
-  e->ev[e->n++] = c;
-}
-
-static void events_free(events *e)
-{
-  for (int i = 0; i < e->n; i++) {
-    free(e->ev[i]->channel);
-    free(e->ev[i]->data);
-    free(e->ev[i]);
-  }
-  e->n = 0;
-}
-
 static int is_state(const lcm_eventlog_event_t *ev) { return !strcmp(ev->channel, "EPI_STATE"); }
 
 /* The end-of-run values of a PARAMS event: 1 if it has them. */
@@ -77,7 +49,7 @@ static int end_values(const lcm_eventlog_event_t *ev, double *published, double 
 
 /* A copy of E without the STATEs whose seq drop() says, nor the end PARAMS if !with_end;
  * the end PARAMS's end.state_seq_last set to seq_last_to unless NAN. */
-static void write_log(const char *path, const events *E, int (*drop)(int64_t seq, int64_t n),
+static void write_log(const char *path, const netns_events *E, int (*drop)(int64_t seq, int64_t n),
                       int64_t nstates, int with_end, double seq_last_to)
 {
   char err[600];
@@ -196,15 +168,12 @@ int main(void)
   if (!B || !S) return fprintf(stderr, "FAIL: EPI_BUILD_DIR / EPI_SOURCE_DIR not set\n"), 1;
   char T[] = "/tmp/test_end_of_run.XXXXXX";
   if (!mkdtemp(T)) return 1;
-  char base[300], lg[300], cmd[1400], out[4096];
+  char base[300], lg[300], out[4096];
   snprintf(base, sizeof base, "%s/base.lcmlog", T);
-  snprintf(cmd, sizeof cmd, "'%s/sim_node' '%s/config/island.yaml' --set scene.radius=4 --cycles 300 "
-           "--set run.publish_every=5 --set run.params_every=0 --set run.id=R --quiet "
-           "--set run.anneal_cycles=0 --set run.sample_from=0 "
-           "--lcm-url 'file://%s?mode=w' 2>&1", B, S, base);
-  if (!CHECK(netns_run(cmd, out, sizeof out) == 0, "batch run: %s", out)) return testlib_summary();
-  events E = {0};
-  netns_log_each(base, NULL, keep, &E);
+  if (!CHECK(netns_island_log(B, S, base, 300, out, sizeof out) == 0, "batch run: %s", out))
+    return testlib_summary();
+  netns_events E = {0};
+  netns_log_each(base, NULL, netns_events_keep, &E);
   CHECK_EQ_INT(E.n, 63, "events of the batch run (PARAMS, 61 STATEs, the end PARAMS)");
   double pub = -1, last = -2;
   CHECK(E.n > 0 && end_values(E.ev[E.n - 1], &pub, &last), "the last event is the end PARAMS");
@@ -237,7 +206,7 @@ int main(void)
   snprintf(errf, sizeof errf, "%s/bad.err", T);
   CHECK(file_has(errf, "end.state_seq_last = 59.5: a whole number"), "bad end value named on stderr");
   CHECK(file_has(errf, "ended without sim_node's end-of-run count"), "bad end value: not seen");
-  events_free(&E);
+  netns_events_free(&E);
 
   /* SIGTERM mid-run: the log still ends with the count of every STATE published */
   snprintf(lg, sizeof lg, "%s/term.lcmlog", T);
@@ -258,7 +227,7 @@ int main(void)
   kill(p, SIGTERM);
   int rc = netns_wait(p, 60);
   CHECK_EQ_INT(rc, 1, "sim_node stopped by SIGTERM: exit 1");
-  netns_log_each(lg, NULL, keep, &E);
+  netns_log_each(lg, NULL, netns_events_keep, &E);
   long nstates = 0;
   for (int i = 0; i < E.n; i++) nstates += is_state(E.ev[i]);
   pub = last = -3;
@@ -266,7 +235,7 @@ int main(void)
   CHECK(nstates > 2, "SIGTERM: %ld states before it", nstates);
   CHECK_EQ_INT((long)pub, nstates, "SIGTERM: end.states_published is the STATEs in the log");
   CHECK_EQ_INT((long)last, nstates - 1, "SIGTERM: end.state_seq_last");
-  events_free(&E);
+  netns_events_free(&E);
   if (!testlib_failures()) testlib_scratch_done(T);
   return testlib_summary();
 }
