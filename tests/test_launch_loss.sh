@@ -90,9 +90,10 @@ grep -q "launch: of $pub states published, analysis_node received .* ${un:-x} re
   ok "launch reports the numbers" || { fail "no launch report"; tail -3 "$T/b.out"; }
 kernel_bound "$T/b" 3001 "$d0"
 
-# 3. Ctrl-C during a long drain
+# 3. Ctrl-C during a long drain (3000 cycles: on an idle host the analysis caught up with
+# 1500 within the 0.25 s sim_node spends on its end-of-run repeats and launch's 0.5 s)
 d0=$(kdrops)
-"${run[@]}" --out "$T/c" --run-id C --cycles 1500 --drain 600 >"$T/c.out" 2>&1 &
+"${run[@]}" --out "$T/c" --run-id C --cycles 3000 --drain 600 >"$T/c.out" 2>&1 &
 lp=$!
 for _ in $(seq 1200); do grep -q "run C done" "$T/c.out" 2>/dev/null && break; grep -q "sim_node: done" "$T/c/sim_node.log" 2>/dev/null && break; sleep 0.1; done
 sleep 0.8 # sim_node has ended: launch waits for the draining analysis
@@ -117,10 +118,10 @@ pub=$(key "$T/c" states_published)
   grep -q "launch: of $pub states published, .* ${un} received but not analysed" "$T/c.out" &&
   ok "the drain was cut short: $un not analysed, $(key "$T/c" states_analysed) analysed, $(key "$T/c" states_lost) lost; launch says so and exits 4" ||
   { fail "after Ctrl-C: exit $rc (want 4), unanalysed ${un:-?} (want > 0)"; tail -5 "$T/c.out"; tail -3 "$T/c/analysis_node.log"; }
-[ "${pub:-0}" -le 1501 ] && [ "$(sum "$T/c")" = "$pub" ] &&
+[ "${pub:-0}" -le 3001 ] && [ "$(sum "$T/c")" = "$pub" ] &&
   ok "every state accounted for: $(key "$T/c" states_analysed) + $(key "$T/c" states_unanalysed) + $(key "$T/c" states_lost) = $pub published" ||
   { fail "after Ctrl-C: published ${pub:-?}, sum $(sum "$T/c") (exit $rc)"; tail -5 "$T/c.out"; }
-kernel_bound "$T/c" 1501 "$d0"
+kernel_bound "$T/c" 3001 "$d0"
 left=$(pgrep -f "$T/c" | grep -v "^$$\$" || true)
 [ -z "$left" ] && ok "no process of the run left" || fail "left running: $(ps -o pid,args -p $left | tail -n +2)"
 echo "test_launch_loss: $fails failed"
