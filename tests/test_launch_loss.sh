@@ -47,6 +47,19 @@ kernel_bound() {
   [ "$miss" -le "$d" ] && [ "$(key "$1" states_lost)" -le "$miss" ] &&
     ok "$(basename "$1"): every state missing ($miss) is a datagram the kernel dropped ($d)" ||
     fail "$(basename "$1"): $miss states not received, $(key "$1" states_lost) counted lost, but the kernel dropped only $d datagrams"
+  # with sim_node's end-of-run count every missing state is counted, those after the last
+  # one received too (io/end_of_run.h); without it launch exits 4 (not asserted here: the
+  # kernel may drop its copies too)
+  if [ "$(key "$1" end_of_run_seen)" = true ]; then
+    [ "$(key "$1" states_lost)" = "$miss" ] && [ "$(key "$1" states_published)" = "$2" ] &&
+      ok "$(basename "$1"): end of run seen: all $2 states published, the $miss missing counted lost" ||
+      fail "$(basename "$1"): end of run seen, but $(key "$1" states_lost) lost of $miss missing, $(key "$1" states_published) published of $2"
+  else
+    echo "note: $1: sim_node's end-of-run count not received"
+    grep -q "did not receive sim_node's end-of-run count" "$1.out" &&
+      ok "$(basename "$1"): launch says the end of run was not seen" ||
+      fail "$(basename "$1"): end of run not seen, and launch does not say so"
+  fi
 }
 
 # 1. drained
@@ -54,7 +67,7 @@ d0=$(kdrops)
 "${run[@]}" --out "$T/a" --run-id A --drain 120 >"$T/a.out" 2>&1
 rc=$?
 lost=$(key "$T/a" states_lost)
-want=$([ "${lost:-0}" = 0 ] && echo 0 || echo 4)
+want=$([ "${lost:-0}" = 0 ] && [ "$(key "$T/a" end_of_run_seen)" = true ] && echo 0 || echo 4)
 [ "$rc" = "$want" ] && [ "$(key "$T/a" states_analysed)" = "$(key "$T/a" states_received)" ] &&
   [ "$(key "$T/a" states_unanalysed)" = 0 ] && [ "$(sum "$T/a")" = "$(key "$T/a" states_published)" ] &&
   ok "drained: every state received analysed ($(key "$T/a" states_analysed) of 301, $lost lost), exit $rc" ||
@@ -77,7 +90,7 @@ grep -q "launch: of $pub states published, analysis_node received .* ${un:-x} re
   ok "launch reports the numbers" || { fail "no launch report"; tail -3 "$T/b.out"; }
 kernel_bound "$T/b" 3001 "$d0"
 
-# 3. Ctrl-C during a long drain.  The analysis keeps up with sim_node on an idle host (issue
+# 3. Ctrl-C during a long drain (3000 cycles).  The analysis keeps up with sim_node on an idle host (issue
 # 15), so a backlog is made on purpose: both run on one CPU and the analysis at nice 19, so
 # that it gets ~1.5% of that CPU while sim_node runs and drains the backlog after it ends.
 slow="$T/slowbin"
@@ -88,7 +101,7 @@ printf '#!/bin/sh\nexec nice -n 19 taskset -c %s "%s/analysis_node" "$@"\n' "$cp
 ln -s "$B/simctl" "$slow/simctl"
 chmod +x "$slow/sim_node" "$slow/analysis_node"
 d0=$(kdrops)
-EPI_BUILD_DIR="$slow" "${run[@]}" --out "$T/c" --run-id C --cycles 1500 --drain 600 >"$T/c.out" 2>&1 &
+EPI_BUILD_DIR="$slow" "${run[@]}" --out "$T/c" --run-id C --cycles 3000 --drain 600 >"$T/c.out" 2>&1 &
 lp=$!
 for _ in $(seq 1200); do grep -q "run C done" "$T/c.out" 2>/dev/null && break; grep -q "sim_node: done" "$T/c/sim_node.log" 2>/dev/null && break; sleep 0.1; done
 if ! kill -0 $lp 2>/dev/null || grep -q "drained the queue in" "$T/c/analysis_node.log" 2>/dev/null; then
@@ -112,10 +125,10 @@ pub=$(key "$T/c" states_published)
   grep -q "launch: of $pub states published, .* ${un} received but not analysed" "$T/c.out" &&
   ok "the drain was cut short: $un not analysed, $(key "$T/c" states_analysed) analysed, $(key "$T/c" states_lost) lost; launch says so and exits 4" ||
   { fail "after Ctrl-C: exit $rc (want 4), unanalysed ${un:-?} (want > 0)"; tail -5 "$T/c.out"; tail -3 "$T/c/analysis_node.log"; }
-[ "${pub:-0}" -le 1501 ] && [ "$(sum "$T/c")" = "$pub" ] &&
+[ "${pub:-0}" -le 3001 ] && [ "$(sum "$T/c")" = "$pub" ] &&
   ok "every state accounted for: $(key "$T/c" states_analysed) + $(key "$T/c" states_unanalysed) + $(key "$T/c" states_lost) = $pub published" ||
   { fail "after Ctrl-C: published ${pub:-?}, sum $(sum "$T/c") (exit $rc)"; tail -5 "$T/c.out"; }
-kernel_bound "$T/c" 1501 "$d0"
+kernel_bound "$T/c" 3001 "$d0"
 left=$(pgrep -f "$T/c" | grep -v "^$$\$" || true)
 [ -z "$left" ] && ok "no process of the run left" || fail "left running: $(ps -o pid,args -p $left | tail -n +2)"
 echo "test_launch_loss: $fails failed"
