@@ -46,6 +46,10 @@ netns_lo() {
   ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo
   export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
 }
+# netns_udp_drops: the datagrams this network namespace's kernel has dropped so far for a full
+# receive buffer (/proc/net/snmp Udp RcvbufErrors); a test inside its own namespace bounds the
+# states its subscribers miss by the difference
+netns_udp_drops() { awk '/^Udp:/ { if (!h) { for (i = 1; i <= NF; i++) c[$i] = i; h = 1 } else print $c["RcvbufErrors"] }' /proc/net/snmp; }
 wait_for() {
   for _ in $(seq 100); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.05; done
   return 1

@@ -38,7 +38,7 @@ run=("$S/scripts/launch" "$S/config/confluent.yaml" --no-netns --lcm-url "$URL"
   --set run.publish_every=1 --set run.anneal_cycles=0 --set run.sample_from=0 --set params.chi=0.005 --cycles 300)
 sum() { echo $(( $(key "$1" states_analysed) + $(key "$1" states_unanalysed) + $(key "$1" states_lost) )); }
 # datagrams the kernel of this namespace dropped for a full receive buffer, so far
-kdrops() { awk '/^Udp:/ { if (!h) { for (i = 1; i <= NF; i++) c[$i] = i; h = 1 } else print $c["RcvbufErrors"] }' /proc/net/snmp; }
+kdrops() { netns_udp_drops; }
 # after a launch of N states (DIR, N, drops before): every state not received is one the
 # kernel dropped, and the states the analysis saw missing are counted as lost
 kernel_bound() {

@@ -22,6 +22,7 @@ unshare -n bash -c '
       --set run.publish_every=10 --set run.params_every=0 --set run.id=R \
       --set run.anneal_cycles=0 --set run.sample_from=0 --quiet --record "$rec" "$@"
   }
+  d0=$(netns_udp_drops)
   sim "$T/run.lcmlog" &
   s=$!
   sleep 0.7 # the run is under way: its PARAMS went out before this analysis starts
@@ -37,10 +38,13 @@ unshare -n bash -c '
     ok "every state received analysed ($(key "$T/a" states_analysed)), none skipped for want of PARAMS" ||
     { fail "received $(key "$T/a" states_received), analysed $(key "$T/a" states_analysed)"; cat "$T/a.err"; }
   lost=$(key "$T/a" states_lost)
-  check "the $lost states before its first are lost, of 2001 published (exit 4: $ra)" \
-    "[ \"$lost\" -gt 0 ] && [ \"$(key "$T/a" states_published)\" = 2001 ] &&
-     [ \$(( $(key "$T/a" states_received) + lost )) = 2001 ] && [ \"$(key "$T/a" first_cycle)\" = \$((10 * lost)) ] &&
-     [ $ra = 4 ]"
+  # the states before its first are lost, and any later state missing must be a datagram that the
+  # kernel of this namespace dropped (a loaded CI host drops some)
+  before=$(( $(key "$T/a" first_cycle) / 10 )) drops=$(( $(netns_udp_drops) - d0 ))
+  check "the $before states before its first are lost, of 2001 published, $((lost - before)) more of the $drops datagrams the kernel dropped (exit 4: $ra)" \
+    "[ \"$before\" -gt 0 ] && [ \"$(key "$T/a" states_published)\" = 2001 ] &&
+     [ \$(( $(key "$T/a" states_received) + lost )) = 2001 ] && [ $lost -ge $before ] &&
+     [ \$(( lost - before )) -le $drops ] && [ $ra = 4 ]"
   "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?speed=0" --out "$T/rec" 2>"$T/rec.err"
   sha() { sed -n "s/^ *config_sha256: *//p" "$1/summary.yaml" | tr -d "\""; }
   check "the configuration from the reply is the one PARAMS carried (sha256 $(sha "$T/a"))" \
