@@ -192,7 +192,9 @@ if(CAIRO_FOUND)
     list(REMOVE_ITEM EPI_VIEW_SOURCES ${CMAKE_SOURCE_DIR}/view_node/window.c
       ${CMAKE_SOURCE_DIR}/view_node/controls.c)
   endif()
-  add_executable(view_node ${EPI_VIEW_SOURCES} ${CMAKE_SOURCE_DIR}/analysis_node/seq_track.c)
+  # seq_track and stream_account: the same account of lost states as analysis_node's
+  add_executable(view_node ${EPI_VIEW_SOURCES} ${CMAKE_SOURCE_DIR}/analysis_node/seq_track.c
+    ${CMAKE_SOURCE_DIR}/analysis_node/stream_account.c)
   target_link_libraries(view_node PRIVATE epi_render_lib)
   if(GTK3_FOUND)
     target_link_libraries(view_node PRIVATE PkgConfig::GTK3)

@@ -30,12 +30,18 @@ void stream_account_end(stream_account *s, int64_t seq_last, int64_t published)
   s->end_published = published;
 }
 
-int64_t stream_account_close(stream_account *s, int64_t refused_since)
+int64_t stream_account_tail(const stream_account *s, int64_t refused_since)
 {
   if (!s->end_seen) return 0;
   /* nothing received: the announcement's own first seq is where the stream started */
   int64_t before = s->last_seq >= 0 ? s->last_seq : s->end_seq_last - s->end_published;
   int64_t tail = s->end_seq_last - before - refused_since;
+  return tail > 0 ? tail : 0;
+}
+
+int64_t stream_account_close(stream_account *s, int64_t refused_since)
+{
+  int64_t tail = stream_account_tail(s, refused_since);
   if (tail <= 0) return 0;
   s->lost += tail;
   s->tail_lost += tail;

@@ -43,6 +43,10 @@ int64_t stream_account_published(const stream_account *s);
 /* sim_node's end-of-run announcement: its last STATE's seq and how many it published.
  * Repeats of it are harmless (the largest last seq is kept). */
 void stream_account_end(stream_account *s, int64_t seq_last, int64_t published);
+/* The states after the last one received that the announcement counts, less refused_since
+ * (as stream_account_close would count them now, without counting them): 0 without it.
+ * view_node shows them live, before its stream ends. */
+int64_t stream_account_tail(const stream_account *s, int64_t refused_since);
 /* At the end of the stream: the states after the last one received that the announcement
  * counts (less refused_since, the messages received but refused since that one, which are
  * counted as received) go to lost; returns how many (0 without the announcement, when the

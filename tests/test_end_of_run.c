@@ -12,6 +12,9 @@
  *   - the last 4 STATEs and the announcement removed (a log cut before the end): not seen
  *     (end_of_run_seen: false, said on stderr), states_lost 0 as a lower bound, exit 0;
  *   - an announcement with end.state_seq_last = 59.5: refused, naming the value (exit 3);
+ *   - view_node (headless, on the same logs) counts the same tail: lost 4 of the log without
+ *     its last 4 STATEs (it counted 0 before), 0 of the whole log, 0 as a lower bound (said
+ *     on its closing line) of the cut one;
  *   - sim_node stopped by SIGTERM mid-run: its log ends with the announcement, which counts
  *     every STATE it published.
  */
@@ -102,11 +105,11 @@ static int analyse(const char *log, const char *dir)
   return netns_wait(p, 120);
 }
 
-/* summary.yaml's value of key as text ("" when missing) */
-static void summary_val(const char *dir, const char *key, char *val, size_t len)
+/* dir/file's (summary.yaml, view.yaml) value of key as text ("" when missing) */
+static void yaml_val(const char *dir, const char *file, const char *key, char *val, size_t len)
 {
   char path[400], line[800];
-  snprintf(path, sizeof path, "%s/summary.yaml", dir);
+  snprintf(path, sizeof path, "%s/%s", dir, file);
   size_t k = strlen(key);
   val[0] = 0;
   FILE *f = fopen(path, "r");
@@ -118,12 +121,20 @@ static void summary_val(const char *dir, const char *key, char *val, size_t len)
   if (f) fclose(f);
 }
 
-static long summary_int(const char *dir, const char *key)
+static void summary_val(const char *dir, const char *key, char *val, size_t len)
+{
+  yaml_val(dir, "summary.yaml", key, val, len);
+}
+
+static long yaml_int(const char *dir, const char *file, const char *key)
 {
   char v[100];
-  summary_val(dir, key, v, sizeof v);
+  yaml_val(dir, file, key, v, sizeof v);
   return v[0] ? strtol(v, NULL, 10) : -999;
 }
+
+static long summary_int(const char *dir, const char *key) { return yaml_int(dir, "summary.yaml", key); }
+static long view_int(const char *dir, const char *key) { return yaml_int(dir, "view.yaml", key); }
 
 static int file_has(const char *path, const char *text)
 {
@@ -161,6 +172,31 @@ static void expect(const char *T, const char *name, const char *log, int rc_want
   }
 }
 
+/* view_node (headless, one frame in 1000) on the log: view.yaml's lost, lost_after_last and
+ * end_of_run_seen, and its closing line. */
+static void expect_view(const char *T, const char *name, const char *log, long lost,
+                        const char *seen, const char *line)
+{
+  char vn[300], url[400], dir[400], errf[420], v[100], cmd[600];
+  snprintf(vn, sizeof vn, "%s/view_node", B);
+  snprintf(url, sizeof url, "file://%s?mode=r&speed=0", log);
+  snprintf(dir, sizeof dir, "%s/view_%s", T, name);
+  snprintf(errf, sizeof errf, "%s.err", dir);
+  char *argv[] = {vn, "--lcm-url", url, "--png-every", "1000", dir, NULL};
+  CHECK_EQ_INT(netns_wait(netns_spawn(argv, errf), 120), 0, "view %s: exit status", name);
+  CHECK_EQ_INT(view_int(dir, "lost"), lost, "view %s: lost", name);
+  CHECK_EQ_INT(view_int(dir, "lost_after_last"), lost, "view %s: lost_after_last", name);
+  CHECK_EQ_INT(view_int(dir, "states") + lost, strcmp(seen, "true") ? 57 : 61,
+               "view %s: states + lost", name);
+  yaml_val(dir, "view.yaml", "end_of_run_seen", v, sizeof v);
+  CHECK(!strcmp(v, seen), "view %s: end_of_run_seen '%s' (want %s)", name, v, seen);
+  CHECK(file_has(errf, line), "view %s: closing line has '%s'", name, line);
+  if (testlib_failures()) {
+    snprintf(cmd, sizeof cmd, "cat '%s' >&2", errf);
+    if (system(cmd)) {}
+  }
+}
+
 int main(void)
 {
   B = getenv("EPI_BUILD_DIR");
@@ -181,9 +217,11 @@ int main(void)
   CHECK_EQ_INT((long)last, 60, "end.state_seq_last");
 
   expect(T, "whole", base, 0, 0, 61, "true");
+  expect_view(T, "whole", base, 0, "true", "0 lost (0 after the last one received)");
   snprintf(lg, sizeof lg, "%s/tail4.lcmlog", T);
   write_log(lg, &E, drop_tail4, 61, 1, NAN);
   expect(T, "tail4", lg, 4, 4, 61, "true");
+  expect_view(T, "tail4", lg, 4, "true", "4 lost (4 after the last one received)");
   char errf[400];
   snprintf(errf, sizeof errf, "%s/tail4.err", T);
   CHECK(file_has(errf, "LOST 4 states after the last one received"), "tail4: stderr says so");
@@ -193,6 +231,8 @@ int main(void)
   snprintf(lg, sizeof lg, "%s/cut.lcmlog", T);
   write_log(lg, &E, drop_tail4, 61, 0, NAN);
   expect(T, "cut", lg, 0, 0, 57, "false");
+  expect_view(T, "cut", lg, 0, "false", "0 lost (0 after the last one received; no end-of-run "
+              "count from sim_node: a lower bound)");
   snprintf(errf, sizeof errf, "%s/cut.err", T);
   CHECK(file_has(errf, "ended without sim_node's end-of-run count"), "cut: stderr says so");
   CHECK(file_has(errf, "is a lower bound"), "cut: stderr says the count is a lower bound");

@@ -34,11 +34,13 @@ check "sim_node ran" '[ "$(cat "$T/sim.rc")" = 0 ]'
 check "view_node exits 0 on SIGTERM" '[ "$(cat "$T/v1.rc")" = 0 ] && [ "$(cat "$T/v2.rc")" = 0 ]'
 yk() { sed -n "s/^$2: *//p" "$1/view.yaml"; }
 # every state of the run (400 cycles / 4, and cycle 0) either arrived or is counted lost: an
-# unpaced run over UDP on a loaded machine can overflow a starved receiver's socket buffer
-# (states lost at the very end leave no gap behind them, hence the few at the tail)
-st=$(yk "$T/view" states)
-check "the view accounts for all 101 states ($st received, $(yk "$T/view" lost) lost)" \
-  '[ "$st" -gt 50 ] && n=$(( st + $(yk "$T/view" lost) )) && [ "$n" -le 101 ] && [ "$n" -ge 98 ]'
+# unpaced run over UDP on a loaded machine can overflow a starved receiver's socket buffer.
+# States lost at the very end leave no gap: sim_node's end-of-run count (sent 3 times) gives
+# them, so with it the sum is exact; only if all 3 datagrams were lost may a few be missing
+st=$(yk "$T/view" states); seen=$(yk "$T/view" end_of_run_seen)
+check "the view accounts for all 101 states ($st received, $(yk "$T/view" lost) lost, end seen: $seen)" \
+  '[ "$st" -gt 50 ] && n=$(( st + $(yk "$T/view" lost) )) && [ "$n" -le 101 ] &&
+   if [ "$seen" = true ]; then [ "$n" = 101 ]; else [ "$seen" = false ] && [ "$n" -ge 98 ]; fi'
 nf=$(ls "$T/view"/frame-*.png 2>/dev/null | wc -l)
 check "frames written ($nf = frames $(yk "$T/view" frames))" '[ "$nf" -ge 2 ] && [ "$nf" = "$(yk "$T/view" frames)" ]'
 check "frames + dropped = states / 3" \

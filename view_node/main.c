@@ -11,6 +11,9 @@
  * drawing is slower than the run, the states that came in meanwhile are not drawn, only
  * the newest: the frames so skipped are counted as dropped frames, shown in every frame
  * and in DIR/view.yaml at the end (SIGINT/SIGTERM, or the end of a file:// log).
+ * States lost on the way are counted as analysis_node counts them (stream_account.h): the
+ * gaps in the sequence numbers, and, from sim_node's end-of-run announcement
+ * (io/end_of_run.h), those after the last one received, which leave no gap.
  * Exit status: 0 fine, 1 LCM or output failed, 2 usage. */
 #include <errno.h>
 #include <getopt.h>
@@ -30,6 +33,7 @@
 #include "params_msg.h"
 #include "safe_file.h"
 #include "seq_track.h"
+#include "stream_account.h"
 #include "version.h"
 #include "view.h"
 
@@ -41,6 +45,7 @@ typedef struct {
   char run_id[256], instance[64];
   int have_run;
   seq_track seq;
+  stream_account acct; /* received and lost STATEs, with sim_node's end-of-run count */
   epi_state_t *pending; /* newest state not drawn yet (epi_state_t_copy), or NULL */
   long since;           /* states since the last frame */
   epi_profile_t *profile;
@@ -95,6 +100,10 @@ static int follow(view *V, const char *run_id, const char *instance)
   return 1;
 }
 
+/* The lost count the frames show: the gaps, and already the tail that sim_node's end-of-run
+ * count gives (the stream may still be draining; stream_account_close counts it at the end). */
+static void show_lost(view *V) { V->n.lost = V->acct.lost + stream_account_tail(&V->acct, 0); }
+
 static void on_state(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
 {
   view *V = u;
@@ -108,7 +117,8 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
   if (follow(V, msg.run_id, msg.instance)) {
     int64_t lost = 0;
     if (seq_track_next(&V->seq, msg.seq, &lost) == SEQ_NEXT) {
-      V->n.lost += lost;
+      stream_account_received(&V->acct, msg.seq, lost);
+      show_lost(V);
       V->n.states++;
       if (V->pending) epi_state_t_destroy(V->pending);
       V->pending = epi_state_t_copy(&msg);
@@ -136,6 +146,16 @@ static void on_params(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
       if (V->win) epi_view_window_post_params(V->win);
 #endif
     } else fprintf(stderr, "view_node: %s: %s (kept the previous parameters)\n", ch, why);
+    /* the end-of-run count: the states after the last one received are lost (shown at
+     * once; counted for good at the end, stream_account_close) */
+    int64_t seq_last, published;
+    int e = analysis_params_end(&msg, &seq_last, &published, why, sizeof why);
+    if (e == 1) {
+      stream_account_end(&V->acct, seq_last, published);
+      show_lost(V);
+    } else if (e < 0) {
+      fprintf(stderr, "view_node: %s: %s (not counted: lost is a lower bound)\n", ch, why);
+    }
   }
   pthread_mutex_unlock(&V->lock);
   epi_params_t_decode_cleanup(&msg);
@@ -338,10 +358,11 @@ static int write_summary(const view *V, char *err, size_t errlen)
   fprintf(sf.fp,
           "# view_node: what the view received and drew\n"
           "run_id: \"%s\"\ninstance: \"%s\"\npng_every: %ld\nstates: %lld\nframes: %lld\n"
-          "dropped_frames: %lld\nlost: %lld\nother_run: %lld\nother_instance: %lld\n"
-          "undecodable: %lld\n",
+          "dropped_frames: %lld\nlost: %lld\nlost_after_last: %lld\nend_of_run_seen: %s\n"
+          "other_run: %lld\nother_instance: %lld\nundecodable: %lld\n",
           V->run_id, V->instance, V->every, (long long)V->n.states, (long long)V->n.frames,
-          (long long)V->n.dropped_frames, (long long)V->n.lost, (long long)V->other_run,
+          (long long)V->n.dropped_frames, (long long)V->n.lost, (long long)V->acct.tail_lost,
+          V->acct.end_seen ? "true" : "false", (long long)V->other_run,
           (long long)V->other_instance, (long long)V->undecodable);
   return epi_safe_file_commit(&sf, EPI_SAFE_REPLACE, err, errlen);
 }
@@ -389,6 +410,7 @@ int main(int argc, char **argv)
   V.prefix = "EPI_";
   V.opts = (epi_render_opts){EPI_RENDER_ROW, 700, 0, -1};
   epi_params_set_defaults(&V.params);
+  stream_account_init(&V.acct);
   enum { O_URL = 256, O_RUN, O_PREFIX, O_COLOR, O_SIZE, O_PNG, O_VERSION };
   static const struct option opts[] = {
       {"lcm-url", required_argument, NULL, O_URL},   {"run", required_argument, NULL, O_RUN},
@@ -568,16 +590,20 @@ int main(int argc, char **argv)
 #ifdef EPI_HAVE_GTK
   if (V.win) epi_view_window_free(V.win);
 #endif
+  /* the threads are done: the tail the end-of-run count gives is lost for good */
+  stream_account_close(&V.acct, 0);
+  V.n.lost = V.acct.lost;
   if (V.dir && write_summary(&V, err, sizeof err)) {
     fprintf(stderr, "view_node: %s\n", err);
     rc = 1;
   }
   fprintf(stderr,
           "view_node: run %s: %lld states, %lld frames %s%s, %lld dropped frames (view busy), "
-          "%lld lost\n",
+          "%lld lost (%lld after the last one received%s)\n",
           V.have_run ? V.run_id : "(none)", (long long)V.n.states, (long long)V.n.frames,
           V.dir ? "in " : "in the window", V.dir ? V.dir : "", (long long)V.n.dropped_frames,
-          (long long)V.n.lost);
+          (long long)V.n.lost, (long long)V.acct.tail_lost,
+          V.acct.end_seen ? "" : "; no end-of-run count from sim_node: a lower bound");
   if (V.pending) epi_state_t_destroy(V.pending);
   if (V.profile) epi_profile_t_destroy(V.profile);
   if (V.last_tissue) cairo_surface_destroy(V.last_tissue);

@@ -18,7 +18,8 @@ typedef struct {
   int64_t states;         /* STATE messages of the run received */
   int64_t frames;         /* frames drawn */
   int64_t dropped_frames; /* frames not drawn because the view was still busy */
-  int64_t lost;           /* STATE messages lost on the way (sequence gaps) */
+  int64_t lost;           /* STATE messages lost on the way (sequence gaps, and after the
+                           * last one received by sim_node's end-of-run count) */
 } epi_view_counts;
 
 /* Four small plots of the profile per row from the edge, with their errors: traction,
