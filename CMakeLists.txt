@@ -268,7 +268,8 @@ add_library(epi_testlib_example STATIC ${CMAKE_SOURCE_DIR}/tests/testlib/testlib
   ${CMAKE_SOURCE_DIR}/tests/testlib/tissue.c)
 target_include_directories(epi_testlib_example PUBLIC ${CMAKE_SOURCE_DIR}/tests/testlib)
 target_link_libraries(epi_testlib_example PUBLIC epi_io_example)
-foreach(f ${CMAKE_SOURCE_DIR}/tests/test_terms.c ${CMAKE_SOURCE_DIR}/tests/examples/test_free_tension.c)
+foreach(f ${CMAKE_SOURCE_DIR}/tests/test_terms.c ${CMAKE_SOURCE_DIR}/tests/test_mc_incremental.c
+    ${CMAKE_SOURCE_DIR}/tests/examples/test_free_tension.c)
   get_filename_component(name ${f} NAME_WE)
   add_executable(${name}_example ${f})
   target_link_libraries(${name}_example PRIVATE epi_testlib_example)

@@ -8,8 +8,11 @@
  *    dE within 1e-12 (energies of order 1);
  *  - after every accepted move (of any kind) the cached measures of the cells it touched
  *    (area, centroid, perimeter, shared length, sum of l^2, energy) equal a fresh evaluation
- *    within 1e-12 relative, and every 2000 proposals those of every cell do;
+ *    within 1e-12 relative (the centroid relative to its conditioning: cell_drift), and
+ *    every 2000 proposals those of every cell do;
  *  - epi_mesh_cache_resync reports the drift it corrects, below 1e-12.
+ * CI runs it also on the model with the example term of docs/contributing.md registered
+ * (test_mc_incremental_example, sigma_free 0.1: outline cells then shrink to slivers).
  */
 #include <math.h>
 #include <stdio.h>
@@ -24,7 +27,13 @@
 #include "testlib.h"
 #include "tissue.h"
 
-/* Largest relative difference between the cache of cell c and a fresh evaluation. */
+/* Largest relative difference between the cache of cell c and a fresh evaluation.  The
+ * centroid's is relative to sqrt(area) times its condition number, the isoperimetric ratio
+ * P^2 / (4 pi A) (1 for a disc, 1.10 for a regular hexagon): r = S / (3 A) with S and A sums
+ * of cross products of size P^2, so both evaluations of it err by ~eps P^3 / A.  A sliver
+ * (found with the free-edge tension of tests/examples/free_tension.h at 0.1: an outline
+ * triangle of area 4.7e-5, perimeter 2.16, ratio 7.9e3) has a centroid that no evaluation
+ * knows better than ~1e-12, while its energy and lengths agree to 1e-15. */
 static double cell_drift(const epi_mesh *m, const epi_params *p, size_t c)
 {
   epi_cell_eval ev;
@@ -33,7 +42,8 @@ static double cell_drift(const epi_mesh *m, const epi_params *p, size_t c)
   double dx = e->ax - ev.cx, dy = e->ay - ev.cy;
   epi_box_minimg(&m->box, &dx, &dy);
   const double d[] = {fabs(e->area - ev.area) / fmax(1.0, fabs(ev.area)),
-                      hypot(dx, dy) / fmax(1.0, sqrt(fabs(ev.area))),
+                      hypot(dx, dy) / (fmax(1.0, sqrt(fabs(ev.area))) *
+                                       fmax(1.0, ev.perim * ev.perim / (4.0 * M_PI * fabs(ev.area)))),
                       fabs(e->perim - ev.perim) / fmax(1.0, ev.perim),
                       fabs(e->shared_len - ev.shared_len) / fmax(1.0, ev.shared_len),
                       fabs(e->sum_l2 - ev.sum_l2) / fmax(1.0, ev.sum_l2),
@@ -102,6 +112,8 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   CHECK(disp_valid > tried[0] / 4, "%s: %ld valid displacements", name, disp_valid);
   CHECK(verdict_differs == 0, "%s: O(1) and full evaluation give the same verdict (%ld differ)",
         name, verdict_differs);
+  testlib_note("%s: worst dE %.3g, touched caches %.3g, all caches %.3g (relative)", name,
+               worst_dE, worst_touched, worst_all);
   CHECK(worst_dE < 1e-12, "%s: dE O(1) vs full: worst %.3g", name, worst_dE);
   CHECK(worst_touched < 1e-12, "%s: caches of the touched cells vs fresh: worst relative %.3g",
         name, worst_touched);
