@@ -188,4 +188,27 @@ static __attribute__((unused)) int netns_island_log(const char *B, const char *S
   return netns_run(cmd, out, outlen);
 }
 
+/* The start of a test that edits a batch island log: EPI_BUILD_DIR and EPI_SOURCE_DIR into B
+ * and S, and the scratch directory T (a mkdtemp template).  0, or -1 said on stderr. */
+static __attribute__((unused)) int netns_test_dirs(const char **B, const char **S, char *T)
+{
+  *B = getenv("EPI_BUILD_DIR");
+  *S = getenv("EPI_SOURCE_DIR");
+  if (!*B || !*S) return fprintf(stderr, "FAIL: EPI_BUILD_DIR / EPI_SOURCE_DIR not set\n"), -1;
+  if (!mkdtemp(T)) return perror(T), -1;
+  return 0;
+}
+
+/* netns_island_log into T/base.lcmlog (its path in base), and its events read into E:
+ * sim_node's exit status, its output in out. */
+static __attribute__((unused)) int netns_island_events(const char *B, const char *S, const char *T,
+                                                       int cycles, char *base, size_t nbase,
+                                                       netns_events *E, char *out, size_t outlen)
+{
+  snprintf(base, nbase, "%s/base.lcmlog", T);
+  int rc = netns_island_log(B, S, base, cycles, out, outlen);
+  if (rc == 0) netns_log_each(base, NULL, netns_events_keep, E);
+  return rc;
+}
+
 #endif

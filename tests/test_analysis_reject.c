@@ -97,18 +97,14 @@ static char *slurp(const char *path)
 
 int main(void)
 {
-  B = getenv("EPI_BUILD_DIR");
-  S = getenv("EPI_SOURCE_DIR");
-  if (!B || !S) return fprintf(stderr, "FAIL: EPI_BUILD_DIR / EPI_SOURCE_DIR not set\n"), 1;
   char T[] = "/tmp/test_analysis_reject.XXXXXX";
-  if (!mkdtemp(T)) return 1;
+  if (netns_test_dirs(&B, &S, T)) return 1;
   char base[300], crafted[300], out[4096], err[600];
-  snprintf(base, sizeof base, "%s/base.lcmlog", T);
   snprintf(crafted, sizeof crafted, "%s/crafted.lcmlog", T);
-  if (!CHECK(netns_island_log(B, S, base, 1000, out, sizeof out) == 0, "batch run: %s", out))
-    return testlib_summary();
   netns_events E = {0};
-  netns_log_each(base, NULL, netns_events_keep, &E);
+  if (!CHECK(netns_island_events(B, S, T, 1000, base, sizeof base, &E, out, sizeof out) == 0,
+             "batch run: %s", out))
+    return testlib_summary();
   CHECK_EQ_INT(E.n, 203, "events of the batch run (1 PARAMS + 201 STATE + the end PARAMS)");
 
   epi_log_writer *w = epi_log_writer_open(crafted, err, sizeof err);

@@ -199,17 +199,13 @@ static void expect_view(const char *T, const char *name, const char *log, long l
 
 int main(void)
 {
-  B = getenv("EPI_BUILD_DIR");
-  S = getenv("EPI_SOURCE_DIR");
-  if (!B || !S) return fprintf(stderr, "FAIL: EPI_BUILD_DIR / EPI_SOURCE_DIR not set\n"), 1;
   char T[] = "/tmp/test_end_of_run.XXXXXX";
-  if (!mkdtemp(T)) return 1;
+  if (netns_test_dirs(&B, &S, T)) return 1;
   char base[300], lg[300], out[4096];
-  snprintf(base, sizeof base, "%s/base.lcmlog", T);
-  if (!CHECK(netns_island_log(B, S, base, 300, out, sizeof out) == 0, "batch run: %s", out))
-    return testlib_summary();
   netns_events E = {0};
-  netns_log_each(base, NULL, netns_events_keep, &E);
+  if (!CHECK(netns_island_events(B, S, T, 300, base, sizeof base, &E, out, sizeof out) == 0,
+             "batch run: %s", out))
+    return testlib_summary();
   CHECK_EQ_INT(E.n, 63, "events of the batch run (PARAMS, 61 STATEs, the end PARAMS)");
   double pub = -1, last = -2;
   CHECK(E.n > 0 && end_values(E.ev[E.n - 1], &pub, &last), "the last event is the end PARAMS");
