@@ -211,4 +211,16 @@ static __attribute__((unused)) int netns_island_events(const char *B, const char
   return rc;
 }
 
+/* analysis_node of build B started on the log file `log`, outputs into dir, its stderr in
+ * dir.err: its pid (netns_wait it). */
+static __attribute__((unused)) pid_t netns_spawn_analysis(const char *B, const char *log, const char *dir)
+{
+  char an[300], url[400], errf[400];
+  snprintf(an, sizeof an, "%s/analysis_node", B);
+  snprintf(url, sizeof url, "file://%s?mode=r&speed=0", log);
+  snprintf(errf, sizeof errf, "%s.err", dir);
+  char *argv[] = {an, "--lcm-url", url, "--out", (char *)dir, NULL};
+  return netns_spawn(argv, errf);
+}
+
 #endif

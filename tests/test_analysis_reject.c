@@ -41,12 +41,7 @@ static void put(epi_log_writer *w, const char *chan, const epi_state_t *m)
 /* analysis_node on log into dir; exit status and peak RSS in kB. */
 static int analyse(const char *log, const char *dir, long *maxrss_kb)
 {
-  char an[300], url[400], errf[400];
-  snprintf(an, sizeof an, "%s/analysis_node", B);
-  snprintf(url, sizeof url, "file://%s?mode=r&speed=0", log);
-  snprintf(errf, sizeof errf, "%s.err", dir);
-  char *argv[] = {an, "--lcm-url", url, "--out", (char *)dir, NULL};
-  pid_t p = netns_spawn(argv, errf);
+  pid_t p = netns_spawn_analysis(B, log, dir);
   int st;
   struct rusage ru;
   if (wait4(p, &st, 0, &ru) != p) return -1;

@@ -96,13 +96,7 @@ static int drop_10_tail3(int64_t seq, int64_t n) { return seq == 10 || seq >= n 
 /* analysis_node on the log into dir (stderr in dir.err); its exit status. */
 static int analyse(const char *log, const char *dir)
 {
-  char an[300], url[400], errf[400];
-  snprintf(an, sizeof an, "%s/analysis_node", B);
-  snprintf(url, sizeof url, "file://%s?mode=r&speed=0", log);
-  snprintf(errf, sizeof errf, "%s.err", dir);
-  char *argv[] = {an, "--lcm-url", url, "--out", (char *)dir, NULL};
-  pid_t p = netns_spawn(argv, errf);
-  return netns_wait(p, 120);
+  return netns_wait(netns_spawn_analysis(B, log, dir), 120);
 }
 
 /* dir/file's (summary.yaml, view.yaml) value of key as text ("" when missing) */
