@@ -51,6 +51,8 @@ static void synthesize(const char *layout, int64_t hash, unsigned seed, bytes *b
   put_be(b, (uint64_t)hash, 8);
   char buf[2048];
   snprintf(buf, sizeof buf, "%s", layout);
+  /* The layout is parsed here on its own, not with io/wire_check.c's parser: the encodings
+   * must not share a parsing bug with the checker they test. */
   for (char *save = NULL, *tok = strtok_r(buf, " ", &save); tok; tok = strtok_r(NULL, " ", &save)) {
     char *br = strchr(tok, '['), *colon = strchr(tok, ':');
     if (br) *br = 0;
