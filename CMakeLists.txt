@@ -278,6 +278,50 @@ foreach(f ${CMAKE_SOURCE_DIR}/tests/test_terms.c ${CMAKE_SOURCE_DIR}/tests/test_
   add_test(NAME ${name}_example COMMAND ${name}_example)
   set_tests_properties(${name}_example PROPERTIES TIMEOUT 600)
 endforeach()
+# "Add a move": the model built again with one more move registered from outside the tree
+# (tests/examples/mc_rest.c, its registry line tests/examples/mc_rest.h through mc.h's
+# EPI_MOVES_EXTRA_HEADER hook), and on it what a move reaches: the I/O library, the
+# analysis and sim_node (sim_node_rest); the tests that carry moves by name run on that
+# build, and the example's own (tests/examples/test_mc_rest.c: drawn at its weight in a run,
+# counters by name in STATE, PARAMS, epi_loginfo and the Python reader, checkpoints of either
+# build read by the other).
+add_library(epi_model_rest STATIC ${EPI_MODEL_SOURCES} ${CMAKE_SOURCE_DIR}/tests/examples/mc_rest.c)
+target_include_directories(epi_model_rest PUBLIC ${CMAKE_SOURCE_DIR}/model
+  ${CMAKE_SOURCE_DIR}/tests/examples)
+target_compile_definitions(epi_model_rest PUBLIC EPI_MOVES_EXTRA_HEADER="mc_rest.h")
+target_link_libraries(epi_model_rest PUBLIC PkgConfig::GSL m)
+add_library(epi_io_rest STATIC ${EPI_IO_SOURCES} ${EPI_VERSION_C})
+add_dependencies(epi_io_rest epi_version_c)
+target_include_directories(epi_io_rest PUBLIC ${CMAKE_SOURCE_DIR}/io)
+target_link_libraries(epi_io_rest PUBLIC epi_model_rest epi_lcmtypes PkgConfig::YAML
+  PkgConfig::LCM)
+add_library(epi_analysis_rest STATIC ${EPI_ANALYSIS_SOURCES})
+target_include_directories(epi_analysis_rest PUBLIC ${CMAKE_SOURCE_DIR}/analysis_node)
+target_link_libraries(epi_analysis_rest PUBLIC epi_io_rest PkgConfig::GLIB)
+file(GLOB EPI_SIM_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim_node/*.c)
+add_executable(sim_node_rest ${EPI_SIM_NODE_SOURCES})
+target_link_libraries(sim_node_rest PRIVATE epi_analysis_rest)
+if(CAIRO_FOUND)
+  target_link_libraries(sim_node_rest PRIVATE PkgConfig::CAIRO)
+  target_compile_definitions(sim_node_rest PRIVATE EPI_HAVE_CAIRO=1)
+endif()
+add_library(epi_testlib_rest STATIC ${CMAKE_SOURCE_DIR}/tests/testlib/testlib.c
+  ${CMAKE_SOURCE_DIR}/tests/testlib/tissue.c)
+target_include_directories(epi_testlib_rest PUBLIC ${CMAKE_SOURCE_DIR}/tests/testlib)
+target_link_libraries(epi_testlib_rest PUBLIC epi_io_rest)
+foreach(f ${CMAKE_SOURCE_DIR}/tests/test_mc_moves.c ${CMAKE_SOURCE_DIR}/tests/test_params_counters.c
+    ${CMAKE_SOURCE_DIR}/tests/test_checkpoint.c ${CMAKE_SOURCE_DIR}/tests/examples/test_mc_rest.c)
+  get_filename_component(name ${f} NAME_WE)
+  string(REGEX REPLACE "_rest$" "" name ${name})
+  add_executable(${name}_rest ${f})
+  target_link_libraries(${name}_rest PRIVATE epi_testlib_rest)
+  target_include_directories(${name}_rest PRIVATE ${CMAKE_SOURCE_DIR}/tests) # netns_util.h
+  target_compile_definitions(${name}_rest PRIVATE TESTLIB_SIM_NODE="sim_node_rest")
+  add_dependencies(${name}_rest sim_node_rest sim_node epi_loginfo epi_python)
+  add_test(NAME ${name}_rest COMMAND ${name}_rest)
+  set_tests_properties(${name}_rest PROPERTIES ENVIRONMENT
+    "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
+endforeach()
 # "Add an observable": analysis_node built again with one more per-row observable registered
 # from outside the tree (tests/examples/obs_area.h, through the table's
 # ANALYSIS_OBS_EXTRA_HEADER hook, analysis_node/observables.h), and the example's test on it.

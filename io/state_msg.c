@@ -152,6 +152,8 @@ int epi_state_msg_counter(const epi_state_t *msg, const char *name, int64_t *val
   return -1;
 }
 
+int epi_mc_counter_name(const char *name) { return strncmp(name, "mc.", 3) == 0; }
+
 int epi_mc_counter_index(const char *name)
 {
   for (int i = 0; i < EPI_MC_NCOUNTERS; i++)

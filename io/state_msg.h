@@ -32,6 +32,10 @@ int epi_state_msg_counter(const epi_state_t *msg, const char *name, int64_t *val
  * PARAMS carry them by these names (PARAMS beside the configuration keys, which they are
  * not). */
 int epi_mc_counter_index(const char *name);
+/* 1 when name is an MC counter's name of any build ("mc." names: the counters of its
+ * registered moves, mc.t1, mc.restored; no configuration key starts so), else 0: readers
+ * that list or skip counters by this take those of moves this program does not have too. */
+int epi_mc_counter_name(const char *name);
 
 /* Rebuild a mesh from a state message (cells, rings, per-cell J, K, basal centres when
  * present), linked and with its cache computed with p.  Returns NULL and a message when

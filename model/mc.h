@@ -27,6 +27,17 @@
 #include "mesh.h"
 #include "params.h"
 
+/* A build may register one more move from outside the tree: EPI_MOVES_EXTRA_HEADER names a
+ * header that defines EPI_MOVES_EXTRA(X) as its registry line (the worked example of
+ * docs/contributing.md, built and tested in CI: tests/examples/mc_rest.h).  The shipped
+ * model has none. */
+#ifdef EPI_MOVES_EXTRA_HEADER
+#include EPI_MOVES_EXTRA_HEADER
+#endif
+#ifndef EPI_MOVES_EXTRA
+#define EPI_MOVES_EXTRA(X)
+#endif
+
 /* The registry of moves: one line per move type, X(name, NAME), each exported by its file
  * model/mc_<name>.c as `const epi_move_type epi_move_<name>`.  The order is that of their
  * indices (EPI_MOVE_<NAME>) in the default move table (epi_mc_opts_set_defaults) and in the
@@ -34,7 +45,8 @@
 #define EPI_MOVES(X)         \
   X(displace, DISPLACE)      \
   X(split, SPLIT)            \
-  X(collapse, COLLAPSE)
+  X(collapse, COLLAPSE)      \
+  EPI_MOVES_EXTRA(X)
 
 #define EPI_MOVE_ENUM(name, NAME) EPI_MOVE_##NAME,
 typedef enum { EPI_MOVES(EPI_MOVE_ENUM) EPI_NMOVES } epi_move_kind;

@@ -12,7 +12,8 @@
  *    (the PARAMS sequence number aside: a resumed run announces its parameters once more),
  *    and the states published after k are identical to the single run's.
  * 4. --resume refuses --set of a key the checkpoint fixes, and --seed.
- * No network: file:// logs only.
+ * No network: file:// logs only.  CI runs it also on the build with the example move of
+ * docs/contributing.md registered (test_checkpoint_rest: sim_node_rest).
  */
 #include <gsl/gsl_rng.h>
 #include <stdarg.h>
@@ -261,13 +262,15 @@ static void split_run(const char *name, const char *config, const char *sets, in
   snprintf(full, sizeof full, "%s/%s_full", T, name);
   snprintf(half, sizeof half, "%s/%s_half", T, name);
   snprintf(res, sizeof res, "%s/%s_res", T, name);
-  int rc1 = sh("'%s/sim_node' '%s/config/%s' %s --set run.id=%s --seed 9 --cycles %d --quiet "
+  int rc1 = sh("'%s/" TESTLIB_SIM_NODE "' '%s/config/%s' %s --set run.id=%s --seed 9 "
+               "--cycles %d --quiet "
                "--lcm-url 'file://%s.lcmlog?mode=w' --checkpoint-out '%s.ckpt'",
                B, S, config, sets, name, n, full, full);
-  int rc2 = sh("'%s/sim_node' '%s/config/%s' %s --set run.id=%s --seed 9 --cycles %d --quiet "
+  int rc2 = sh("'%s/" TESTLIB_SIM_NODE "' '%s/config/%s' %s --set run.id=%s --seed 9 "
+               "--cycles %d --quiet "
                "--lcm-url 'file://%s.lcmlog?mode=w' --checkpoint-out '%s.ckpt'",
                B, S, config, sets, name, k, half, half);
-  int rc3 = sh("'%s/sim_node' --resume '%s.ckpt' --cycles %d --quiet "
+  int rc3 = sh("'%s/" TESTLIB_SIM_NODE "' --resume '%s.ckpt' --cycles %d --quiet "
                "--lcm-url 'file://%s.lcmlog?mode=w' --checkpoint-out '%s.ckpt'",
                B, half, n, res, res);
   if (!CHECK(rc1 == 0 && rc2 == 0 && rc3 == 0, "%s: runs (%d, %d, %d)", name, rc1, rc2, rc3))
@@ -355,15 +358,16 @@ int main(void)
 
   /* refusals */
   char cmd[1200], out[4096];
-  snprintf(cmd, sizeof cmd, "'%s/sim_node' --resume '%s/island_half.ckpt' --set scene.radius=5 "
-           "--quiet --lcm-url 'file://%s/x.lcmlog?mode=w' 2>&1", B, T, T);
+  snprintf(cmd, sizeof cmd, "'%s/" TESTLIB_SIM_NODE "' --resume '%s/island_half.ckpt' "
+           "--set scene.radius=5 --quiet --lcm-url 'file://%s/x.lcmlog?mode=w' 2>&1", B, T, T);
   CHECK(netns_run(cmd, out, sizeof out) == 2 && strstr(out, "fixed by the checkpoint"),
         "--resume with --set scene.radius refused: %s", out);
-  snprintf(cmd, sizeof cmd, "'%s/sim_node' --resume '%s/island_half.ckpt' --seed 4 --quiet 2>&1",
+  snprintf(cmd, sizeof cmd,
+           "'%s/" TESTLIB_SIM_NODE "' --resume '%s/island_half.ckpt' --seed 4 --quiet 2>&1",
            B, T);
   CHECK(netns_run(cmd, out, sizeof out) == 2 && strstr(out, "--seed"),
         "--resume with --seed refused: %s", out);
-  snprintf(cmd, sizeof cmd, "'%s/sim_node' --resume '%s/bad1.ckpt' --quiet 2>&1", B, T);
+  snprintf(cmd, sizeof cmd, "'%s/" TESTLIB_SIM_NODE "' --resume '%s/bad1.ckpt' --quiet 2>&1", B, T);
   CHECK(netns_run(cmd, out, sizeof out) == 2 && strstr(out, "checksum"),
         "--resume of a damaged file refused: %s", out);
 

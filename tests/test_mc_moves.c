@@ -1,7 +1,9 @@
 /* test_mc_moves.c - moves as type objects (mc.h, epi_move_type): a fourth, trivial move
  * added to the table of a test's MC options is drawn at its weight, through the pipelined
  * cycle (epi_mc_cycle), and the registered moves at theirs; a move of weight 0 is never
- * drawn; the registered moves' names and the lookup by name. */
+ * drawn; the registered moves' names and the lookup by name.  CI runs it also on the model
+ * with the example move of docs/contributing.md registered (test_mc_moves_rest: "rest" is
+ * then a fourth registered move, and "stay" a fifth). */
 #include <math.h>
 #include <string.h>
 

@@ -10,6 +10,9 @@
  *     cycle 100 displacements were attempted);
  *   - epi_loginfo LOG lists them under the run's mc_counters, with the last PARAMS's values;
  *     on a log of two revisions whose counters differ too, only the parameter is a change.
+ * CI runs it also on the build with the example move of docs/contributing.md registered
+ * (test_params_counters_rest: sim_node_rest, and "rest" among the moves; the shipped
+ * epi_loginfo lists its counters).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -84,9 +87,10 @@ int main(void)
   snprintf(log, sizeof log, "%s/run.lcmlog", T);
   snprintf(out, sizeof out, "%s/info.yaml", T);
   snprintf(cmd, sizeof cmd,
-           "'%s/sim_node' '%s/config/island.yaml' --set scene.radius=3 --set run.anneal_cycles=0 "
-           "--set run.sample_from=0 --set run.publish_every=50 --set run.params_every=100 "
-           "--cycles 200 --seed 3 --quiet --lcm-url 'file://%s?mode=w' 2>&1",
+           "'%s/" TESTLIB_SIM_NODE "' '%s/config/island.yaml' --set scene.radius=3 "
+           "--set run.anneal_cycles=0 --set run.sample_from=0 --set run.publish_every=50 "
+           "--set run.params_every=100 --cycles 200 --seed 3 --quiet "
+           "--lcm-url 'file://%s?mode=w' 2>&1",
            B, S, log);
   int rc = system(cmd);
   if (!CHECK(rc == 0, "sim_node ran (%d): %s", rc, cmd)) return testlib_summary();

@@ -70,9 +70,12 @@ typedef struct {
   epi_params_t last;     /* the PARAMS of the latest revision (decoded copy) */
   int have_last;
   char *config0;         /* config_yaml of revision 0 */
-  int64_t counters_cycle; /* the MC counters in the latest PARAMS (-1: none had them) */
-  double counter[EPI_MC_NCOUNTERS];
-  int have_counter[EPI_MC_NCOUNTERS];
+  /* the MC counters in the latest PARAMS that had them (-1: none), by name in its order:
+   * any "mc." name, so a log of a build with more moves lists theirs too */
+  int64_t counters_cycle;
+  int ncounter, capcounter;
+  char **counter_name;
+  double *counter;
 } run;
 
 typedef struct {
@@ -185,7 +188,7 @@ static char *diff_params(const epi_params_t *a, const epi_params_t *b)
   if (append(&s, &len, "{")) return NULL;
   for (int i = 0; i < b->n; i++) {
     double old;
-    if (epi_mc_counter_index(b->name[i]) >= 0) continue; /* counters, not parameters */
+    if (epi_mc_counter_name(b->name[i])) continue; /* counters, not parameters */
     int had = value_of(a, b->name[i], &old);
     if (had && old == b->value[i]) continue;
     epi_config_format_double(b->value[i], y, sizeof y);
@@ -195,7 +198,7 @@ static char *diff_params(const epi_params_t *a, const epi_params_t *b)
   }
   for (int i = 0; i < a->n; i++) {
     double v;
-    if (epi_mc_counter_index(a->name[i]) >= 0 || value_of(b, a->name[i], &v)) continue;
+    if (epi_mc_counter_name(a->name[i]) || value_of(b, a->name[i], &v)) continue;
     epi_config_format_double(a->value[i], x, sizeof x);
     snprintf(item, sizeof item, "%s%s: [%s, ~]", n++ ? ", " : "", a->name[i], x);
     if (append(&s, &len, item)) return free(s), NULL;
@@ -210,12 +213,23 @@ static int on_params(run *r, epi_params_t *p)
 {
   /* the MC counters by name, from every PARAMS (they grow between revisions) */
   for (int i = 0; i < p->n; i++) {
-    const int c = epi_mc_counter_index(p->name[i]);
-    if (c < 0) continue;
-    if (r->counters_cycle != p->cycle) memset(r->have_counter, 0, sizeof r->have_counter);
-    r->counters_cycle = p->cycle;
-    r->counter[c] = p->value[i];
-    r->have_counter[c] = 1;
+    if (!epi_mc_counter_name(p->name[i])) continue;
+    if (r->counters_cycle != p->cycle) {
+      for (int c = 0; c < r->ncounter; c++) free(r->counter_name[c]);
+      r->ncounter = 0;
+      r->counters_cycle = p->cycle;
+    }
+    if (r->ncounter == r->capcounter) {
+      const int cap = r->capcounter ? 2 * r->capcounter : 32;
+      char **nn = realloc(r->counter_name, (size_t)cap * sizeof *nn);
+      if (nn) r->counter_name = nn;
+      double *nv = nn ? realloc(r->counter, (size_t)cap * sizeof *nv) : NULL;
+      if (!nv) return -1;
+      r->counter = nv;
+      r->capcounter = cap;
+    }
+    if (!(r->counter_name[r->ncounter] = strdup(p->name[i]))) return -1;
+    r->counter[r->ncounter++] = p->value[i];
   }
   if (r->have_last && r->last.revision == p->revision) return 0;
   if (r->nrev == r->caprev) {
@@ -329,9 +343,15 @@ static void print_summary(FILE *f, const char *path, const info *in, int64_t byt
     if (r->counters_cycle >= 0) {
       fprintf(f, "    mc_counters:  # cumulative, in the last PARAMS (cycle %lld)\n",
               (long long)r->counters_cycle);
-      for (int c = 0; c < EPI_MC_NCOUNTERS; c++)
-        if (r->have_counter[c])
-          fprintf(f, "      %s: %.17g\n", epi_mc_stats_counter_name(c), r->counter[c]);
+      /* this program's counters in the registry's order, then any others (a build with
+       * more moves) in the message's */
+      for (int q = 0; q < EPI_MC_NCOUNTERS; q++)
+        for (int c = 0; c < r->ncounter; c++)
+          if (!strcmp(r->counter_name[c], epi_mc_stats_counter_name(q)))
+            fprintf(f, "      %s: %.17g\n", r->counter_name[c], r->counter[c]);
+      for (int c = 0; c < r->ncounter; c++)
+        if (epi_mc_counter_index(r->counter_name[c]) < 0)
+          fprintf(f, "      %s: %.17g\n", r->counter_name[c], r->counter[c]);
     }
     if (r->config0 && !first_config) first_config = r;
   }
@@ -356,6 +376,9 @@ static void info_free(info *in)
     for (int k = 0; k < r->nrev; k++) free(r->rev[k].changes);
     free(r->rev);
     free(r->config0);
+    for (int c = 0; c < r->ncounter; c++) free(r->counter_name[c]);
+    free(r->counter_name);
+    free(r->counter);
     if (r->have_last) epi_params_t_decode_cleanup(&r->last);
   }
 }

@@ -38,6 +38,12 @@ void testlib_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
  * failed so far, else keep it and note where it is. */
 void testlib_scratch_done(const char *dir);
 
+/* The sim_node (in $EPI_BUILD_DIR) that the tests which run one start: a test built again
+ * against a worked example's model runs that build's (CMakeLists.txt, "worked examples"). */
+#ifndef TESTLIB_SIM_NODE
+#define TESTLIB_SIM_NODE "sim_node"
+#endif
+
 #define CHECK(cond, ...) testlib_check(!!(cond), __FILE__, __LINE__, __VA_ARGS__)
 #define CHECK_CLOSE(a, b, tol, ...) \
   testlib_check_close((a), (b), (tol), 0, __FILE__, __LINE__, __VA_ARGS__)
