@@ -63,22 +63,33 @@ void epi_mesh_cache_refresh(epi_mesh *m, const epi_params *p)
 
 static double rel_diff(double a, double b, double scale) { return fabs(a - b) / fmax(1.0, scale); }
 
+double epi_cell_cache_drift(const epi_mesh *m, size_t c, const epi_cell_eval *ev)
+{
+  const epi_cell *e = &m->cell[c];
+  double dx = e->ax - ev->cx, dy = e->ay - ev->cy;
+  epi_box_minimg(&m->box, &dx, &dy);
+  const double A = fabs(ev->area);
+  /* the centroid r = S / (3 A), S and A sums of cross products of size P^2: any evaluation
+   * of it errs by ~eps P^3 / A, so its scale is sqrt(A) times the isoperimetric ratio */
+  const double cond = fmax(1.0, ev->perim * ev->perim / (4.0 * M_PI * A));
+  const double d[] = {rel_diff(e->area, ev->area, A),
+                      rel_diff(hypot(dx, dy), 0.0, sqrt(A)) / cond,
+                      rel_diff(e->perim, ev->perim, ev->perim),
+                      rel_diff(e->shared_len, ev->shared_len, ev->shared_len),
+                      rel_diff(e->sum_l2, ev->sum_l2, ev->sum_l2),
+                      rel_diff(e->energy, ev->energy, fabs(ev->energy))};
+  double worst = 0.0;
+  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) worst = fmax(worst, d[i]);
+  return worst;
+}
+
 double epi_mesh_cache_resync(epi_mesh *m, const epi_params *p)
 {
   double worst = 0.0;
   for (size_t c = 0; c < m->nc; c++) {
     epi_cell_eval ev;
     epi_mesh_cell_evaluate(m, p, c, &ev);
-    const epi_cell *e = &m->cell[c];
-    double dx = e->ax - ev.cx, dy = e->ay - ev.cy;
-    epi_box_minimg(&m->box, &dx, &dy);
-    const double d[] = {rel_diff(e->area, ev.area, fabs(ev.area)),
-                        rel_diff(hypot(dx, dy), 0.0, sqrt(fabs(ev.area))),
-                        rel_diff(e->perim, ev.perim, ev.perim),
-                        rel_diff(e->shared_len, ev.shared_len, ev.shared_len),
-                        rel_diff(e->sum_l2, ev.sum_l2, ev.sum_l2),
-                        rel_diff(e->energy, ev.energy, fabs(ev.energy))};
-    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) worst = fmax(worst, d[i]);
+    worst = fmax(worst, epi_cell_cache_drift(m, c, &ev));
     epi_cell_store_eval(&m->cell[c], &ev);
   }
   return worst;

@@ -57,11 +57,16 @@ double epi_mesh_energy_cached(const epi_mesh *m);
 /* Rebuild the per-cell cache (area, perimeter, r_a, shared length, sum of l^2, E_i) from
  * scratch: after a parameter change or a basal-centre update. */
 void epi_mesh_cache_refresh(epi_mesh *m, const epi_params *p);
-/* The same, returning the largest drift it corrected: the largest relative difference
- * between a cached measure and its fresh value (lengths and areas relative to max(1, value),
- * the centroid to max(1, sqrt(area))).  Displacements update the cache incrementally
- * (mc_displace.c), so it drifts by rounding; a run resyncs on a schedule
- * (EPI_MESH_RESYNC_EVERY) and reports this. */
+/* How far cell c's cached measures are from ev, a fresh evaluation of it: the largest
+ * relative difference (lengths, areas and the energy relative to max(1, value); the centroid
+ * to max(1, sqrt(area)) times its conditioning, the isoperimetric ratio max(1, P^2 / (4 pi A)):
+ * 1.10 for a regular hexagon, ~10^4 for the slivers an outline tension makes, whose centroid
+ * no evaluation knows better).  What the resync reports and tests/test_mc_incremental.c
+ * bounds. */
+double epi_cell_cache_drift(const epi_mesh *m, size_t c, const epi_cell_eval *ev);
+/* The same, returning the largest drift it corrected (epi_cell_cache_drift over the cells).
+ * Displacements update the cache incrementally (mc_displace.c), so it drifts by rounding; a
+ * run resyncs on a schedule (EPI_MESH_RESYNC_EVERY) and reports this. */
 double epi_mesh_cache_resync(epi_mesh *m, const epi_params *p);
 /* How often (in MC cycles) sim_node resyncs the cache; part of the trajectory, so fixed. */
 #define EPI_MESH_RESYNC_EVERY 100

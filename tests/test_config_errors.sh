@@ -87,6 +87,16 @@ expect 0 "cycles/s" "accepted: displace" "split" "collapse" "  E " "done: cycle 
   --lcm-url "file://$T/good.lcmlog?mode=w"
 checks=$((checks + 1))
 [ -s "$T/good.lcmlog" ] || { echo "FAIL: no log written"; fails=$((fails + 1)); }
+# the report of the scheduled cache resyncs (epi_mesh_cache_resync, every 100 cycles): on a
+# monolayer (no basal step to recompute the caches every cycle) the incremental updates
+# drift by rounding, by more than 0 and far less than the 1e-12 the MC's oracle allows
+expect 0 "cached cell measures resynced every 100 cycles, largest drift corrected" -- \
+  "$CFG/confluent.yaml" --set scene.nx=8 --set scene.ny=8 --set run.anneal_cycles=0 \
+  --set run.sample_from=0 --cycles 300 --lcm-url "file://$T/drift.lcmlog?mode=w"
+checks=$((checks + 1))
+drift=$(sed -n 's/.*largest drift corrected \([^ ]*\) (relative)$/\1/p' "$T/err")
+awk -v d="$drift" 'BEGIN { exit !(d ~ /^[0-9.e+-]+$/ && d + 0 > 0 && d + 0 < 1e-12) }' ||
+  { echo "FAIL: resync drift '$drift', want 0 < drift < 1e-12"; cat "$T/err"; fails=$((fails + 1)); }
 # --quiet: nothing on stderr
 expect 0 -- "$CFG/island.yaml" --set scene.radius=3 --cycles 5 --quiet --lcm-url "file://$T/q.lcmlog?mode=w"
 checks=$((checks + 1))

@@ -10,7 +10,9 @@
  *    (area, centroid, perimeter, shared length, sum of l^2, energy) equal a fresh evaluation
  *    within 1e-12 relative (the centroid relative to its conditioning: cell_drift), and
  *    every 2000 proposals those of every cell do;
- *  - epi_mesh_cache_resync reports the drift it corrects, below 1e-12.
+ *  - epi_mesh_cache_resync reports the drift it corrects, below 1e-12, by the same measure:
+ *    a cached centroid moved by 1e-9 reads 1e-9 / (max(1, sqrt A) max(1, P^2 / (4 pi A))), A
+ *    and P measured here, on a square and on each run's worst-conditioned cell.
  * CI runs it also on the model with the example term of docs/contributing.md registered
  * (test_mc_incremental_example, sigma_free 0.1: outline cells then shrink to slivers).
  */
@@ -21,36 +23,45 @@
 #include <gsl/gsl_randist.h>
 
 #include "energy.h"
+#include "geometry.h"
 #include "mc.h"
 #include "mc_internal.h"
 #include "scene.h"
 #include "testlib.h"
 #include "tissue.h"
 
-/* Largest relative difference between the cache of cell c and a fresh evaluation.  The
- * centroid's is relative to sqrt(area) times its condition number, the isoperimetric ratio
- * P^2 / (4 pi A) (1 for a disc, 1.10 for a regular hexagon): r = S / (3 A) with S and A sums
- * of cross products of size P^2, so both evaluations of it err by ~eps P^3 / A.  A sliver
- * (found with the free-edge tension of tests/examples/free_tension.h at 0.1: an outline
- * triangle of area 4.7e-5, perimeter 2.16, ratio 7.9e3) has a centroid that no evaluation
- * knows better than ~1e-12, while its energy and lengths agree to 1e-15. */
+/* Largest relative difference between the cache of cell c and a fresh evaluation: the
+ * resync's own measure (epi_cell_cache_drift, energy.h).  The centroid's is relative to
+ * sqrt(area) times its condition number, the isoperimetric ratio P^2 / (4 pi A) (1 for a
+ * disc, 1.10 for a regular hexagon): r = S / (3 A) with S and A sums of cross products of
+ * size P^2, so both evaluations of it err by ~eps P^3 / A.  A sliver (found with the
+ * free-edge tension of tests/examples/free_tension.h at 0.1: an outline triangle of area
+ * 4.7e-5, perimeter 2.16, ratio 7.9e3) has a centroid that no evaluation knows better than
+ * ~1e-12, while its energy and lengths agree to 1e-15. */
 static double cell_drift(const epi_mesh *m, const epi_params *p, size_t c)
 {
   epi_cell_eval ev;
   epi_mesh_cell_evaluate(m, p, c, &ev);
-  const epi_cell *e = &m->cell[c];
-  double dx = e->ax - ev.cx, dy = e->ay - ev.cy;
-  epi_box_minimg(&m->box, &dx, &dy);
-  const double d[] = {fabs(e->area - ev.area) / fmax(1.0, fabs(ev.area)),
-                      hypot(dx, dy) / (fmax(1.0, sqrt(fabs(ev.area))) *
-                                       fmax(1.0, ev.perim * ev.perim / (4.0 * M_PI * fabs(ev.area)))),
-                      fabs(e->perim - ev.perim) / fmax(1.0, ev.perim),
-                      fabs(e->shared_len - ev.shared_len) / fmax(1.0, ev.shared_len),
-                      fabs(e->sum_l2 - ev.sum_l2) / fmax(1.0, ev.sum_l2),
-                      fabs(e->energy - ev.energy) / fmax(1.0, fabs(ev.energy))};
-  double w = 0.0;
-  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) w = fmax(w, d[i]);
-  return w;
+  return epi_cell_cache_drift(m, c, &ev);
+}
+
+/* The resync's report for a known error: cell c's cached centroid moved by delta (other
+ * caches exact) must read delta / (max(1, sqrt A) max(1, P^2 / (4 pi A))), A and P measured
+ * here from the cell's outline; its ratio returned. */
+static double report_check(const char *name, epi_mesh *m, const epi_params *p, size_t c)
+{
+  double x[EPI_MAX_SIDES], y[EPI_MAX_SIDES];
+  const int n = epi_mesh_cell_unwrap(m, c, x, y);
+  const double A = fabs(epi_polygon_area(x, y, n)), P = epi_polygon_perimeter(x, y, n);
+  const double ratio = P * P / (4.0 * M_PI * A), delta = 1e-9;
+  const double want = delta / (fmax(1.0, sqrt(A)) * fmax(1.0, ratio));
+  epi_mesh_cache_resync(m, p);
+  m->cell[c].ax += delta;
+  const double got = epi_mesh_cache_resync(m, p);
+  CHECK_REL(got, want, 1e-5, "%s: cell %zu (A %.3g, P^2 / 4 pi A %.4g), centroid off by %g: "
+            "the resync reports %.6g, want %.6g", name, c, A, ratio, delta, got, want);
+  CHECK(epi_mesh_cache_resync(m, p) == 0.0, "%s: ... and corrects it", name);
+  return ratio;
 }
 
 static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
@@ -123,6 +134,15 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   testlib_note("%s: drift corrected by the resync: %.3g", name, drift);
   CHECK(drift < 1e-12, "%s: resync drift %.3g", name, drift);
   CHECK(epi_mesh_cache_resync(m, &p) == 0.0, "%s: a second resync finds nothing", name);
+  /* the report's scale, on the worst-conditioned cell (a sliver in the example build) */
+  size_t hi = 0;
+  double rhi = 0.0;
+  for (size_t c = 0; c < m->nc; c++) {
+    const double r = m->cell[c].perim * m->cell[c].perim / (4.0 * M_PI * m->cell[c].area);
+    if (r > rhi) rhi = r, hi = c;
+  }
+  testlib_note("%s: worst-conditioned cell %zu, P^2 / (4 pi A) = %.4g", name, hi,
+               report_check(name, m, &p, hi));
   char msg[256];
   CHECK(epi_mesh_check(m, msg, sizeof msg) == 0, "%s: mesh valid at the end: %s", name, msg);
   gsl_rng_free(rng);
@@ -131,6 +151,13 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
 
 int main(void)
 {
+  /* the scenes start as a square lattice: a square's conditioning is 4 / pi = 1.2732 */
+  epi_params p;
+  epi_params_set_defaults(&p);
+  epi_mesh *sq = test_tissue(EPI_SCENE_CONFLUENT, 4, &p);
+  CHECK_REL(report_check("square", sq, &p, 0), 4.0 / M_PI, 1e-9, "a square's P^2 / (4 pi A)");
+  epi_mesh_free(sq);
+
   epi_scene sc;
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_CONFLUENT;
