@@ -40,13 +40,22 @@ static uint64_t attempts(const epi_mc_stats *st)
   return n;
 }
 
-/* The last STATE of a log (decoded; .cycle -1 when there is none). */
 static void on_state(const lcm_eventlog_event_t *ev, void *user)
 {
   epi_state_t *last = user, m;
   if (epi_state_t_decode(ev->data, 0, ev->datalen, &m) < 0) return;
   if (last->cycle >= 0) epi_state_t_decode_cleanup(last);
   *last = m;
+}
+
+/* The last STATE of NAME.lcmlog in T (decoded, to release when .cycle >= 0; .cycle -1 when
+ * there is none); the log's path in path. */
+static void last_state(const char *name, char *path, size_t len, epi_state_t *last)
+{
+  snprintf(path, len, "%s/%s.lcmlog", T, name);
+  memset(last, 0, sizeof *last);
+  last->cycle = -1;
+  netns_log_each(path, "EPI_STATE", on_state, last);
 }
 
 /* sim_node (prog) on the island of radius 3 to NAME.lcmlog and NAME.ckpt in T; extra: more
@@ -110,11 +119,8 @@ int main(void)
     CHECK(ck.stats.accepted[EPI_MOVE_DISPLACE] > 0, "the shipped moves still run");
 
     char p[400];
-    snprintf(p, sizeof p, "%s/rest.lcmlog", T);
     epi_state_t last;
-    memset(&last, 0, sizeof last);
-    last.cycle = -1;
-    netns_log_each(p, "EPI_STATE", on_state, &last);
+    last_state("rest", p, sizeof p, &last);
     int64_t v = -1;
     CHECK(last.cycle == 300 && epi_state_msg_counter(&last, "mc.attempted.rest", &v) == 0 &&
               (uint64_t)v == r,
@@ -148,11 +154,8 @@ int main(void)
   epi_checkpoint old;
   if (rc == 0 && read_ckpt("plain", &old)) {
     char p[400];
-    snprintf(p, sizeof p, "%s/plain.lcmlog", T);
     epi_state_t last;
-    memset(&last, 0, sizeof last);
-    last.cycle = -1;
-    netns_log_each(p, "EPI_STATE", on_state, &last);
+    last_state("plain", p, sizeof p, &last);
     CHECK(old.mc_opts.nmoves == 4 && old.mc_opts.weight[EPI_MOVE_REST] == 1.0 &&
               old.stats.attempted[EPI_MOVE_REST] == 0 && old.stats.invalid[EPI_MOVE_REST] == 0 &&
               old.stats.accepted[EPI_MOVE_REST] == 0,
