@@ -3,7 +3,9 @@
 # run in (docs/contributing.md: networking rules).
 #
 #   . "$EPI_SOURCE_DIR/tests/lib.sh"          # in the test; again inside `unshare -n bash -c`
-#   netns_available                            # before entering a namespace
+#   netns_private                              # the rest of the script in a private
+#                                              # network namespace of its own, lo up
+#   netns_available                            # before entering a namespace otherwise
 #   netns_lo                                   # first thing inside it
 #   wait_for FILE TEXT                         # up to 5 s for TEXT to appear in FILE
 #   ok "what held"; fail "what did not"        # counted in $fails
@@ -45,6 +47,19 @@ netns_available() {
 netns_lo() {
   ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo
   export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
+}
+# netns_private: right after sourcing this file, runs the calling script in a private network
+# namespace of its own.  The first call re-executes "$0" under `unshare -n` and exits with
+# its status (not exec: this shell's trap removes $T, which the child shares, exported
+# above); in the child (EPI_TEST_NETNS set) it brings up lo with the multicast route.
+netns_private() {
+  if [ -z "${EPI_TEST_NETNS:-}" ]; then
+    netns_available
+    EPI_TEST_NETNS=1 unshare -n bash "$0"
+    exit $?
+  fi
+  unset EPI_TEST_NETNS # a test this one starts makes its own
+  netns_lo
 }
 # netns_udp_drops: the datagrams this network namespace's kernel has dropped so far for a full
 # receive buffer (/proc/net/snmp Udp RcvbufErrors); a test inside its own namespace bounds the

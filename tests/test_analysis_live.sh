@@ -8,7 +8,7 @@ export LC_ALL=C
 if ! command -v lcm-logplayer >/dev/null || ! command -v lcm-logger >/dev/null; then
   echo "FAIL: lcm-logplayer / lcm-logger not installed"; exit 1
 fi
-netns_available
+netns_private
 
 # (the configuration's remodelling protocol off: the test is about file vs live analysis)
 "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 300 --set run.publish_every=5 \
@@ -18,24 +18,18 @@ mkdir -p "$T/file" "$T/live"
 "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?speed=0" --out "$T/file" 2>"$T/file.err" ||
   { echo "FAIL: file analysis"; cat "$T/file.err"; exit 1; }
 
-unshare -n bash -c '
-  set -u
-  . "$S/tests/lib.sh"
-  netns_lo
-  URL=$LCM_DEFAULT_URL
-  lcm-logger --lcm-url="$URL" -c "EPI_PROFILE" -q "$T/profiles.lcmlog" >/dev/null 2>&1 &
-  logger=$!
-  "$B/analysis_node" --lcm-url "$URL" --out "$T/live" --publish-every 5 --status-every 1 2>"$T/live.err" &
-  an=$!
-  wait_for "$T/live.err" "listening on"
-  sleep 0.3   # the logger subscribes too
-  lcm-logplayer --lcm-url="$URL" -s 1 "$T/run.lcmlog"
-  sleep 1     # let the last datagrams be handled (the states are checked below)
-  kill -TERM $an; wait $an; echo $? >"$T/live.rc"
-  sleep 0.3
-  kill -INT $logger; wait $logger 2>/dev/null
-  true
-'
+URL=$LCM_DEFAULT_URL
+lcm-logger --lcm-url="$URL" -c "EPI_PROFILE" -q "$T/profiles.lcmlog" >/dev/null 2>&1 &
+logger=$!
+"$B/analysis_node" --lcm-url "$URL" --out "$T/live" --publish-every 5 --status-every 1 2>"$T/live.err" &
+an=$!
+wait_for "$T/live.err" "listening on"
+sleep 0.3   # the logger subscribes too
+lcm-logplayer --lcm-url="$URL" -s 1 "$T/run.lcmlog"
+sleep 1     # let the last datagrams be handled (the states are checked below)
+kill -TERM $an; wait $an; echo $? >"$T/live.rc"
+sleep 0.3
+kill -INT $logger; wait $logger 2>/dev/null
 [ "$(cat "$T/live.rc" 2>/dev/null)" = 0 ] && ok "live analysis exits 0 on SIGTERM" ||
   { fail "live analysis exit $(cat "$T/live.rc" 2>/dev/null)"; cat "$T/live.err"; }
 [ "$(key "$T/live" dropped)" = 0 ] && ok "no dropped messages" || fail "dropped $(key "$T/live" dropped)"

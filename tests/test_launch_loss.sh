@@ -25,13 +25,7 @@ set -u
 set -m # job control: a background launch must not ignore SIGINT
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C EPI_BUILD_DIR="$B"
-if [ -z "${EPI_LAUNCH_LOSS_NS:-}" ]; then
-  netns_available
-  # not exec: this shell's trap removes $T (exported by lib.sh, so the child uses it)
-  EPI_LAUNCH_LOSS_NS=1 unshare -n bash "$0"
-  exit $?
-fi
-netns_lo
+netns_private
 URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304" # launch's own, in its namespace
 run=("$S/scripts/launch" "$S/config/confluent.yaml" --no-netns --lcm-url "$URL"
   --set scene.nx=12 --set scene.ny=12

@@ -9,6 +9,7 @@
 #     `simctl set params.K 0` on an island is refused and the run keeps K and its revision.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
+netns_private # for the live part at the end
 run() { "$B/sim_node" "$@" --cycles 5 --quiet --lcm-url "file://$T/l.lcmlog?mode=w" >"$T/out" 2>&1; echo $? >"$T/rc"; }
 start=$(date +%s)
 run "$S/config/confluent.yaml" --set scene.nx=10000 --set scene.ny=10000
@@ -38,14 +39,12 @@ for a in "confluent.yaml --set params.K=0 --set scene.nx=6 --set scene.ny=6" "is
   check "$a: bounded, runs (exit $(cat "$T/rc"))" "[ $(cat "$T/rc") = 0 ]"
 done
 # live: a change that would make the energy unbounded is refused and leaves the run as it was
-netns_available
-live=$(unshare -n bash -c '
-  . "$S/tests/lib.sh"; netns_lo
+live=$(
   "$B/sim_node" "$S/config/island.yaml" --set scene.radius=3 --set run.id=L --quiet --paused & p=$!
   for _ in $(seq 50); do "$B/simctl" --run-id L --timeout 0.3 get run.id >/dev/null 2>&1 && break; done
   "$B/simctl" --run-id L set params.K 0 2>&1; echo "rc=$?"
   "$B/simctl" --run-id L get params.K 2>&1
-  "$B/simctl" --run-id L stop >/dev/null 2>&1; wait $p')
+  "$B/simctl" --run-id L stop >/dev/null 2>&1; wait $p)
 check "live set params.K 0 refused, unbounded, revision 0, K still 0.45: $(echo $live | head -c 300)" \
   "echo \"\$live\" | grep -q 'unbounded below' && echo \"\$live\" | grep -q 'rc=1' && echo \"\$live\" | grep -q 'revision 0.*params.K = 0.45'"
 echo "test_limits: $fails failed"

@@ -7,7 +7,7 @@
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C
-netns_available
+netns_private
 want=$(sed -n 's/.*return "\(.*\)"; }$/\1/p' "$B/version/epi_version.c")
 
 # ---- one revision: the header and the provenance map ------------------------------------
@@ -44,24 +44,18 @@ check "the recorded config is one sim_node takes (K $("$B/sim_node" "$T/one.yaml
 check "one revision: no span warning" '! grep -q "parameter revisions" "$T/one.err"'
 
 # ---- J steered live in the middle of a run ----------------------------------------------
-unshare -n bash -c '
-  set -u
-  . "$S/tests/lib.sh"
-  netns_lo
-  URL=$LCM_DEFAULT_URL
-  "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 200 --set run.publish_every=5 \
-    --seed 3 --quiet --paused --lcm-url "$URL" --record "$T/steer.lcmlog" 2>"$T/sim.err" &
-  sim=$!
-  ok=0
-  for _ in $(seq 50); do "$B/simctl" --timeout 0.5 step 100 >/dev/null 2>&1 && { ok=1; break; }; sleep 0.1; done
-  [ $ok = 1 ] || echo "simctl step failed" >>"$T/steer.fail"
-  # wait until the step is done (the reply says "cycle 100, revision 0, paused")
-  for _ in $(seq 100); do "$B/simctl" --timeout 1 get params.K 2>/dev/null | grep -q "cycle 100, revision 0, paused" && break; sleep 0.05; done
-  "$B/simctl" set params.J 0.3 >/dev/null || echo "simctl set failed" >>"$T/steer.fail"
-  "$B/simctl" resume >/dev/null || echo "simctl resume failed" >>"$T/steer.fail"
-  wait $sim || echo "sim_node exit $?" >>"$T/steer.fail"
-  true
-'
+URL=$LCM_DEFAULT_URL
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 200 --set run.publish_every=5 \
+  --seed 3 --quiet --paused --lcm-url "$URL" --record "$T/steer.lcmlog" 2>"$T/sim.err" &
+sim=$!
+ok=0
+for _ in $(seq 50); do "$B/simctl" --timeout 0.5 step 100 >/dev/null 2>&1 && { ok=1; break; }; sleep 0.1; done
+[ $ok = 1 ] || echo "simctl step failed" >>"$T/steer.fail"
+# wait until the step is done (the reply says "cycle 100, revision 0, paused")
+for _ in $(seq 100); do "$B/simctl" --timeout 1 get params.K 2>/dev/null | grep -q "cycle 100, revision 0, paused" && break; sleep 0.05; done
+"$B/simctl" set params.J 0.3 >/dev/null || echo "simctl set failed" >>"$T/steer.fail"
+"$B/simctl" resume >/dev/null || echo "simctl resume failed" >>"$T/steer.fail"
+wait $sim || echo "sim_node exit $?" >>"$T/steer.fail"
 check "steered run recorded ($(cat "$T/steer.fail" 2>/dev/null))" '[ ! -e "$T/steer.fail" ] && [ -s "$T/steer.lcmlog" ]'
 "$B/analysis_node" --lcm-url "file://$T/steer.lcmlog?speed=0" --out "$T/both" 2>"$T/both.err"
 check "steered: exit 0" '[ $? -eq 0 ]'

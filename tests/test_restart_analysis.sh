@@ -5,48 +5,43 @@
 # counted from the stream's seq 0, not from the first state it sees), with exit status 4.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
-netns_available
-unshare -n bash -c '
-  set -u
-  . "$S/tests/lib.sh"
-  netns_lo
-  "$B/analysis_node" --run-id R --out "$T/a1" --publish-every 0 2>"$T/a1.err" &
-  a1=$!
-  wait_for "$T/a1.err" "listening on"
-  # (the remodelling protocol of the configuration off: this test is about restarting the analysis)
-  "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 12000 --set run.publish_every=10 \
-    --set run.params_every=100 --set run.id=R --set run.anneal_cycles=0 --set run.sample_from=0 \
-    --quiet &
-  sim=$!
-  sleep 1
-  kill -KILL $a1; wait $a1 2>/dev/null
-  kill -0 $sim 2>/dev/null && ok "analysis_node killed while the run goes on" || fail "run ended too early"
-  sleep 0.3
-  "$B/analysis_node" --run-id R --out "$T/a2" --publish-every 0 2>"$T/a2.err" &
-  a2=$!
-  wait $sim; rs=$?
-  [ $rs = 0 ] && ok "run finished" || fail "sim_node exit $rs"
-  sleep 0.5
-  kill -TERM $a2; wait $a2; r2=$?
-  [ $r2 = 4 ] && ok "restarted analysis_node exits 4 (states lost before its start)" || { fail "exit $r2"; cat "$T/a2.err"; }
-  line=$(grep "states analysed" "$T/a2.err")
-  first=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\1/p")
-  last=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\2/p")
-  n=$(key "$T/a2" cycles_analyzed)
-  [ "${first:-0}" -gt 0 ] && [ "$last" = 12000 ] && ok "followed the run from cycle $first to its end ($n states)" ||
-    fail "cycles ${first:-?}..${last:-?}: $line"
-  [ "$(key "$T/a2" run_id)" = R ] && ok "same run id" || fail "run_id $(key "$T/a2" run_id)"
-  # the first states it received may wait for PARAMS (at most 10, below): the loss is the
-  # states before the first received, between first/10 - 10 and first/10
-  lost=$(key "$T/a2" states_lost)
-  [ -n "$first" ] && [ "$(key "$T/a2" dropped)" = "$lost" ] && [ "$(key "$T/a2" states_published)" = 1201 ] &&
-    [ $(( $(key "$T/a2" states_received) + lost )) = 1201 ] && [ "$lost" -le $((first / 10)) ] &&
-    [ "$lost" -ge $((first / 10 - 10)) ] &&
-    ok "the $lost states before its first counted as lost, of 1201 published (first analysed: cycle $first)" ||
-    fail "lost $lost, dropped $(key "$T/a2" dropped), published $(key "$T/a2" states_published), received $(key "$T/a2" states_received) (first cycle ${first:-?})"
-  [ -n "$first" ] && [ -n "$n" ] && [ $(( (last - first) / 10 + 1 - n )) -le 10 ] &&
-    ok "states analysed from the first full PARAMS on (at most 10 skipped waiting for PARAMS)" ||
-    fail "states: $n for cycles $first..$last"
-  echo "test_restart_analysis: $fails failed"
-  [ $fails = 0 ]
-'
+netns_private
+"$B/analysis_node" --run-id R --out "$T/a1" --publish-every 0 2>"$T/a1.err" &
+a1=$!
+wait_for "$T/a1.err" "listening on"
+# (the remodelling protocol of the configuration off: this test is about restarting the analysis)
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --cycles 12000 --set run.publish_every=10 \
+  --set run.params_every=100 --set run.id=R --set run.anneal_cycles=0 --set run.sample_from=0 \
+  --quiet &
+sim=$!
+sleep 1
+kill -KILL $a1; wait $a1 2>/dev/null
+kill -0 $sim 2>/dev/null && ok "analysis_node killed while the run goes on" || fail "run ended too early"
+sleep 0.3
+"$B/analysis_node" --run-id R --out "$T/a2" --publish-every 0 2>"$T/a2.err" &
+a2=$!
+wait $sim; rs=$?
+[ $rs = 0 ] && ok "run finished" || fail "sim_node exit $rs"
+sleep 0.5
+kill -TERM $a2; wait $a2; r2=$?
+[ $r2 = 4 ] && ok "restarted analysis_node exits 4 (states lost before its start)" || { fail "exit $r2"; cat "$T/a2.err"; }
+line=$(grep "states analysed" "$T/a2.err")
+first=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\1/p")
+last=$(echo "$line" | sed -n "s/.*(cycles \([0-9]*\)\.\.\([0-9]*\)).*/\2/p")
+n=$(key "$T/a2" cycles_analyzed)
+[ "${first:-0}" -gt 0 ] && [ "$last" = 12000 ] && ok "followed the run from cycle $first to its end ($n states)" ||
+  fail "cycles ${first:-?}..${last:-?}: $line"
+[ "$(key "$T/a2" run_id)" = R ] && ok "same run id" || fail "run_id $(key "$T/a2" run_id)"
+# the first states it received may wait for PARAMS (at most 10, below): the loss is the
+# states before the first received, between first/10 - 10 and first/10
+lost=$(key "$T/a2" states_lost)
+[ -n "$first" ] && [ "$(key "$T/a2" dropped)" = "$lost" ] && [ "$(key "$T/a2" states_published)" = 1201 ] &&
+  [ $(( $(key "$T/a2" states_received) + lost )) = 1201 ] && [ "$lost" -le $((first / 10)) ] &&
+  [ "$lost" -ge $((first / 10 - 10)) ] &&
+  ok "the $lost states before its first counted as lost, of 1201 published (first analysed: cycle $first)" ||
+  fail "lost $lost, dropped $(key "$T/a2" dropped), published $(key "$T/a2" states_published), received $(key "$T/a2" states_received) (first cycle ${first:-?})"
+[ -n "$first" ] && [ -n "$n" ] && [ $(( (last - first) / 10 + 1 - n )) -le 10 ] &&
+  ok "states analysed from the first full PARAMS on (at most 10 skipped waiting for PARAMS)" ||
+  fail "states: $n for cycles $first..$last"
+echo "test_restart_analysis: $fails failed"
+[ $fails = 0 ]

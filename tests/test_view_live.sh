@@ -7,29 +7,23 @@
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 export LC_ALL=C
-netns_available
+netns_private
 PY=${EPI_PYTHON:-python3}
 
-unshare -n bash -c '
-  set -u
-  . "$S/tests/lib.sh"
-  netns_lo
-  "$B/analysis_node" --out "$T/an" --publish-every 5 2>"$T/an.err" &
-  an=$!
-  "$B/view_node" --png-every 3 "$T/view" 2>"$T/view.err" &
-  v1=$!
-  "$B/view_node" --png-every 1 --size 3000 --color tension "$T/slow" 2>"$T/slow.err" &
-  v2=$!
-  wait_for "$T/an.err" "listening on"; wait_for "$T/view.err" "listening on"
-  wait_for "$T/slow.err" "listening on"
-  "$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 400 \
-    --set run.publish_every=4 --seed 7 --quiet --record "$T/run.lcmlog" 2>"$T/sim.err"
-  echo $? >"$T/sim.rc"
-  sleep 1.5   # the last datagrams, and the slow view its last frame
-  kill -TERM $v1 $v2 $an
-  wait $v1; echo $? >"$T/v1.rc"; wait $v2; echo $? >"$T/v2.rc"; wait $an
-  true
-'
+"$B/analysis_node" --out "$T/an" --publish-every 5 2>"$T/an.err" &
+an=$!
+"$B/view_node" --png-every 3 "$T/view" 2>"$T/view.err" &
+v1=$!
+"$B/view_node" --png-every 1 --size 3000 --color tension "$T/slow" 2>"$T/slow.err" &
+v2=$!
+wait_for "$T/an.err" "listening on"; wait_for "$T/view.err" "listening on"
+wait_for "$T/slow.err" "listening on"
+"$B/sim_node" "$S/config/island.yaml" --set scene.radius=4 --set run.anneal_cycles=0 --set run.sample_from=0 --cycles 400 \
+  --set run.publish_every=4 --seed 7 --quiet --record "$T/run.lcmlog" 2>"$T/sim.err"
+echo $? >"$T/sim.rc"
+sleep 1.5   # the last datagrams, and the slow view its last frame
+kill -TERM $v1 $v2 $an
+wait $v1; echo $? >"$T/v1.rc"; wait $v2; echo $? >"$T/v2.rc"; wait $an
 check "sim_node ran" '[ "$(cat "$T/sim.rc")" = 0 ]'
 check "view_node exits 0 on SIGTERM" '[ "$(cat "$T/v1.rc")" = 0 ] && [ "$(cat "$T/v2.rc")" = 0 ]'
 yk() { sed -n "s/^$2: *//p" "$1/view.yaml"; }

@@ -31,14 +31,13 @@ if env -u DISPLAY "$B/view_node" 2>&1 | grep -q "built without GTK"; then
   echo "FAIL: Xvfb is here but view_node was built without GTK 3 (libgtk-3-dev, scripts/setup.sh)"
   exit 1
 fi
-netns_available
+netns_private
 PY=${EPI_PYTHON:-python3}
 export PY
 
-unshare -n bash -c '
-  set -u
-  . "$S/tests/lib.sh"
-  netns_lo
+# the X session, a function: without a display it returns, and the checks below say what
+# did not happen
+x_session() {
   export NO_AT_BRIDGE=1 # no accessibility bus to look for (no D-Bus session here)
   # poll SECONDS CONDITION: generous waits on a loaded host, never a timing assertion
   poll() { local end=$((SECONDS + $1)); while [ $SECONDS -lt $end ]; do eval "$2" && return 0; sleep 0.1; done; eval "$2"; }
@@ -50,7 +49,7 @@ unshare -n bash -c '
   # Xvfb picks a free display itself (-displayfd), so parallel tests do not collide
   Xvfb -displayfd 3 -screen 0 1920x1080x24 -nolisten tcp 3>"$T/display" 2>"$T/xvfb.err" &
   xvfb=$!
-  poll 30 "[ -s \"$T/display\" ]" || { step "no Xvfb display"; kill $xvfb; exit 0; }
+  poll 30 "[ -s \"$T/display\" ]" || { step "no Xvfb display"; kill $xvfb; return; }
   export DISPLAY=:$(cat "$T/display")
   "$B/analysis_node" --out "$T/an" --publish-every 1 2>"$T/an.err" &
   an=$!
@@ -132,8 +131,8 @@ unshare -n bash -c '
     --out "$T/launch" --view >"$T/launch.out" 2>&1
   echo $? >"$T/launch.rc"
   kill $xvfb; wait $xvfb
-  true
-'
+}
+x_session
 cat "$T/steps" 2>/dev/null
 check "the window opened" '[ -s "$T/window" ]'
 check "Step N (Alt+T) ran the paused run to cycle 10, and the window shows it ($(cat "$T/title" 2>/dev/null))" \
