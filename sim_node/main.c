@@ -3,7 +3,8 @@
  *   sim_node CONFIG [--set key=value]... [--cycles N] [--seed S] [--lcm-url URL] [--quiet]
  *            [--checkpoint-out FILE] [--checkpoint-dir DIR [--checkpoint-overwrite]]
  *            [--record FILE] [--no-control]
- *            [--with-analysis DIR [--analysis-arg OPT]... [--analysis-queue N]]
+ *            [--with-analysis DIR [--analysis-arg OPT]... [--analysis-queue N]
+ *             [--analysis-queue-mb M]]
  *   sim_node --resume FILE [--cycles N] [--set key=value]... [--lcm-url URL] ...
  *
  * Live control (docs/control.md): unless the URL is a file:// log or --no-control is given,
@@ -48,7 +49,8 @@ static void usage(FILE *f)
           "                [--lcm-url URL] [--quiet] [--print-config | --get KEY]\n"
           "                [--checkpoint-out FILE] [--checkpoint-dir DIR]\n"
           "                [--checkpoint-overwrite] [--record FILE] [--no-control] [--paused]\n"
-          "                [--with-analysis DIR [--analysis-arg OPT]... [--analysis-queue N]]\n"
+          "                [--with-analysis DIR [--analysis-arg OPT]... [--analysis-queue N]\n"
+          "                 [--analysis-queue-mb M]]\n"
           "       sim_node --resume FILE [--cycles N] [--set key=value]... [options]\n"
           "       sim_node --help | --help-config | --version\n"
           "\n"
@@ -78,8 +80,9 @@ static void usage(FILE *f)
           "                   the states are kept in the log\n"
           "  --analysis-arg OPT  one more analysis_node option for it (repeatable), e.g.\n"
           "                   --analysis-arg=--from-cycle=100\n"
-          "  --analysis-queue N  states that may wait for it (default: 512 MB of them, 2 to\n"
-          "                   1000); one more is not queued and counted as lost\n"
+          "  --analysis-queue N  states that may wait for it (default 1000), and\n"
+          "  --analysis-queue-mb M  megabytes of them (default 512, by the sizes of the states\n"
+          "                   queued), but always 2; one more is not queued, counted as lost\n"
           "  --paused         start paused (after publishing the first state): nothing runs\n"
           "                   until `simctl resume` or `simctl step N`\n"
           "  --print-config   print the effective configuration as YAML and exit\n"
@@ -95,6 +98,7 @@ typedef struct {
   const char *with_analysis;   /* --with-analysis DIR */
   epi_cli_sets analysis_args;  /* --analysis-arg OPT... */
   long analysis_queue;         /* --analysis-queue N (0: the default) */
+  long analysis_queue_mb;      /* --analysis-queue-mb M (0: the default) */
   int quiet, print_config, no_control, paused, checkpoint_overwrite;
 } options;
 
@@ -103,7 +107,8 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
 {
   enum { O_HELP_CONFIG = 256, O_VERSION, O_PAUSED, O_NO_CONTROL, O_RESUME, O_CHECKPOINT_OUT,
          O_PRINT_CONFIG, O_GET, O_SET, O_CYCLES, O_SEED, O_LCM_URL, O_CHECKPOINT_DIR,
-         O_CHECKPOINT_OVERWRITE, O_RECORD, O_WITH_ANALYSIS, O_ANALYSIS_ARG, O_ANALYSIS_QUEUE };
+         O_CHECKPOINT_OVERWRITE, O_RECORD, O_WITH_ANALYSIS, O_ANALYSIS_ARG, O_ANALYSIS_QUEUE,
+         O_ANALYSIS_QUEUE_MB };
   static const struct option opts[] = {
       {"help", no_argument, NULL, 'h'},
       {"help-config", no_argument, NULL, O_HELP_CONFIG},
@@ -125,6 +130,7 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
       {"with-analysis", required_argument, NULL, O_WITH_ANALYSIS},
       {"analysis-arg", required_argument, NULL, O_ANALYSIS_ARG},
       {"analysis-queue", required_argument, NULL, O_ANALYSIS_QUEUE},
+      {"analysis-queue-mb", required_argument, NULL, O_ANALYSIS_QUEUE_MB},
       {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   epi_cli_sets_init(&o->sets);
@@ -160,6 +166,11 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
       if (epi_cli_parse_long("--analysis-queue", optarg, 1, 1000000, &o->analysis_queue, err, errlen))
         return 2;
       break;
+    case O_ANALYSIS_QUEUE_MB:
+      if (epi_cli_parse_long("--analysis-queue-mb", optarg, 1, 1000000, &o->analysis_queue_mb,
+                             err, errlen))
+        return 2;
+      break;
     default: epi_cli_getopt_error(c, opts, argv, err, errlen); return 2;
     }
   }
@@ -178,9 +189,10 @@ static int parse_args(int argc, char **argv, options *o, char *err, size_t errle
     return snprintf(err, errlen, "missing CONFIG (a YAML file) or --resume FILE"), 2;
   if (o->checkpoint_overwrite && !o->checkpoint_dir)
     return snprintf(err, errlen, "--checkpoint-overwrite needs --checkpoint-dir DIR"), 2;
-  if (!o->with_analysis && (o->analysis_args.n || o->analysis_queue))
+  if (!o->with_analysis && (o->analysis_args.n || o->analysis_queue || o->analysis_queue_mb))
     return snprintf(err, errlen, "%s needs --with-analysis DIR",
-                    o->analysis_args.n ? "--analysis-arg" : "--analysis-queue"), 2;
+                    o->analysis_args.n ? "--analysis-arg"
+                    : o->analysis_queue ? "--analysis-queue" : "--analysis-queue-mb"), 2;
   if (o->with_analysis && !*o->with_analysis)
     return snprintf(err, errlen, "--with-analysis needs a directory (got an empty name)"), 2;
   return 0;
@@ -414,10 +426,11 @@ int main(int argc, char **argv)
   }
   sim_analysis *inproc = NULL;
   if (o.with_analysis) { /* with the signals blocked: they stay this thread's */
-    long cap = o.analysis_queue ? o.analysis_queue : sim_analysis_default_capacity(state_bytes);
+    const long cap = o.analysis_queue ? o.analysis_queue : SIM_ANALYSIS_QUEUE_STATES;
+    const long mb = o.analysis_queue_mb ? o.analysis_queue_mb : SIM_ANALYSIS_QUEUE_MB;
     int usage_error = 0;
     inproc = sim_analysis_start(o.with_analysis, r->cfg.lcm.prefix, r->run_id, &o.analysis_args,
-                                lcm, cap, &usage_error, err, sizeof err);
+                                lcm, cap, mb << 20, &usage_error, err, sizeof err);
     if (!inproc) {
       fprintf(stderr, "sim_node: --with-analysis: %s\n", err);
       pthread_sigmask(SIG_SETMASK, &old, NULL);
@@ -432,8 +445,8 @@ int main(int argc, char **argv)
     r->inproc = inproc;
     if (!o.quiet)
       fprintf(stderr, "sim_node: analysis in this process (outputs in %s), STATE off the bus; up "
-              "to %ld states (%.1f MB) may wait for it\n", o.with_analysis, cap,
-              cap * (state_bytes > 0 ? state_bytes : 0) / 1048576.0);
+              "to %ld states and %ld MB of them (the first is %.3g MB) may wait for it\n",
+              o.with_analysis, cap, mb, (state_bytes > 0 ? state_bytes : 0) / 1048576.0);
   }
   pthread_sigmask(SIG_SETMASK, &old, NULL);
 
@@ -461,13 +474,16 @@ int main(int argc, char **argv)
             "corrected %.3g (relative)\n", EPI_MESH_RESYNC_EVERY, r->cache_drift);
   if (rc) fprintf(stderr, "sim_node: %s%s\n", rc == 3 ? "out of memory: " : "", err);
   if (inproc) { /* the run has published its last state: the analysis finishes */
-    int64_t over = 0;
+    sim_analysis_queue_report q;
     r->inproc = NULL;
-    int arc = sim_analysis_finish(inproc, stop_requested, &over);
-    if (over)
+    int arc = sim_analysis_finish(inproc, stop_requested, &q);
+    if (q.overflowed)
       fprintf(stderr, "sim_node: %lld states were not given to the in-process analysis: its "
-              "queue was full (--analysis-queue; counted as lost in its summary.yaml)\n",
-              (long long)over);
+              "queue was full (--analysis-queue, --analysis-queue-mb; counted as lost in its "
+              "summary.yaml)\n", (long long)q.overflowed);
+    if (!o.quiet || q.overflowed)
+      fprintf(stderr, "sim_node: the in-process analysis's queue held at most %ld states and "
+              "%ld bytes at once\n", q.peak_states, q.peak_bytes);
     if (arc)
       fprintf(stderr, "sim_node: the in-process analysis ended with status %d (%s)\n", arc,
               arc == 4 ? "states lost or left unanalysed" : "see its messages above");

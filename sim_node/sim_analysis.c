@@ -19,9 +19,10 @@ struct sim_analysis {
   pthread_cond_t cv;
   int ready, done, rc; /* under mu */
   atomic_int stop_sig;
-  atomic_long inflight; /* STATE messages queued and not yet handled by the analysis */
-  long capacity;
-  int64_t overflowed;
+  atomic_long inflight;       /* STATE messages queued and not yet handled by the analysis */
+  atomic_long inflight_bytes; /* ... and their sizes */
+  long max_states, max_bytes;
+  sim_analysis_queue_report rep; /* overflowed and the peaks, kept by the offering thread */
   /* the last STATE refused, kept until the next one is queued: if it was the run's last,
    * it is queued at the end all the same, or no subscriber could tell it was ever made */
   char *held_channel;
@@ -37,6 +38,7 @@ struct sim_analysis {
 static void on_state_done(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
   sim_analysis *a = user;
+  atomic_fetch_sub(&a->inflight_bytes, (long)rbuf->data_size);
   atomic_fetch_sub(&a->inflight, 1);
 }
 
@@ -97,8 +99,8 @@ static void release(sim_analysis *a)
 }
 
 sim_analysis *sim_analysis_start(const char *dir, const char *prefix, const char *run_id,
-                                 const epi_cli_sets *args, lcm_t *bus, long capacity,
-                                 int *usage, char *err, size_t errlen)
+                                 const epi_cli_sets *args, lcm_t *bus, long max_states,
+                                 long max_bytes, int *usage, char *err, size_t errlen)
 {
   *usage = 0;
   for (int i = 0; i < args->n; i++) {
@@ -114,7 +116,8 @@ sim_analysis *sim_analysis_start(const char *dir, const char *prefix, const char
   pthread_mutex_init(&a->mu, NULL);
   pthread_cond_init(&a->cv, NULL);
   a->bus = bus;
-  a->capacity = capacity;
+  a->max_states = max_states;
+  a->max_bytes = max_bytes;
   snprintf(a->chan_state, sizeof a->chan_state, "%sSTATE", prefix);
   a->argv = calloc((size_t)args->n + 10, sizeof *a->argv);
   a->memq = lcm_create("memq://");
@@ -158,8 +161,10 @@ int sim_analysis_offer(sim_analysis *a, const char *channel, const void *data, s
                        int is_state)
 {
   if (is_state) {
-    if (atomic_load(&a->inflight) >= a->capacity) {
-      a->overflowed++;
+    /* the analysis only takes states out, so what is read here is an upper bound */
+    const long k = atomic_load(&a->inflight), bytes = atomic_load(&a->inflight_bytes);
+    if (k >= a->max_states || (k >= 2 && bytes + (long)n > a->max_bytes)) {
+      a->rep.overflowed++;
       if (n > a->held_cap) {
         void *p = realloc(a->held, n);
         if (!p) return 1; /* not kept: a refused last state is then not known */
@@ -172,31 +177,31 @@ int sim_analysis_offer(sim_analysis *a, const char *channel, const void *data, s
       return 1;
     }
     a->held_n = 0; /* a later state was queued: its seq shows the gap */
-    atomic_fetch_add(&a->inflight, 1);
+    const long b = atomic_fetch_add(&a->inflight_bytes, (long)n) + (long)n;
+    const long q = atomic_fetch_add(&a->inflight, 1) + 1;
+    if (q > a->rep.peak_states) a->rep.peak_states = q;
+    if (b > a->rep.peak_bytes) a->rep.peak_bytes = b;
   }
   if (lcm_publish(a->memq, channel, data, (unsigned)n) != 0) {
-    if (is_state) atomic_fetch_sub(&a->inflight, 1);
+    if (is_state) {
+      atomic_fetch_sub(&a->inflight_bytes, (long)n);
+      atomic_fetch_sub(&a->inflight, 1);
+    }
     return -1;
   }
   return 0;
 }
 
-int sim_analysis_finish(sim_analysis *a, int sig, int64_t *overflowed)
+int sim_analysis_finish(sim_analysis *a, int sig, sim_analysis_queue_report *rep)
 {
-  /* the run's last state, refused by a full queue: one over the capacity, now that no
-   * other follows */
+  /* the run's last state, refused by a full queue: one over the bounds, now that no other
+   * follows (not in the peaks, which are the bounds') */
   if (a->held_n && lcm_publish(a->memq, a->held_channel, a->held, (unsigned)a->held_n) == 0)
-    a->overflowed--;
+    a->rep.overflowed--;
   atomic_store(&a->stop_sig, sig == SIGINT ? SIGINT : SIGTERM);
   pthread_join(a->thread, NULL);
   int rc = a->rc;
-  *overflowed = a->overflowed;
+  *rep = a->rep;
   release(a);
   return rc;
-}
-
-long sim_analysis_default_capacity(long state_bytes)
-{
-  long n = state_bytes > 0 ? (512L << 20) / state_bytes : 1000;
-  return n < 2 ? 2 : n > 1000 ? 1000 : n;
 }

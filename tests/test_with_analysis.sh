@@ -3,7 +3,8 @@
 # STATE stays off the bus while PROFILE reaches a subscriber in another process (lcm-logger);
 # the in-process summary.yaml and profile.csv equal analysis_node's on the run's recorded log
 # (but the input line); nothing is lost.  A queue too small for the rate loses states, and
-# they are counted (sim_node and the summary agree, exit 4).  scripts/launch --in-process.
+# they are counted (sim_node and the summary agree, exit 4); a queue bounded by bytes holds
+# at most that many of the states queued.  scripts/launch --in-process.
 # Bad option combinations are refused with a message.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
@@ -58,6 +59,25 @@ check "a full queue loses states, counted (sim_node ${over:-none}, summary $lost
 check "received $rec + lost $lost = published $pub = 301" "[ \$((rec + lost)) = 301 ] && [ \"$pub\" = 301 ]"
 check "exit status 4 for the loss ($qrc)" "[ $qrc = 4 ]"
 
+# 3c. the queue bounded by bytes (--analysis-queue-mb 1), counted by the states queued: a
+# confluent 32 x 32 sheet's states grow as it remodels (~97 KB at cycle 0, ~120 KB by cycle
+# 300), so a count sized from the first state (1 MB / 97 KB = 10 states) would hold more
+# than 1 MB of the later ones; the queue fills to within a state of 1 MB and never over it
+"$B/sim_node" "$cfg" "${base[@]}" --set run.id=WM --set run.publish_every=1 --cycles 300 \
+  --lcm-url "file://$T/m.lcmlog?mode=w" --with-analysis "$T/m" --analysis-queue-mb 1 2>"$T/m.err"
+mrc=$?
+peak=$(sed -n "s/^sim_node: the in-process analysis's queue held at most [0-9]* states and \([0-9]*\) bytes at once$/\1/p" "$T/m.err")
+over=$(sed -n "s/^sim_node: \([0-9]*\) states were not given.*/\1/p" "$T/m.err")
+read -r first largest < <(PYTHONPATH="$B/python" "${EPI_PYTHON:-/usr/bin/python3}" -c '
+import sys, epi
+s = [len(e.data) for e in epi.read_events(sys.argv[1]) if e.channel.endswith("STATE")]
+print(s[0], max(s))' "$T/m.lcmlog" 2>&1)
+check "states grow: 1 MB / the first ($first bytes) of the largest ($largest) is over 1 MB" \
+  "[ \$(( (1048576 / first) * largest )) -gt 1048576 ]"
+check "bytes bound: the queue held at most ${peak:-?} bytes, within the largest state of 1 MB and not over it; ${over:-no} states not queued, exit $mrc" \
+  "[ -n \"$peak\" ] && [ $peak -le 1048576 ] && [ \$((peak + largest)) -gt 1048576 ] && [ \"${over:-0}\" -gt 0 ] && [ \"$over\" = \"$(key "$T/m" states_lost)\" ] && [ $mrc = 4 ]" ||
+  cat "$T/m.err"
+
 # 3b. a signal ends the run: the analysis counts its queue (SIGINT) and writes its summary;
 # every published state is received (analysed or counted unanalysed) or lost
 "$B/sim_node" "$cfg" "${base[@]}" --set run.id=WS --set run.publish_every=1 --cycles 1000000 \
@@ -99,6 +119,8 @@ bad "--analysis-arg .--help.: analysis_node --help" --with-analysis "$T/b2" --an
 bad "--analysis-arg .--prof=x.: sim_node sets it" --with-analysis "$T/b6" --analysis-arg=--prof=x
 bad "analysis_node: unknown option .--bogus." --with-analysis "$T/b3" --analysis-arg=--bogus
 bad "--analysis-queue 0: out of range" --with-analysis "$T/b4" --analysis-queue 0
+bad "--analysis-queue-mb needs --with-analysis DIR" --analysis-queue-mb 5
+bad "--analysis-queue-mb 0: out of range" --with-analysis "$T/b7" --analysis-queue-mb 0
 bad "did not start" --with-analysis "$T/b5" --analysis-arg=--from-cycle=-3
 echo "test_with_analysis: $fails failed"
 [ $fails = 0 ]
