@@ -254,6 +254,10 @@ foreach(f ${EPI_TEST_SOURCES})
     "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
 endforeach()
 # --- the worked examples of docs/contributing.md, built and tested like the rest ----------
+# (not in the sanitizer build, which runs only the `security` tests, none of them an
+# example's: the variants compile the model, the I/O library, the analysis and sim_node
+# again, about 35 CPU s for the move's alone in this build, more under the sanitizers)
+if(NOT EPI_SANITIZE)
 # "Add an energy term": the model and the I/O library built again with one more term
 # registered from outside the tree (tests/examples/free_tension.h, through the registry's
 # EPI_TERMS_EXTRA_HEADER hook), and the generic term test plus the example's own on them.
@@ -333,6 +337,7 @@ target_link_libraries(analysis_node_example PRIVATE epi_io PkgConfig::GLIB)
 add_test(NAME test_obs_area_example COMMAND bash ${CMAKE_SOURCE_DIR}/tests/examples/test_obs_area.sh)
 set_tests_properties(test_obs_area_example PROPERTIES ENVIRONMENT
   "EPI_SOURCE_DIR=${CMAKE_SOURCE_DIR};EPI_BUILD_DIR=${CMAKE_BINARY_DIR};EPI_PYTHON=${EPI_PYTHON}" TIMEOUT 600)
+endif() # the worked examples
 
 file(GLOB EPI_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.sh)
 foreach(f ${EPI_TEST_SCRIPTS})
