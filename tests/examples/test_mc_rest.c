@@ -10,7 +10,9 @@
  *  - a checkpoint of the shipped build (no rest) reads here with rest at weight 1 and zero
  *    counts and the other moves' counters as stored, and a run resumed from it draws rest at
  *    its weight;
- *  - a checkpoint of this build is refused by the shipped sim_node, naming the move.
+ *  - a checkpoint of this build is refused by the shipped sim_node, naming the move;
+ *  - docs/contributing.md shows this file: every line of its example's code block is a line
+ *    of tests/examples/mc_rest.c, in the same order.
  * No network: file:// logs only. */
 #include <math.h>
 #include <stdio.h>
@@ -79,6 +81,47 @@ static int read_ckpt(const char *name, epi_checkpoint *ck)
   return rc == 0;
 }
 
+/* The code block of docs/contributing.md's "Add a move" example (the first ```c block after
+ * "The file:" in that section), line by line against mc_rest.c, ignoring indentation. */
+static void docs_show_the_file(void)
+{
+  char path[400];
+  static char docs[1 << 17], src[1 << 14];
+  const char *names[2] = {"docs/contributing.md", "tests/examples/mc_rest.c"};
+  char *text[2] = {docs, src};
+  const size_t cap[2] = {sizeof docs, sizeof src};
+  for (int i = 0; i < 2; i++) {
+    snprintf(path, sizeof path, "%s/%s", S, names[i]);
+    FILE *f = fopen(path, "r");
+    const size_t n = f ? fread(text[i], 1, cap[i] - 1, f) : 0;
+    text[i][n] = 0;
+    if (f) fclose(f);
+    if (!CHECK(n > 0, "read %s", path)) return;
+  }
+  const char *sec = strstr(docs, "## Add a move");
+  const char *start = sec ? strstr(sec, "1. The file:") : NULL;
+  start = start ? strstr(start, "```c\n") : NULL;
+  const char *end = start ? strstr(start + 5, "```") : NULL;
+  if (!CHECK(end != NULL, "docs/contributing.md: the example's code block")) return;
+  int lines = 0, found = 0;
+  const char *at = src; /* the lines must come in the file's order */
+  for (const char *l = start + 5; l < end;) {
+    const char *nl = memchr(l, '\n', (size_t)(end - l));
+    if (!nl) break;
+    while (l < nl && *l == ' ') l++;
+    char line[200];
+    snprintf(line, sizeof line, "%.*s", (int)(nl - l), l);
+    l = nl + 1;
+    if (!*line) continue;
+    lines++;
+    const char *hit = strstr(at, line);
+    if (CHECK(hit != NULL, "docs' line '%s' is in mc_rest.c (after the previous one)", line))
+      found++, at = hit + strlen(line);
+  }
+  CHECK(lines >= 10 && found == lines, "the docs' example is the file: %d of %d lines", found,
+        lines);
+}
+
 int main(void)
 {
   B = getenv("EPI_BUILD_DIR");
@@ -86,6 +129,8 @@ int main(void)
   const char *py = getenv("EPI_PYTHON");
   if (!B || !S || !mkdtemp(T))
     return fprintf(stderr, "FAIL: EPI_BUILD_DIR / EPI_SOURCE_DIR not set\n"), 1;
+
+  docs_show_the_file();
 
   /* the registry */
   CHECK_EQ_INT(EPI_NMOVES, 4, "the shipped three and the example");
