@@ -9,7 +9,9 @@
  *   - each equals the STATE of the same cycle's counter of that name (0 at cycle 0; at
  *     cycle 100 displacements were attempted);
  *   - epi_loginfo LOG lists them under the run's mc_counters, with the last PARAMS's values;
- *     on a log of two revisions whose counters differ too, only the parameter is a change.
+ *     on a log of two revisions whose counters differ too, only the parameter is a change,
+ *     and counters announced again at one cycle, one of a move this build lacks, are listed
+ *     once each with their last values.
  * CI runs it also on the build with the example move of docs/contributing.md registered
  * (test_params_counters_rest: sim_node_rest, and "rest" among the moves; the shipped
  * epi_loginfo lists its counters).
@@ -153,14 +155,19 @@ int main(void)
     CHECK_STR(text, line, "loginfo lists mc.accepted.%s", reg.move[k]->name);
   }
 
-  /* two revisions whose counters differ as well: only params.K is a change */
+  /* two revisions whose counters differ as well: only params.K is a change; the second
+   * announced again at its cycle (as a resumed run does) with one more counter, of a move
+   * this build does not have: each counter listed once, with its last value, the unknown
+   * one after this build's own */
   char log2[300], cerr[300];
   snprintf(log2, sizeof log2, "%s/rev.lcmlog", T);
   epi_log_writer *lw = epi_log_writer_open(log2, cerr, sizeof cerr);
-  char *names[] = {"params.K", "mc.t1", "mc.accepted.split"};
-  double v[2][3] = {{0.45, 3, 10}, {0.3, 9, 12}};
-  for (int r = 0; lw && r < 2; r++) {
-    epi_params_t pm = {0, "REV", "0123456789abcdef", r, 100 * r, r, 3, names, v[r], "run: {}\n"};
+  char *names[] = {"params.K", "mc.t1", "mc.accepted.split", "mc.accepted.hop"};
+  double v[3][4] = {{0.45, 3, 10}, {0.3, 9, 12}, {0.3, 9, 13, 4}};
+  for (int r = 0; lw && r < 3; r++) {
+    const int rev = r ? 1 : 0;
+    epi_params_t pm = {0, "REV", "0123456789abcdef", rev, 100 * rev, r, r < 2 ? 3 : 4, names,
+                       v[r], "run: {}\n"};
     unsigned char buf[512];
     int len = epi_params_t_encode(buf, 0, sizeof buf, &pm);
     CHECK(epi_log_writer_write(lw, "EPI_PARAMS", buf, (size_t)len, r, cerr, sizeof cerr) == 0, "%s", cerr);
@@ -174,7 +181,10 @@ int main(void)
   if (f) fclose(f);
   CHECK_STR(text, "- {revision: 1, cycle: 100, changed: {params.K: [0.45, 0.3]}}",
             "the counters are not among the revisions' changes");
-  CHECK_STR(text, "      mc.accepted.split: 12\n      mc.t1: 9\n", "the last counters listed");
+  CHECK_STR(text, "      mc.accepted.split: 13\n      mc.t1: 9\n      mc.accepted.hop: 4\n",
+            "the last counters listed, the unknown one last");
+  const char *first = strstr(text, "mc.accepted.split");
+  CHECK(first && !strstr(first + 1, "mc.accepted.split"), "each counter listed once");
   for (int i = 0; i < P.n; i++)
     for (int k = 0; k < P.nnames[i]; k++) free(P.name[i][k]);
   testlib_scratch_done(T);

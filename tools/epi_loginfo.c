@@ -219,6 +219,13 @@ static int on_params(run *r, epi_params_t *p)
       r->ncounter = 0;
       r->counters_cycle = p->cycle;
     }
+    int have = -1; /* the same cycle's PARAMS again (a resumed run announces it): its value */
+    for (int c = 0; c < r->ncounter && have < 0; c++)
+      if (!strcmp(r->counter_name[c], p->name[i])) have = c;
+    if (have >= 0) {
+      r->counter[have] = p->value[i];
+      continue;
+    }
     if (r->ncounter == r->capcounter) {
       const int cap = r->capcounter ? 2 * r->capcounter : 32;
       char **nn = realloc(r->counter_name, (size_t)cap * sizeof *nn);
