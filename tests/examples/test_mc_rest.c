@@ -82,7 +82,7 @@ static int read_ckpt(const char *name, epi_checkpoint *ck)
 }
 
 /* The code block of docs/contributing.md's "Add a move" example (the first ```c block after
- * "The file:" in that section), line by line against mc_rest.c, ignoring indentation. */
+ * "1. The file" in that section), line by line against mc_rest.c, ignoring indentation. */
 static void docs_show_the_file(void)
 {
   char path[400];
@@ -99,7 +99,7 @@ static void docs_show_the_file(void)
     if (!CHECK(n > 0, "read %s", path)) return;
   }
   const char *sec = strstr(docs, "## Add a move");
-  const char *start = sec ? strstr(sec, "1. The file:") : NULL;
+  const char *start = sec ? strstr(sec, "1. The file") : NULL;
   start = start ? strstr(start, "```c\n") : NULL;
   const char *end = start ? strstr(start + 5, "```") : NULL;
   if (!CHECK(end != NULL, "docs/contributing.md: the example's code block")) return;
