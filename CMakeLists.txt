@@ -316,7 +316,7 @@ target_link_libraries(epi_testlib_rest PUBLIC epi_io_rest)
 foreach(f ${CMAKE_SOURCE_DIR}/tests/test_mc_moves.c ${CMAKE_SOURCE_DIR}/tests/test_params_counters.c
     ${CMAKE_SOURCE_DIR}/tests/test_checkpoint.c ${CMAKE_SOURCE_DIR}/tests/examples/test_mc_rest.c)
   get_filename_component(name ${f} NAME_WE)
-  string(REGEX REPLACE "_rest$" "" name ${name})
+  string(REGEX REPLACE "_rest$" "" name ${name}) # the example's own keeps its name, test_mc_rest
   add_executable(${name}_rest ${f})
   target_link_libraries(${name}_rest PRIVATE epi_testlib_rest)
   target_include_directories(${name}_rest PRIVATE ${CMAKE_SOURCE_DIR}/tests) # netns_util.h
