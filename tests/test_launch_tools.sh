@@ -51,5 +51,17 @@ check "after the run, the wrapper says the run has ended (exit 3)" \
   '[ $rc -eq 3 ] && grep -q "the run TOOLS has ended" "$T/err" && ! grep -qi "nsenter" "$T/err"'
 "$S/scripts/lcm-spy" --run "$T/run" >"$T/spy.out" 2>&1; rc=$?
 check "so does lcm-spy --run" '[ $rc -eq 3 ] && grep -q "has ended" "$T/spy.out"'
+# a subscriber that never listens is an error, not a run started without it
+broken="$T/brokenbin"
+mkdir -p "$broken"
+for f in "$B"/*; do [ -x "$f" ] && [ -f "$f" ] && ln -s "$f" "$broken/"; done
+rm -f "$broken/analysis_node"
+printf '#!/bin/sh\necho "analysis_node: broken on purpose" >&2\nexit 1\n' >"$broken/analysis_node"
+chmod +x "$broken/analysis_node"
+EPI_BUILD_DIR="$broken" timeout 120 "$S/scripts/launch" "$S/config/island.yaml" --out "$T/broken" \
+  --set scene.radius=3 --cycles 100 --run-id BROKEN >"$T/broken.out" 2>&1; rc=$?
+check "launch with an analysis_node that ends at once: exit 1, says so, sim_node never started" \
+  '[ $rc -eq 1 ] && grep -q "analysis_node (and lcm-logger) ended before it was listening" "$T/broken.out" && [ ! -s "$T/broken/sim_node.log" ]'
+
 echo "test_launch_tools: $fails failed"
 [ "$fails" = 0 ]
