@@ -19,14 +19,15 @@ substrate:
 run:
   # Remodelled-scene protocol (docs/model.md, "Remodelled scenes"): chi falls from 0.07 to
   # params.chi over the first 20000 cycles while the basal layer waits; then the island
-  # spreads under its traction for 10000 cycles; the window from run.sample_from on is what
+  # spreads under its traction for 20000 cycles (the burn-in scripts/bench_errors detects
+  # ends by cycle 38000, docs/numerics.md); the window from run.sample_from on is what
   # analysis_node averages by default.
-  cycles: 36000
+  cycles: 46000
   seed: 1
   publish_every: 20
   anneal_cycles: 20000
   anneal_chi: 0.07
   anneal_substrate: wait
-  sample_from: 30000
+  sample_from: 40000
 lcm:
   prefix: EPI_

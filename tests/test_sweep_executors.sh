@@ -37,7 +37,7 @@ check "every summary key and its _sem is a column" 'head -1 "$T/local/points.csv
 
 # The plot scripts run on these tables (gnuplot, no warning), PNG and PDF.
 if command -v gnuplot >/dev/null; then
-  for gp in fig5 fig6 suppl2bc fig4; do
+  for gp in fig5 fig6 suppl2bc fig4 fig4e; do
     for ext in png pdf; do
       gnuplot -e "plots='$S/plots'; dir='$T/local'; out='$T/local/$gp'; ext='$ext'; title='test'; key='scene.radius'" \
         "$S/plots/$gp.gp" >"$T/gp.err" 2>&1
@@ -58,6 +58,15 @@ mkdir -p "$T/rep" && cp -r "$T/local" "$T/rep/plotted"
 check "reproduce: exit 0, no run rerun" '[ $rc -eq 0 ] && [ "$(grep -c "already complete" "$T/rep.out")" -eq 4 ]'
 check "reproduce: the plot as PNG and PDF" '[ -s "$T/rep/plotted/small.png" ] && [ -s "$T/rep/plotted/small.pdf" ]'
 check "reproduce: the pictures, named by run, colour and cycle" '[ -s "$T/rep/plotted/small-run0003-tension.png" ] && [ -s "$T/rep/plotted/small-run0000-row-c200.png" ]'
+# another figure of the same runs (its own name, the same configurations and window) copies
+# them from the first instead of running them; a different window is run, not copied
+sed 's/^name: .*/name: again/' "$T/plotted.yaml" >"$T/again.yaml"
+"$S/scripts/reproduce" "$T/again.yaml" --out "$T/rep" --jobs 2 >"$T/again.out" 2>&1; rc=$?
+check "reproduce: the runs another figure made are copied, not run ($(grep -c "copied from" "$T/again.out") copied)" '[ $rc -eq 0 ] && [ "$(grep -c "copied from $T/rep/plotted/runs/" "$T/again.out")" -eq 4 ] && [ "$(grep -c "already complete" "$T/again.out")" -eq 4 ]'
+check "reproduce: the copies give the same tables" 'same "$T/rep/plotted" "$T/rep/again"'
+sed 's/^name: .*/name: later/; s/^analysis: .*/analysis: {from_cycle: 150}/' "$T/plotted.yaml" >"$T/later.yaml"
+"$S/scripts/reproduce" "$T/later.yaml" --out "$T/rep" --jobs 2 >"$T/later.out" 2>&1; rc=$?
+check "reproduce: runs of another window are run, not copied" '[ $rc -eq 0 ] && ! grep -q "copied from" "$T/later.out" && [ "$(grep -c "done:" "$T/later.out")" -eq 4 ]'
 
 printf '1/hostA\n1/hostB\n' >"$T/logins"
 STAND_IN_SSH_LOG="$T/ssh.log" "$S/scripts/sweep-run" "$T/small.yaml" --executor ssh \

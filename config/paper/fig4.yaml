@@ -5,8 +5,8 @@ name: fig4
 title: "Figs. 4c-f: island profiles (radius 8)"
 base: ../island.yaml
 seeds: {from: 1, count: 4}
-cycles: {after_anneal: 16000}   # the base's protocol: 10000 cycles of basal burn-in after the anneal, then 6000 sampled
-analysis: {from_cycle: {after_anneal: 10000}}   # run.sample_from of config/island.yaml (docs/model.md)
+cycles: {after_anneal: 26000}   # the base's protocol: 20000 cycles of basal burn-in after the anneal, then 6000 sampled
+analysis: {from_cycle: {after_anneal: 20000}}   # run.sample_from of config/island.yaml (docs/model.md, docs/numerics.md)
 plot: ../../plots/fig4.gp
 pictures:
   - {point: 0, color: row}
