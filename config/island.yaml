@@ -21,8 +21,9 @@ run:
   # params.chi over the first 20000 cycles while the basal layer waits; then the island
   # spreads under its traction for 20000 cycles (the burn-in scripts/bench_errors detects
   # ends by cycle 38000, docs/numerics.md); the window from run.sample_from on is what
-  # analysis_node averages by default.
-  cycles: 46000
+  # analysis_node averages by default: 14000 cycles, 20 autocorrelation times of the
+  # slowest estimate analysis_node measured on 40000-46000 (hexagon fraction, 670 cycles).
+  cycles: 54000
   seed: 1
   publish_every: 20
   anneal_cycles: 20000

@@ -2,8 +2,8 @@
 # calibrate_island.sh - the sweeps behind docs/calibration.md (gamma, rho, chi, c on the island).
 # usage: scripts/calibrate_island.sh [BUILD_DIR] [remodelled|summarise]   (default: build)
 #   ~2 minutes per sweep on the frozen lattice; then the remodelled island (the protocol of
-#   config/island.yaml), every point at seeds $SEEDS (default "1 2 3 4"), ~18 s CPU per run
-#   (7 points x 4 seeds: ~8 CPU minutes); "remodelled" runs only that last part.  POINTS
+#   config/island.yaml), every point at seeds $SEEDS (default "1 2 3 4"), ~25 s CPU per run
+#   (8 points x 4 seeds: ~13 CPU minutes); "remodelled" runs only that last part.  POINTS
 #   (default: all of them, below) picks which of its points to run, e.g. POINTS="defaults
 #   gamma=0.3".  "summarise" reads such per-run lines (of an interrupted run's output, or of
 #   runs split over several processes) on stdin and prints only the table over the seeds.
@@ -50,9 +50,9 @@ if [ "${2:-}" != remodelled ]; then
   "$B" integrator=euler | grep summary
 fi
 echo "== the remodelled island (issue 10; docs/calibration.md): the protocol of config/island.yaml"
-R="radius=8 anneal=20000 anneal_chi=0.07 chi=0.05 burn=30000 cycles=36000"
+R="radius=8 anneal=20000 anneal_chi=0.07 chi=0.05 burn=40000 cycles=54000"
 SEEDS="${SEEDS:-1 2 3 4}"
-POINTS="${POINTS:-defaults gamma=0.3 rho=0.1 c=40 chi=0.06 gamma=0.03 rho=0.02}"
+POINTS="${POINTS:-defaults gamma=0.3 rho=0.1 c=40 c=4 chi=0.06 gamma=0.03 rho=0.02}"
 TIMEFORMAT='%U %S'
 lines=""
 for a in $POINTS; do

@@ -40,7 +40,7 @@ zip: [{params.K: [0.3]}]'; refused "a key varied twice" 's.yaml:3:8: key .params
 spec 'grid: {params.K: 0.3}'; refused "a single value in the grid" 'expected a list .* or a range'
 spec 'seeds: [1, -2]'; refused "a negative seed" 's.yaml:2:12: seeds: value .-2. is not an integer in \[0, 4294967295\]'
 spec 'colour: red'; refused "an unknown top-level key, with the allowed ones" 's.yaml:2:1: unknown key .colour., allowed name, title, base, set, grid'
-spec 'analysis: {from_cycle: 50000}'; refused "an analysis window past the runs" 'run 0: analysis.from_cycle 50000 is not below the run.s 46000 cycles'
+spec 'analysis: {from_cycle: 60000}'; refused "an analysis window past the runs" 'run 0: analysis.from_cycle 60000 is not below the run.s 54000 cycles'
 # counted from the anneal: 1000 + 500 cycles, analysis from 1000 + 600 is past the end
 spec 'set: {run.anneal_cycles: 1000}
 cycles: {after_anneal: 500}

@@ -9,7 +9,7 @@ base: ../stripe.yaml
 grid:
   substrate.enabled: [true, false]
 seeds: {from: 1, count: 4}
-cycles: {after_anneal: 26000}   # the base's protocol: 20000 cycles of basal burn-in after the anneal, then 6000 sampled
+cycles: {after_anneal: 34000}   # the base's protocol: 20000 cycles of basal burn-in after the anneal, then 14000 sampled
 analysis: {from_cycle: {after_anneal: 20000}}   # run.sample_from of config/stripe.yaml (docs/model.md, docs/numerics.md)
 plot: ../../plots/fig4e.gp
 pictures:

@@ -5,6 +5,6 @@ base: ../island.yaml
 grid:
   params.h0: [0.005, 0.01, 0.02]
 seeds: {from: 1, count: 4}
-cycles: {after_anneal: 26000}   # the base's protocol: 20000 cycles of basal burn-in after the anneal, then 6000 sampled
+cycles: {after_anneal: 34000}   # the base's protocol: 20000 cycles of basal burn-in after the anneal, then 14000 sampled
 analysis: {from_cycle: {after_anneal: 20000}}   # run.sample_from of config/island.yaml (docs/model.md, docs/numerics.md)
 plot: ../../plots/suppl2bc.gp

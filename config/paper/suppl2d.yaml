@@ -6,7 +6,7 @@ base: ../island_hypercontractile.yaml
 grid:
   scene.overrides.0.K_scale: [1, 1.2]
 seeds: {from: 1, count: 4}
-cycles: {after_anneal: 26000}   # the base's protocol: 20000 cycles of basal burn-in after the anneal, then 6000 sampled
+cycles: {after_anneal: 34000}   # the base's protocol: 20000 cycles of basal burn-in after the anneal, then 14000 sampled
 analysis: {from_cycle: {after_anneal: 20000}}   # run.sample_from of config/island.yaml (docs/model.md, docs/numerics.md)
 plot: ../../plots/suppl2d.gp
 pictures:
