@@ -43,7 +43,7 @@ if [ -e "$out/run.lcmlog" ]; then
 fi
 rc=0
 # The config's own length and window: the island anneals for 20000 cycles (basal layer
-# waiting), spreads until 30000 and is averaged over 30000-36000 (run.sample_from, which
+# waiting), spreads until 40000 and is averaged over 40000-54000 (run.sample_from, which
 # analysis_node reads from PARAMS; docs/model.md, "Remodelled scenes"), ~25 s of one core.
 "$scripts/launch" "$config" --out "$out" "${args[@]}" || rc=$?
 if [ -s "$out/run.lcmlog" ] && [ -x "$EPI_BIN/epi_render" ]; then

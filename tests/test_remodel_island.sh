@@ -7,7 +7,7 @@
 # window (from the STATE counters).  The frozen lattice of the old configuration held ~10%
 # quadrilaterals and no removals at all.  To fit the suite, the window is 2000 cycles from
 # one basal relaxation time (1000 cycles) after the anneal, not the config's run.sample_from
-# (which waits for the island's spreading, ~8000 cycles: docs/model.md); the topology and
+# (which waits 20000 cycles for the island's spreading: docs/model.md); the topology and
 # the rates are set by the anneal and the sampling chi, not by that wait.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
