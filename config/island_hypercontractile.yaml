@@ -21,14 +21,16 @@ substrate:
 run:
   # Remodelled-scene protocol (docs/model.md, "Remodelled scenes"): chi falls from 0.07 to
   # params.chi over the first 20000 cycles while the basal layer waits; then the island
-  # spreads under its traction for 10000 cycles; the window from run.sample_from on is what
-  # analysis_node averages by default.
-  cycles: 36000
+  # spreads under its traction for 20000 cycles (the burn-in scripts/bench_errors detects
+  # ends by cycle 38000, docs/numerics.md); the window from run.sample_from on is what
+  # analysis_node averages by default: 14000 cycles, 20 autocorrelation times of the
+  # slowest estimate analysis_node measured on 40000-46000 (hexagon fraction, 670 cycles).
+  cycles: 54000
   seed: 1
   publish_every: 20
   anneal_cycles: 20000
   anneal_chi: 0.07
   anneal_substrate: wait
-  sample_from: 30000
+  sample_from: 40000
 lcm:
   prefix: EPI_
