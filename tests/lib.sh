@@ -65,7 +65,8 @@ netns_private() {
 # receive buffer (/proc/net/snmp Udp RcvbufErrors); a test inside its own namespace bounds the
 # states its subscribers miss by the difference
 netns_udp_drops() { awk '/^Udp:/ { if (!h) { for (i = 1; i <= NF; i++) c[$i] = i; h = 1 } else print $c["RcvbufErrors"] }' /proc/net/snmp; }
+# wait_for FILE TEXT: until FILE holds TEXT, at most 60 s (a loaded host is slow to start a node)
 wait_for() {
-  for _ in $(seq 100); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.05; done
+  for _ in $(seq 1200); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.05; done
   return 1
 }

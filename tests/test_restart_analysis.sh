@@ -6,6 +6,7 @@
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 netns_private
+d0=$(netns_udp_drops)
 "$B/analysis_node" --run-id R --out "$T/a1" --publish-every 0 2>"$T/a1.err" &
 a1=$!
 wait_for "$T/a1.err" "listening on"
@@ -33,15 +34,16 @@ n=$(key "$T/a2" cycles_analyzed)
   fail "cycles ${first:-?}..${last:-?}: $line"
 [ "$(key "$T/a2" run_id)" = R ] && ok "same run id" || fail "run_id $(key "$T/a2" run_id)"
 # the first states it received may wait for PARAMS (at most 10, below): the loss is the
-# states before the first received, between first/10 - 10 and first/10
-lost=$(key "$T/a2" states_lost)
+# states before the first received, between first/10 - 10 and first/10, plus at most the
+# datagrams this namespace's kernel dropped (a loaded host drops some mid-stream)
+lost=$(key "$T/a2" states_lost) drops=$(( $(netns_udp_drops) - d0 ))
 [ -n "$first" ] && [ "$(key "$T/a2" dropped)" = "$lost" ] && [ "$(key "$T/a2" states_published)" = 1201 ] &&
-  [ $(( $(key "$T/a2" states_received) + lost )) = 1201 ] && [ "$lost" -le $((first / 10)) ] &&
+  [ $(( $(key "$T/a2" states_received) + lost )) = 1201 ] && [ "$lost" -le $((first / 10 + drops)) ] &&
   [ "$lost" -ge $((first / 10 - 10)) ] &&
-  ok "the $lost states before its first counted as lost, of 1201 published (first analysed: cycle $first)" ||
-  fail "lost $lost, dropped $(key "$T/a2" dropped), published $(key "$T/a2" states_published), received $(key "$T/a2" states_received) (first cycle ${first:-?})"
-[ -n "$first" ] && [ -n "$n" ] && [ $(( (last - first) / 10 + 1 - n )) -le 10 ] &&
-  ok "states analysed from the first full PARAMS on (at most 10 skipped waiting for PARAMS)" ||
-  fail "states: $n for cycles $first..$last"
+  ok "the $lost states before its first counted as lost, of 1201 published (first analysed: cycle $first; kernel drops $drops)" ||
+  fail "lost $lost, dropped $(key "$T/a2" dropped), published $(key "$T/a2" states_published), received $(key "$T/a2" states_received) (first cycle ${first:-?}, kernel drops $drops)"
+[ -n "$first" ] && [ -n "$n" ] && [ $(( (last - first) / 10 + 1 - n )) -le $((10 + drops)) ] &&
+  ok "states analysed from the first full PARAMS on (at most 10 skipped waiting for PARAMS, $drops dropped by the kernel)" ||
+  fail "states: $n for cycles $first..$last (kernel drops $drops)"
 echo "test_restart_analysis: $fails failed"
 [ $fails = 0 ]
