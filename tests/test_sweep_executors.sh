@@ -60,11 +60,11 @@ check "reproduce: the plot as PNG and PDF" '[ -s "$T/rep/plotted/small.png" ] &&
 check "reproduce: the pictures, named by run, colour and cycle" '[ -s "$T/rep/plotted/small-run0003-tension.png" ] && [ -s "$T/rep/plotted/small-run0000-row-c200.png" ]'
 # another figure of the same runs (its own name, the same configurations and window) copies
 # them from the first instead of running them; a different window is run, not copied
-sed 's/^name: .*/name: again/' "$T/plotted.yaml" >"$T/again.yaml"
+sed 's/^name: .*/name: again/' "$T/small.yaml" >"$T/again.yaml"
 "$S/scripts/reproduce" "$T/again.yaml" --out "$T/rep" --jobs 2 >"$T/again.out" 2>&1; rc=$?
 check "reproduce: the runs another figure made are copied, not run ($(grep -c "copied from" "$T/again.out") copied)" '[ $rc -eq 0 ] && [ "$(grep -c "copied from $T/rep/plotted/runs/" "$T/again.out")" -eq 4 ] && [ "$(grep -c "already complete" "$T/again.out")" -eq 4 ]'
 check "reproduce: the copies give the same tables" 'same "$T/rep/plotted" "$T/rep/again"'
-sed 's/^name: .*/name: later/; s/^analysis: .*/analysis: {from_cycle: 150}/' "$T/plotted.yaml" >"$T/later.yaml"
+sed 's/^name: .*/name: later/; s/^analysis: .*/analysis: {from_cycle: 150}/' "$T/small.yaml" >"$T/later.yaml"
 "$S/scripts/reproduce" "$T/later.yaml" --out "$T/rep" --jobs 2 >"$T/later.out" 2>&1; rc=$?
 check "reproduce: runs of another window are run, not copied" '[ $rc -eq 0 ] && ! grep -q "copied from" "$T/later.out" && [ "$(grep -c "done:" "$T/later.out")" -eq 4 ]'
 
