@@ -18,18 +18,27 @@ mkdir -p "$T/file" "$T/live"
 "$B/analysis_node" --lcm-url "file://$T/run.lcmlog?speed=0" --out "$T/file" 2>"$T/file.err" ||
   { echo "FAIL: file analysis"; cat "$T/file.err"; exit 1; }
 
-URL=$LCM_DEFAULT_URL
-lcm-logger --lcm-url="$URL" -c "EPI_PROFILE" -q "$T/profiles.lcmlog" >/dev/null 2>&1 &
-logger=$!
-"$B/analysis_node" --lcm-url "$URL" --out "$T/live" --publish-every 5 --status-every 1 2>"$T/live.err" &
-an=$!
-wait_for "$T/live.err" "listening on"
-sleep 0.3   # the logger subscribes too
-lcm-logplayer --lcm-url="$URL" -s 1 "$T/run.lcmlog"
-sleep 1     # let the last datagrams be handled (the states are checked below)
-kill -TERM $an; wait $an; echo $? >"$T/live.rc"
-sleep 0.3
-kill -INT $logger; wait $logger 2>/dev/null
+URL="$LCM_DEFAULT_URL&recv_buf_size=4194304"
+# The comparison needs every datagram: when this namespace's kernel drops some (a loaded
+# host, netns_udp_drops), the replay is repeated, at most 3 times, and said so.
+for attempt in 1 2 3; do
+  rm -rf "$T/live" "$T/profiles.lcmlog"; mkdir -p "$T/live"
+  d0=$(netns_udp_drops)
+  lcm-logger --lcm-url="$URL" -c "EPI_PROFILE" -q "$T/profiles.lcmlog" >/dev/null 2>&1 &
+  logger=$!
+  "$B/analysis_node" --lcm-url "$URL" --out "$T/live" --publish-every 5 --status-every 1 2>"$T/live.err" &
+  an=$!
+  wait_for "$T/live.err" "listening on"
+  sleep 0.3   # the logger subscribes too
+  lcm-logplayer --lcm-url="$URL" -s 1 "$T/run.lcmlog"
+  sleep 1     # let the last datagrams be handled (the states are checked below)
+  kill -TERM $an; wait $an; echo $? >"$T/live.rc"
+  sleep 0.3
+  kill -INT $logger; wait $logger 2>/dev/null
+  drops=$(( $(netns_udp_drops) - d0 ))
+  [ "$drops" = 0 ] && break
+  echo "test_analysis_live: replay $attempt: the kernel dropped $drops datagrams; replaying again"
+done
 [ "$(cat "$T/live.rc" 2>/dev/null)" = 0 ] && ok "live analysis exits 0 on SIGTERM" ||
   { fail "live analysis exit $(cat "$T/live.rc" 2>/dev/null)"; cat "$T/live.err"; }
 [ "$(key "$T/live" dropped)" = 0 ] && ok "no dropped messages" || fail "dropped $(key "$T/live" dropped)"

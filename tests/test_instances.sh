@@ -13,6 +13,7 @@ up() { for _ in $(seq 50); do n=$("$B/simctl" --run-id SAME --timeout 0.3 get ru
 instances() { "$B/simctl" --run-id SAME get run.id 2>&1 | sed -n "s/.*one of: //p"; }
 
 # ---- A: two sim_nodes, one run id
+d0=$(netns_udp_drops)
 "$B/analysis_node" --run-id SAME --out "$T/anA" --publish-every 0 2>"$T/anA.err" &
 an=$!
 wait_for "$T/anA.err" "listening on"
@@ -35,8 +36,12 @@ check "the other is untouched: $out" "echo \"\$out\" | grep -q \"instance $i2).*
 wait $a; ra=$?; wait $b; rb=$?
 check "both finish (exit $ra, $rb)" "[ $ra = 0 ] && [ $rb = 0 ]"
 sleep 0.5; kill -TERM $an; wait $an
-check "the analysis followed one process: 101 states, not a merge ($(key "$T/anA" cycles_analyzed))" "[ \"$(key "$T/anA" cycles_analyzed)\" = 101 ]"
-check "nothing counted as dropped or out of order ($(key "$T/anA" dropped))" "[ \"$(key "$T/anA" dropped)\" = 0 ]"
+# a loaded host's kernel may drop datagrams of the two streams (netns_udp_drops): the states
+# the analysis misses are counted as dropped and bounded by those drops, never merged in
+drops=$(( $(netns_udp_drops) - d0 ))
+nA=$(key "$T/anA" cycles_analyzed) dA=$(key "$T/anA" dropped)
+check "the analysis followed one process: 101 states, not a merge ($nA analysed, $dA dropped, kernel drops $drops)" \
+  "[ \"\$(( ${nA:-0} + ${dA:-999} ))\" = 101 ] && [ ${dA:-999} -le $drops ]"
 n=$(key "$T/anA" other_instance_messages)
 check "the other instance reported ($n messages; $(grep -m1 "second process" "$T/anA.err"))" \
   "[ \"\${n:-0}\" -ge 101 ] && grep -q \"other_instances\" \"$T/anA/summary.yaml\" && grep -q \"second process\" \"$T/anA.err\""
@@ -49,6 +54,7 @@ check "summary.yaml names the instance followed ($followed) and the other" \
 for _ in $(seq 50); do "$B/simctl" --run-id SAME --timeout 0.3 get run.id >/dev/null 2>&1 && break; done
 "$B/simctl" --run-id SAME checkpoint mid.ckpt >/dev/null || fail "checkpoint"
 "$B/simctl" --run-id SAME stop >/dev/null; wait $c
+d0=$(netns_udp_drops)
 "$B/analysis_node" --run-id SAME --out "$T/anB" --publish-every 0 2>"$T/anB.err" &
 an=$!
 wait_for "$T/anB.err" "listening on"
@@ -65,7 +71,10 @@ check "stop to the ambiguous run refused (exit $rc)" "[ $rc = 1 ]"
 wait $a; ra=$?; wait $b; rb=$?
 check "both resumed runs finish (exit $ra, $rb)" "[ $ra = 0 ] && [ $rb = 0 ]"
 sleep 0.5; kill -TERM $an; wait $an
-check "the analysis followed one resumed process: 50 states ($(key "$T/anB" cycles_analyzed))" "[ \"$(key "$T/anB" cycles_analyzed)\" = 50 ]"
+drops=$(( $(netns_udp_drops) - d0 ))
+nB=$(key "$T/anB" cycles_analyzed) dB=$(key "$T/anB" dropped)
+check "the analysis followed one resumed process: 50 states ($nB analysed, $dB dropped, kernel drops $drops)" \
+  "[ \"\$(( ${nB:-0} + ${dB:-999} ))\" = 50 ] && [ ${dB:-999} -le $drops ]"
 n=$(key "$T/anB" other_instance_messages)
 check "and reported the other ($n messages)" "[ \"\${n:-0}\" -ge 50 ]"
 echo "test_instances: $fails failed"
