@@ -29,6 +29,10 @@
 
 #include "box.h"
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #define EPI_MAX_SIDES 16  /* ring capacity of a cell; moves that exceed it are refused */
 #define EPI_MAX_VCELLS 7  /* cells around one vertex; moves that exceed it are refused */
 #define EPI_FREE (-1)     /* "no cell across this edge" */
@@ -135,10 +139,23 @@ epi_mesh *epi_mesh_tile(const epi_mesh *m, int kx, int ky);
  * compared all at once. */
 static inline int epi_ring_find(const epi_ring_slot *r, int n, int32_t v)
 {
+#ifdef __SSE2__
+  /* four 16-byte compares of {v, nbr, v, nbr}; the even bits of the masks are the v fields
+   * (a cell id across may equal v), slot k at bit 2k: ~16 instructions instead of ~38 */
+  const __m128i key = _mm_set1_epi32(v);
+  const __m128i *p = (const __m128i *)(const void *)r;
+  unsigned hit = 0;
+  for (int i = 0; i < 4; i++)
+    hit |= (unsigned)_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_loadu_si128(p + i), key)))
+           << (4 * i);
+  hit &= 0x5555u & (unsigned)((1ull << (2 * (n < 8 ? n : 8))) - 1u); /* slots n.. are stale */
+  if (hit) return __builtin_ctz(hit) >> 1;
+#else
   unsigned hit = 0;
   for (int k = 0; k < 8; k++) hit |= (unsigned)(r[k].v == v) << k;
   hit &= (unsigned)((1ull << n) - 1u); /* slots n.. are stale (n <= EPI_MAX_SIDES < 64) */
   if (hit) return __builtin_ctz(hit);
+#endif
   for (int k = 8; k < n; k++)
     if (r[k].v == v) return k;
   return -1;
