@@ -35,6 +35,7 @@
 
 #include "energy.h"
 #include "mc.h"
+#include "rng.h"
 #include "scene.h"
 
 static double now(void)
@@ -306,7 +307,7 @@ static void goals_floor(const epi_mesh *base)
 {
   epi_params p;
   epi_params_set_defaults(&p);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng *rng = gsl_rng_alloc(epi_rng_kind_type(EPI_RNG_DEFAULT));
   gsl_rng_set(rng, 3);
   epi_mc_opts o, od;
   epi_mc_opts_set_defaults(&o);
@@ -344,7 +345,7 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
 {
   epi_params p;
   epi_params_set_defaults(&p);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng *rng = gsl_rng_alloc(epi_rng_kind_type(EPI_RNG_DEFAULT));
   gsl_rng_set(rng, 1);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
@@ -441,7 +442,7 @@ static void profile(const epi_mesh *base, const epi_params *p, epi_mc_opts o, co
   const int disp = !strcmp(what, "displacement");
   epi_mesh *m = tiled_tissue(base, 3, p);
   if (disp) o.weight[EPI_MOVE_SPLIT] = o.weight[EPI_MOVE_COLLAPSE] = 0.0;
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng *rng = gsl_rng_alloc(epi_rng_kind_type(EPI_RNG_DEFAULT));
   gsl_rng_set(rng, 3);
   epi_mc_stats st;
   memset(&st, 0, sizeof st);
@@ -469,7 +470,7 @@ int main(int argc, char **argv)
   epi_params_set_defaults(&p);
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng *rng = gsl_rng_alloc(epi_rng_kind_type(EPI_RNG_DEFAULT));
   gsl_rng_set(rng, 2);
   epi_mesh *base = relaxed_base(&p, &o, rng);
   if (prof) {

@@ -26,6 +26,7 @@
 #include "cil_reference.h"
 #include "energy.h"
 #include "mc.h"
+#include "rng.h"
 #include "scene.h"
 #include "substrate.h"
 
@@ -173,7 +174,7 @@ static void bench(epi_scene_kind kind, int size, gsl_rng *rng)
 int main(int argc, char **argv)
 {
   long max_cells = argc > 1 ? atol(argv[1]) : 100000;
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng *rng = gsl_rng_alloc(epi_rng_kind_type(EPI_RNG_DEFAULT));
   gsl_rng_set(rng, 1);
   epi_params p;
   epi_params_set_defaults(&p);

@@ -29,6 +29,7 @@
 #include "mc.h"
 #include "params.h"
 #include "protocol.h"
+#include "rng.h"
 #include "scene.h"
 #include "substrate.h"
 
@@ -48,7 +49,8 @@ typedef struct {
   } substrate;
   struct {
     long cycles;
-    long seed;            /* gsl_rng_mt19937 seed, [0, 2^32 - 1] */
+    long seed;            /* the generator's seed, [0, 2^32 - 1] */
+    epi_rng_kind rng;     /* the generator (model/rng.h) */
     long publish_every;   /* STATE every this many cycles (0: only first and last) */
     long params_every;    /* PARAMS republished every this many cycles (0: only at start) */
     double progress_every; /* seconds of wall time between progress lines (0: off) */

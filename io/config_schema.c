@@ -16,10 +16,12 @@ _Static_assert(sizeof(epi_scene_kind) == sizeof(int), "enums are stored as int")
 _Static_assert(sizeof(epi_integrator) == sizeof(int), "enums are stored as int");
 _Static_assert(sizeof(epi_mc_order) == sizeof(int), "enums are stored as int");
 _Static_assert(sizeof(epi_anneal_substrate) == sizeof(int), "enums are stored as int");
+_Static_assert(sizeof(epi_rng_kind) == sizeof(int), "enums are stored as int");
 
 static const char *scene_kind_choice(int k) { return epi_scene_kind_name((epi_scene_kind)k); }
 static const char *integrator_choice(int k) { return epi_integrator_name((epi_integrator)k); }
 static const char *mc_order_choice(int k) { return epi_mc_order_name((epi_mc_order)k); }
+static const char *rng_choice(int k) { return epi_rng_kind_name((epi_rng_kind)k); }
 static const char *anneal_substrate_choice(int k)
 {
   return epi_anneal_substrate_name((epi_anneal_substrate)k);
@@ -78,7 +80,10 @@ static const epi_config_key keys[] = {
 
     /* run */
     L("run.cycles", run.cycles, 0, BIG, "1000", 1, "MC cycles to run"),
-    L("run.seed", run.seed, 0, 4294967295.0, "1", 0, "seed of the gsl_rng_mt19937 generator"),
+    L("run.seed", run.seed, 0, 4294967295.0, "1", 0, "seed of the generator (run.rng)"),
+    {"run.rng", EPI_CFG_ENUM, OFF(run.rng), 0, 0, 0, 0, 0, EPI_RNG_NKINDS, rng_choice, "taus2", 0,
+     "the random number generator: taus2 (GSL's gsl_rng_taus2, the default) or mt19937 (the "
+     "generator of runs before 2026-12-15; docs/numerics.md)", NULL},
     L("run.publish_every", run.publish_every, 0, BIG, "10", 1,
       "STATE every this many cycles (0: only the first and the last)"),
     L("run.params_every", run.params_every, 0, BIG, "100", 1,

@@ -32,17 +32,26 @@ static inline void disp_box_init(const epi_box *b, disp_box *d)
                                       : b->lx;
 }
 
-/* Position of vertex id relative to (ox, oy), minimum image (epi_box_minimg) in a box of
- * kind `kind` (a constant where it is inlined). */
+/* The point (x, y) relative to (ox, oy), minimum image (epi_box_minimg) in a box of kind
+ * `kind` (a constant where it is inlined). */
+static inline __attribute__((always_inline)) void rel_point(double x, double y, double ox,
+                                                            double oy, const disp_box *b,
+                                                            epi_box_kind kind, double *rx,
+                                                            double *ry)
+{
+  double dx = x - ox, dy = y - oy;
+  if (kind != EPI_BOX_OPEN) dx = epi_box_minimg_near(dx, b->lx, b->hx);
+  if (kind == EPI_BOX_PERIODIC) dy = epi_box_minimg_near(dy, b->ly, b->hy);
+  *rx = dx;
+  *ry = dy;
+}
+
+/* Position of vertex id relative to (ox, oy), as rel_point. */
 static inline __attribute__((always_inline)) void rel(const double *vxy, int32_t id, double ox,
                                                       double oy, const disp_box *b,
                                                       epi_box_kind kind, double *x, double *y)
 {
-  double dx = vxy[2 * id] - ox, dy = vxy[2 * id + 1] - oy;
-  if (kind != EPI_BOX_OPEN) dx = epi_box_minimg_near(dx, b->lx, b->hx);
-  if (kind == EPI_BOX_PERIODIC) dy = epi_box_minimg_near(dy, b->ly, b->hy);
-  *x = dx;
-  *y = dy;
+  rel_point(vxy[2 * id], vxy[2 * id + 1], ox, oy, b, kind, x, y);
 }
 
 /* The rule of epi_ring_measure at one vertex: the turn from the incoming edge (px, py) to
@@ -60,37 +69,58 @@ static inline int turns_up(double py, double ey) { return (py < 0.0) & (ey >= 0.
 
 enum { LOCAL_OK = 0, LOCAL_INVALID = 1, LOCAL_UNDECIDED = 2 };
 
-/* Cell c with v moved by (ddx, ddy): the new measures from the cache, the validity at v and
- * its two ring neighbours, and the energy.  Also the edge vectors at v's new position to its
- * next and previous ring vertex (ang[0..3], for the angle closure) and whether an edge at v
- * is free (*free_at_v). */
+/* The edge from v to the next vertex of its ring in one cell, in the frame of v's old
+ * position (below): that vertex, its position, and the edge's squared length and length
+ * before (l2, l) and after (m2, lm) v moves to w.  Around an interior vertex every such edge
+ * is also the edge into v of the cell across it, which then takes it from here. */
+typedef struct {
+  int32_t v;             /* the next ring vertex */
+  int k, n;              /* v's slot in the ring, the ring's length */
+  double x, y, l2, m2, l, lm;
+} edge_at_v;
+
+/* The edge from v to ring vertex id (position relative to v's old position (ox, oy)). */
+static inline __attribute__((always_inline)) void
+edge_from_v(const double *vxy, int32_t id, double ox, double oy, const disp_box *b,
+            epi_box_kind kind, double wx, double wy, edge_at_v *e)
+{
+  e->v = id;
+  rel(vxy, id, ox, oy, b, kind, &e->x, &e->y);
+  e->l2 = e->x * e->x + e->y * e->y;
+  e->m2 = (e->x - wx) * (e->x - wx) + (e->y - wy) * (e->y - wy);
+  e->l = sqrt(e->l2);
+  e->lm = sqrt(e->m2);
+}
+
+/* Cell c with v moved to (wx, wy): the new measures from the cache, the validity at v and
+ * its two ring neighbours, and the energy.  eq: the edge from v to its next ring vertex q in
+ * c; ep: the edge from v to its previous one, p (another cell's eq where that cell is across
+ * the edge p-v).  Also the edge vectors at v's new position to q and p (ang[0..3], for the
+ * angle closure) and whether an edge at v is free (*free_at_v).
+ *
+ * One frame for every cell around v: v's old position (ox, oy) is the origin, so v is
+ * (0, 0) and its new position (wx, wy), and an edge v-p that two cells share is computed
+ * once for both: its length and its change enter both cells' sums with the same bits.
+ * Until 2026-12-15 each cell was evaluated about its own cached centroid, the shared edge
+ * twice with different rounding (docs/numerics.md, "The re-baseline of 2026-12-15"). */
 static inline __attribute__((always_inline)) int
 displace_cell(const epi_mesh *m, const epi_params *p, const disp_box *b, epi_box_kind kind,
-              int32_t c, int32_t v, double ddx, double ddy, epi_cell_eval *out, double *ang,
-              int *free_at_v)
+              int32_t c, double ox, double oy, double wx, double wy, const edge_at_v *eq,
+              const edge_at_v *ep, epi_cell_eval *out, double *ang, int *free_at_v)
 {
   const epi_cell *cell = &m->cell[c];
-  const int n = cell->n;
-  if (n < 3) return LOCAL_INVALID;
   const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-  const int k = epi_ring_find(r, n, v);
-  if (k < 0) return LOCAL_INVALID; /* not in a valid mesh */
+  const int n = eq->n, k = eq->k;
   const int km = epi_ring_prev(k, n), kmm = epi_ring_prev(km, n);
-  const int kp = epi_ring_next(k, n), kpp = epi_ring_next(kp, n);
-  /* the frame: the cached centroid, about which the old first moment is zero */
-  const double ox = cell->ax, oy = cell->ay;
+  const int kpp = epi_ring_next(epi_ring_next(k, n), n);
   const double *vxy = m->vxy;
-  double ax, ay, px, py, vx, vy, qx, qy, bx, by;
+  const double px = ep->x, py = ep->y, qx = eq->x, qy = eq->y;
+  double ax, ay, bx, by, gx, gy;
   rel(vxy, r[kmm].v, ox, oy, b, kind, &ax, &ay);
-  rel(vxy, r[km].v, ox, oy, b, kind, &px, &py);
-  rel(vxy, v, ox, oy, b, kind, &vx, &vy);
-  rel(vxy, r[kp].v, ox, oy, b, kind, &qx, &qy);
   rel(vxy, r[kpp].v, ox, oy, b, kind, &bx, &by);
-  const double wx = vx + ddx, wy = vy + ddy; /* v's new position */
 
-  /* convexity and winding at p, v, q: the turns elsewhere are unchanged */
-  const int up_old = turns_up(py - ay, vy - py) + turns_up(vy - py, qy - vy) +
-                     turns_up(qy - vy, by - qy);
+  /* convexity and winding at p, v, q: the turns elsewhere are unchanged (v = 0) */
+  const int up_old = turns_up(py - ay, -py) + turns_up(-py, qy) + turns_up(qy, by - qy);
   const int up_new = turns_up(py - ay, wy - py) + turns_up(wy - py, qy - wy) +
                      turns_up(qy - wy, by - qy);
   const int convex = turn_ok(px - ax, py - ay, wx - px, wy - py) &
@@ -98,34 +128,33 @@ displace_cell(const epi_mesh *m, const epi_params *p, const disp_box *b, epi_box
                      turn_ok(qx - wx, qy - wy, bx - qx, by - qy);
   if (!convex || up_new != up_old) return LOCAL_INVALID;
 
-  /* the two edges' old and new contributions */
-  const double c1 = px * vy - vx * py, c2 = vx * qy - qx * vy;  /* p x v, v x q */
-  const double n1 = px * wy - wx * py, n2 = wx * qy - qx * wy;  /* p x w, w x q */
-  const double a2 = 2.0 * cell->area + ((n1 + n2) - (c1 + c2));
-  const double dsx = ((px + wx) * n1 + (wx + qx) * n2) - ((px + vx) * c1 + (vx + qx) * c2);
-  const double dsy = ((py + wy) * n1 + (wy + qy) * n2) - ((py + vy) * c1 + (vy + qy) * c2);
-  const double l2a = (vx - px) * (vx - px) + (vy - py) * (vy - py);
-  const double l2b = (qx - vx) * (qx - vx) + (qy - vy) * (qy - vy);
-  const double m2a = (wx - px) * (wx - px) + (wy - py) * (wy - py);
-  const double m2b = (qx - wx) * (qx - wx) + (qy - wy) * (qy - wy);
-  const double dla = sqrt(m2a) - sqrt(l2a), dlb = sqrt(m2b) - sqrt(l2b);
+  /* the two edges' new shoelace terms (the old ones, p x v and v x q, are 0 at v = 0) */
+  const double n1 = px * wy - wx * py, n2 = wx * qy - qx * wy; /* p x w, w x q */
+  const double da2 = n1 + n2;
+  const double a2 = 2.0 * cell->area + da2;
+  /* The centroid moves from the cached one, g (relative to v), by (S' - 3 da2 g) / (3 a2'),
+   * where S' = (p + w) n1 + (w + q) n2 is the change of the first moment about v. */
+  rel_point(cell->ax, cell->ay, ox, oy, b, kind, &gx, &gy);
+  const double dsx = ((px + wx) * n1 + (wx + qx) * n2) - 3.0 * da2 * gx;
+  const double dsy = ((py + wy) * n1 + (wy + qy) * n2) - 3.0 * da2 * gy;
+  const double dla = ep->lm - ep->l, dlb = eq->lm - eq->l;
   const int shared_a = r[km].nbr != EPI_FREE, shared_b = r[k].nbr != EPI_FREE;
   *free_at_v |= !(shared_a && shared_b);
   epi_ring_measures mz;
   mz.a2 = a2;
   mz.area = 0.5 * a2;
-  mz.cx = ox;
-  mz.cy = oy;
+  mz.cx = cell->ax;
+  mz.cy = cell->ay;
   if (a2 != 0.0) {
-    mz.cx = ox + dsx / (3.0 * a2);
-    mz.cy = oy + dsy / (3.0 * a2);
+    mz.cx += dsx / (3.0 * a2);
+    mz.cy += dsy / (3.0 * a2);
   }
-  mz.x0 = ox;
-  mz.y0 = oy;
+  mz.x0 = cell->ax;
+  mz.y0 = cell->ay;
   mz.sx = dsx;
   mz.sy = dsy;
   mz.shared_len = cell->shared_len + ((shared_a ? dla : 0.0) + (shared_b ? dlb : 0.0));
-  mz.sum_l2 = cell->sum_l2 + ((m2a - l2a) + (m2b - l2b));
+  mz.sum_l2 = cell->sum_l2 + ((ep->m2 - ep->l2) + (eq->m2 - eq->l2));
   mz.perim = cell->perim + (dla + dlb);
   mz.free_len = mz.perim - mz.shared_len;
   mz.convex = 1;
@@ -219,12 +248,36 @@ displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int3
   disp_box_init(&m->box, &b);
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
   const int nc = prop->ncell;
+  const double wx = nx - ox, wy = ny - oy; /* v's new position in the frame of its old one */
   double ang[EPI_MAX_VCELLS][4], dE = 0.0;
   int free_at_v = 0;
+  /* the edges from v to its next ring vertex in each cell */
+  edge_at_v eq[EPI_MAX_VCELLS];
   for (int q = 0; q < nc; q++) {
     const int32_t c = prop->cell[q];
-    int rc = displace_cell(m, p, &b, kind, c, v, nx - ox, ny - oy, &prop->eval[q], ang[q],
-                           &free_at_v);
+    const int n = m->cell[c].n;
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    const int k = n >= 3 ? epi_ring_find(r, n, v) : -1;
+    if (k < 0) return EPI_EMESH; /* not in a valid mesh */
+    eq[q].k = k;
+    eq[q].n = n;
+    edge_from_v(m->vxy, r[epi_ring_next(k, n)].v, ox, oy, &b, kind, wx, wy, &eq[q]);
+  }
+  for (int q = 0; q < nc; q++) {
+    const int32_t c = prop->cell[q];
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    const epi_ring_slot *sp = &r[epi_ring_prev(eq[q].k, eq[q].n)];
+    /* the edge into v from p is the next edge of the cell across it, if any */
+    int j = -1;
+    for (int t = 0; t < nc; t++) j = prop->cell[t] == sp->nbr ? t : j;
+    edge_at_v own;
+    const edge_at_v *ep = &eq[j < 0 ? q : j];
+    if (j < 0 || ep->v != sp->v) {
+      edge_from_v(m->vxy, sp->v, ox, oy, &b, kind, wx, wy, &own);
+      ep = &own;
+    }
+    int rc = displace_cell(m, p, &b, kind, c, ox, oy, wx, wy, &eq[q], ep, &prop->eval[q],
+                           ang[q], &free_at_v);
     if (rc == LOCAL_UNDECIDED) return epi_displace_eval_full(m, p, o, v, nx, ny, prop);
     if (rc) return EPI_EMESH;
     dE += prop->eval[q].energy - m->cell[c].energy;
@@ -260,9 +313,18 @@ int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
 int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                          int32_t v, gsl_rng *rng, epi_proposal *prop)
 {
+  /* the distance uniform in [0, dr], the direction uniform: that of a point drawn uniformly
+   * in the unit disc by rejection from the square (4/pi pairs of uniforms on average, no
+   * cos/sin; until 2026-12-15 the angle was drawn and its cos and sin taken, the same law) */
   const double r = p->dr * gsl_rng_uniform(rng);
-  const double th = 2.0 * M_PI * gsl_rng_uniform(rng);
-  const double nx = m->vxy[2 * v] + r * cos(th), ny = m->vxy[2 * v + 1] + r * sin(th);
+  double ux, uy, q;
+  do {
+    ux = 2.0 * gsl_rng_uniform(rng) - 1.0;
+    uy = 2.0 * gsl_rng_uniform(rng) - 1.0;
+    q = ux * ux + uy * uy;
+  } while (q > 1.0 || q == 0.0);
+  const double f = r / sqrt(q);
+  const double nx = m->vxy[2 * v] + f * ux, ny = m->vxy[2 * v + 1] + f * uy;
   return epi_displace_eval(m, p, o, v, nx, ny, prop);
 }
 

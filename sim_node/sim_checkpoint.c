@@ -122,8 +122,17 @@ sim_run *sim_run_from_checkpoint(epi_checkpoint *ck, const epi_config *cfg, lcm_
              "overrides", ck->n_overrides, cfg->scene.n_overrides);
     return NULL;
   }
+  /* The stored generator goes on; the configuration says which it is (a checkpoint written
+   * before run.rng existed holds an mt19937 and a configuration without the key). */
+  const int rng = epi_rng_kind_of(ck->rng);
+  if (rng < 0) {
+    snprintf(err, errlen, "checkpoint: generator '%s' is not one a run uses (run.rng: taus2 or "
+             "mt19937)", gsl_rng_name(ck->rng));
+    return NULL;
+  }
   sim_run *r = sim_run_new(cfg, lcm, err, errlen);
   if (!r) return NULL;
+  r->cfg.run.rng = (epi_rng_kind)rng;
   r->mesh = ck->mesh;
   r->sub = ck->sub;
   r->rng = ck->rng;

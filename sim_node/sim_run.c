@@ -110,7 +110,7 @@ sim_run *sim_run_alloc(const epi_config *cfg, lcm_t *lcm, char *err, size_t errl
     }
     epi_mesh_cache_refresh(r->mesh, &cfg->params); /* the spring term is now part of E */
   }
-  r->rng = gsl_rng_alloc(gsl_rng_mt19937);
+  r->rng = gsl_rng_alloc(epi_rng_kind_type(cfg->run.rng));
   if (!r->rng) {
     snprintf(err, errlen, "out of memory for the generator");
     goto fail;

@@ -134,14 +134,20 @@ int main(void)
         case 4: /* mirrored: every ring clockwise, the topology intact */
           for (int v = 0; v < c.nv; v++) c.vx[v] = -c.vx[v];
           break;
-        case 5: { /* the cell nearest the centre, one vertex pushed 60% towards its centre */
+        case 5: { /* the cell nearest the centre, one vertex pushed inside the chord of its
+                   * two ring neighbours (60% of the way from the chord's middle to the
+                   * cell's centre), so that its angle exceeds pi whatever the cell's shape
+                   * (pushing it 60% towards the centre left some cells convex) */
           int best = 0;
           for (int q = 1; q < c.nc; q++)
             if (hypot(c.apical_x[q], c.apical_y[q]) < hypot(c.apical_x[best], c.apical_y[best]))
               best = q;
-          int v = c.ring[c.ring_offset[best]];
-          c.vx[v] += 0.6 * (c.apical_x[best] - c.vx[v]);
-          c.vy[v] += 0.6 * (c.apical_y[best] - c.vy[v]);
+          const int32_t *ring = &c.ring[c.ring_offset[best]];
+          const int n = c.cell_nv[best];
+          int v = ring[0], a = ring[n - 1], b = ring[1];
+          const double mx = 0.5 * (c.vx[a] + c.vx[b]), my = 0.5 * (c.vy[a] + c.vy[b]);
+          c.vx[v] = mx + 0.6 * (c.apical_x[best] - mx);
+          c.vy[v] = my + 0.6 * (c.apical_y[best] - my);
           break;
         }
         case 6: { /* the tube: a stripe 3 cells wide and 4000 rows high */

@@ -1,17 +1,23 @@
 # test_analysis_window.sh - analysis_node's window checks (analysis_node/window.h): on stderr
 # and in summary.yaml's `warnings:` list it says when the window starts before the burn-in
 # that MSER-5 detects, and when it is shorter than 20 autocorrelation times; a long
-# stationary window gets no warning.  Confluent 12x12 (K = 0.45, seed 5):
+# stationary window gets no warning.  Confluent 12x12 (K = 0.45, seed 3):
 #  - states every 20 cycles, cycles 500..6000: no warnings (`warnings: []`);
 #  - the same run from cycle 0 (the square lattice relaxing): mean_tension starts before
 #    the detected burn-in, which ends in cycles 20..500 (the polygon counts settle later,
 #    so suggested_from_cycle, the latest over the estimates, is up to 1000);
 #  - states every cycle, cycles 500..650 (151 states; tau_int of the mean tension ~15
 #    cycles): shorter than 20 autocorrelation times, but no burn-in warning.
+# The run is a fixture: how long the square lattice takes to relax at chi = 0.005 varies from
+# seed to seed (the mean tension's detected burn-in ended at cycle 100-2300 in 26 runs of seeds
+# 5-14: the earlier program, and today's with either generator), so the seed is one whose run
+# has these properties.  It was 5 until the re-baseline of 2026-12-15 (docs/numerics.md),
+# after which seed 5 relaxes until cycle 1500; with the earlier program seeds 2 and 8 failed
+# here as 5 does now.
 set -u
 . "${EPI_SOURCE_DIR:?}/tests/lib.sh"
 sim() { # log publish_every cycles
-  "$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=12 --set scene.ny=12 --seed 5 --set run.anneal_cycles=0 --set run.sample_from=0 --set params.chi=0.005 \
+  "$B/sim_node" "$S/config/confluent.yaml" --set scene.nx=12 --set scene.ny=12 --seed 3 --set run.anneal_cycles=0 --set run.sample_from=0 --set params.chi=0.005 \
     --set run.publish_every=$2 --cycles $3 --quiet --lcm-url "file://$T/$1?mode=w" ||
     fail "sim_node $1"
 }

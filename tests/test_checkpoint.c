@@ -352,6 +352,10 @@ int main(void)
             150, 400);
   split_run("expanding", "expanding_island.yaml",
             "--set scene.nx=6 --set scene.release_cycle=100 --set run.publish_every=10", 60, 250);
+  /* the other generator (run.rng; the checkpoint stores its type and state) */
+  split_run("mt19937", "confluent.yaml",
+            "--set scene.nx=6 --set scene.ny=6 --set run.publish_every=10 --set run.rng=mt19937",
+            110, 260);
 
   /* refusals */
   char cmd[1200], out[4096];

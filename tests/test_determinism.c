@@ -328,6 +328,8 @@ int main(int argc, char **argv)
       {"island_hypercontractile", {"scene.radius=4", "substrate.contours=true", NULL}, 12, 5, 4,
        4},
       {"confluent", {"scene.nx=6", "scene.ny=6", NULL}, 25, 10, 25, 0},
+      /* the other generator (run.rng) is as reproducible */
+      {"confluent", {"scene.nx=6", "scene.ny=6", "run.rng=mt19937", NULL}, 25, 10, 25, 0},
       {"stripe", {"scene.nx=8", "scene.width=4", "substrate.integrator=euler", NULL}, 20, 4, 100,
        0},
       {"expanding_island", {"scene.nx=5", "scene.release_cycle=10", NULL}, 20, 5, 100, 0},

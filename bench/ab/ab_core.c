@@ -28,6 +28,15 @@
 #include <valgrind/callgrind.h>
 #endif
 
+/* The generator a run of that commit uses: run.rng's default (model/rng.h) where the commit
+ * has one, mt19937 (the only one) before. */
+#if __has_include("rng.h")
+#include "rng.h"
+#define AB_RNG_TYPE epi_rng_kind_type(EPI_RNG_DEFAULT)
+#else
+#define AB_RNG_TYPE gsl_rng_mt19937
+#endif
+
 typedef struct {
   epi_params p;
   epi_mc_opts o[2]; /* 0: the move mix (default weights), 1: displacements only */
@@ -56,7 +65,7 @@ void *AB_FN(ab_setup)(int copies, int base_cycles)
     fprintf(stderr, "ab_core: %s\n", err);
     exit(1);
   }
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng *rng = gsl_rng_alloc(AB_RNG_TYPE);
   gsl_rng_set(rng, 2);
   epi_mc_stats st;
   memset(&st, 0, sizeof st);
@@ -72,7 +81,7 @@ void *AB_FN(ab_setup)(int copies, int base_cycles)
     exit(1);
   }
   epi_mesh_cache_refresh(s->m, &s->p);
-  s->rng = gsl_rng_alloc(gsl_rng_mt19937);
+  s->rng = gsl_rng_alloc(AB_RNG_TYPE);
   gsl_rng_set(s->rng, 1);
   return s;
 }

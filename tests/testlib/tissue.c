@@ -1,5 +1,7 @@
 #include "tissue.h"
 
+#include "rng.h"
+
 #include <gsl/gsl_randist.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,7 +9,10 @@
 
 gsl_rng *test_rng(unsigned long seed)
 {
-  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  /* the generator of a run (run.rng's default): EPI_TEST_RNG=mt19937 picks the other */
+  const char *e = getenv("EPI_TEST_RNG");
+  gsl_rng *r = gsl_rng_alloc(epi_rng_kind_type(e && !strcmp(e, "mt19937") ? EPI_RNG_MT19937
+                                                                           : EPI_RNG_DEFAULT));
   if (!r) {
     fprintf(stderr, "test_rng: out of memory\n");
     exit(1);
