@@ -10,6 +10,15 @@ set -u
 netns_private
 common="$S/config/island.yaml --set scene.radius=4 --set run.publish_every=10 --quiet --paused --set run.id=SAME --set run.anneal_cycles=0 --set run.sample_from=0"
 up() { for _ in $(seq 50); do n=$("$B/simctl" --run-id SAME --timeout 0.3 get run.id 2>&1 | grep -c "ambiguous"); [ "$n" = 1 ] && return 0; done; return 1; }
+# followed_one DIR N WHAT: the analysis in DIR followed one stream of N states, not a merge.
+# A loaded host's kernel may drop datagrams of the two streams (netns_udp_drops since d0):
+# the states the analysis misses are counted as dropped and bounded by those drops.
+followed_one() {
+  local drops=$(( $(netns_udp_drops) - d0 )) n d
+  n=$(key "$1" cycles_analyzed) d=$(key "$1" dropped)
+  check "the analysis followed $3: $2 states, not a merge ($n analysed, $d dropped, kernel drops $drops)" \
+    "[ \"\$(( ${n:-0} + ${d:-999} ))\" = $2 ] && [ ${d:-999} -le $drops ]"
+}
 instances() { "$B/simctl" --run-id SAME get run.id 2>&1 | sed -n "s/.*one of: //p"; }
 
 # ---- A: two sim_nodes, one run id
@@ -36,12 +45,7 @@ check "the other is untouched: $out" "echo \"\$out\" | grep -q \"instance $i2).*
 wait $a; ra=$?; wait $b; rb=$?
 check "both finish (exit $ra, $rb)" "[ $ra = 0 ] && [ $rb = 0 ]"
 sleep 0.5; kill -TERM $an; wait $an
-# a loaded host's kernel may drop datagrams of the two streams (netns_udp_drops): the states
-# the analysis misses are counted as dropped and bounded by those drops, never merged in
-drops=$(( $(netns_udp_drops) - d0 ))
-nA=$(key "$T/anA" cycles_analyzed) dA=$(key "$T/anA" dropped)
-check "the analysis followed one process: 101 states, not a merge ($nA analysed, $dA dropped, kernel drops $drops)" \
-  "[ \"\$(( ${nA:-0} + ${dA:-999} ))\" = 101 ] && [ ${dA:-999} -le $drops ]"
+followed_one "$T/anA" 101 "one process"
 n=$(key "$T/anA" other_instance_messages)
 check "the other instance reported ($n messages; $(grep -m1 "second process" "$T/anA.err"))" \
   "[ \"\${n:-0}\" -ge 101 ] && grep -q \"other_instances\" \"$T/anA/summary.yaml\" && grep -q \"second process\" \"$T/anA.err\""
@@ -71,10 +75,7 @@ check "stop to the ambiguous run refused (exit $rc)" "[ $rc = 1 ]"
 wait $a; ra=$?; wait $b; rb=$?
 check "both resumed runs finish (exit $ra, $rb)" "[ $ra = 0 ] && [ $rb = 0 ]"
 sleep 0.5; kill -TERM $an; wait $an
-drops=$(( $(netns_udp_drops) - d0 ))
-nB=$(key "$T/anB" cycles_analyzed) dB=$(key "$T/anB" dropped)
-check "the analysis followed one resumed process: 50 states ($nB analysed, $dB dropped, kernel drops $drops)" \
-  "[ \"\$(( ${nB:-0} + ${dB:-999} ))\" = 50 ] && [ ${dB:-999} -le $drops ]"
+followed_one "$T/anB" 50 "one resumed process"
 n=$(key "$T/anB" other_instance_messages)
 check "and reported the other ($n messages)" "[ \"\${n:-0}\" -ge 50 ]"
 echo "test_instances: $fails failed"
