@@ -113,9 +113,12 @@ check "slurm: tables equal the local run's" 'same "$T/local" "$T/slurm"'
 [ "$fails" = 0 ] || { cat "$T/slurm.out"; tail -n 5 "$T/slurm/slurm/"*.out; }
 
 cp "$T/local/points.csv" "$T/points.before"
+cp "$T/local/joblog" "$T/joblog.before"
 "$S/scripts/sweep-run" "$T/small.yaml" --jobs 2 --out "$T/local" >"$T/again.out" 2>&1; rc=$?
 check "rerun: every run skipped as complete" '[ $rc -eq 0 ] && [ "$(grep -c "already complete" "$T/again.out")" -eq 4 ]'
 check "rerun: the same tables" 'cmp -s "$T/points.before" "$T/local/points.csv"'
+check "rerun: the joblog keeps the first run's lines and adds 4 (one header)" \
+  'cmp -s "$T/joblog.before" <(head -n "$(wc -l <"$T/joblog.before")" "$T/local/joblog") && [ "$(wc -l <"$T/local/joblog")" -eq 9 ] && [ "$(grep -c "^Seq" "$T/local/joblog")" -eq 1 ]'
 
 # A sim_node that fails for seed 2: run 1 fails, the others complete.
 mkdir -p "$T/bin"
