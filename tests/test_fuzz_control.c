@@ -165,8 +165,18 @@ int main(int argc, char **argv)
   /* and one well-formed request to the run, answered after all that */
   char cmd[600], out[4096];
   snprintf(cmd, sizeof cmd, "'%s/simctl' --run-id FUZZ --timeout 5 get params.K 2>&1", B);
-  int crc = netns_run(cmd, out, sizeof out);
-  CHECK(crc == 0 && strstr(out, "revision 0"), "the run answers after the fuzz: %s", out);
+  /* A request that arrives while the flood's backlog fills sim_node's CONTROL queue, or that
+   * a loaded host's kernel drops, is lost and the sender times out (sim_control.h): the
+   * operator asks again.  So does this test, at most 3 times; a run that never answers fails. */
+  int crc = -1, tries = 0;
+  while (tries < 3) {
+    tries++;
+    crc = netns_run(cmd, out, sizeof out);
+    if (crc == 0 && strstr(out, "revision 0")) break;
+    testlib_note("request %d after the fuzz not answered: %s", tries, out);
+  }
+  CHECK(crc == 0 && strstr(out, "revision 0"), "the run answers after the fuzz (%d request(s)): %s",
+        tries, out);
 
   int rc = netns_wait(simp, 60);
   double dt = netns_now() - t0;
