@@ -28,6 +28,14 @@ struct sim_control {
   int ckpt_dirfd;
   char ckpt_dir[1024];
   int ckpt_flags;
+  /* the request being handled (on_control), and the requests answered (a ring) */
+  const void *req_bytes;
+  unsigned req_len;
+  struct {
+    void *req, *reply;
+    unsigned req_len, reply_len;
+  } answered[SIM_CONTROL_REMEMBER];
+  int answered_next;
 };
 
 static int64_t wall_utime(void)
@@ -73,6 +81,39 @@ static void answer_free(answer *a)
   free(a->text);
 }
 
+/* Keep the request being handled and its encoded reply (taken over) in the ring. */
+static void remember_answer(sim_control *c, void *reply, unsigned reply_len)
+{
+  void *req = c->req_bytes ? malloc(c->req_len) : NULL;
+  if (!req) {
+    free(reply);
+    return;
+  }
+  memcpy(req, c->req_bytes, c->req_len);
+  int k = c->answered_next;
+  free(c->answered[k].req);
+  free(c->answered[k].reply);
+  c->answered[k].req = req;
+  c->answered[k].req_len = c->req_len;
+  c->answered[k].reply = reply;
+  c->answered[k].reply_len = reply_len;
+  c->answered_next = (k + 1) % SIM_CONTROL_REMEMBER;
+}
+
+/* A request answered before, byte for byte: send its reply again. 1 if it was one. */
+static int answer_again(sim_control *c, const void *req, unsigned len)
+{
+  for (int k = 0; k < SIM_CONTROL_REMEMBER; k++)
+    if (c->answered[k].req && c->answered[k].req_len == len &&
+        memcmp(c->answered[k].req, req, len) == 0) {
+      c->n.repeats++;
+      if (lcm_publish(c->lcm, c->chan_reply, c->answered[k].reply, c->answered[k].reply_len) != 0)
+        c->n.reply_failures++;
+      return 1;
+    }
+  return 0;
+}
+
 static void send_reply(sim_control *c, const epi_control_t *req, const answer *a)
 {
   epi_reply_t rep;
@@ -91,10 +132,16 @@ static void send_reply(sim_control *c, const epi_control_t *req, const answer *a
   rep.n = a->n;
   rep.name = a->name;
   rep.value = a->value;
-  if (epi_reply_t_publish(c->lcm, c->chan_reply, &rep) == 0)
-    c->seq_reply++;
-  else
+  int len = epi_reply_t_encoded_size(&rep);
+  void *buf = len > 0 ? malloc((size_t)len) : NULL;
+  if (!buf || epi_reply_t_encode(buf, 0, len, &rep) != len ||
+      lcm_publish(c->lcm, c->chan_reply, buf, (unsigned)len) != 0) {
     c->n.reply_failures++;
+    free(buf);
+    return;
+  }
+  c->seq_reply++;
+  remember_answer(c, buf, (unsigned)len);
 }
 
 /* Shortest %g that reads back to the same double. */
@@ -399,6 +446,7 @@ static void handle(sim_control *c, const epi_control_t *q)
 static void on_control(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
   sim_control *c = user;
+  if (answer_again(c, rbuf->data, rbuf->data_size)) return;
   /* checked structurally, v1 requests (an older simctl) read as v2 */
   epi_control_t q;
   if (epi_msg_decode_control(rbuf->data, rbuf->data_size, &q, NULL, NULL, 0)) {
@@ -411,8 +459,12 @@ static void on_control(const lcm_recv_buf_t *rbuf, const char *channel, void *us
     c->n.other_run++;
   else if (q.instance[0] && strcmp(q.instance, c->r->instance) != 0)
     c->n.other_instance++;
-  else
+  else {
+    c->req_bytes = rbuf->data;
+    c->req_len = rbuf->data_size;
     handle(c, &q);
+    c->req_bytes = NULL;
+  }
   epi_control_t_decode_cleanup(&q);
 }
 
@@ -446,6 +498,10 @@ void sim_control_free(sim_control *c)
 {
   if (!c) return;
   lcm_unsubscribe(c->lcm, c->sub);
+  for (int k = 0; k < SIM_CONTROL_REMEMBER; k++) {
+    free(c->answered[k].req);
+    free(c->answered[k].reply);
+  }
   free(c);
 }
 
@@ -483,8 +539,9 @@ sim_control_counts sim_control_get_counts(const sim_control *c) { return c->n; }
 void sim_control_print_counts(const sim_control *c, FILE *f)
 {
   fprintf(f, "sim_node: control: %lld requests (%lld refused), %lld malformed messages ignored, "
-          "%lld for other runs ignored, %lld for other instances of this run ignored%s\n",
+          "%lld for other runs ignored, %lld for other instances of this run ignored, "
+          "%lld repeats answered again%s\n",
           (long long)c->n.requests, (long long)c->n.refused, (long long)c->n.undecodable,
-          (long long)c->n.other_run, (long long)c->n.other_instance,
+          (long long)c->n.other_run, (long long)c->n.other_instance, (long long)c->n.repeats,
           c->n.reply_failures ? ", some replies could not be published" : "");
 }

@@ -30,6 +30,10 @@
 
 #define SIM_CONTROL_QUEUE 1000
 #define SIM_CONTROL_MAX_PER_BOUNDARY 64
+/* The last SIM_CONTROL_REMEMBER requests carried out, byte for byte, with their encoded
+ * replies: a request that arrives again (simctl resends until it hears a reply, since a
+ * datagram can be lost either way) gets the same reply again and is not carried out twice. */
+#define SIM_CONTROL_REMEMBER 16
 
 typedef struct sim_control sim_control;
 
@@ -63,6 +67,8 @@ typedef struct {
   int64_t other_run;   /* requests for other runs (ignored) */
   int64_t other_instance; /* for this run id but another instance (ignored) */
   int64_t reply_failures;
+  int64_t repeats; /* a request received again (a client resending after a lost reply):
+                    * answered with the first reply, not carried out twice */
 } sim_control_counts;
 
 sim_control_counts sim_control_get_counts(const sim_control *c);

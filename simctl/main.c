@@ -126,9 +126,19 @@ static int ask(ctx *c, const epi_control_t *q, double timeout, double linger)
     fprintf(stderr, "simctl: cannot publish on %s\n", c->chan_control);
     return -1;
   }
-  double t0 = now_s(), deadline = t0 + timeout, got_at = 0;
+  /* A request or its reply can be lost (a full queue, a kernel drop under load): until a
+   * reply arrives, the same bytes go out again every second; sim_node answers a repeat
+   * with its first reply and does not carry it out twice (sim_control.h). */
+  double t0 = now_s(), deadline = t0 + timeout, got_at = 0, resend_at = t0 + 1.0;
   for (;;) {
     double t = now_s();
+    if (!c->have && t >= resend_at && t < deadline) {
+      if (epi_control_t_publish(c->lcm, c->chan_control, q) != 0) {
+        fprintf(stderr, "simctl: cannot publish on %s\n", c->chan_control);
+        return -1;
+      }
+      resend_at = t + 1.0;
+    }
     if (c->have && !got_at) {
       got_at = t;
       double d = got_at + (linger > 0 ? linger + 2 * (got_at - t0) : 0);

@@ -1,12 +1,15 @@
 /* test_fuzz_control.c - issue 5, item 6: 10^4 malformed or random messages on every channel
  * neither crash nor stall sim_node (private network namespace).
  *
- * While a run of 20000 cycles is up, the test publishes 10^4 messages: random bytes of
+ * While a run of 20000 cycles is up, the test publishes 10^4 messages (half while it is
+ * paused, half while it steps: a run this small can end before a flood does, and a request
+ * after the end gets no reply): random bytes of
  * random length; the right type fingerprint followed by random bytes; real control_t
  * encodings with flipped bytes, truncated, or with a string length made negative / huge /
  * unterminated; and well-formed requests with random text (unknown commands, random keys
  * and values, other run ids) - on CONTROL mostly, and on STATE, PARAMS and REPLY too.
- * Then: sim_node still answers a request, finishes with status 0 in bounded time, published every state with
+ * After the first half, sim_node still answers a request (and a request received twice
+ * byte for byte is answered twice with the same reply, carried out once); it then finishes with status 0 in bounded time, published every state with
  * consecutive sequence numbers (its --record log), counted the malformed
  * messages, and its parameters never changed (revision 0 throughout); analysis_node, fed
  * the same garbage on STATE/PARAMS, is still alive at the end, exits with 0 or 3 (3 = "the
@@ -35,6 +38,54 @@ static uint64_t rnd(void)
   rs ^= rs >> 7;
   rs ^= rs << 17;
   return rs;
+}
+
+/* the replies to one request id: how many, and their seq (a repeat answered again keeps
+ * the first reply's seq; carried out again, it would have the next one) */
+typedef struct {
+  int64_t want;
+  int n;
+  int64_t seq[8];
+} replies;
+
+static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, const epi_reply_t *r,
+                     void *user)
+{
+  (void)rbuf;
+  (void)channel;
+  replies *rp = user;
+  if (r->request_id == rp->want && rp->n < 8) rp->seq[rp->n++] = r->seq;
+}
+
+/* A well-formed request to the run after a flood (simctl), and the same request twice. */
+static void ask_after_flood(const char *B, lcm_t *lcm, const epi_control_t *base, char *cmd,
+                            size_t cmdlen, char *out, size_t outlen)
+{
+  /* and one well-formed request to the run, answered after all that */
+  snprintf(cmd, cmdlen, "'%s/simctl' --run-id FUZZ --timeout 5 get params.K 2>&1", B);
+  int crc = netns_run(cmd, out, outlen);
+  CHECK(crc == 0 && strstr(out, "revision 0"), "the run answers after the fuzz: %s", out);
+
+  /* the same request twice, byte for byte (a client resending after a lost reply): two
+   * replies, the second the first again (same seq), the request carried out once */
+  replies rp = {0};
+  epi_control_t again = *base;
+  again.run_id = "FUZZ";
+  again.client = "fuzz-again";
+  again.command = "get";
+  again.name = "params.K";
+  again.value = "";
+  again.request_id = 424242;
+  rp.want = again.request_id;
+  epi_reply_t_subscription_t *rsub = epi_reply_t_subscribe(lcm, "EPI_REPLY", on_reply, &rp);
+  epi_control_t_publish(lcm, "EPI_CONTROL", &again);
+  for (int k = 0; k < 50 && rp.n < 1; k++) lcm_handle_timeout(lcm, 100);
+  epi_control_t_publish(lcm, "EPI_CONTROL", &again);
+  for (int k = 0; k < 50 && rp.n < 2; k++) lcm_handle_timeout(lcm, 100);
+  epi_reply_t_unsubscribe(lcm, rsub);
+  CHECK(rp.n == 2 && rp.seq[0] == rp.seq[1],
+        "a request received twice is answered twice with the same reply (%d replies, seq %lld, %lld)",
+        rp.n, (long long)(rp.n > 0 ? rp.seq[0] : -1), (long long)(rp.n > 1 ? rp.seq[1] : -1));
 }
 
 static void put_be64(unsigned char *p, int64_t v)
@@ -95,7 +146,7 @@ int main(int argc, char **argv)
   char *sargv[] = {sim, cfg, "--set", "scene.radius=4", "--cycles", "20000", "--set",
                    "run.publish_every=10", "--set", "run.id=FUZZ", "--set",
                    "run.progress_every=0", "--set", "run.anneal_cycles=0", "--set",
-                   "run.sample_from=0", "--record", log, NULL};
+                   "run.sample_from=0", "--paused", "--record", log, NULL};
   double t0 = netns_now();
   pid_t simp = netns_spawn(sargv, simerr);
 
@@ -114,7 +165,13 @@ int main(int argc, char **argv)
                             __epi_state_t_get_hash(), __epi_params_t_get_hash(),
                             __epi_reply_t_get_hash()};
   int sent = 0;
+  char cmd[600], out[4096];
   for (int i = 0; i < NMSG; i++) {
+    if (i == NMSG / 2) { /* the first half to a paused run; answered, then it steps */
+      ask_after_flood(B, lcm, &base, cmd, sizeof cmd, out, sizeof out);
+      snprintf(cmd, sizeof cmd, "'%s/simctl' --run-id FUZZ --timeout 5 resume 2>&1", B);
+      CHECK(netns_run(cmd, out, sizeof out) == 0, "the run resumes after half the flood: %s", out);
+    }
     int ch = (int)(rnd() % 7);
     unsigned char buf[600];
     int len = 0;
@@ -162,21 +219,6 @@ int main(int argc, char **argv)
     if (i % 100 == 99) usleep(20000); /* about 5000 per second: a flood, not a socket overrun */
   }
   CHECK(sent == NMSG, "%d of %d fuzz messages published", sent, NMSG);
-  /* and one well-formed request to the run, answered after all that */
-  char cmd[600], out[4096];
-  snprintf(cmd, sizeof cmd, "'%s/simctl' --run-id FUZZ --timeout 5 get params.K 2>&1", B);
-  /* A request that arrives while the flood's backlog fills sim_node's CONTROL queue, or that
-   * a loaded host's kernel drops, is lost and the sender times out (sim_control.h): the
-   * operator asks again.  So does this test, at most 3 times; a run that never answers fails. */
-  int crc = -1, tries = 0;
-  while (tries < 3) {
-    tries++;
-    crc = netns_run(cmd, out, sizeof out);
-    if (crc == 0 && strstr(out, "revision 0")) break;
-    testlib_note("request %d after the fuzz not answered: %s", tries, out);
-  }
-  CHECK(crc == 0 && strstr(out, "revision 0"), "the run answers after the fuzz (%d request(s)): %s",
-        tries, out);
 
   int rc = netns_wait(simp, 60);
   double dt = netns_now() - t0;
@@ -203,16 +245,18 @@ int main(int argc, char **argv)
 
   FILE *f = fopen(simerr, "r");
   char line[600];
-  long malformed = -1, other = -1, req = -1, refused = -1;
+  long malformed = -1, other = -1, req = -1, refused = -1, repeats = -1;
   while (f && fgets(line, sizeof line, f))
     if (strstr(line, "control:"))
       sscanf(strstr(line, "control:"), "control: %ld requests (%ld refused), %ld malformed "
-             "messages ignored, %ld for other runs", &req, &refused, &malformed, &other);
+             "messages ignored, %ld for other runs ignored, %*d for other instances of this "
+             "run ignored, %ld repeats", &req, &refused, &malformed, &other, &repeats);
   if (f) fclose(f);
   testlib_note("sim_node: %ld requests (%ld refused), %ld malformed, %ld for other runs", req,
                refused, malformed, other);
   CHECK(malformed > 1000, "malformed CONTROL messages counted (%ld)", malformed);
   CHECK(other > 100, "requests for other runs ignored (%ld)", other);
+  CHECK(repeats >= 1, "sim_node counts the repeat it answered again (%ld repeats)", repeats);
 
   char sumf[300];
   snprintf(sumf, sizeof sumf, "%s/summary.yaml", outdir);
