@@ -36,6 +36,7 @@
 #include "analysis_embed.h"
 #include "cli.h"
 #include "control_client.h"
+#include "control_resend.h"
 #include "epi_params_t.h"
 #include "epi_profile_t.h"
 #include "profile_pub.h"
@@ -111,6 +112,7 @@ typedef struct {
     int32_t revision;      /* the revision the waiting states need */
     int32_t asked_for;     /* the last revision asked for (-1: none): asked once each */
   } ask;
+  epi_control_outbox outbox; /* the `get` awaiting its reply, sent again every second */
   epi_state_t *waiting;    /* decoded states waiting for the reply (owned) */
   size_t nwaiting, waiting_bytes;
   int64_t params_from_get; /* PARAMS revisions taken from a reply */
@@ -362,8 +364,10 @@ static void ask_start(node *N, const epi_state_t *msg)
   epi_control_t q;
   epi_control_request(&q, "get", "", msg->run_id, msg->instance, N->client);
   N->ask.asked_for = msg->param_revision; /* once per revision, answered or not */
-  if (epi_control_t_publish(N->lcm, N->ch_control, &q) != 0) {
-    fprintf(stderr, "analysis_node: could not ask for the parameters on %s\n", N->ch_control);
+  char err[200];
+  if (epi_control_outbox_send(&N->outbox, N->lcm, &q, epi_control_clock_s(),
+                              ASK_TIMEOUT_US / 1e6, err, sizeof err)) {
+    fprintf(stderr, "analysis_node: could not ask for the parameters: %s\n", err);
     return;
   }
   N->ask.active = 1;
@@ -397,6 +401,7 @@ static void ask_done(node *N, const char *why)
 {
   if (!N->ask.active) return;
   N->ask.active = 0;
+  epi_control_outbox_answered(&N->outbox, N->ask.request_id); /* not sent again */
   if (why)
     fprintf(stderr, "analysis_node: no PARAMS revision %d from a control get: %s; %zu waiting "
             "states go on without it\n", N->ask.revision, why, N->nwaiting);
@@ -729,9 +734,13 @@ static void print_status(node *N)
   analysis_result_release(&R);
 }
 
-/* No reply in time (no sim_node, e.g. a log played into the bus, or an older one). */
+/* The `get` sent again while it awaits its reply (a request or a reply lost on UDP:
+ * io/control_resend.h); no reply in time (no sim_node, e.g. a log played into the bus, or
+ * an older one) ends the wait. */
 static void ask_check_timeout(node *N)
 {
+  if (N->ask.active && epi_control_outbox_poll(&N->outbox, N->lcm, epi_control_clock_s()) < 0)
+    fprintf(stderr, "analysis_node: could not ask again on %s\n", N->ch_control);
   if (N->ask.active && now_us() >= N->ask.deadline_us) {
     char why[64];
     snprintf(why, sizeof why, "no reply within %.0f s", ASK_TIMEOUT_US / 1e6);
@@ -781,6 +790,7 @@ static void drain(node *N)
 /* Everything main allocated (also on the early error paths: nothing leaks). */
 static void node_release(node *N, char *path)
 {
+  epi_control_outbox_clear(&N->outbox);
   if (N->lcm_pub && N->lcm_pub != N->lcm) lcm_destroy(N->lcm_pub);
   if (N->lcm) lcm_destroy(N->lcm);
   N->lcm = N->lcm_pub = NULL;
@@ -842,6 +852,7 @@ int analysis_node_run(int argc, char **argv, const analysis_embed *emb)
   snprintf(N.ch_params, sizeof N.ch_params, "%sPARAMS", N.prefix);
   snprintf(N.ch_profile, sizeof N.ch_profile, "%sPROFILE", N.prefix);
   snprintf(N.ch_control, sizeof N.ch_control, "%sCONTROL", N.prefix);
+  epi_control_outbox_init(&N.outbox, N.ch_control);
   snprintf(N.ch_reply, sizeof N.ch_reply, "%sREPLY", N.prefix);
   epi_control_client_name("analysis_node", N.client, sizeof N.client);
   N.ask.asked_for = -1;

@@ -20,6 +20,7 @@
 
 #include "cli.h"
 #include "control_client.h" /* and control_request.h */
+#include "control_resend.h"
 #include "epi_control_t.h"
 #include "epi_reply_t.h"
 #include "instance.h"
@@ -40,14 +41,8 @@ typedef struct {
   char insts[MAX_RUNS][EPI_INSTANCE_LEN + 8];
   int nruns;
   long malformed;
+  epi_control_outbox outbox; /* the request awaiting its reply, sent again until then */
 } ctx;
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
@@ -122,32 +117,31 @@ static int ask(ctx *c, const epi_control_t *q, double timeout, double linger)
   c->want_id = q->request_id;
   c->have = 0;
   c->nruns = 0;
-  if (epi_control_t_publish(c->lcm, c->chan_control, q) != 0) {
-    fprintf(stderr, "simctl: cannot publish on %s\n", c->chan_control);
+  /* A request or its reply can be lost (a full queue, a kernel drop under load): until a
+   * reply arrives, the same bytes go out again every second (io/control_resend.h) */
+  char err[200];
+  double t0 = epi_control_clock_s(), deadline = t0 + timeout, got_at = 0;
+  if (epi_control_outbox_send(&c->outbox, c->lcm, q, t0, timeout, err, sizeof err)) {
+    fprintf(stderr, "simctl: %s\n", err);
     return -1;
   }
-  /* A request or its reply can be lost (a full queue, a kernel drop under load): until a
-   * reply arrives, the same bytes go out again every second; sim_node answers a repeat
-   * with its first reply and does not carry it out twice (sim_control.h). */
-  double t0 = now_s(), deadline = t0 + timeout, got_at = 0, resend_at = t0 + 1.0;
   for (;;) {
-    double t = now_s();
-    if (!c->have && t >= resend_at && t < deadline) {
-      if (epi_control_t_publish(c->lcm, c->chan_control, q) != 0) {
-        fprintf(stderr, "simctl: cannot publish on %s\n", c->chan_control);
-        return -1;
-      }
-      resend_at = t + 1.0;
-    }
+    double t = epi_control_clock_s();
     if (c->have && !got_at) {
       got_at = t;
+      epi_control_outbox_answered(&c->outbox, q->request_id);
       double d = got_at + (linger > 0 ? linger + 2 * (got_at - t0) : 0);
       if (d < deadline) deadline = d;
+    }
+    if (epi_control_outbox_poll(&c->outbox, c->lcm, t) < 0) {
+      fprintf(stderr, "simctl: cannot publish on %s\n", c->chan_control);
+      return -1;
     }
     if (t >= deadline) break;
     int ms = (int)((deadline - t) * 1000) + 1;
     if (lcm_handle_timeout(c->lcm, ms > 100 ? 100 : ms) < 0) break;
   }
+  epi_control_outbox_answered(&c->outbox, q->request_id);
   return c->have;
 }
 
@@ -257,6 +251,7 @@ int main(int argc, char **argv)
   epi_control_client_name("simctl", c.client, sizeof c.client);
   snprintf(c.chan_control, sizeof c.chan_control, "%sCONTROL", prefix);
   snprintf(c.chan_reply, sizeof c.chan_reply, "%sREPLY", prefix);
+  epi_control_outbox_init(&c.outbox, c.chan_control);
   url = epi_cli_lcm_url(url);
   c.lcm = lcm_create(url);
   if (!c.lcm) {
@@ -332,6 +327,7 @@ int main(int argc, char **argv)
 done:
   if (c.have) epi_reply_t_decode_cleanup(&c.reply);
   if (c.malformed) fprintf(stderr, "simctl: %ld malformed replies ignored\n", c.malformed);
+  epi_control_outbox_clear(&c.outbox);
   lcm_destroy(c.lcm);
   free(pos);
   return rc;

@@ -29,6 +29,7 @@
 #include "cli.h"
 #include "config.h"
 #include "control_request.h"
+#include "control_resend.h"
 #include "msg_decode.h"
 #include "params_msg.h"
 #include "safe_file.h"
@@ -70,7 +71,13 @@ typedef struct {
   int profile_new;
   char client[96]; /* this view's name in CONTROL requests; replies echo it */
   int64_t ctl_seq;
+  /* the window's requests awaiting their replies, sent again every second until then
+   * (io/control_resend.h); under `lock`: the window sends, the receiving thread polls */
+  epi_control_outbox outbox;
 } view;
+
+/* How long a request of the window is sent again without a reply. */
+#define VIEW_REPLY_TIMEOUT_S 10.0
 
 static volatile sig_atomic_t g_stop = 0;
 static void on_signal(int sig) { g_stop = sig; }
@@ -186,7 +193,12 @@ static void on_reply(const lcm_recv_buf_t *rbuf, const char *ch, void *u)
   view *V = u;
   epi_reply_t r;
   if (epi_msg_decode_reply(rbuf->data, rbuf->data_size, &r, NULL, NULL, 0)) return;
-  if (strcmp(r.client, V->client) == 0 && V->win) epi_view_window_post_reply(V->win, &r);
+  if (strcmp(r.client, V->client) == 0) {
+    pthread_mutex_lock(&V->lock);
+    epi_control_outbox_answered(&V->outbox, r.request_id);
+    pthread_mutex_unlock(&V->lock);
+    if (V->win) epi_view_window_post_reply(V->win, &r);
+  }
   epi_reply_t_decode_cleanup(&r);
 }
 
@@ -211,9 +223,11 @@ static int bus_send(void *u, const char *cmd, int nargs, char *const *args, int6
   q.client = V->client;
   q.request_id = *id = epi_control_request_id();
   q.utime = (int64_t)time(NULL) * 1000000;
-  if (epi_control_t_publish(V->lcm, V->ch_control, &q) != 0)
-    return snprintf(err, errlen, "cannot publish on %s", V->ch_control), -1;
-  return 0;
+  pthread_mutex_lock(&V->lock);
+  int rc = epi_control_outbox_send(&V->outbox, V->lcm, &q, epi_control_clock_s(),
+                                   VIEW_REPLY_TIMEOUT_S, err, errlen);
+  pthread_mutex_unlock(&V->lock);
+  return rc;
 }
 
 static int bus_params(void *u, epi_config *cfg, int *revision)
@@ -324,11 +338,21 @@ static volatile sig_atomic_t g_recv_stop = 0, g_recv_failed = 0;
 static void *lcm_recv(void *u)
 {
   view *V = u;
-  while (!g_recv_stop)
+  while (!g_recv_stop) {
     if (lcm_handle_timeout(V->lcm, 100) < 0 && !g_recv_stop) {
       g_recv_failed = 1;
       break;
     }
+    pthread_mutex_lock(&V->lock); /* the window's requests still without a reply */
+    const int64_t expired = V->outbox.expired;
+    if (epi_control_outbox_poll(&V->outbox, V->lcm, epi_control_clock_s()) < 0)
+      fprintf(stderr, "view_node: cannot publish on %s\n", V->ch_control);
+    if (V->outbox.expired > expired)
+      fprintf(stderr, "view_node: no reply within %.0f s to a request on %s (sent %.0f times): "
+              "is the run still up?\n", VIEW_REPLY_TIMEOUT_S, V->ch_control,
+              VIEW_REPLY_TIMEOUT_S / EPI_CONTROL_RESEND_S);
+    pthread_mutex_unlock(&V->lock);
+  }
   return NULL;
 }
 
@@ -486,6 +510,7 @@ int main(int argc, char **argv)
   snprintf(V.ch_params, sizeof V.ch_params, "%sPARAMS", V.prefix);
   snprintf(V.ch_profile, sizeof V.ch_profile, "%sPROFILE", V.prefix);
   snprintf(V.ch_control, sizeof V.ch_control, "%sCONTROL", V.prefix);
+  epi_control_outbox_init(&V.outbox, V.ch_control);
   snprintf(V.ch_reply, sizeof V.ch_reply, "%sREPLY", V.prefix);
   epi_control_client_name("view_node", V.client, sizeof V.client);
 
@@ -586,6 +611,7 @@ int main(int argc, char **argv)
   lcm_unsubscribe(lcm, sp);
   lcm_unsubscribe(lcm, sf);
   if (sr) lcm_unsubscribe(lcm, sr);
+  epi_control_outbox_clear(&V.outbox);
   lcm_destroy(lcm);
 #ifdef EPI_HAVE_GTK
   if (V.win) epi_view_window_free(V.win);
