@@ -1,8 +1,18 @@
 /* mc_collapse.c - move (iii), junction removal: one of v's edges (uniformly chosen) is
  * collapsed to its midpoint; v takes the merged vertex, the other end is removed.  Refused
  * when it would pinch the tissue (an inner junction joining two outline vertices), merge
- * two edges (the ends share a neighbour) or leave a cell with < 3 sides. */
-#include "mc_internal.h"
+ * two edges (the ends share a neighbour) or leave a cell with < 3 sides.
+ *
+ * The evaluation is O(1) per cell, as the displacement's (ring_update.h): in the two cells
+ * that share the edge v-w the run (a, v, w, b) of the ring becomes (a, m, b), in a cell
+ * with only v (a, v, b) becomes (a, m, b), in one with only w (a, w, b) does (m the
+ * midpoint, with v's id); the cached measures are updated from the run's edges, convexity
+ * is checked at a, m and b, the angle closure at m.  The full evaluation of every new ring
+ * (epi_collapse_eval_full) stays as the oracle (tests/test_mc_incremental.c) and as the
+ * fallback where the local rule cannot decide (a cell that might span half a periodic box).
+ * Metropolis rejects nearly every removal at the model's noise, so this evaluation is most
+ * of what a removal costs (docs/performance.md, "Branch s7-collapse"). */
+#include "ring_update.h"
 
 static int contains(const int32_t *a, int n, int32_t x)
 {
@@ -30,8 +40,23 @@ int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_op
   return epi_propose_collapse_u(m, p, o, v, gsl_rng_uniform(rng), prop);
 }
 
-int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
-                           int32_t v, double u, epi_proposal *prop)
+/* What the proposal replaces in each cell's ring (collapse_topo.run) */
+enum { RUN_V = 0, RUN_W = 1, RUN_VW = 2, RUN_WV = 3 };
+
+/* The topology of a removal, as both evaluations read it: for each cell k of the proposal,
+ * the slot of the merged vertex in its new ring, the run of the old ring it replaces, and
+ * whether the removed edge (cells with RUN_VW or RUN_WV) was free. */
+typedef struct {
+  int km[EPI_PROP_MAXC];
+  uint8_t run[EPI_PROP_MAXC];
+  uint8_t free_vw[EPI_PROP_MAXC];
+  int outline; /* the merged vertex is on the outline */
+} collapse_topo;
+
+/* The edge, the cells and their new rings, the midpoint: everything but the geometry of the
+ * new rings.  Returns 0, or the refusal. */
+static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, double u,
+                          epi_proposal *prop, collapse_topo *topo)
 {
   int32_t nbv[EPI_MAX_VCELLS + 1], nbw[EPI_MAX_VCELLS + 1];
   const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
@@ -42,7 +67,7 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
     if (nbv[k] != w && contains(nbw, dw, nbv[k])) return EPI_EMESH;
 
   /* The cells around the merged vertex: the union of both sets. */
-  int32_t cells[2 * EPI_MAX_VCELLS];
+  int32_t *cells = prop->cell;
   int ncell = 0;
   for (int q = 0; q < m->vcells[v].n; q++) cells[ncell++] = m->vcells[v].cell[q];
   for (int q = 0; q < m->vcells[w].n; q++) {
@@ -61,41 +86,44 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   prop->pv[0] = ox + 0.5 * dx;
   prop->pv[1] = oy + 0.5 * dy;
   if (!epi_confined_ok(o, prop->pv[0], prop->pv[1])) return EPI_EMESH;
-  const epi_pos_override ov = {{v, -1}, {prop->pv[0], 0.0}, {prop->pv[1], 0.0}};
 
   int edge_free = 0, outline = 0;
   for (int k = 0; k < ncell; k++) {
     const int32_t c = cells[k];
     const int n = m->cell[c].n;
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    const int sv = epi_mesh_cell_slot(m, (size_t)c, v), sw = epi_mesh_cell_slot(m, (size_t)c, w);
+    const int sv = epi_ring_find(r, n, v), sw = epi_ring_find(r, n, w);
     epi_ring_slot *nr = prop->ring[k];
-    int first = -1, second = -1; /* the collapsing edge first -> second in this ring */
+    int first = -1; /* the collapsing edge first -> first + 1 in this ring */
+    topo->run[k] = sv >= 0 ? RUN_V : RUN_W;
+    topo->free_vw[k] = 0;
     if (sv >= 0 && sw >= 0) {
       if ((sv + 1) % n == sw) {
         first = sv;
-        second = sw;
+        topo->run[k] = RUN_VW;
       } else if ((sw + 1) % n == sv) {
         first = sw;
-        second = sv;
+        topo->run[k] = RUN_WV;
       } else {
         return EPI_EMESH; /* both in the ring but not adjacent: it would pinch this cell */
       }
-      if (r[first].nbr == EPI_FREE) edge_free = 1;
+      topo->free_vw[k] = r[first].nbr == EPI_FREE;
+      edge_free |= topo->free_vw[k];
       prop->pair[0] = c; /* the cell on this side of the edge, and the one across */
       prop->pair[1] = r[first].nbr;
       if (n - 1 < 3) return EPI_EMESH;
     }
     /* the ring without slot `first`, w renamed v; without branches on the slots (the
      * position of `first` is as likely to be any) */
-    int len = 0;
+    int len = 0, km = -1;
     for (int t = 0; t < n; t++) {
-      nr[len] = (epi_ring_slot){(r[t].v == w) ? v : r[t].v, r[t].nbr};
+      const int merged = (r[t].v == w) | (r[t].v == v);
+      nr[len] = (epi_ring_slot){merged ? v : r[t].v, r[t].nbr};
+      km = merged && t != first ? len : km;
       len += t != first; /* nr[len] is overwritten by the next slot */
     }
-    (void)second;
-    prop->cell[k] = c;
     prop->n[k] = (uint8_t)len;
+    topo->km[k] = km;
     for (int t = 0; t < len; t++)
       outline |= (nr[t].v == v) &
                  ((nr[t].nbr == EPI_FREE) | (nr[epi_ring_prev(t, len)].nbr == EPI_FREE));
@@ -103,21 +131,153 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   if (!edge_free && epi_mesh_vertex_on_outline(m, v) && epi_mesh_vertex_on_outline(m, w))
     return EPI_EMESH; /* an inner junction across the tissue: merging would pinch it */
   prop->ncell = ncell;
+  topo->outline = outline;
+  return EPI_OK;
+}
 
+/* The full evaluation of every new ring (the oracle and the fallback). */
+static int collapse_eval_full(const epi_mesh *m, const epi_params *p, epi_proposal *prop,
+                              const collapse_topo *topo)
+{
+  const int32_t v = prop->v;
+  const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
+  const epi_pos_override ov = {{v, -1}, {prop->pv[0], 0.0}, {prop->pv[1], 0.0}};
   epi_angle_acc acc;
   epi_angle_acc_init(&acc);
   double dE = 0.0;
-  for (int k = 0; k < ncell; k++) {
-    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, cells[k], prop->ring[k], prop->n[k],
+  for (int k = 0; k < prop->ncell; k++) {
+    int rc = epi_prop_eval_cell(m, p, &ov, ox, oy, prop->cell[k], prop->ring[k], prop->n[k],
                                 &prop->eval[k], &acc);
     if (rc) return rc;
-    dE += prop->eval[k].energy - m->cell[cells[k]].energy;
+    dE += prop->eval[k].energy - m->cell[prop->cell[k]].energy;
   }
-  if (!epi_angles_close(&acc, 0, outline)) return EPI_EMESH;
-  if (outline && !epi_prop_outline_ok(m, &ov, prop->cell, ncell, prop->n, prop->ring, ox, oy))
+  if (!epi_angles_close(&acc, 0, topo->outline)) return EPI_EMESH;
+  if (topo->outline &&
+      !epi_prop_outline_ok(m, &ov, prop->cell, prop->ncell, prop->n, prop->ring, ox, oy))
     return EPI_EMESH;
   prop->dE = dE;
   return EPI_OK;
+}
+
+/* P^2 / A above which a new ring is a sliver: P^2 / (4 pi A) = 100 (1.10 for a regular
+ * hexagon, 1.27 for a square) */
+#define SLIVER (400.0 * M_PI)
+
+static inline double cross(double px, double py, double qx, double qy)
+{
+  return px * qy - qx * py;
+}
+
+/* The O(1) evaluation: every position relative to v's old position (so v = (0, 0)), the
+ * merged vertex m at the midpoint.  In each cell the run r (v, w or both, in ring order)
+ * between a and b is replaced by m: the edges a-r ... r-b by a-m, m-b; the edge a-m keeps
+ * the face across a-r, m-b that across r-b. */
+static inline __attribute__((always_inline)) int
+collapse_eval_local(const epi_mesh *m, const epi_params *p, epi_proposal *prop,
+                    const collapse_topo *topo, epi_box_kind kind)
+{
+  disp_box b;
+  disp_box_init(&m->box, &b);
+  const int32_t v = prop->v;
+  const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
+  const double mx = prop->pv[0] - ox, my = prop->pv[1] - oy; /* as the full unwrap has it */
+  double wx, wy;
+  rel(m->vxy, prop->w, ox, oy, &b, kind, &wx, &wy);
+  const double reach = fabs(mx) + fabs(my); /* >= |m|: m is in every new ring */
+  epi_angle_acc acc;
+  acc.n[0] = prop->ncell;
+  acc.n[1] = 0;
+  double dE = 0.0;
+  for (int k = 0; k < prop->ncell; k++) {
+    const int32_t c = prop->cell[k];
+    const epi_ring_slot *nr = prop->ring[k];
+    const int len = prop->n[k], km = topo->km[k];
+    if (len < 3) return EPI_EMESH;
+    const int ka = epi_ring_prev(km, len), kb = epi_ring_next(km, len);
+    double aax, aay, ax, ay, bx, by, bbx, bby;
+    rel(m->vxy, nr[epi_ring_prev(ka, len)].v, ox, oy, &b, kind, &aax, &aay);
+    rel(m->vxy, nr[ka].v, ox, oy, &b, kind, &ax, &ay);
+    rel(m->vxy, nr[kb].v, ox, oy, &b, kind, &bx, &by);
+    rel(m->vxy, nr[epi_ring_next(kb, len)].v, ox, oy, &b, kind, &bbx, &bby);
+    /* the old run, in ring order */
+    const int run = topo->run[k], nrun = run >= RUN_VW ? 2 : 1;
+    double rx[2], ry[2];
+    const int w_first = run == RUN_W || run == RUN_WV;
+    rx[0] = w_first ? wx : 0.0;
+    ry[0] = w_first ? wy : 0.0;
+    rx[1] = w_first ? 0.0 : wx;
+    ry[1] = w_first ? 0.0 : wy;
+    const int up_old = ring_run_turns_up(aay, ay, ry, nrun, by, bby);
+    if (!ring_replace_ok(aax, aay, ax, ay, mx, my, bx, by, bbx, bby, up_old)) return EPI_EMESH;
+
+    const double lx = rx[nrun - 1], ly = ry[nrun - 1]; /* the run's last point */
+    /* the shoelace terms and first moments, new (a-m, m-b) minus old (a-r0, [r0-r1,] r-b) */
+    const double c1 = cross(ax, ay, mx, my), c2 = cross(mx, my, bx, by);
+    const double o1 = cross(ax, ay, rx[0], ry[0]), o3 = cross(lx, ly, bx, by);
+    const double o2 = nrun == 2 ? cross(rx[0], ry[0], rx[1], ry[1]) : 0.0;
+    const double da2 = (c1 + c2) - (o1 + o2 + o3);
+    const double s1x = ((ax + mx) * c1 + (mx + bx) * c2) -
+                       ((ax + rx[0]) * o1 + (rx[0] + rx[1]) * o2 + (lx + bx) * o3);
+    const double s1y = ((ay + my) * c1 + (my + by) * c2) -
+                       ((ay + ry[0]) * o1 + (ry[0] + ry[1]) * o2 + (ly + by) * o3);
+    /* the lengths: a-m replaces a-r0 (the same face across), m-b replaces r-b */
+    const double na2 = (mx - ax) * (mx - ax) + (my - ay) * (my - ay);
+    const double nb2 = (bx - mx) * (bx - mx) + (by - my) * (by - my);
+    const double oa2 = (rx[0] - ax) * (rx[0] - ax) + (ry[0] - ay) * (ry[0] - ay);
+    const double ob2 = (bx - lx) * (bx - lx) + (by - ly) * (by - ly);
+    const double ovw2 = nrun == 2 ? wx * wx + wy * wy : 0.0; /* the removed edge */
+    const double dla = sqrt(na2) - sqrt(oa2), dlb = sqrt(nb2) - sqrt(ob2);
+    const double lvw = sqrt(ovw2);
+    const int shared_a = nr[ka].nbr != EPI_FREE, shared_b = nr[km].nbr != EPI_FREE;
+    const int shared_vw = nrun == 2 && !topo->free_vw[k];
+    const int rc = ring_update_eval(m, p, &b, kind, c, ox, oy, da2, s1x, s1y,
+                                    ((shared_a ? dla : 0.0) + (shared_b ? dlb : 0.0)) -
+                                        (shared_vw ? lvw : 0.0),
+                                    ((na2 - oa2) + (nb2 - ob2)) - ovw2, (dla + dlb) - lvw,
+                                    reach, &prop->eval[k]);
+    /* A sliver's centroid is known only to ~eps P^3 / A by any evaluation, and the update's
+     * rounding differs from the full one's by as much (2e-11 relative on an outline triangle
+     * of area 3e-7, perimeter 1.7): the full evaluation judges such a cell, so that its
+     * cache is the oracle's.  Below the bound the two agree within 1e-14. */
+    const epi_cell_eval *e = &prop->eval[k];
+    if (rc == LOCAL_UNDECIDED || e->perim * e->perim > SLIVER * fabs(e->area))
+      return collapse_eval_full(m, p, prop, topo);
+    dE += prop->eval[k].energy - m->cell[c].energy;
+    /* the angle at m: to the next ring vertex (b) and the previous one (a) */
+    acc.ax[0][k] = bx - mx;
+    acc.ay[0][k] = by - my;
+    acc.bx[0][k] = ax - mx;
+    acc.by[0][k] = ay - my;
+  }
+  if (!epi_angles_close(&acc, 0, topo->outline)) return EPI_EMESH;
+  if (topo->outline) {
+    const epi_pos_override ov = {{v, -1}, {prop->pv[0], 0.0}, {prop->pv[1], 0.0}};
+    if (!epi_prop_outline_ok(m, &ov, prop->cell, prop->ncell, prop->n, prop->ring, ox, oy))
+      return EPI_EMESH;
+  }
+  prop->dE = dE;
+  return EPI_OK;
+}
+
+int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, double u, epi_proposal *prop)
+{
+  collapse_topo topo;
+  const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  if (rc) return rc;
+  switch (m->box.kind) {
+  case EPI_BOX_PERIODIC: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_PERIODIC);
+  case EPI_BOX_STRIPE: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_STRIPE);
+  default: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_OPEN);
+  }
+}
+
+int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, double u, epi_proposal *prop)
+{
+  collapse_topo topo;
+  const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  return rc ? rc : collapse_eval_full(m, p, prop, &topo);
 }
 
 static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,

@@ -11,63 +11,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "energy_terms.h"
-#include "mc_internal.h"
-
-/* The box as the displacement reads it, copied once per attempt (the proposal's stores could
- * otherwise alias it, and the compiler would reload it after each). */
-typedef struct {
-  double lx, ly, hx, hy; /* periods and half periods */
-  double period;         /* the smallest wrapping period, or INFINITY */
-} disp_box;
-
-static inline void disp_box_init(const epi_box *b, disp_box *d)
-{
-  d->lx = b->lx;
-  d->ly = b->ly;
-  d->hx = 0.5 * b->lx;
-  d->hy = 0.5 * b->ly;
-  d->period = b->kind == EPI_BOX_OPEN ? INFINITY
-              : epi_box_wraps_y(b)    ? (b->lx < b->ly ? b->lx : b->ly) /* fmin: a call */
-                                      : b->lx;
-}
-
-/* The point (x, y) relative to (ox, oy), minimum image (epi_box_minimg) in a box of kind
- * `kind` (a constant where it is inlined). */
-static inline __attribute__((always_inline)) void rel_point(double x, double y, double ox,
-                                                            double oy, const disp_box *b,
-                                                            epi_box_kind kind, double *rx,
-                                                            double *ry)
-{
-  double dx = x - ox, dy = y - oy;
-  if (kind != EPI_BOX_OPEN) dx = epi_box_minimg_near(dx, b->lx, b->hx);
-  if (kind == EPI_BOX_PERIODIC) dy = epi_box_minimg_near(dy, b->ly, b->hy);
-  *rx = dx;
-  *ry = dy;
-}
-
-/* Position of vertex id relative to (ox, oy), as rel_point. */
-static inline __attribute__((always_inline)) void rel(const double *vxy, int32_t id, double ox,
-                                                      double oy, const disp_box *b,
-                                                      epi_box_kind kind, double *x, double *y)
-{
-  rel_point(vxy[2 * id], vxy[2 * id + 1], ox, oy, b, kind, x, y);
-}
-
-/* The rule of epi_ring_measure at one vertex: the turn from the incoming edge (px, py) to
- * the outgoing (ex, ey) must be a left turn (or straight and not a spike). */
-static inline int turn_ok(double px, double py, double ex, double ey)
-{
-  const double turn = px * ey - py * ex, dot = px * ex + py * ey;
-  const double tol = EPI_STRAIGHT_TOL * (px * px + py * py + ex * ex + ey * ey);
-  return !(turn < -tol || (turn <= tol && dot <= 0.0));
-}
-
-/* The ring goes from downwards to upwards at a vertex (counted once for a ring that winds
- * once, epi_ring_measure).  Either sign is as likely: no branch (&, not &&). */
-static inline int turns_up(double py, double ey) { return (py < 0.0) & (ey >= 0.0); }
-
-enum { LOCAL_OK = 0, LOCAL_INVALID = 1, LOCAL_UNDECIDED = 2 };
+#include "ring_update.h"
 
 /* The edge from v to the next vertex of its ring in one cell, in the frame of v's old
  * position (below): that vertex, its position, and the edge's squared length and length
@@ -108,72 +52,34 @@ displace_cell(const epi_mesh *m, const epi_params *p, const disp_box *b, epi_box
               int32_t c, double ox, double oy, double wx, double wy, const edge_at_v *eq,
               const edge_at_v *ep, epi_cell_eval *out, double *ang, int *free_at_v)
 {
-  const epi_cell *cell = &m->cell[c];
   const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
   const int n = eq->n, k = eq->k;
   const int km = epi_ring_prev(k, n), kmm = epi_ring_prev(km, n);
   const int kpp = epi_ring_next(epi_ring_next(k, n), n);
   const double *vxy = m->vxy;
   const double px = ep->x, py = ep->y, qx = eq->x, qy = eq->y;
-  double ax, ay, bx, by, gx, gy;
+  double ax, ay, bx, by;
   rel(vxy, r[kmm].v, ox, oy, b, kind, &ax, &ay);
   rel(vxy, r[kpp].v, ox, oy, b, kind, &bx, &by);
 
   /* convexity and winding at p, v, q: the turns elsewhere are unchanged (v = 0) */
   const int up_old = turns_up(py - ay, -py) + turns_up(-py, qy) + turns_up(qy, by - qy);
-  const int up_new = turns_up(py - ay, wy - py) + turns_up(wy - py, qy - wy) +
-                     turns_up(qy - wy, by - qy);
-  const int convex = turn_ok(px - ax, py - ay, wx - px, wy - py) &
-                     turn_ok(wx - px, wy - py, qx - wx, qy - wy) &
-                     turn_ok(qx - wx, qy - wy, bx - qx, by - qy);
-  if (!convex || up_new != up_old) return LOCAL_INVALID;
+  if (!ring_replace_ok(ax, ay, px, py, wx, wy, qx, qy, bx, by, up_old)) return LOCAL_INVALID;
 
   /* the two edges' new shoelace terms (the old ones, p x v and v x q, are 0 at v = 0) */
   const double n1 = px * wy - wx * py, n2 = wx * qy - qx * wy; /* p x w, w x q */
   const double da2 = n1 + n2;
-  const double a2 = 2.0 * cell->area + da2;
-  /* The centroid moves from the cached one, g (relative to v), by (S' - 3 da2 g) / (3 a2'),
-   * where S' = (p + w) n1 + (w + q) n2 is the change of the first moment about v. */
-  rel_point(cell->ax, cell->ay, ox, oy, b, kind, &gx, &gy);
-  const double dsx = ((px + wx) * n1 + (wx + qx) * n2) - 3.0 * da2 * gx;
-  const double dsy = ((py + wy) * n1 + (wy + qy) * n2) - 3.0 * da2 * gy;
   const double dla = ep->lm - ep->l, dlb = eq->lm - eq->l;
   const int shared_a = r[km].nbr != EPI_FREE, shared_b = r[k].nbr != EPI_FREE;
   *free_at_v |= !(shared_a && shared_b);
-  epi_ring_measures mz;
-  mz.a2 = a2;
-  mz.area = 0.5 * a2;
-  mz.cx = cell->ax;
-  mz.cy = cell->ay;
-  if (a2 != 0.0) {
-    mz.cx += dsx / (3.0 * a2);
-    mz.cy += dsy / (3.0 * a2);
-  }
-  mz.x0 = cell->ax;
-  mz.y0 = cell->ay;
-  mz.sx = dsx;
-  mz.sy = dsy;
-  mz.shared_len = cell->shared_len + ((shared_a ? dla : 0.0) + (shared_b ? dlb : 0.0));
-  mz.sum_l2 = cell->sum_l2 + ((ep->m2 - ep->l2) + (eq->m2 - eq->l2));
-  mz.perim = cell->perim + (dla + dlb);
-  mz.free_len = mz.perim - mz.shared_len;
-  mz.convex = 1;
-  /* minimum-image geometry: the cell must span less than half a wrapping period; its width
-   * is at most half its perimeter, so below one period it does */
-  if (!(mz.perim < b->period)) return LOCAL_UNDECIDED;
-
-  const int has_basal = m->bx != NULL;
-  const epi_term_cell tc = {cell->J, cell->K, &m->box, has_basal ? m->bx[c] : 0.0,
-                            has_basal ? m->by[c] : 0.0};
-  out->energy = epi_terms_energy(&mz, &tc, p, has_basal);
-  double cx = mz.cx, cy = mz.cy;
-  epi_box_wrap_cheap(&m->box, &cx, &cy);
-  out->area = mz.area;
-  out->perim = mz.perim;
-  out->cx = cx;
-  out->cy = cy;
-  out->shared_len = mz.shared_len;
-  out->sum_l2 = mz.sum_l2;
+  /* S' = (p + w) n1 + (w + q) n2, the change of the first moment about v */
+  const int rc = ring_update_eval(m, p, b, kind, c, ox, oy, da2,
+                                  (px + wx) * n1 + (wx + qx) * n2,
+                                  (py + wy) * n1 + (wy + qy) * n2,
+                                  (shared_a ? dla : 0.0) + (shared_b ? dlb : 0.0),
+                                  (ep->m2 - ep->l2) + (eq->m2 - eq->l2), dla + dlb,
+                                  fabs(wx) + fabs(wy) /* >= |w|: w is in the new ring */, out);
+  if (rc != LOCAL_OK) return rc;
   ang[0] = qx - wx;
   ang[1] = qy - wy;
   ang[2] = px - wx;

@@ -107,6 +107,10 @@ int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_op
  * the order of epi_mesh_vertex_neighbours (the MC cycle draws u ahead, mc.c). */
 int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double u, epi_proposal *prop);
+/* The same by the full evaluation of every new ring (the oracle of the O(1) one that
+ * epi_propose_collapse_u makes, and its fallback). */
+int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, double u, epi_proposal *prop);
 /* The other end of the edge epi_propose_collapse_u(.., v, u, ..) collapses, or -1. */
 int32_t epi_collapse_other_end(const epi_mesh *m, int32_t v, double u);
 

@@ -64,6 +64,18 @@ static double report_check(const char *name, epi_mesh *m, const epi_params *p, s
   return ratio;
 }
 
+/* Largest relative difference between two evaluations of one cell, ev against the full
+ * evaluation's: the resync's measure (cell_drift) applied to a cell record holding ev. */
+static double eval_diff(const epi_mesh *m, int32_t c, const epi_cell_eval *ev,
+                        const epi_cell_eval *full)
+{
+  epi_mesh tmp = *m;
+  epi_cell cell = m->cell[c];
+  epi_cell_store_eval(&cell, ev);
+  tmp.cell = &cell;
+  return epi_cell_cache_drift(&tmp, 0, full);
+}
+
 static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
 {
   epi_params p;
@@ -81,8 +93,9 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   for (int k = 0; k < 20; k++) epi_mc_cycle(m, &p, &o, rng, &st);
   if (basal) test_basal_offset(m, &p, rng, 0.3); /* the spring far from its minimum */
   long tried[EPI_NMOVES] = {0}, accepted[EPI_NMOVES] = {0}, verdict_differs = 0;
-  long disp_valid = 0;
+  long disp_valid = 0, col_verdict_differs = 0, col_valid = 0, col_invalid = 0;
   double worst_dE = 0.0, worst_touched = 0.0, worst_all = 0.0;
+  double worst_col_dE = 0.0, worst_col_eval = 0.0;
   for (long t = 0; t < nprop; t++) {
     const int32_t v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
     const epi_move_kind kind = (epi_move_kind)gsl_rng_uniform_int(rng, EPI_NMOVES);
@@ -102,6 +115,25 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
       } else if (rc == EPI_OK) {
         disp_valid++;
         worst_dE = fmax(worst_dE, fabs(prop.dE - full.dE));
+      }
+    } else if (kind == EPI_MOVE_COLLAPSE) {
+      /* the uniform that picks the edge, as epi_mc_propose draws it */
+      const double u = gsl_rng_uniform(rng);
+      epi_proposal full;
+      rc = epi_propose_collapse_u(m, &p, &o, v, u, &prop);
+      const int rc_full = epi_collapse_eval_full(m, &p, &o, v, u, &full);
+      if ((rc == EPI_OK) != (rc_full == EPI_OK)) {
+        if (col_verdict_differs++ < 5)
+          testlib_note("%s: removal %ld at vertex %d (u %.17g): O(1) says %d, full %d", name,
+                       t, v, u, rc, rc_full);
+      } else if (rc == EPI_OK) {
+        col_valid++;
+        worst_col_dE = fmax(worst_col_dE, fabs(prop.dE - full.dE));
+        for (int q = 0; q < prop.ncell; q++)
+          worst_col_eval =
+              fmax(worst_col_eval, eval_diff(m, prop.cell[q], &prop.eval[q], &full.eval[q]));
+      } else {
+        col_invalid++;
       }
     } else {
       rc = epi_mc_propose(m, &p, &o, kind, v, rng, &prop);
@@ -123,6 +155,16 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   CHECK(disp_valid > tried[0] / 4, "%s: %ld valid displacements", name, disp_valid);
   CHECK(verdict_differs == 0, "%s: O(1) and full evaluation give the same verdict (%ld differ)",
         name, verdict_differs);
+  testlib_note("%s: removals: %ld valid, %ld invalid; worst dE %.3g, worst new measure %.3g "
+               "(relative)", name, col_valid, col_invalid, worst_col_dE, worst_col_eval);
+  CHECK(col_valid > tried[2] / 20 && col_invalid > tried[2] / 20,
+        "%s: removals both valid (%ld) and invalid (%ld)", name, col_valid, col_invalid);
+  CHECK(col_verdict_differs == 0,
+        "%s: removals: O(1) and full evaluation give the same verdict (%ld differ)", name,
+        col_verdict_differs);
+  CHECK(worst_col_dE < 1e-12, "%s: removal dE O(1) vs full: worst %.3g", name, worst_col_dE);
+  CHECK(worst_col_eval < 1e-12, "%s: removal's new measures O(1) vs full: worst relative %.3g",
+        name, worst_col_eval);
   testlib_note("%s: worst dE %.3g, touched caches %.3g, all caches %.3g (relative)", name,
                worst_dE, worst_touched, worst_all);
   CHECK(worst_dE < 1e-12, "%s: dE O(1) vs full: worst %.3g", name, worst_dE);
