@@ -1,11 +1,13 @@
 /* test_mc_incremental.c - the O(1) displacement (mc_displace.c: cached measures updated from
  * the moved vertex's two edges, convexity at three vertices) against the full evaluation it
  * replaced, its oracle:
- *  - 10^6 random proposals in all (5 x 10^5 on a periodic monolayer, 5 x 10^5 on an island
- *    with basal centres), every move kind, accepted by Metropolis at a noise where about
- *    half the displacements and some junction formations and removals are accepted;
- *  - every displacement is evaluated both ways: the same verdict (valid or not) and the same
- *    dE within 1e-12 (energies of order 1);
+ *  - 1.2 x 10^6 random proposals in all (5 x 10^5 on a periodic monolayer, 2 x 10^5 on a
+ *    soft one with wide cells, 5 x 10^5 on an island with basal centres), every move kind,
+ *    accepted by Metropolis at a noise where about half the displacements and some junction
+ *    formations and removals are accepted;
+ *  - every displacement and every junction removal (mc_collapse.c) is evaluated both ways:
+ *    the same verdict (valid or not) and the same dE within 1e-12 (energies of order 1);
+ *    a removal's new cell measures within 1e-12 relative too;
  *  - after every accepted move (of any kind) the cached measures of the cells it touched
  *    (area, centroid, perimeter, shared length, sum of l^2, energy) equal a fresh evaluation
  *    within 1e-12 relative (the centroid relative to its conditioning: cell_drift), and
@@ -76,11 +78,12 @@ static double eval_diff(const epi_mesh *m, int32_t c, const epi_cell_eval *ev,
   return epi_cell_cache_drift(&tmp, 0, full);
 }
 
-static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
+static void run_case(const char *name, epi_scene *sc, int basal, long nprop, double K)
 {
   epi_params p;
   epi_params_set_defaults(&p);
   p.chi = 0.1; /* hot enough that junctions form and are removed */
+  if (K > 0.0) p.K = K;
   char err[256];
   epi_mesh *m = epi_scene_build(sc, &p, err, sizeof err);
   if (!CHECK(m != NULL, "%s: scene builds: %s", name, err)) return;
@@ -204,10 +207,14 @@ int main(void)
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_CONFLUENT;
   sc.nx = sc.ny = 8;
-  run_case("periodic", &sc, 0, 500000);
+  run_case("periodic", &sc, 0, 500000, 0.0);
+  /* soft (K below K0 = 0.302): cells of 9-10 sides and perimeters near 7 in the 8 x 8 box,
+   * where the full evaluation's unwrapping about the moved vertex may refuse a cell that
+   * does not contain it (a removal's cells at w only) */
+  run_case("soft periodic", &sc, 0, 200000, 0.2);
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_ISLAND;
   sc.radius = 4;
-  run_case("island", &sc, 1, 500000);
+  run_case("island", &sc, 1, 500000, 0.0);
   return testlib_summary();
 }
