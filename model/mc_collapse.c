@@ -124,9 +124,9 @@ static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, do
     }
     prop->n[k] = (uint8_t)len;
     topo->km[k] = km;
-    for (int t = 0; t < len; t++)
-      outline |= (nr[t].v == v) &
-                 ((nr[t].nbr == EPI_FREE) | (nr[epi_ring_prev(t, len)].nbr == EPI_FREE));
+    /* m is on the outline when an edge at it is free (none is in a periodic box) */
+    if (m->box.kind != EPI_BOX_PERIODIC)
+      outline |= (nr[km].nbr == EPI_FREE) | (nr[epi_ring_prev(km, len)].nbr == EPI_FREE);
   }
   if (!edge_free && epi_mesh_vertex_on_outline(m, v) && epi_mesh_vertex_on_outline(m, w))
     return EPI_EMESH; /* an inner junction across the tissue: merging would pinch it */
