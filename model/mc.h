@@ -149,6 +149,8 @@ typedef struct epi_proposal {
   epi_ring_slot ring[EPI_PROP_MAXC][EPI_MAX_SIDES]; /* new rings (topological moves) */
   epi_cell_eval eval[EPI_PROP_MAXC];          /* new geometry and energy of each cell */
   double dE;
+  const epi_params *params; /* collapse: the parameters it was evaluated with (its apply
+                               stores the full evaluation's caches, mc_collapse.c) */
 } epi_proposal;
 
 /* Draw a proposal of the move at index `kind` of o's table at vertex v (its n_ahead uniforms

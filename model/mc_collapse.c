@@ -237,8 +237,8 @@ collapse_eval_local(const epi_mesh *m, const epi_params *p, epi_proposal *prop,
                                     reach, &prop->eval[k]);
     /* A sliver's centroid is known only to ~eps P^3 / A by any evaluation, and the update's
      * rounding differs from the full one's by as much (2e-11 relative on an outline triangle
-     * of area 3e-7, perimeter 1.7): the full evaluation judges such a cell, so that its
-     * cache is the oracle's.  Below the bound the two agree within 1e-14. */
+     * of area 3e-7, perimeter 1.7, and so its energy with a basal spring): the full
+     * evaluation gives such a cell's dE.  Below the bound the two agree within 1e-14. */
     const epi_cell_eval *e = &prop->eval[k];
     if (rc == LOCAL_UNDECIDED || e->perim * e->perim > SLIVER * fabs(e->area))
       return collapse_eval_full(m, p, prop, topo);
@@ -265,6 +265,7 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   collapse_topo topo;
   const int rc = collapse_setup(m, o, v, u, prop, &topo);
   if (rc) return rc;
+  prop->params = p;
   switch (m->box.kind) {
   case EPI_BOX_PERIODIC: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_PERIODIC);
   case EPI_BOX_STRIPE: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_STRIPE);
@@ -277,6 +278,7 @@ int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_
 {
   collapse_topo topo;
   const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  prop->params = p;
   return rc ? rc : collapse_eval_full(m, p, prop, &topo);
 }
 
@@ -287,14 +289,27 @@ static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
   return epi_propose_collapse_u(m, p, o, v, u_ahead[0], prop);
 }
 
+/* An accepted removal stores the caches of the full evaluation of its new rings, not the
+ * update's: bit for bit those the removal stored before it had the O(1) evaluation, so that
+ * the trajectories stay the same (the basal layer reads the cached centroids, and the
+ * update's differ from the full ones in the last bits).  Accepted removals are rare (at the
+ * model's noise ~10^-2 per cell per 1000 cycles): this costs nothing measurable. */
 static void apply(epi_mesh *m, const epi_proposal *prop)
 {
-  epi_mesh_set_position(m, prop->v, prop->pv[0], prop->pv[1]);
+  const int32_t v = prop->v;
+  const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
+  const epi_pos_override ov = {{v, -1}, {prop->pv[0], 0.0}, {prop->pv[1], 0.0}};
+  epi_cell_eval ev[EPI_PROP_MAXC];
+  for (int k = 0; k < prop->ncell; k++)
+    if (!prop->params || epi_prop_eval_cell(m, prop->params, &ov, ox, oy, prop->cell[k],
+                                            prop->ring[k], prop->n[k], &ev[k], NULL))
+      ev[k] = prop->eval[k]; /* (valid by the verdict: not reached) */
+  epi_mesh_set_position(m, v, prop->pv[0], prop->pv[1]);
   epi_prop_store_rings(m, prop);
   epi_prop_rebuild_vertex_cells(m, prop, &prop->v, 1);
   m->vcells[prop->w].n = 0;
   epi_mesh_vertex_remove(m, prop->w);
-  epi_prop_store_eval(m, prop);
+  for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &ev[k]);
 }
 
 static int32_t other_end(const epi_mesh *m, int32_t v, const double *u_ahead)
