@@ -40,6 +40,25 @@ int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_op
   return epi_propose_collapse_u(m, p, o, v, gsl_rng_uniform(rng), prop);
 }
 
+/* w's ring neighbours, the next and the previous vertex in each of its cells, repeats
+ * included: the test for a neighbour common to v and w needs only which vertices they are,
+ * not epi_mesh_vertex_neighbours' list without repeats in its order (which picks w). */
+static int ring_neighbours(const epi_mesh *m, int32_t w, int32_t *nb)
+{
+  const epi_vertex_cells *vc = &m->vcells[w];
+  int d = 0;
+  for (int q = 0; q < vc->n; q++) {
+    const int32_t c = vc->cell[q];
+    const int n = m->cell[c].n;
+    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
+    const int s = epi_ring_find(r, n, w);
+    if (s < 0) continue; /* not in a valid mesh */
+    nb[d++] = r[epi_ring_next(s, n)].v;
+    nb[d++] = r[epi_ring_prev(s, n)].v;
+  }
+  return d;
+}
+
 /* What the proposal replaces in each cell's ring (collapse_topo.run) */
 enum { RUN_V = 0, RUN_W = 1, RUN_VW = 2, RUN_WV = 3 };
 
@@ -58,11 +77,11 @@ typedef struct {
 static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, double u,
                           epi_proposal *prop, collapse_topo *topo)
 {
-  int32_t nbv[EPI_MAX_VCELLS + 1], nbw[EPI_MAX_VCELLS + 1];
+  int32_t nbv[EPI_MAX_VCELLS + 1], nbw[2 * EPI_MAX_VCELLS];
   const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
   if (dv < 1) return EPI_EINVAL;
   const int32_t w = pick(nbv, dv, u);
-  const int dw = epi_mesh_vertex_neighbours(m, w, nbw);
+  const int dw = ring_neighbours(m, w, nbw);
   for (int k = 0; k < dv; k++)
     if (nbv[k] != w && contains(nbw, dw, nbv[k])) return EPI_EMESH;
 
