@@ -465,6 +465,7 @@ static int unpack(const epi_checkpoint_t *msg, const char *what, epi_checkpoint 
   /* The arrays are only trusted as a mesh once they pass the model's own check (the
    * checksum catches accidents, not a file written by a broken program). */
   char msgbuf[300];
+  epi_mesh_slots_refresh(m); /* derived from the rings, not stored */
   if (epi_mesh_check(m, msgbuf, sizeof msgbuf)) FAIL("the stored mesh is invalid: %s", msgbuf);
 
   if (msg->nsub) {

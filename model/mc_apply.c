@@ -18,7 +18,9 @@ void epi_prop_store_rings(epi_mesh *m, const epi_proposal *prop)
   }
 }
 
-/* Rebuild the cell sets of the listed vertices from the proposal's rings. */
+/* Rebuild the cell sets of the listed vertices from the proposal's rings, and store every
+ * ring vertex's slot in the proposal's cells (a ring that gained or lost a vertex moved the
+ * slots of the vertices after it; the rings must be stored first). */
 void epi_prop_rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const int32_t *verts, int nverts)
 {
   for (int t = 0; t < nverts; t++) m->vcells[verts[t]].n = 0;
@@ -29,6 +31,7 @@ void epi_prop_rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const 
           epi_vertex_cells *vc = &m->vcells[verts[t]];
           vc->cell[vc->n++] = prop->cell[k];
         }
+  for (int k = 0; k < prop->ncell; k++) epi_mesh_cell_slots_store(m, (size_t)prop->cell[k]);
 }
 
 void epi_mesh_set_position(epi_mesh *m, int32_t v, double x, double y)

@@ -237,13 +237,15 @@ int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_
   return EPI_OK;
 }
 
-/* epi_displace_eval in a box of kind `kind` (a constant where it is inlined). */
+/* epi_displace_eval in a box of kind `kind` (a constant where it is inlined), after the
+ * slots k[q] of v in its cells are known; wrap: whether the positions read need the minimum
+ * image (0: the box's periods are not looked at, see displace_eval). */
 static inline __attribute__((always_inline)) int
-displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v, double nx,
-              double ny, epi_proposal *prop, epi_box_kind kind)
+displace_local(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+               double nx, double ny, epi_proposal *prop, epi_box_kind kind, int wrap,
+               const int *slot)
 {
-  if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
-  displace_init(m, v, nx, ny, prop);
+  const epi_box_kind mkind = wrap ? kind : EPI_BOX_OPEN; /* the minimum image's */
   disp_box b;
   disp_box_init(&m->box, &b);
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
@@ -255,13 +257,11 @@ displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int3
   edge_at_v eq[EPI_MAX_VCELLS];
   for (int q = 0; q < nc; q++) {
     const int32_t c = prop->cell[q];
-    const int n = m->cell[c].n;
+    const int n = m->cell[c].n, k = slot[q];
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    const int k = n >= 3 ? epi_ring_find(r, n, v) : -1;
-    if (k < 0) return EPI_EMESH; /* not in a valid mesh */
     eq[q].k = k;
     eq[q].n = n;
-    edge_from_v(m->vxy, r[epi_ring_next(k, n)].v, ox, oy, &b, kind, wx, wy, &eq[q]);
+    edge_from_v(m->vxy, r[epi_ring_next(k, n)].v, ox, oy, &b, mkind, wx, wy, &eq[q]);
   }
   for (int q = 0; q < nc; q++) {
     const int32_t c = prop->cell[q];
@@ -273,10 +273,10 @@ displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int3
     edge_at_v own;
     const edge_at_v *ep = &eq[j < 0 ? q : j];
     if (j < 0 || ep->v != sp->v) {
-      edge_from_v(m->vxy, sp->v, ox, oy, &b, kind, wx, wy, &own);
+      edge_from_v(m->vxy, sp->v, ox, oy, &b, mkind, wx, wy, &own);
       ep = &own;
     }
-    int rc = displace_cell(m, p, &b, kind, c, ox, oy, wx, wy, &eq[q], ep, &prop->eval[q],
+    int rc = displace_cell(m, p, &b, mkind, c, ox, oy, wx, wy, &eq[q], ep, &prop->eval[q],
                            ang[q], &free_at_v);
     if (rc == LOCAL_UNDECIDED) return epi_displace_eval_full(m, p, o, v, nx, ny, prop);
     if (rc) return EPI_EMESH;
@@ -298,6 +298,60 @@ displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int3
   }
   prop->dE = dE;
   return EPI_OK;
+}
+
+/* How far, as a multiple of a cell's perimeter, the positions the displacement reads in
+ * that cell may lie from v: any ring vertex lies within half the perimeter of v (along the
+ * shorter arc of the ring), and the centroid of a convex cell within its farthest vertex.
+ * 0.6 rather than 0.5 leaves room for the rounding of the cached perimeter (and its drift
+ * between re-synchronisations, ~1e-12 relative), which is far smaller. */
+#define NEAR_REACH 0.6
+
+/* epi_displace_eval in a box of kind `kind`.  Wrapped positions lie in [0, l) in a periodic
+ * direction; when v lies farther than every cell's reach from both ends of the box
+ * (ox - R >= 0 and ox + R < l: this cannot hold for R >= l / 2), every position read is
+ * within R < l / 2 of v and the plain difference x - ox is already its minimum image, so
+ * epi_box_minimg_near would return it unchanged: the same bits without the minimum image
+ * (~250 of ~2300 instructions per displacement, skipped at ~90% of the vertices at 10^4
+ * cells).  Near the boundary (or with a non-finite perimeter) the minimum image is taken. */
+static inline __attribute__((always_inline)) int
+displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v, double nx,
+              double ny, epi_proposal *prop, epi_box_kind kind)
+{
+  if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
+  displace_init(m, v, nx, ny, prop);
+  const epi_vertex_cells *vc = &m->vcells[v];
+  const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
+  int slot[EPI_MAX_VCELLS], near_end = 0;
+  for (int q = 0; q < prop->ncell; q++) {
+    const epi_cell *cell = &m->cell[prop->cell[q]];
+    if (cell->n < 3) return EPI_EMESH; /* not in a valid mesh */
+    slot[q] = epi_vertex_slot(vc, q);
+    const double reach = NEAR_REACH * cell->perim;
+    if (kind != EPI_BOX_OPEN) near_end |= !((ox >= reach) & (ox + reach < m->box.lx));
+    if (kind == EPI_BOX_PERIODIC) near_end |= !((oy >= reach) & (oy + reach < m->box.ly));
+  }
+  if (kind == EPI_BOX_OPEN) return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
+  if (near_end) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot);
+  return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
+}
+
+int epi_displace_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                             int32_t v, double nx, double ny, epi_proposal *prop)
+{
+  if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
+  displace_init(m, v, nx, ny, prop);
+  int slot[EPI_MAX_VCELLS];
+  for (int q = 0; q < prop->ncell; q++) {
+    if (m->cell[prop->cell[q]].n < 3) return EPI_EMESH;
+    slot[q] = epi_vertex_slot(&m->vcells[v], q);
+  }
+  switch (m->box.kind) {
+  case EPI_BOX_PERIODIC:
+    return displace_local(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC, 1, slot);
+  case EPI_BOX_STRIPE: return displace_local(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE, 1, slot);
+  default: return displace_local(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN, 1, slot);
+  }
 }
 
 int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
@@ -353,9 +407,9 @@ static void prefetch_positions(const epi_mesh *m, int32_t v)
     const int32_t c = vc->cell[q];
     const int n = m->cell[c].n;
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    const int k = epi_ring_find(r, n, v);
+    const int k = epi_vertex_slot(vc, q);
     __builtin_prefetch((const char *)&m->cell[c] + 64);
-    if (k < 0 || n < 3) continue;
+    if (n < 3) continue;
     const int km = epi_ring_prev(k, n), kmm = epi_ring_prev(km, n);
     const int kp = epi_ring_next(k, n), kpp = epi_ring_next(kp, n);
     __builtin_prefetch(&m->vxy[2 * r[kmm].v]);

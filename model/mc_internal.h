@@ -91,6 +91,11 @@ int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
                       double nx, double ny, epi_proposal *prop);
 int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double nx, double ny, epi_proposal *prop);
+/* epi_displace_eval with the minimum image taken at every position it reads, also where
+ * v lies too far from the box's ends for any to need it (which epi_displace_eval skips):
+ * the oracle that the skip changes no bit (tests/test_mc_incremental.c). */
+int epi_displace_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                             int32_t v, double nx, double ny, epi_proposal *prop);
 int epi_propose_split(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
                       gsl_rng *rng, epi_proposal *prop);
 /* 1 when v's degree is < 4 (no split possible) by its cell count alone: an interior vertex

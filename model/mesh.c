@@ -214,6 +214,21 @@ int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v)
   return epi_ring_find(epi_mesh_ring(m, c), m->cell[c].n, v);
 }
 
+void epi_mesh_cell_slots_store(epi_mesh *m, size_t c)
+{
+  const epi_ring_slot *r = epi_mesh_ring(m, c);
+  for (int k = 0; k < m->cell[c].n; k++) {
+    epi_vertex_cells *vc = &m->vcells[r[k].v];
+    for (int q = 0; q < vc->n; q++)
+      if ((size_t)vc->cell[q] == c) epi_vertex_slot_set(vc, q, k);
+  }
+}
+
+void epi_mesh_slots_refresh(epi_mesh *m)
+{
+  for (size_t c = 0; c < m->nc; c++) epi_mesh_cell_slots_store(m, c);
+}
+
 int epi_mesh_link(epi_mesh *m)
 {
   for (size_t v = 0; v < m->nv; v++) m->vcells[v].n = 0;
@@ -225,6 +240,7 @@ int epi_mesh_link(epi_mesh *m)
       for (int q = 0; q < k; q++)
         if (r[q].v == r[k].v) return EPI_EMESH; /* a vertex twice in one ring */
       if (vc->n >= EPI_MAX_VCELLS) return EPI_ECAP;
+      epi_vertex_slot_set(vc, vc->n, k);
       vc->cell[vc->n++] = (int32_t)c;
     }
   }
@@ -437,9 +453,13 @@ int epi_mesh_check(const epi_mesh *m, char *msg, size_t msglen)
   for (size_t v = 0; v < m->nv; v++) {
     const epi_vertex_cells *vc = &m->vcells[v];
     if (vc->n == 0) FAIL("vertex %zu belongs to no cell", v);
-    for (int q = 0; q < vc->n; q++)
-      if (epi_mesh_cell_slot(m, (size_t)vc->cell[q], (int32_t)v) < 0)
-        FAIL("vertex %zu lists cell %d which does not hold it", v, vc->cell[q]);
+    for (int q = 0; q < vc->n; q++) {
+      const int s = epi_mesh_cell_slot(m, (size_t)vc->cell[q], (int32_t)v);
+      if (s < 0) FAIL("vertex %zu lists cell %d which does not hold it", v, vc->cell[q]);
+      if (epi_vertex_slot(vc, q) != s)
+        FAIL("vertex %zu: stored slot %d in cell %d, the ring has it at %d", v,
+             epi_vertex_slot(vc, q), vc->cell[q], s);
+    }
     int32_t faces[EPI_MAX_VCELLS + 1], nbrs[EPI_MAX_VCELLS + 1];
     int d = epi_mesh_vertex_fan(m, (int32_t)v, faces, nbrs);
     int ncell = 0;

@@ -43,10 +43,18 @@ typedef struct {
   int32_t nbr;  /* cell across edge k -> k+1, or EPI_FREE */
 } epi_ring_slot;
 
-/* The cells around one vertex (half a cache line: two vertices per line). */
+/* The cells around one vertex (half a cache line: two vertices per line), and the vertex's
+ * slot in each of their rings: a displacement reads v's ring neighbours in every cell
+ * around v, and without the slot it searched each ring for v twice per attempt (the
+ * evaluation and the prefetch, ~300 instructions of ~2600: docs/performance.md).  The
+ * slots ride in the bytes the cell list leaves free (4 bits each: EPI_MAX_SIDES <= 16), so
+ * they cost no memory and no cache line.  Every move that changes a ring keeps them exact
+ * (epi_mesh_link, epi_prop_rebuild_vertex_cells, epi_mesh_slots_refresh), and
+ * epi_mesh_check compares them with a search of the ring. */
 typedef struct {
   _Alignas(32) int32_t cell[EPI_MAX_VCELLS]; /* unordered */
-  uint8_t n;                                 /* how many */
+  unsigned int n : 4;                        /* how many */
+  unsigned int slot : 4 * EPI_MAX_VCELLS;    /* bits 4q..4q+3: v's slot in cell[q]'s ring */
 } epi_vertex_cells;
 
 /* The per-cell scalars an MC attempt reads and writes (two adjacent cache lines, one
@@ -65,6 +73,7 @@ typedef struct {
 } epi_cell;
 
 _Static_assert(sizeof(epi_vertex_cells) == 32, "epi_vertex_cells is half a cache line");
+_Static_assert(EPI_MAX_SIDES <= 16 && EPI_MAX_VCELLS <= 7, "a slot in 4 bits, n and 7 in 32");
 _Static_assert(sizeof(epi_cell) == 128, "epi_cell is one 128-byte pair of cache lines");
 _Static_assert(EPI_MAX_SIDES >= 8, "epi_ring_find reads 8 slots");
 
@@ -168,6 +177,21 @@ static inline int epi_ring_next(int k, int n) { return (k + 1) * (k + 1 != n); }
 
 /* Slot of vertex v in cell c's ring, or -1. */
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v);
+
+/* The slot of the vertex of record vc in the ring of its q-th cell, vc->cell[q] (as stored:
+ * equal to epi_ring_find in a mesh that passes epi_mesh_check), and setting it. */
+static inline int epi_vertex_slot(const epi_vertex_cells *vc, int q)
+{
+  return (int)((vc->slot >> (4 * q)) & 15u);
+}
+static inline void epi_vertex_slot_set(epi_vertex_cells *vc, int q, int k)
+{
+  vc->slot = (vc->slot & ~(15u << (4 * q))) | ((unsigned)k << (4 * q));
+}
+/* Store, for every vertex of cell c's ring, its slot in c (each must list c; one that does
+ * not is left as it is, for epi_mesh_check to report); and the same for every cell. */
+void epi_mesh_cell_slots_store(epi_mesh *m, size_t c);
+void epi_mesh_slots_refresh(epi_mesh *m);
 
 /* Unwrapped coordinates of cell c's ring (relative to its first vertex, minimum-image edge
  * by edge) into x[], y[]; returns the ring length. */

@@ -13,6 +13,12 @@
  *  - epi_mesh_cache_resync reports the drift it corrects, below 1e-12, by the same measure:
  *    a cached centroid moved by 1e-9 reads 1e-9 / (max(1, sqrt A) max(1, P^2 / (4 pi A))), A
  *    and P measured here, on a square and on each run's worst-conditioned cell.
+ *  - every displacement is also evaluated with the minimum image taken at every position
+ *    (epi_displace_eval_minimg): the same proposal bit for bit, where the O(1) evaluation
+ *    skips it (a vertex far from the periodic box's ends) and where it does not;
+ *  - after every accepted move each vertex of the cells it touched (and a removal's renamed
+ *    vertex) has its stored ring slots equal to a search of the rings, and every 2000
+ *    proposals epi_mesh_check passes (it compares every vertex's slots).
  * CI runs it also on the model with the example term of docs/contributing.md registered
  * (test_mc_incremental_example, sigma_free 0.1: outline cells then shrink to slivers).
  */
@@ -64,6 +70,26 @@ static double report_check(const char *name, epi_mesh *m, const epi_params *p, s
   return ratio;
 }
 
+/* The number of stored ring slots of vertex u that differ from a search of the ring. */
+static int slots_wrong(const epi_mesh *m, int32_t u)
+{
+  if (u < 0 || (size_t)u >= m->nv) return 0;
+  const epi_vertex_cells *vc = &m->vcells[u];
+  int wrong = 0;
+  for (int q = 0; q < vc->n; q++)
+    wrong += epi_vertex_slot(vc, q) != epi_mesh_cell_slot(m, (size_t)vc->cell[q], u);
+  return wrong;
+}
+
+/* Whether two proposals are the same bits where the move reads them. */
+static int same_proposal(const epi_proposal *a, const epi_proposal *b)
+{
+  if (a->ncell != b->ncell || memcmp(&a->dE, &b->dE, sizeof a->dE)) return 0;
+  for (int q = 0; q < a->ncell; q++)
+    if (a->cell[q] != b->cell[q] || memcmp(&a->eval[q], &b->eval[q], sizeof a->eval[q])) return 0;
+  return 1;
+}
+
 static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
 {
   epi_params p;
@@ -81,7 +107,8 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   for (int k = 0; k < 20; k++) epi_mc_cycle(m, &p, &o, rng, &st);
   if (basal) test_basal_offset(m, &p, rng, 0.3); /* the spring far from its minimum */
   long tried[EPI_NMOVES] = {0}, accepted[EPI_NMOVES] = {0}, verdict_differs = 0;
-  long disp_valid = 0;
+  long disp_valid = 0, minimg_differs = 0, slots_differ = 0, checks_failed = 0;
+  char why[256] = "";
   double worst_dE = 0.0, worst_touched = 0.0, worst_all = 0.0;
   for (long t = 0; t < nprop; t++) {
     const int32_t v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
@@ -92,9 +119,15 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
     if (kind == EPI_MOVE_DISPLACE) {
       const double r = p.dr * gsl_rng_uniform(rng), th = 2.0 * M_PI * gsl_rng_uniform(rng);
       const double nx = m->vxy[2 * v] + r * cos(th), ny = m->vxy[2 * v + 1] + r * sin(th);
-      epi_proposal full;
+      epi_proposal full, wrapped;
       rc = epi_displace_eval(m, &p, &o, v, nx, ny, &prop);
       const int rc_full = epi_displace_eval_full(m, &p, &o, v, nx, ny, &full);
+      const int rc_wrapped = epi_displace_eval_minimg(m, &p, &o, v, nx, ny, &wrapped);
+      if (rc_wrapped != rc || (rc == EPI_OK && !same_proposal(&prop, &wrapped))) {
+        if (minimg_differs++ < 5)
+          testlib_note("%s: proposal %ld at vertex %d: O(1) %d, with every minimum image %d "
+                       "(dE %.17g, %.17g)", name, t, v, rc, rc_wrapped, prop.dE, wrapped.dE);
+      }
       if ((rc == EPI_OK) != (rc_full == EPI_OK)) {
         if (verdict_differs++ < 5)
           testlib_note("%s: proposal %ld at vertex %d: O(1) says %d, full %d", name, t, v, rc,
@@ -109,11 +142,18 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
     if (rc == EPI_OK && (prop.dE <= 0.0 || gsl_rng_uniform(rng) < exp(-prop.dE / p.chi))) {
       epi_mc_apply(m, &prop);
       accepted[kind]++;
-      for (int q = 0; q < prop.ncell; q++)
-        worst_touched = fmax(worst_touched, cell_drift(m, &p, (size_t)prop.cell[q]));
+      for (int q = 0; q < prop.ncell; q++) {
+        const size_t c = (size_t)prop.cell[q];
+        worst_touched = fmax(worst_touched, cell_drift(m, &p, c));
+        for (int k = 0; k < m->cell[c].n; k++) slots_differ += slots_wrong(m, epi_mesh_ring(m, c)[k].v);
+      }
+      slots_differ += slots_wrong(m, prop.w); /* a removal renames the last vertex w */
     }
-    if (t % 2000 == 1999)
+    if (t % 2000 == 1999) {
       for (size_t c = 0; c < m->nc; c++) worst_all = fmax(worst_all, cell_drift(m, &p, c));
+      if (epi_mesh_check(m, why, sizeof why) && checks_failed++ == 0)
+        testlib_note("%s: proposal %ld: %s", name, t, why);
+    }
   }
   testlib_note("%s: %ld proposals: displace %ld/%ld accepted, split %ld/%ld, collapse %ld/%ld",
                name, nprop, accepted[0], tried[0], accepted[1], tried[1], accepted[2], tried[2]);
@@ -123,6 +163,12 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop)
   CHECK(disp_valid > tried[0] / 4, "%s: %ld valid displacements", name, disp_valid);
   CHECK(verdict_differs == 0, "%s: O(1) and full evaluation give the same verdict (%ld differ)",
         name, verdict_differs);
+  CHECK(minimg_differs == 0, "%s: O(1) and with every minimum image: the same bits (%ld differ)",
+        name, minimg_differs);
+  CHECK(slots_differ == 0, "%s: stored ring slots after the accepted moves (%ld wrong)", name,
+        slots_differ);
+  CHECK(checks_failed == 0, "%s: epi_mesh_check every 2000 proposals (%ld failed)", name,
+        checks_failed);
   testlib_note("%s: worst dE %.3g, touched caches %.3g, all caches %.3g (relative)", name,
                worst_dE, worst_touched, worst_all);
   CHECK(worst_dE < 1e-12, "%s: dE O(1) vs full: worst %.3g", name, worst_dE);
