@@ -63,6 +63,15 @@ static inline int turn_ok(double px, double py, double ex, double ey)
   return !(turn < -tol || (turn <= tol && dot <= 0.0));
 }
 
+/* turn_ok's verdict where it needs no tolerance: a left turn (turn > 0 >= -tol, whatever the
+ * tolerance) by less than a right angle (dot > 0), the case at nearly every vertex of a
+ * tissue of pentagons to heptagons.  0: turn_ok must decide.  The same products as turn_ok's,
+ * so the same bits. */
+static inline int turn_clear(double px, double py, double ex, double ey)
+{
+  return (px * ey - py * ex > 0.0) & (px * ex + py * ey > 0.0);
+}
+
 /* The ring goes from downwards to upwards at a vertex (counted once for a ring that winds
  * once, epi_ring_measure).  Either sign is as likely: no branch (&, not &&). */
 static inline int turns_up(double py, double ey) { return (py < 0.0) & (ey >= 0.0); }
@@ -120,13 +129,21 @@ displace_cell(const epi_mesh *m, const epi_params *p, const disp_box *b, epi_box
   rel(vxy, r[kpp].v, ox, oy, b, kind, &bx, &by);
 
   /* convexity and winding at p, v, q: the turns elsewhere are unchanged (v = 0) */
-  const int up_old = turns_up(py - ay, -py) + turns_up(-py, qy) + turns_up(qy, by - qy);
-  const int up_new = turns_up(py - ay, wy - py) + turns_up(wy - py, qy - wy) +
-                     turns_up(qy - wy, by - qy);
-  const int convex = turn_ok(px - ax, py - ay, wx - px, wy - py) &
-                     turn_ok(wx - px, wy - py, qx - wx, qy - wy) &
-                     turn_ok(qx - wx, qy - wy, bx - qx, by - qy);
-  if (!convex || up_new != up_old) return LOCAL_INVALID;
+  if (!(turn_clear(px - ax, py - ay, wx - px, wy - py) &
+        turn_clear(wx - px, wy - py, qx - wx, qy - wy) &
+        turn_clear(qx - wx, qy - wy, bx - qx, by - qy)) &&
+      !(turn_ok(px - ax, py - ay, wx - px, wy - py) &
+        turn_ok(wx - px, wy - py, qx - wx, qy - wy) &
+        turn_ok(qx - wx, qy - wy, bx - qx, by - qy)))
+    return LOCAL_INVALID;
+  /* the count of upward turns at p, v and q reads the sides of the horizontal the edges a-p,
+   * p-v, v-q and q-b point to; only p-v and v-q move, and mostly stay on their side */
+  if (((-py < 0.0) != (wy - py < 0.0)) | ((qy < 0.0) != (qy - wy < 0.0))) {
+    const int up_old = turns_up(py - ay, -py) + turns_up(-py, qy) + turns_up(qy, by - qy);
+    const int up_new = turns_up(py - ay, wy - py) + turns_up(wy - py, qy - wy) +
+                       turns_up(qy - wy, by - qy);
+    if (up_new != up_old) return LOCAL_INVALID;
+  }
 
   /* the two edges' new shoelace terms (the old ones, p x v and v x q, are 0 at v = 0) */
   const double n1 = px * wy - wx * py, n2 = wx * qy - qx * wy; /* p x w, w x q */
@@ -322,17 +339,20 @@ displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int3
   displace_init(m, v, nx, ny, prop);
   const epi_vertex_cells *vc = &m->vcells[v];
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
-  int slot[EPI_MAX_VCELLS], near_end = 0;
+  int slot[EPI_MAX_VCELLS];
+  double most = 0.0, sum = 0.0; /* the largest perimeter; the sum, to catch a NaN */
   for (int q = 0; q < prop->ncell; q++) {
     const epi_cell *cell = &m->cell[prop->cell[q]];
     if (cell->n < 3) return EPI_EMESH; /* not in a valid mesh */
     slot[q] = epi_vertex_slot(vc, q);
-    const double reach = NEAR_REACH * cell->perim;
-    if (kind != EPI_BOX_OPEN) near_end |= !((ox >= reach) & (ox + reach < m->box.lx));
-    if (kind == EPI_BOX_PERIODIC) near_end |= !((oy >= reach) & (oy + reach < m->box.ly));
+    most = cell->perim > most ? cell->perim : most;
+    sum += cell->perim;
   }
   if (kind == EPI_BOX_OPEN) return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
-  if (near_end) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot);
+  const double reach = NEAR_REACH * most;
+  int inside = (ox >= reach) & (ox + reach < m->box.lx) & (sum < INFINITY);
+  if (kind == EPI_BOX_PERIODIC) inside &= (oy >= reach) & (oy + reach < m->box.ly);
+  if (!inside) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot);
   return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
 }
 
@@ -410,11 +430,12 @@ static void prefetch_positions(const epi_mesh *m, int32_t v)
     const int k = epi_vertex_slot(vc, q);
     __builtin_prefetch((const char *)&m->cell[c] + 64);
     if (n < 3) continue;
+    /* q (slot k + 1) is the previous ring vertex p of the cell across v-q, which prefetches
+     * it, unless v-q is a free edge (then it is left to arrive when read) */
     const int km = epi_ring_prev(k, n), kmm = epi_ring_prev(km, n);
-    const int kp = epi_ring_next(k, n), kpp = epi_ring_next(kp, n);
+    const int kpp = epi_ring_next(epi_ring_next(k, n), n);
     __builtin_prefetch(&m->vxy[2 * r[kmm].v]);
     __builtin_prefetch(&m->vxy[2 * r[km].v]);
-    __builtin_prefetch(&m->vxy[2 * r[kp].v]);
     __builtin_prefetch(&m->vxy[2 * r[kpp].v]);
   }
 }
