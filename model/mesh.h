@@ -170,10 +170,10 @@ static inline int epi_ring_find(const epi_ring_slot *r, int n, int32_t v)
   return -1;
 }
 
-/* The slot before and after slot k in a ring of n, without a branch (k is as likely to be
- * any slot: a branch on k == 0 mispredicts). */
-static inline int epi_ring_prev(int k, int n) { return k - 1 + (k == 0) * n; }
-static inline int epi_ring_next(int k, int n) { return (k + 1) * (k + 1 != n); }
+/* The slot before and after slot k in a ring of n, without a branch (a conditional move; k
+ * is as likely to be any slot: a branch on k == 0 mispredicts). */
+static inline int epi_ring_prev(int k, int n) { return k == 0 ? n - 1 : k - 1; }
+static inline int epi_ring_next(int k, int n) { return k + 1 == n ? 0 : k + 1; }
 
 /* Slot of vertex v in cell c's ring, or -1. */
 int epi_mesh_cell_slot(const epi_mesh *m, size_t c, int32_t v);
