@@ -1,8 +1,8 @@
 /* test_mc_incremental.c - the O(1) displacement (mc_displace.c: cached measures updated from
  * the moved vertex's two edges, convexity at three vertices) against the full evaluation it
  * replaced, its oracle:
- *  - 10^6 random proposals in all (5 x 10^5 on a periodic monolayer, 5 x 10^5 on an island
- *    with basal centres), every move kind, accepted by Metropolis at a noise where about
+ *  - 1.2 x 10^6 random proposals in all (5 x 10^5 on a periodic monolayer, 5 x 10^5 on an
+ *    island with basal centres, 2 x 10^5 on a stripe), every move kind, accepted by Metropolis at a noise where about
  *    half the displacements and some junction formations and removals are accepted;
  *  - every displacement is evaluated both ways: the same verdict (valid or not) and the same
  *    dE within 1e-12 (energies of order 1);
@@ -213,5 +213,11 @@ int main(void)
   sc.kind = EPI_SCENE_ISLAND;
   sc.radius = 4;
   run_case("island", &sc, 1, 500000);
+  /* periodic in x only: the minimum-image shortcut looks at x alone there */
+  epi_scene_set_defaults(&sc);
+  sc.kind = EPI_SCENE_STRIPE;
+  sc.nx = 12;
+  sc.width = 4;
+  run_case("stripe", &sc, 0, 200000);
   return testlib_summary();
 }
