@@ -283,8 +283,7 @@ int32_t epi_mesh_vertex_remove(epi_mesh *m, int32_t v)
     m->vcells[v] = m->vcells[last];
     for (int q = 0; q < m->vcells[v].n; q++) {
       int32_t c = m->vcells[v].cell[q];
-      int s = epi_mesh_cell_slot(m, (size_t)c, last);
-      epi_mesh_ring(m, (size_t)c)[s].v = v;
+      epi_mesh_ring(m, (size_t)c)[epi_vertex_slot(&m->vcells[v], q)].v = v;
     }
   }
   m->nv--;
@@ -311,9 +310,9 @@ int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
   const epi_vertex_cells *vc = &m->vcells[v];
   for (int q = 0; q < vc->n; q++) {
     int32_t c = vc->cell[q];
-    int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
+    int n = m->cell[c].n, s = epi_vertex_slot(vc, q);
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    if (r[s].nbr == EPI_FREE || r[(s + n - 1) % n].nbr == EPI_FREE) return 1;
+    if (r[s].nbr == EPI_FREE || r[epi_ring_prev(s, n)].nbr == EPI_FREE) return 1;
   }
   return 0;
 }
@@ -324,12 +323,9 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
   const epi_vertex_cells *vc = &m->vcells[v];
   for (int q = 0; q < vc->n; q++) {
     int32_t c = vc->cell[q];
-    int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
+    int n = m->cell[c].n, s = epi_vertex_slot(vc, q);
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    /* the ring neighbours of slot s without the divisions of % (s < 0: not in a valid mesh) */
-    const int sn = s >= 0 ? epi_ring_next(s, n) : (s + 1) % n;
-    const int sp = s >= 0 ? epi_ring_prev(s, n) : (s + n - 1) % n;
-    int32_t cand[2] = {r[sn].v, r[sp].v};
+    int32_t cand[2] = {r[epi_ring_next(s, n)].v, r[epi_ring_prev(s, n)].v};
     for (int t = 0; t < 2; t++) {
       int seen = 0;
       for (int e = 0; e < d; e++) seen |= out[e] == cand[t]; /* no branch per entry */
@@ -345,11 +341,11 @@ int epi_mesh_vertex_fan(const epi_mesh *m, int32_t v, int32_t *faces, int32_t *n
   int32_t cells[EPI_MAX_VCELLS], nxt[EPI_MAX_VCELLS], prv[EPI_MAX_VCELLS];
   for (int q = 0; q < nc; q++) {
     int32_t c = m->vcells[v].cell[q];
-    int n = m->cell[c].n, s = epi_mesh_cell_slot(m, (size_t)c, v);
+    int n = m->cell[c].n, s = epi_vertex_slot(&m->vcells[v], q);
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
     cells[q] = c;
-    nxt[q] = r[(s + 1) % n].v;     /* the cell's sector at v runs CCW from nxt to prv */
-    prv[q] = r[(s + n - 1) % n].v;
+    nxt[q] = r[epi_ring_next(s, n)].v; /* the cell's sector at v runs CCW from nxt to prv */
+    prv[q] = r[epi_ring_prev(s, n)].v;
   }
   /* The first cell: one whose nxt is no other cell's prv (after the outside), else any. */
   int first = 0, outline = 0;
