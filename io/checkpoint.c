@@ -400,6 +400,14 @@ static int unpack(const epi_checkpoint_t *msg, const char *what, epi_checkpoint 
   for (size_t v = 0; v < nv; v++) {
     if (!isfinite(msg->vx[v]) || !isfinite(msg->vy[v]))
       FAIL("vertex %zu at (%g, %g): not finite", v, msg->vx[v], msg->vy[v]);
+    /* positions are kept wrapped into [0, l] in a periodic direction (epi_box_wrap: l
+     * itself only by rounding), which the displacement's minimum-image shortcut relies on
+     * (mc_displace.c) */
+    if ((epi_box_wraps_x(&box) && !(msg->vx[v] >= 0.0 && msg->vx[v] <= box.lx)) ||
+        (epi_box_wraps_y(&box) && !(msg->vy[v] >= 0.0 && msg->vy[v] <= box.ly)))
+      FAIL("vertex %zu at (%g, %g): outside the %s box [0, %g] x [0, %g] (positions are stored "
+           "wrapped into it)", v, msg->vx[v], msg->vy[v], epi_box_kind_name(box.kind), box.lx,
+           box.ly);
     m->vxy[2 * v] = msg->vx[v];
     m->vxy[2 * v + 1] = msg->vy[v];
     const int n = msg->vertex_ncells[v];
