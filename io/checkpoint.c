@@ -449,6 +449,11 @@ static int unpack(const epi_checkpoint_t *msg, const char *what, epi_checkpoint 
       if (!isfinite(cd[i][c])) FAIL("cell %zu: %s %g is not finite", c, cell_what[i], cd[i][c]);
       *cell_field(&m->cell[c], i) = cd[i][c];
     }
+    if ((epi_box_wraps_x(&box) && !(m->cell[c].ax >= 0.0 && m->cell[c].ax <= box.lx)) ||
+        (epi_box_wraps_y(&box) && !(m->cell[c].ay >= 0.0 && m->cell[c].ay <= box.ly)))
+      FAIL("cell %zu: cached centre (%g, %g) outside the %s box [0, %g] x [0, %g] (stored "
+           "wrapped into it, as positions)", c, m->cell[c].ax, m->cell[c].ay,
+           epi_box_kind_name(box.kind), box.lx, box.ly);
     if (msg->lost_with[c] < -1 || msg->lost_with[c] >= (int32_t)nc)
       FAIL("cell %zu: T1 memory names cell %d", c, msg->lost_with[c]);
     m->lost_with[c] = msg->lost_with[c];

@@ -324,13 +324,15 @@ displace_local(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int
  * between re-synchronisations, ~1e-12 relative), which is far smaller. */
 #define NEAR_REACH 0.6
 
-/* epi_displace_eval in a box of kind `kind`.  Wrapped positions lie in [0, l) in a periodic
- * direction; when v lies farther than every cell's reach from both ends of the box
- * (ox - R >= 0 and ox + R < l: this cannot hold for R >= l / 2), every position read is
- * within R < l / 2 of v and the plain difference x - ox is already its minimum image, so
+/* epi_displace_eval in a box of kind `kind`.  Wrapped positions lie in [0, l] in a periodic
+ * direction (l itself only by the rounding of epi_box_wrap; a checkpoint with others is
+ * refused); when v lies farther than every cell's reach R from both ends of the box
+ * (ox - R >= 0 and ox + R < l: this cannot hold for R >= l / 2), every position read, at
+ * most half a perimeter from v, is also within the box's image around v, so the plain
+ * difference x - ox is already its minimum image (|x - ox| < R < l / 2) and
  * epi_box_minimg_near would return it unchanged: the same bits without the minimum image
  * (~250 of ~2300 instructions per displacement, skipped at ~90% of the vertices at 10^4
- * cells).  Near the boundary (or with a non-finite perimeter) the minimum image is taken. */
+ * cells).  Near the ends (or with a non-finite perimeter) the minimum image is taken. */
 static inline __attribute__((always_inline)) int
 displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v, double nx,
               double ny, epi_proposal *prop, epi_box_kind kind)

@@ -4,7 +4,7 @@
  * produced: a NaN vertex position, a NaN cached area (the tolerance tests of
  * epi_mesh_check were written `diff > tol`, false for NaN, so such a file loaded and the
  * run failed 53 cycles later), an infinite basal centre, a NaN protrusion ray, and (on a
- * periodic scene) a position outside the box, which the displacement's minimum-image
+ * periodic scene) a position or a cached centre outside the box, which the displacement's minimum-image
  * shortcut assumes never happens.  Each is refused by epi_checkpoint_read with a message
  * naming it; the untouched ones load.
  */
@@ -42,7 +42,8 @@ int main(void)
                {"ray 5 = NaN", "protrusion ray 5"},
                {"periodic: nothing", NULL},
                {"periodic: vertex 3 x = box + 1", "vertex 3 at"},
-               {"periodic: vertex 5 y = -0.5", "outside the periodic box"}};
+               {"periodic: vertex 5 y = -0.5", "outside the periodic box"},
+               {"periodic: cell 2 centre x = -1", "cell 2: cached centre"}};
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
     const epi_config *c = i >= 6 ? &per : &cfg;
     epi_mesh *m = epi_scene_build(&c->scene, &c->params, err, sizeof err);
@@ -58,6 +59,7 @@ int main(void)
     case 5: epi_substrate_rays_mut(sub)[5] = NAN; break;
     case 7: m->vxy[2 * 3] = m->box.lx + 1.0; break;
     case 8: m->vxy[2 * 5 + 1] = -0.5; break;
+    case 9: m->cell[2].ax = -1.0; break;
     }
     epi_checkpoint ck;
     memset(&ck, 0, sizeof ck);
