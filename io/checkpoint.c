@@ -400,6 +400,14 @@ static int unpack(const epi_checkpoint_t *msg, const char *what, epi_checkpoint 
   for (size_t v = 0; v < nv; v++) {
     if (!isfinite(msg->vx[v]) || !isfinite(msg->vy[v]))
       FAIL("vertex %zu at (%g, %g): not finite", v, msg->vx[v], msg->vy[v]);
+    /* positions are kept wrapped into [0, l] in a periodic direction (epi_box_wrap: l
+     * itself only by rounding), which the displacement's minimum-image shortcut relies on
+     * (mc_displace.c) */
+    if ((epi_box_wraps_x(&box) && !(msg->vx[v] >= 0.0 && msg->vx[v] <= box.lx)) ||
+        (epi_box_wraps_y(&box) && !(msg->vy[v] >= 0.0 && msg->vy[v] <= box.ly)))
+      FAIL("vertex %zu at (%g, %g): outside the %s box [0, %g] x [0, %g] (positions are stored "
+           "wrapped into it)", v, msg->vx[v], msg->vy[v], epi_box_kind_name(box.kind), box.lx,
+           box.ly);
     m->vxy[2 * v] = msg->vx[v];
     m->vxy[2 * v + 1] = msg->vy[v];
     const int n = msg->vertex_ncells[v];
@@ -441,6 +449,11 @@ static int unpack(const epi_checkpoint_t *msg, const char *what, epi_checkpoint 
       if (!isfinite(cd[i][c])) FAIL("cell %zu: %s %g is not finite", c, cell_what[i], cd[i][c]);
       *cell_field(&m->cell[c], i) = cd[i][c];
     }
+    if ((epi_box_wraps_x(&box) && !(m->cell[c].ax >= 0.0 && m->cell[c].ax <= box.lx)) ||
+        (epi_box_wraps_y(&box) && !(m->cell[c].ay >= 0.0 && m->cell[c].ay <= box.ly)))
+      FAIL("cell %zu: cached centre (%g, %g) outside the %s box [0, %g] x [0, %g] (stored "
+           "wrapped into it, as positions)", c, m->cell[c].ax, m->cell[c].ay,
+           epi_box_kind_name(box.kind), box.lx, box.ly);
     if (msg->lost_with[c] < -1 || msg->lost_with[c] >= (int32_t)nc)
       FAIL("cell %zu: T1 memory names cell %d", c, msg->lost_with[c]);
     m->lost_with[c] = msg->lost_with[c];
@@ -465,6 +478,7 @@ static int unpack(const epi_checkpoint_t *msg, const char *what, epi_checkpoint 
   /* The arrays are only trusted as a mesh once they pass the model's own check (the
    * checksum catches accidents, not a file written by a broken program). */
   char msgbuf[300];
+  epi_mesh_slots_refresh(m); /* derived from the rings, not stored */
   if (epi_mesh_check(m, msgbuf, sizeof msgbuf)) FAIL("the stored mesh is invalid: %s", msgbuf);
 
   if (msg->nsub) {

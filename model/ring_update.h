@@ -67,6 +67,15 @@ static inline int turn_ok(double px, double py, double ex, double ey)
   return !(turn < -tol || (turn <= tol && dot <= 0.0));
 }
 
+/* turn_ok's verdict where it needs no tolerance: a left turn (turn > 0 >= -tol, whatever the
+ * tolerance) by less than a right angle (dot > 0), the case at nearly every vertex of a
+ * tissue of pentagons to heptagons.  0: turn_ok must decide.  The same products as turn_ok's,
+ * so the same bits. */
+static inline int turn_clear(double px, double py, double ex, double ey)
+{
+  return (px * ey - py * ex > 0.0) & (px * ex + py * ey > 0.0);
+}
+
 /* The ring goes from downwards to upwards at a vertex (counted once for a ring that winds
  * once, epi_ring_measure).  Either sign is as likely: no branch (&, not &&). */
 static inline int turns_up(double py, double ey) { return (py < 0.0) & (ey >= 0.0); }
@@ -87,20 +96,37 @@ ring_run_turns_up(double aay, double ay, const double *ry, int nr, double by, do
 }
 
 /* The run between a and b replaced by the point w (... aa, a, w, b, bb ...): the turns at
- * a, w and b must pass turn_ok, and the ring must still go from downwards to upwards once:
- * up_old, the old ring's count at a, the run and b, must be the new one's at a, w and b
- * (the turns elsewhere are unchanged).  Positions relative to a common origin.  1 when the
- * new ring is valid. */
+ * a, w and b pass turn_ok (decided by turn_clear where it can: the same verdict).  Positions
+ * relative to a common origin. */
+static inline __attribute__((always_inline)) int
+ring_replace_convex(double aax, double aay, double ax, double ay, double wx, double wy,
+                    double bx, double by, double bbx, double bby)
+{
+  if (turn_clear(ax - aax, ay - aay, wx - ax, wy - ay) &
+      turn_clear(wx - ax, wy - ay, bx - wx, by - wy) &
+      turn_clear(bx - wx, by - wy, bbx - bx, bby - by))
+    return 1;
+  return turn_ok(ax - aax, ay - aay, wx - ax, wy - ay) &
+         turn_ok(wx - ax, wy - ay, bx - wx, by - wy) &
+         turn_ok(bx - wx, by - wy, bbx - bx, bby - by);
+}
+
+/* The new ring's count of upward turns at a, w and b (as ring_run_turns_up). */
+static inline int ring_replace_turns_up(double aay, double ay, double wy, double by, double bby)
+{
+  return turns_up(ay - aay, wy - ay) + turns_up(wy - ay, by - wy) + turns_up(by - wy, bby - by);
+}
+
+/* The run between a and b replaced by the point w: convex at a, w and b
+ * (ring_replace_convex), and the ring must still go from downwards to upwards once: up_old,
+ * the old ring's count at a, the run and b, must be the new one's at a, w and b (the turns
+ * elsewhere are unchanged).  1 when the new ring is valid. */
 static inline __attribute__((always_inline)) int
 ring_replace_ok(double aax, double aay, double ax, double ay, double wx, double wy, double bx,
                 double by, double bbx, double bby, int up_old)
 {
-  const int up_new = turns_up(ay - aay, wy - ay) + turns_up(wy - ay, by - wy) +
-                     turns_up(by - wy, bby - by);
-  const int convex = turn_ok(ax - aax, ay - aay, wx - ax, wy - ay) &
-                     turn_ok(wx - ax, wy - ay, bx - wx, by - wy) &
-                     turn_ok(bx - wx, by - wy, bbx - bx, bby - by);
-  return convex && up_new == up_old;
+  return ring_replace_convex(aax, aay, ax, ay, wx, wy, bx, by, bbx, bby) &&
+         ring_replace_turns_up(aay, ay, wy, by, bby) == up_old;
 }
 
 /* Cell c's measures after the change of its ring, from its cache and the change of each
