@@ -11,6 +11,11 @@
 #else
 #define EPI_CIL_HAVE_AVX2 0
 #endif
+#if EPI_CIL_HAVE_AVX2
+#include <immintrin.h>
+#endif
+/* lanes of walk_pass_avx2 */
+#define EPI_CIL_WALK_PAD 4
 
 /* One way of a pair of cells: cell X's rays PX against cell Y's contour PY, with X's centre
  * at (Dx, Dy) from Y's; out is X's output row. */
@@ -31,6 +36,18 @@ struct epi_cil_batch {
   int cj[EPI_CIL_BATCH], cw[EPI_CIL_BATCH], kin[EPI_CIL_BATCH], flag[EPI_CIL_BATCH];
   ptrdiff_t yo[EPI_CIL_BATCH]; /* PY - P of the candidate's way */
   double tx[EPI_CIL_BATCH], ty[EPI_CIL_BATCH];
+  /* The retractions' sector walks, one step for every walk at a time (walk_pass_avx2): the
+   * state of the walks still going (their tips d, paths v, lengths, positions s on the path,
+   * sectors k, B's rows yo), compacted after every step, and each tip's result by its index
+   * in the list of tips inside (id).  EPI_CIL_WALK_PAD more entries for the last vector. */
+  double wdx[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wdy[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
+  double wvx[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wvy[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
+  double wlen[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], ws[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
+  double wout[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
+  int64_t wyo[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
+  int32_t wk[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wid[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
+  int32_t wst[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], fb[EPI_CIL_BATCH];
+  double res[EPI_CIL_BATCH];
 };
 
 epi_cil *epi_cil_alloc(size_t nc, int m)
@@ -436,6 +453,161 @@ __attribute__((target("avx2"))) static void batch_sectors_avx2(const epi_cil *w,
 }
 #endif
 
+#if EPI_CIL_HAVE_AVX2
+/* One step of retract_from's sector walk for the walks [0, n) of the batch, 4 at a time:
+ * retract_from's IEEE operations in its order, lane by lane (the divisions done for every
+ * lane and the results selected, where retract_from divides only when it uses the quotient:
+ * the selected values are the same).  Each walk's status wst: 1 finished with its length in
+ * wout, 0 to go on in sector wk from ws (both updated), 2 for retract_from itself (the path
+ * runs through B's centre, where retract_from looks the sector up again).  The entries
+ * [n, n + 3] are read and written (padding). */
+__attribute__((target("avx2"))) static void walk_pass_avx2(const epi_cil *w, epi_cil_batch *bt,
+                                                           int n)
+{
+  const int m = w->m;
+  const double *P = bt->P, *c = w->cosj, *sn = w->sinj;
+  const __m256d sdp = _mm256_set1_pd(w->sin_dphi), zero = _mm256_setzero_pd();
+  const __m256d one = _mm256_set1_pd(1.0), inf = _mm256_set1_pd(INFINITY);
+  const __m256d tiny = _mm256_set1_pd(1e-24), sign = _mm256_set1_pd(-0.0);
+  const __m128i vm = _mm_set1_epi32(m), vm1 = _mm_set1_epi32(m - 1), vone = _mm_set1_epi32(1);
+  const __m128i vzero = _mm_setzero_si128(), st1 = _mm_set1_epi32(1), st2 = _mm_set1_epi32(2);
+  for (int q = 0; q < n; q += 4) {
+    const __m128i k = _mm_loadu_si128((const __m128i *)(bt->wk + q));
+    const __m128i kp1 = _mm_add_epi32(k, vone);
+    const __m128i k1 = _mm_andnot_si128(_mm_cmpeq_epi32(kp1, vm), kp1);
+    const __m256i yo = _mm256_loadu_si256((const __m256i *)(bt->wyo + q));
+    const __m256d pk = _mm256_i64gather_pd(P, _mm256_add_epi64(yo, _mm256_cvtepi32_epi64(k)), 8);
+    const __m256d pk1 =
+        _mm256_i64gather_pd(P, _mm256_add_epi64(yo, _mm256_cvtepi32_epi64(k1)), 8);
+    const __m256d ck = _mm256_i32gather_pd(c, k, 8), sk = _mm256_i32gather_pd(sn, k, 8);
+    const __m256d ck1 = _mm256_i32gather_pd(c, kp1, 8), sk1 = _mm256_i32gather_pd(sn, kp1, 8);
+    const __m256d dx = _mm256_loadu_pd(bt->wdx + q), dy = _mm256_loadu_pd(bt->wdy + q);
+    const __m256d vx = _mm256_loadu_pd(bt->wvx + q), vy = _mm256_loadu_pd(bt->wvy + q);
+    const __m256d len = _mm256_loadu_pd(bt->wlen + q), s = _mm256_loadu_pd(bt->ws + q);
+    /* ex = pk1 ck1 - pk ck, ey = pk1 sk1 - pk sk */
+    const __m256d ex = _mm256_sub_pd(_mm256_mul_pd(pk1, ck1), _mm256_mul_pd(pk, ck));
+    const __m256d ey = _mm256_sub_pd(_mm256_mul_pd(pk1, sk1), _mm256_mul_pd(pk, sk));
+    /* f0 = ex dy - ey dx + pk pk1 sdp, f1 = ex vy - ey vx */
+    const __m256d f0 = _mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(ex, dy), _mm256_mul_pd(ey, dx)),
+                                     _mm256_mul_pd(_mm256_mul_pd(pk, pk1), sdp));
+    const __m256d f1 = _mm256_sub_pd(_mm256_mul_pd(ex, vy), _mm256_mul_pd(ey, vx));
+    const __m256d s_edge = _mm256_blendv_pd(inf, _mm256_div_pd(_mm256_xor_pd(f0, sign), f1),
+                                            _mm256_cmp_pd(f1, zero, _CMP_LT_OQ));
+    /* g = cross(u_k, q), h = cross(u_k+1, q) */
+    const __m256d g0 = _mm256_sub_pd(_mm256_mul_pd(ck, dy), _mm256_mul_pd(sk, dx));
+    const __m256d g1 = _mm256_sub_pd(_mm256_mul_pd(ck, vy), _mm256_mul_pd(sk, vx));
+    const __m256d h0 = _mm256_sub_pd(_mm256_mul_pd(ck1, dy), _mm256_mul_pd(sk1, dx));
+    const __m256d h1 = _mm256_sub_pd(_mm256_mul_pd(ck1, vy), _mm256_mul_pd(sk1, vx));
+    const __m256d s_lo = _mm256_blendv_pd(inf, _mm256_div_pd(_mm256_xor_pd(g0, sign), g1),
+                                          _mm256_cmp_pd(g1, zero, _CMP_LT_OQ));
+    const __m256d s_hi = _mm256_blendv_pd(inf, _mm256_div_pd(_mm256_xor_pd(h0, sign), h1),
+                                          _mm256_cmp_pd(h1, zero, _CMP_GT_OQ));
+    /* the edge first: the length, or 0 when the edge is beyond A's centre */
+    const __m256d edge = _mm256_and_pd(_mm256_cmp_pd(s_edge, s_lo, _CMP_LE_OQ),
+                                       _mm256_cmp_pd(s_edge, s_hi, _CMP_LE_OQ));
+    const __m256d se = _mm256_blendv_pd(s_edge, s, _mm256_cmp_pd(s_edge, s, _CMP_LT_OQ));
+    __m256d L = _mm256_mul_pd(len, _mm256_sub_pd(one, se));
+    L = _mm256_blendv_pd(_mm256_blendv_pd(L, len, _mm256_cmp_pd(L, len, _CMP_GT_OQ)), zero,
+                         _mm256_cmp_pd(L, zero, _CMP_LT_OQ));
+    L = _mm256_blendv_pd(L, zero, _mm256_cmp_pd(se, one, _CMP_GE_OQ));
+    /* else a side first: 0 when A's centre is inside, else on into the next sector */
+    const __m256d lo_first = _mm256_cmp_pd(s_lo, s_hi, _CMP_LT_OQ);
+    const __m256d s_side = _mm256_blendv_pd(s_hi, s_lo, lo_first);
+    const __m256d out_side = _mm256_cmp_pd(s_side, one, _CMP_GE_OQ);
+    const __m256d s_new = _mm256_blendv_pd(s, s_side, _mm256_cmp_pd(s_side, s, _CMP_GT_OQ));
+    const __m256d qx = _mm256_add_pd(dx, _mm256_mul_pd(s_new, vx));
+    const __m256d qy = _mm256_add_pd(dy, _mm256_mul_pd(s_new, vy));
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                     _mm256_mul_pd(len, len));
+    const __m256d near = _mm256_cmp_pd(
+        _mm256_add_pd(_mm256_mul_pd(qx, qx), _mm256_mul_pd(qy, qy)), _mm256_mul_pd(tiny, r2),
+        _CMP_LE_OQ);
+    /* the lanes' 64-bit masks as 32-bit ones */
+    const __m128i edge32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+        _mm256_castpd_si256(edge), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+    const __m128i outs32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+        _mm256_castpd_si256(out_side), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+    const __m128i near32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+        _mm256_castpd_si256(near), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+    const __m128i lo32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+        _mm256_castpd_si256(lo_first), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+    const __m128i done = _mm_or_si128(edge32, outs32);
+    const __m128i st = _mm_blendv_epi8(_mm_and_si128(near32, st2), st1, done);
+    const __m128i kdown = _mm_blendv_epi8(_mm_sub_epi32(k, vone), vm1, _mm_cmpeq_epi32(k, vzero));
+    _mm_storeu_si128((__m128i *)(bt->wk + q), _mm_blendv_epi8(k1, kdown, lo32));
+    _mm_storeu_si128((__m128i *)(bt->wst + q), st);
+    _mm256_storeu_pd(bt->ws + q, s_new);
+    _mm256_storeu_pd(bt->wout + q, _mm256_blendv_pd(zero, L, edge));
+  }
+}
+#endif
+
+/* The retractions of the ni tips inside (cj, cw, kin, yo, tx, ty [0, ni)) into bt->res, by
+ * passes of walk_pass_avx2 over the walks still going (compacted after each pass); a walk
+ * still going after a few passes, or through B's centre, is left to retract_from from its
+ * start (the walks are deterministic: the same result). */
+#if EPI_CIL_HAVE_AVX2
+#define CIL_WALK_PASSES 6
+__attribute__((target("avx2"))) static void batch_walks_avx2(const epi_cil *w,
+                                                             epi_cil_batch *bt, int ni)
+{
+  const double *c = w->cosj, *sn = w->sinj;
+  for (int q = 0; q < ni; q++) {
+    const cil_way *wy = &bt->way[bt->cw[q]];
+    const int j = bt->cj[q];
+    const double len = wy->PX[j];
+    bt->wdx[q] = bt->tx[q];
+    bt->wdy[q] = bt->ty[q];
+    bt->wvx[q] = -len * c[j];
+    bt->wvy[q] = -len * sn[j];
+    bt->wlen[q] = len;
+    bt->ws[q] = 0;
+    bt->wk[q] = bt->kin[q];
+    bt->wyo[q] = bt->yo[q];
+    bt->wid[q] = q;
+  }
+  int n = ni, nf = 0;
+  for (int pass = 0; pass < CIL_WALK_PASSES && n > 0; pass++) {
+    for (int q = n; q < n + EPI_CIL_WALK_PAD; q++) { /* the last vector's padding */
+      bt->wdx[q] = bt->wdx[0];
+      bt->wdy[q] = bt->wdy[0];
+      bt->wvx[q] = bt->wvx[0];
+      bt->wvy[q] = bt->wvy[0];
+      bt->wlen[q] = bt->wlen[0];
+      bt->ws[q] = bt->ws[0];
+      bt->wk[q] = bt->wk[0];
+      bt->wyo[q] = bt->wyo[0];
+    }
+    walk_pass_avx2(w, bt, n);
+    int nn = 0;
+    for (int q = 0; q < n; q++) {
+      const int id = bt->wid[q], st = bt->wst[q];
+      bt->res[id] = bt->wout[q];
+      bt->fb[nf] = id;
+      nf += st == 2;
+      bt->wdx[nn] = bt->wdx[q];
+      bt->wdy[nn] = bt->wdy[q];
+      bt->wvx[nn] = bt->wvx[q];
+      bt->wvy[nn] = bt->wvy[q];
+      bt->wlen[nn] = bt->wlen[q];
+      bt->ws[nn] = bt->ws[q];
+      bt->wk[nn] = bt->wk[q];
+      bt->wyo[nn] = bt->wyo[q];
+      bt->wid[nn] = id;
+      nn += st == 0;
+    }
+    n = nn;
+  }
+  for (int q = 0; q < n; q++) bt->fb[nf++] = bt->wid[q];
+  for (int f = 0; f < nf; f++) {
+    const int q = bt->fb[f];
+    const cil_way *wy = &bt->way[bt->cw[q]];
+    const int j = bt->cj[q];
+    bt->res[q] = retract_from(w, wy->PY, wy->Dx, wy->Dy, j, wy->PX[j], bt->kin[q]);
+  }
+}
+#endif
+
 /* Stages 2 and 3 of the batch: each candidate's sector in Y and the inside test
  * (batch_sectors_*), the tips inside kept in order (branch-free); then their retractions,
  * a tip inside several contours keeping the shortest length.  Empties the batch. */
@@ -461,14 +633,24 @@ static void batch_flush(const epi_cil *w, epi_cil_batch *bt, cil_counts *n)
     cj[ni] = cj[q]; /* the arrays' [ni <= q] are overwritten behind q */
     cw[ni] = cw[q];
     kin[ni] = k;
+    bt->yo[ni] = yo[q];
+    bt->tx[ni] = tx[q];
+    bt->ty[ni] = ty[q];
     ni += in;
   }
   n->inside += (size_t)ni;
+#if EPI_CIL_HAVE_AVX2
+  if (w->simd) batch_walks_avx2(w, bt, ni);
+#endif
   for (int q = 0; q < ni; q++) {
     const cil_way *wy = &bt->way[cw[q]];
     const int j = cj[q];
     const double L = wy->PX[j];
+#if EPI_CIL_HAVE_AVX2
+    double Ln = w->simd ? bt->res[q] : retract_from(w, wy->PY, wy->Dx, wy->Dy, j, L, kin[q]);
+#else
     double Ln = retract_from(w, wy->PY, wy->Dx, wy->Dy, j, L, kin[q]);
+#endif
     if (Ln < wy->out[j]) {
       n->retracted += wy->out[j] == L;
       wy->out[j] = Ln;
