@@ -33,9 +33,11 @@ struct epi_cil_batch {
   int n, nways;
   cil_way way[EPI_CIL_BATCH];
   const double *P;    /* P_in: every PY is P + a multiple of m */
-  int cj[EPI_CIL_BATCH], cw[EPI_CIL_BATCH], kin[EPI_CIL_BATCH], flag[EPI_CIL_BATCH];
-  ptrdiff_t yo[EPI_CIL_BATCH]; /* PY - P of the candidate's way */
-  double tx[EPI_CIL_BATCH], ty[EPI_CIL_BATCH];
+  /* (EPI_CIL_WALK_PAD more: way_candidates_avx2 stores whole vectors) */
+  int cj[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], cw[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
+  int kin[EPI_CIL_BATCH], flag[EPI_CIL_BATCH];
+  ptrdiff_t yo[EPI_CIL_BATCH + EPI_CIL_WALK_PAD]; /* PY - P of the candidate's way */
+  double tx[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], ty[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
   /* The retractions' sector walks, one step for every walk at a time (walk_pass_avx2): the
    * state of the walks still going (their tips d, paths v, lengths, positions s on the path,
    * sectors k, B's rows yo), compacted after every step, and each tip's result by its index
@@ -46,7 +48,7 @@ struct epi_cil_batch {
   double wout[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
   int64_t wyo[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
   int32_t wk[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wid[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  int32_t wst[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], fb[EPI_CIL_BATCH];
+  int32_t wst[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], fb[EPI_CIL_BATCH], idx[EPI_CIL_BATCH];
   double res[EPI_CIL_BATCH];
 };
 
@@ -405,6 +407,81 @@ static void way_candidates(const epi_cil *w, epi_cil_batch *bt, const double *PX
   bt->nways = g + 1;
 }
 
+#if EPI_CIL_HAVE_AVX2
+/* Which lanes of 4 to keep, by the mask of the lanes kept: the lanes' indices in order, as
+ * pairs of 32-bit halves (doubles) and as 32-bit lanes. */
+static const int32_t cil_keep_pd[16][8] = {
+  {0, 1, 0, 1, 0, 1, 0, 1}, {0, 1, 0, 1, 0, 1, 0, 1}, {2, 3, 0, 1, 0, 1, 0, 1},
+  {0, 1, 2, 3, 0, 1, 0, 1}, {4, 5, 0, 1, 0, 1, 0, 1}, {0, 1, 4, 5, 0, 1, 0, 1},
+  {2, 3, 4, 5, 0, 1, 0, 1}, {0, 1, 2, 3, 4, 5, 0, 1}, {6, 7, 0, 1, 0, 1, 0, 1},
+  {0, 1, 6, 7, 0, 1, 0, 1}, {2, 3, 6, 7, 0, 1, 0, 1}, {0, 1, 2, 3, 6, 7, 0, 1},
+  {4, 5, 6, 7, 0, 1, 0, 1}, {0, 1, 4, 5, 6, 7, 0, 1}, {2, 3, 4, 5, 6, 7, 0, 1},
+  {0, 1, 2, 3, 4, 5, 6, 7}};
+static const int32_t cil_keep_epi32[16][8] = {
+  {0, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0, 0, 0},
+  {0, 1, 0, 0, 0, 0, 0, 0}, {2, 0, 0, 0, 0, 0, 0, 0}, {0, 2, 0, 0, 0, 0, 0, 0},
+  {1, 2, 0, 0, 0, 0, 0, 0}, {0, 1, 2, 0, 0, 0, 0, 0}, {3, 0, 0, 0, 0, 0, 0, 0},
+  {0, 3, 0, 0, 0, 0, 0, 0}, {1, 3, 0, 0, 0, 0, 0, 0}, {0, 1, 3, 0, 0, 0, 0, 0},
+  {2, 3, 0, 0, 0, 0, 0, 0}, {0, 2, 3, 0, 0, 0, 0, 0}, {1, 2, 3, 0, 0, 0, 0, 0},
+  {0, 1, 2, 3, 0, 0, 0, 0}};
+
+/* way_candidates with AVX2: 4 rays of the cone at a time (each run of the cone up to the
+ * wrap at ray m read with masked loads), the kept lanes packed by a permutation from the
+ * tables above; the same IEEE operations as way_candidates, so the same candidates with the
+ * same tips.  Stores whole vectors (the batch's padding). */
+__attribute__((target("avx2"))) static void way_candidates_avx2(
+    const epi_cil *w, epi_cil_batch *bt, const double *PX, double px, double lx,
+    const double *PY, double py, double Dx, double Dy, double D2, double D, float jc,
+    double *out)
+{
+  const int m = w->m;
+  int j0, nj;
+  if (!epi_cil_pair_cone(w, px, lx, py, D2, D, jc, &j0, &nj)) return;
+  const int g = bt->nways;
+  const ptrdiff_t yo = PY - bt->P;
+  int n = bt->n;
+  const __m256d vDx = _mm256_set1_pd(Dx), vDy = _mm256_set1_pd(Dy);
+  const __m256d vpy2 = _mm256_set1_pd(py * py), zero = _mm256_setzero_pd();
+  const __m256i lane = _mm256_setr_epi64x(0, 1, 2, 3);
+  const __m128i lane32 = _mm_setr_epi32(0, 1, 2, 3);
+  const __m128i vg = _mm_set1_epi32(g);
+  const __m256i vyo = _mm256_set1_epi64x((long long)yo);
+  for (int j = j0, left = nj; left > 0; j = 0) {
+    const int run = m - j < left ? m - j : left; /* rays j .. j + run - 1, no wrap */
+    left -= run;
+    for (int o = j; o < j + run; o += 4) {
+      const __m256i lm = _mm256_cmpgt_epi64(_mm256_set1_epi64x(j + run - o), lane);
+      const __m256d L = _mm256_maskload_pd(PX + o, lm);
+      const __m256d c = _mm256_maskload_pd(w->cosj + o, lm);
+      const __m256d sn = _mm256_maskload_pd(w->sinj + o, lm);
+      const __m256d dx = _mm256_add_pd(vDx, _mm256_mul_pd(L, c));
+      const __m256d dy = _mm256_add_pd(vDy, _mm256_mul_pd(L, sn));
+      const __m256d r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+      /* lanes past the run have L = 0: never kept */
+      const __m256d keep = _mm256_and_pd(_mm256_cmp_pd(r2, vpy2, _CMP_LT_OQ),
+                                         _mm256_cmp_pd(L, zero, _CMP_GT_OQ));
+      const int bits = _mm256_movemask_pd(keep);
+      const __m256i pd = _mm256_loadu_si256((const __m256i *)cil_keep_pd[bits]);
+      const __m256i p32 = _mm256_loadu_si256((const __m256i *)cil_keep_epi32[bits]);
+      _mm256_storeu_pd(bt->tx + n, _mm256_castps_pd(_mm256_permutevar8x32_ps(
+                                       _mm256_castpd_ps(dx), pd)));
+      _mm256_storeu_pd(bt->ty + n, _mm256_castps_pd(_mm256_permutevar8x32_ps(
+                                       _mm256_castpd_ps(dy), pd)));
+      const __m256i jv = _mm256_castsi128_si256(_mm_add_epi32(_mm_set1_epi32(o), lane32));
+      _mm_storeu_si128((__m128i *)(bt->cj + n),
+                       _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(jv, p32)));
+      _mm_storeu_si128((__m128i *)(bt->cw + n), vg);
+      _mm256_storeu_si256((__m256i *)(bt->yo + n), vyo);
+      n += __builtin_popcount((unsigned)bits);
+    }
+  }
+  if (n == bt->n) return;
+  bt->n = n;
+  bt->way[g] = (cil_way){PX, PY, out, Dx, Dy};
+  bt->nways = g + 1;
+}
+#endif
+
 /* Stage 2 of the batch, without control flow so that GCC vectorises both loops: each
  * candidate's sector guessed (kin) and confirmed, and the inside test in it (flag 1 inside,
  * 0 outside, 2 the guess not confirmed: rare, batch_flush decides).  Every lane does the
@@ -552,19 +629,20 @@ __attribute__((target("avx2"))) static void batch_walks_avx2(const epi_cil *w,
                                                              epi_cil_batch *bt, int ni)
 {
   const double *c = w->cosj, *sn = w->sinj;
-  for (int q = 0; q < ni; q++) {
+  for (int i = 0; i < ni; i++) {
+    const int q = bt->idx[i];
     const cil_way *wy = &bt->way[bt->cw[q]];
     const int j = bt->cj[q];
     const double len = wy->PX[j];
-    bt->wdx[q] = bt->tx[q];
-    bt->wdy[q] = bt->ty[q];
-    bt->wvx[q] = -len * c[j];
-    bt->wvy[q] = -len * sn[j];
-    bt->wlen[q] = len;
-    bt->ws[q] = 0;
-    bt->wk[q] = bt->kin[q];
-    bt->wyo[q] = bt->yo[q];
-    bt->wid[q] = q;
+    bt->wdx[i] = bt->tx[q];
+    bt->wdy[i] = bt->ty[q];
+    bt->wvx[i] = -len * c[j];
+    bt->wvy[i] = -len * sn[j];
+    bt->wlen[i] = len;
+    bt->ws[i] = 0;
+    bt->wk[i] = bt->kin[q];
+    bt->wyo[i] = bt->yo[q];
+    bt->wid[i] = i;
   }
   int n = ni, nf = 0;
   for (int pass = 0; pass < CIL_WALK_PASSES && n > 0; pass++) {
@@ -600,10 +678,10 @@ __attribute__((target("avx2"))) static void batch_walks_avx2(const epi_cil *w,
   }
   for (int q = 0; q < n; q++) bt->fb[nf++] = bt->wid[q];
   for (int f = 0; f < nf; f++) {
-    const int q = bt->fb[f];
+    const int i = bt->fb[f], q = bt->idx[i];
     const cil_way *wy = &bt->way[bt->cw[q]];
     const int j = bt->cj[q];
-    bt->res[q] = retract_from(w, wy->PY, wy->Dx, wy->Dy, j, wy->PX[j], bt->kin[q]);
+    bt->res[i] = retract_from(w, wy->PY, wy->Dx, wy->Dy, j, wy->PX[j], bt->kin[q]);
   }
 }
 #endif
@@ -630,24 +708,21 @@ static void batch_flush(const epi_cil *w, epi_cil_batch *bt, cil_counts *n)
       k = sector_of(w, tx[q], ty[q]);
       in = edge_side(w, P + yo[q], k, tx[q], ty[q]) > 0;
     }
-    cj[ni] = cj[q]; /* the arrays' [ni <= q] are overwritten behind q */
-    cw[ni] = cw[q];
-    kin[ni] = k;
-    bt->yo[ni] = yo[q];
-    bt->tx[ni] = tx[q];
-    bt->ty[ni] = ty[q];
+    kin[q] = k;
+    bt->idx[ni] = q; /* the tips inside, by their index in the batch */
     ni += in;
   }
   n->inside += (size_t)ni;
 #if EPI_CIL_HAVE_AVX2
   if (w->simd) batch_walks_avx2(w, bt, ni);
 #endif
-  for (int q = 0; q < ni; q++) {
+  for (int i = 0; i < ni; i++) {
+    const int q = bt->idx[i];
     const cil_way *wy = &bt->way[cw[q]];
     const int j = cj[q];
     const double L = wy->PX[j];
 #if EPI_CIL_HAVE_AVX2
-    double Ln = w->simd ? bt->res[q] : retract_from(w, wy->PY, wy->Dx, wy->Dy, j, L, kin[q]);
+    double Ln = w->simd ? bt->res[i] : retract_from(w, wy->PY, wy->Dx, wy->Dy, j, L, kin[q]);
 #else
     double Ln = retract_from(w, wy->PY, wy->Dx, wy->Dy, j, L, kin[q]);
 #endif
@@ -749,6 +824,15 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
         const float jcb = jca + 0.5f * (float)m < (float)m ? jca + 0.5f * (float)m
                                                             : jca - 0.5f * (float)m;
         if (bt->n + 2 * m > flush_at) batch_flush(w, bt, &n);
+#if EPI_CIL_HAVE_AVX2
+        if (w->simd) {
+          way_candidates_avx2(w, bt, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy,
+                              D2, D, jca, P_out + a * m);
+          way_candidates_avx2(w, bt, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy,
+                              D2, D, jcb, P_out + b * m);
+          continue;
+        }
+#endif
         way_candidates(w, bt, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2, D,
                        jca, P_out + a * m);
         way_candidates(w, bt, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2, D,
