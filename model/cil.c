@@ -372,7 +372,7 @@ static int cell_reaches(epi_cil *w, size_t nc, const double *P_in, double *pall)
 #define CIL_FLUSH 1024
 /* Counts of one call, kept in registers while the pairs are processed. */
 typedef struct {
-  size_t pairs, inside, retracted;
+  size_t pairs, inside, retracted, walks_scalar;
 } cil_counts;
 
 /* Stage 1 of a way, branch-free: the rays of X's cone (largest ray px, shortest non-zero lx)
@@ -626,7 +626,8 @@ __attribute__((target("avx2"))) static void walk_pass_avx2(const epi_cil *w, epi
 #if EPI_CIL_HAVE_AVX2
 #define CIL_WALK_PASSES 6
 __attribute__((target("avx2"))) static void batch_walks_avx2(const epi_cil *w,
-                                                             epi_cil_batch *bt, int ni)
+                                                             epi_cil_batch *bt, int ni,
+                                                             size_t *n_scalar)
 {
   const double *c = w->cosj, *sn = w->sinj;
   for (int i = 0; i < ni; i++) {
@@ -677,6 +678,7 @@ __attribute__((target("avx2"))) static void batch_walks_avx2(const epi_cil *w,
     n = nn;
   }
   for (int q = 0; q < n; q++) bt->fb[nf++] = bt->wid[q];
+  *n_scalar += (size_t)nf;
   for (int f = 0; f < nf; f++) {
     const int i = bt->fb[f], q = bt->idx[i];
     const cil_way *wy = &bt->way[bt->cw[q]];
@@ -714,7 +716,7 @@ static void batch_flush(const epi_cil *w, epi_cil_batch *bt, cil_counts *n)
   }
   n->inside += (size_t)ni;
 #if EPI_CIL_HAVE_AVX2
-  if (w->simd) batch_walks_avx2(w, bt, ni);
+  if (w->simd) batch_walks_avx2(w, bt, ni, &n->walks_scalar);
 #endif
   for (int i = 0; i < ni; i++) {
     const int q = bt->idx[i];
@@ -741,7 +743,7 @@ static int prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   const int m = w->m;
   const size_t nr = nc * (size_t)m;
   *busy = 0;
-  w->n_pairs = w->n_inside = w->n_retracted = 0;
+  w->n_pairs = w->n_inside = w->n_retracted = w->n_walks_scalar = 0;
   if (P_in < P_out + nr && P_out < P_in + nr && nr > 0) return EPI_EINVAL;
   double pall;
   int rc = cell_reaches(w, nc, P_in, &pall);
@@ -784,7 +786,7 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
    * B is in A's block iff A is in B's), both ways: A's rays against B's contour and B's
    * against A's, with D(B, A) = -D(A, B) exactly (subtraction and the minimum image are odd
    * functions in floating point). */
-  cil_counts n = {0, 0, 0};
+  cil_counts n = {0, 0, 0, 0};
   epi_cil_batch *bt = w->batch;
   bt->n = bt->nways = 0;
   bt->P = P_in;
@@ -844,5 +846,6 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   w->n_pairs = n.pairs;
   w->n_inside = n.inside;
   w->n_retracted = n.retracted;
+  w->n_walks_scalar = n.walks_scalar;
   return EPI_OK;
 }

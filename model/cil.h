@@ -54,6 +54,8 @@ typedef struct {
   size_t n_pairs;     /* pairs of cells close enough for their contours to overlap */
   size_t n_inside;    /* ray tips found inside another cell's contour */
   size_t n_retracted; /* rays shortened */
+  size_t n_walks_scalar; /* retractions the AVX2 walks left to the scalar walk (a path
+                          * through the other cell's centre, or longer than a few sectors) */
 } epi_cil;
 
 /* Workspace for up to nc cells (grows on demand) with 3 <= m <= EPI_CIL_MAX_M rays per
