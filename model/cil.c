@@ -425,18 +425,15 @@ static const int32_t cil_keep_epi32[16][8] = {
   {2, 3, 0, 0, 0, 0, 0, 0}, {0, 2, 3, 0, 0, 0, 0, 0}, {1, 2, 3, 0, 0, 0, 0, 0},
   {0, 1, 2, 3, 0, 0, 0, 0}};
 
-/* way_candidates with AVX2: 4 rays of the cone at a time (each run of the cone up to the
+/* way_candidates with AVX2, the cone (j0, nj) given: 4 rays of it at a time (each run up to the
  * wrap at ray m read with masked loads), the kept lanes packed by a permutation from the
  * tables above; the same IEEE operations as way_candidates, so the same candidates with the
  * same tips.  Stores whole vectors (the batch's padding). */
 __attribute__((target("avx2"))) static void way_candidates_avx2(
-    const epi_cil *w, epi_cil_batch *bt, const double *PX, double px, double lx,
-    const double *PY, double py, double Dx, double Dy, double D2, double D, float jc,
-    double *out)
+    const epi_cil *w, epi_cil_batch *bt, const double *PX, const double *PY, double py,
+    double Dx, double Dy, int j0, int nj, double *out)
 {
   const int m = w->m;
-  int j0, nj;
-  if (!epi_cil_pair_cone(w, px, lx, py, D2, D, jc, &j0, &nj)) return;
   const int g = bt->nways;
   const ptrdiff_t yo = PY - bt->P;
   int n = bt->n;
@@ -828,10 +825,16 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
         if (bt->n + 2 * m > flush_at) batch_flush(w, bt, &n);
 #if EPI_CIL_HAVE_AVX2
         if (w->simd) {
-          way_candidates_avx2(w, bt, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy,
-                              D2, D, jca, P_out + a * m);
-          way_candidates_avx2(w, bt, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy,
-                              D2, D, jcb, P_out + b * m);
+          /* both cones first, so that their chains of dependent operations overlap */
+          int ja, na, jb, nb2;
+          const int ca = epi_cil_pair_cone(w, pa, w->pmin[a], pb, D2, D, jca, &ja, &na);
+          const int cb = epi_cil_pair_cone(w, pb, w->pmin[b], pa, D2, D, jcb, &jb, &nb2);
+          if (ca)
+            way_candidates_avx2(w, bt, P_in + a * m, P_in + b * m, pb, Dx, Dy, ja, na,
+                                P_out + a * m);
+          if (cb)
+            way_candidates_avx2(w, bt, P_in + b * m, P_in + a * m, pa, -Dx, -Dy, jb, nb2,
+                                P_out + b * m);
           continue;
         }
 #endif
