@@ -14,6 +14,8 @@
 #if EPI_CIL_HAVE_AVX2
 #include <immintrin.h>
 #endif
+/* Pairs of a cell listed before their ways are processed (epi_cil_apply) */
+#define CIL_PAIRS 256
 /* lanes of walk_pass_avx2 */
 #define EPI_CIL_WALK_PAD 4
 
@@ -50,6 +52,10 @@ struct epi_cil_batch {
   int32_t wk[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wid[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
   int32_t wst[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], fb[EPI_CIL_BATCH], idx[EPI_CIL_BATCH];
   double res[EPI_CIL_BATCH];
+  /* epi_cil_apply's pairs of the current cell A (cell_pairs) and their cones */
+  int32_t pt[CIL_PAIRS];
+  double pdx[CIL_PAIRS], pdy[CIL_PAIRS], pd2[CIL_PAIRS];
+  int pc[4 * CIL_PAIRS];
 };
 
 epi_cil *epi_cil_alloc(size_t nc, int m)
@@ -379,15 +385,13 @@ typedef struct {
  * whose tips are within py (Y's largest ray) of Y's centre, with the tips relative to Y
  * (zero rays have their tips at X's centre, never strictly inside Y: skipped).  |D|^2 = D2
  * < (px + py)^2.  The batch has room for m more candidates. */
-static void way_candidates(const epi_cil *w, epi_cil_batch *bt, const double *PX, double px,
-                           double lx, const double *PY, double py, double Dx, double Dy,
-                           double D2, double D, float jc, double *out)
+static void way_candidates(const epi_cil *w, epi_cil_batch *bt, const double *PX,
+                           const double *PY, double py, double Dx, double Dy, int j0, int nj,
+                           double *out)
 {
   const int m = w->m;
   const double *cs = w->cosj, *sn = w->sinj;
   const double py2 = py * py;
-  int j0, nj;
-  if (!epi_cil_pair_cone(w, px, lx, py, D2, D, jc, &j0, &nj)) return;
   const int g = bt->nways;
   const ptrdiff_t yo = PY - bt->P;
   int n = bt->n;
@@ -767,6 +771,54 @@ int epi_cil_prepare(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
   return prepare(w, box, nc, cx, cy, P_in, P_out, 1, busy);
 }
 
+/* The np pairs of cell A (largest ray pa) listed by epi_cil_apply's neighbour scan (bt->pt,
+ * pdx, pdy, pd2: B's place in bin order, D = A - B and |D|^2), both ways of each: first
+ * every cone (chains of dependent operations, independent from pair to pair), then the
+ * candidates of each way. */
+static void cell_pairs(epi_cil *w, epi_cil_batch *bt, cil_counts *n, const double *P_in,
+                       double *P_out, size_t a, double pa, int np, int flush_at)
+{
+  const int m = w->m;
+  const epi_cell_grid *g = w->grid;
+  uint8_t *copied = w->copied;
+  for (int i = 0; i < np; i++) {
+    const int32_t t = bt->pt[i];
+    const double Dx = bt->pdx[i], Dy = bt->pdy[i], D2 = bt->pd2[i], pb = w->sp[t];
+    const size_t b = (size_t)g->item[t];
+    if (!copied[b]) {
+      memcpy(P_out + b * m, P_in + b * m, (size_t)m * sizeof *P_out);
+      copied[b] = 1;
+    }
+    /* shared by the two ways: |D|, and the cones' centres (the direction of -D from A, and
+     * half a turn from it, the direction of D, from B) */
+    const double D = sqrt(D2);
+    const float jca = direction_f((float)-Dx, (float)-Dy, (float)w->inv_dphi);
+    const float jcb = jca + 0.5f * (float)m < (float)m ? jca + 0.5f * (float)m
+                                                        : jca - 0.5f * (float)m;
+    int *c = bt->pc + 4 * i; /* A's cone j0, nj, then B's (nj = 0: none) */
+    if (!epi_cil_pair_cone(w, pa, w->pmin[a], pb, D2, D, jca, c, c + 1)) c[1] = 0;
+    if (!epi_cil_pair_cone(w, pb, w->pmin[b], pa, D2, D, jcb, c + 2, c + 3)) c[3] = 0;
+  }
+  n->pairs += 2 * (size_t)np;
+  const double *PA = P_in + a * m;
+  double *outa = P_out + a * m;
+  for (int i = 0; i < np; i++) {
+    const size_t b = (size_t)g->item[bt->pt[i]];
+    const double Dx = bt->pdx[i], Dy = bt->pdy[i], pb = w->sp[bt->pt[i]];
+    const int *c = bt->pc + 4 * i;
+    if (bt->n + 2 * m > flush_at) batch_flush(w, bt, n);
+#if EPI_CIL_HAVE_AVX2
+    if (w->simd) {
+      way_candidates_avx2(w, bt, PA, P_in + b * m, pb, Dx, Dy, c[0], c[1], outa);
+      way_candidates_avx2(w, bt, P_in + b * m, PA, pa, -Dx, -Dy, c[2], c[3], P_out + b * m);
+      continue;
+    }
+#endif
+    way_candidates(w, bt, PA, P_in + b * m, pb, Dx, Dy, c[0], c[1], outa);
+    way_candidates(w, bt, P_in + b * m, PA, pa, -Dx, -Dy, c[2], c[3], P_out + b * m);
+  }
+}
+
 int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
                   const double *cy, const double *P_in, double *P_out)
 {
@@ -800,50 +852,28 @@ int epi_cil_apply(epi_cil *w, const epi_box *box, size_t nc, const double *cx,
     const double ax = w->sx[ta], ay = w->sy[ta];
     int32_t bins[9];
     int nb = epi_cell_grid_block(g, a, bins);
+    int np = 0;
     for (int q = 0; q < nb; q++) {
-      /* only the cells after A in bin order (each bin is a run of that order) */
+      /* only the cells after A in bin order (each bin is a run of that order); the pairs
+       * whose contours can overlap listed without a branch on the (unpredictable) test */
       const int32_t t0 = g->start[bins[q]] > (int32_t)ta ? g->start[bins[q]] : (int32_t)ta + 1;
       for (int32_t t = t0; t < g->start[bins[q] + 1]; t++) {
         const double pb = w->sp[t];
-        if (pb == 0) continue;
         double Dx = ax - w->sx[t], Dy = ay - w->sy[t];
         epi_box_minimg(box, &Dx, &Dy);
-        double reach = pa + pb, D2 = Dx * Dx + Dy * Dy;
-        if (D2 >= reach * reach) continue;
-        const size_t b = (size_t)g->item[t];
-        if (!copied[b]) {
-          memcpy(P_out + b * m, P_in + b * m, (size_t)m * sizeof *P_out);
-          copied[b] = 1;
+        const double reach = pa + pb, D2 = Dx * Dx + Dy * Dy;
+        bt->pt[np] = t;
+        bt->pdx[np] = Dx;
+        bt->pdy[np] = Dy;
+        bt->pd2[np] = D2;
+        np += (pb != 0) & (D2 < reach * reach);
+        if (np == CIL_PAIRS) {
+          cell_pairs(w, bt, &n, P_in, P_out, a, pa, np, flush_at);
+          np = 0;
         }
-        n.pairs += 2;
-        /* shared by the two ways: |D|, and the cones' centres (the direction of -D from
-         * A, and half a turn from it, the direction of D, from B) */
-        const double D = sqrt(D2);
-        const float jca = direction_f((float)-Dx, (float)-Dy, (float)w->inv_dphi);
-        const float jcb = jca + 0.5f * (float)m < (float)m ? jca + 0.5f * (float)m
-                                                            : jca - 0.5f * (float)m;
-        if (bt->n + 2 * m > flush_at) batch_flush(w, bt, &n);
-#if EPI_CIL_HAVE_AVX2
-        if (w->simd) {
-          /* both cones first, so that their chains of dependent operations overlap */
-          int ja, na, jb, nb2;
-          const int ca = epi_cil_pair_cone(w, pa, w->pmin[a], pb, D2, D, jca, &ja, &na);
-          const int cb = epi_cil_pair_cone(w, pb, w->pmin[b], pa, D2, D, jcb, &jb, &nb2);
-          if (ca)
-            way_candidates_avx2(w, bt, P_in + a * m, P_in + b * m, pb, Dx, Dy, ja, na,
-                                P_out + a * m);
-          if (cb)
-            way_candidates_avx2(w, bt, P_in + b * m, P_in + a * m, pa, -Dx, -Dy, jb, nb2,
-                                P_out + b * m);
-          continue;
-        }
-#endif
-        way_candidates(w, bt, P_in + a * m, pa, w->pmin[a], P_in + b * m, pb, Dx, Dy, D2, D,
-                       jca, P_out + a * m);
-        way_candidates(w, bt, P_in + b * m, pb, w->pmin[b], P_in + a * m, pa, -Dx, -Dy, D2, D,
-                       jcb, P_out + b * m);
       }
     }
+    cell_pairs(w, bt, &n, P_in, P_out, a, pa, np, flush_at);
   }
   batch_flush(w, bt, &n);
   w->n_pairs = n.pairs;
