@@ -27,6 +27,16 @@ typedef struct {
   double Dx, Dy;
 } cil_way;
 
+/* The state of the retractions' walks still going: the tip d and the path v back to X's
+ * centre (relative to Y's centre), the ray's length, the position s on the path, Y's sector k
+ * and row yo, and the tip's index q in the list of tips inside. */
+#define CIL_N (EPI_CIL_BATCH + EPI_CIL_WALK_PAD)
+typedef struct {
+  double dx[CIL_N], dy[CIL_N], vx[CIL_N], vy[CIL_N], len[CIL_N], s[CIL_N];
+  int64_t yo[CIL_N];
+  int32_t k[CIL_N], q[CIL_N];
+} cil_walks;
+
 /* The candidates of many ways (the pairs of several cells' turns, until CIL_FLUSH), so that
  * the sector tests and the retractions run as long loops instead of a few iterations per
  * pair (the branches that end short loops mispredict, and the vectorised guesses need many).
@@ -40,17 +50,13 @@ struct epi_cil_batch {
   int kin[EPI_CIL_BATCH], flag[EPI_CIL_BATCH];
   ptrdiff_t yo[EPI_CIL_BATCH + EPI_CIL_WALK_PAD]; /* PY - P of the candidate's way */
   double tx[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], ty[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  /* The retractions' sector walks, one step for every walk at a time (walk_pass_avx2): the
-   * state of the walks still going (their tips d, paths v, lengths, positions s on the path,
-   * sectors k, B's rows yo), compacted after every step, and each tip's result by its index
-   * in the list of tips inside (id).  EPI_CIL_WALK_PAD more entries for the last vector. */
-  double wdx[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wdy[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  double wvx[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wvy[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  double wlen[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], ws[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  double wout[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  int64_t wyo[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  int32_t wk[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], wid[EPI_CIL_BATCH + EPI_CIL_WALK_PAD];
-  int32_t wst[EPI_CIL_BATCH + EPI_CIL_WALK_PAD], fb[EPI_CIL_BATCH], idx[EPI_CIL_BATCH];
+  /* The retractions' sector walks, one step of every walk at a time (walk_pass_avx2): the
+   * walks still going (two buffers: each step reads one, writes the other), the walks
+   * finished (rq: which, rv: length), the walks left to retract_from (fb), and each tip's
+   * length by its index in the list of tips inside (res). */
+  cil_walks walk[2];
+  int32_t rq[CIL_N], fb[EPI_CIL_BATCH], idx[EPI_CIL_BATCH];
+  double rv[CIL_N];
   double res[EPI_CIL_BATCH];
   /* epi_cil_apply's pairs of the current cell A (cell_pairs) and their cones */
   int32_t pt[CIL_PAIRS];
@@ -532,15 +538,31 @@ __attribute__((target("avx2"))) static void batch_sectors_avx2(const epi_cil *w,
 #endif
 
 #if EPI_CIL_HAVE_AVX2
-/* One step of retract_from's sector walk for the walks [0, n) of the batch, 4 at a time:
- * retract_from's IEEE operations in its order, lane by lane (the divisions done for every
- * lane and the results selected, where retract_from divides only when it uses the quotient:
- * the selected values are the same).  Each walk's status wst: 1 finished with its length in
- * wout, 0 to go on in sector wk from ws (both updated), 2 for retract_from itself (the path
- * runs through B's centre, where retract_from looks the sector up again).  The entries
- * [n, n + 3] are read and written (padding). */
-__attribute__((target("avx2"))) static void walk_pass_avx2(const epi_cil *w, epi_cil_batch *bt,
-                                                           int n)
+#define CIL_AVX2_INLINE static inline __attribute__((target("avx2"), always_inline))
+/* v's lanes kept by perm (a row of cil_keep_*) stored from dst on, a whole vector */
+CIL_AVX2_INLINE void keep_pd(double *dst, __m256d v, __m256i perm)
+{
+  _mm256_storeu_pd(dst, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), perm)));
+}
+CIL_AVX2_INLINE void keep_epi64(int64_t *dst, __m256i v, __m256i perm)
+{
+  _mm256_storeu_si256((__m256i *)dst, _mm256_permutevar8x32_epi32(v, perm));
+}
+CIL_AVX2_INLINE void keep_epi32(int32_t *dst, __m128i v, __m256i perm32)
+{
+  _mm_storeu_si128((__m128i *)dst, _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+                                       _mm256_castsi128_si256(v), perm32)));
+}
+
+/* One step of retract_from's sector walk for the n walks of S, 4 at a time: retract_from's
+ * IEEE operations in its order, lane by lane (the divisions done for every lane and the
+ * results selected, where retract_from divides only when it uses the quotient: the selected
+ * values are the same).  The walks finished are appended to bt->rq, rv (*nr of them), those
+ * through Y's centre (where retract_from looks the sector up again) to bt->fb (*nf), and the
+ * others, a sector on, to D; returns how many.  S's entries [n, n + 3] are read (padding). */
+__attribute__((target("avx2"))) static int walk_pass_avx2(const epi_cil *w, epi_cil_batch *bt,
+                                                          const cil_walks *S, int n,
+                                                          cil_walks *D, int *nr, int *nf)
 {
   const int m = w->m;
   const double *P = bt->P, *c = w->cosj, *sn = w->sinj;
@@ -548,20 +570,21 @@ __attribute__((target("avx2"))) static void walk_pass_avx2(const epi_cil *w, epi
   const __m256d one = _mm256_set1_pd(1.0), inf = _mm256_set1_pd(INFINITY);
   const __m256d tiny = _mm256_set1_pd(1e-24), sign = _mm256_set1_pd(-0.0);
   const __m128i vm = _mm_set1_epi32(m), vm1 = _mm_set1_epi32(m - 1), vone = _mm_set1_epi32(1);
-  const __m128i vzero = _mm_setzero_si128(), st1 = _mm_set1_epi32(1), st2 = _mm_set1_epi32(2);
+  const __m128i vzero = _mm_setzero_si128();
+  int nn = 0, r = *nr;
   for (int q = 0; q < n; q += 4) {
-    const __m128i k = _mm_loadu_si128((const __m128i *)(bt->wk + q));
+    const __m128i k = _mm_loadu_si128((const __m128i *)(S->k + q));
     const __m128i kp1 = _mm_add_epi32(k, vone);
     const __m128i k1 = _mm_andnot_si128(_mm_cmpeq_epi32(kp1, vm), kp1);
-    const __m256i yo = _mm256_loadu_si256((const __m256i *)(bt->wyo + q));
+    const __m256i yo = _mm256_loadu_si256((const __m256i *)(S->yo + q));
     const __m256d pk = _mm256_i64gather_pd(P, _mm256_add_epi64(yo, _mm256_cvtepi32_epi64(k)), 8);
     const __m256d pk1 =
         _mm256_i64gather_pd(P, _mm256_add_epi64(yo, _mm256_cvtepi32_epi64(k1)), 8);
     const __m256d ck = _mm256_i32gather_pd(c, k, 8), sk = _mm256_i32gather_pd(sn, k, 8);
     const __m256d ck1 = _mm256_i32gather_pd(c, kp1, 8), sk1 = _mm256_i32gather_pd(sn, kp1, 8);
-    const __m256d dx = _mm256_loadu_pd(bt->wdx + q), dy = _mm256_loadu_pd(bt->wdy + q);
-    const __m256d vx = _mm256_loadu_pd(bt->wvx + q), vy = _mm256_loadu_pd(bt->wvy + q);
-    const __m256d len = _mm256_loadu_pd(bt->wlen + q), s = _mm256_loadu_pd(bt->ws + q);
+    const __m256d dx = _mm256_loadu_pd(S->dx + q), dy = _mm256_loadu_pd(S->dy + q);
+    const __m256d vx = _mm256_loadu_pd(S->vx + q), vy = _mm256_loadu_pd(S->vy + q);
+    const __m256d len = _mm256_loadu_pd(S->len + q), s = _mm256_loadu_pd(S->s + q);
     /* ex = pk1 ck1 - pk ck, ey = pk1 sk1 - pk sk */
     const __m256d ex = _mm256_sub_pd(_mm256_mul_pd(pk1, ck1), _mm256_mul_pd(pk, ck));
     const __m256d ey = _mm256_sub_pd(_mm256_mul_pd(pk1, sk1), _mm256_mul_pd(pk, sk));
@@ -600,23 +623,38 @@ __attribute__((target("avx2"))) static void walk_pass_avx2(const epi_cil *w, epi
     const __m256d near = _mm256_cmp_pd(
         _mm256_add_pd(_mm256_mul_pd(qx, qx), _mm256_mul_pd(qy, qy)), _mm256_mul_pd(tiny, r2),
         _CMP_LE_OQ);
-    /* the lanes' 64-bit masks as 32-bit ones */
-    const __m128i edge32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
-        _mm256_castpd_si256(edge), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
-    const __m128i outs32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
-        _mm256_castpd_si256(out_side), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
-    const __m128i near32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
-        _mm256_castpd_si256(near), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+    const int valid = n - q >= 4 ? 15 : (1 << (n - q)) - 1;
+    const int doneb = _mm256_movemask_pd(_mm256_or_pd(edge, out_side)) & valid;
+    const int nearb = _mm256_movemask_pd(near) & valid & ~doneb;
+    const int goon = valid & ~doneb & ~nearb;
+    const __m128i qv = _mm_loadu_si128((const __m128i *)(S->q + q));
+    /* the walks finished */
+    keep_pd(bt->rv + r, _mm256_blendv_pd(zero, L, edge),
+            _mm256_loadu_si256((const __m256i *)cil_keep_pd[doneb]));
+    keep_epi32(bt->rq + r, qv, _mm256_loadu_si256((const __m256i *)cil_keep_epi32[doneb]));
+    r += __builtin_popcount((unsigned)doneb);
+    /* the walks going on, into the next sector */
     const __m128i lo32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
         _mm256_castpd_si256(lo_first), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
-    const __m128i done = _mm_or_si128(edge32, outs32);
-    const __m128i st = _mm_blendv_epi8(_mm_and_si128(near32, st2), st1, done);
     const __m128i kdown = _mm_blendv_epi8(_mm_sub_epi32(k, vone), vm1, _mm_cmpeq_epi32(k, vzero));
-    _mm_storeu_si128((__m128i *)(bt->wk + q), _mm_blendv_epi8(k1, kdown, lo32));
-    _mm_storeu_si128((__m128i *)(bt->wst + q), st);
-    _mm256_storeu_pd(bt->ws + q, s_new);
-    _mm256_storeu_pd(bt->wout + q, _mm256_blendv_pd(zero, L, edge));
+    const __m256i gp = _mm256_loadu_si256((const __m256i *)cil_keep_pd[goon]);
+    const __m256i gp32 = _mm256_loadu_si256((const __m256i *)cil_keep_epi32[goon]);
+    keep_pd(D->dx + nn, dx, gp);
+    keep_pd(D->dy + nn, dy, gp);
+    keep_pd(D->vx + nn, vx, gp);
+    keep_pd(D->vy + nn, vy, gp);
+    keep_pd(D->len + nn, len, gp);
+    keep_pd(D->s + nn, s_new, gp);
+    keep_epi64(D->yo + nn, yo, gp);
+    keep_epi32(D->k + nn, _mm_blendv_epi8(k1, kdown, lo32), gp32);
+    keep_epi32(D->q + nn, qv, gp32);
+    nn += __builtin_popcount((unsigned)goon);
+    if (__builtin_expect(nearb != 0, 0))
+      for (int l = 0; l < 4; l++)
+        if (nearb >> l & 1) bt->fb[(*nf)++] = S->q[q + l];
   }
+  *nr = r;
+  return nn;
 }
 #endif
 
@@ -631,54 +669,41 @@ __attribute__((target("avx2"))) static void batch_walks_avx2(const epi_cil *w,
                                                              size_t *n_scalar)
 {
   const double *c = w->cosj, *sn = w->sinj;
+  cil_walks *W = &bt->walk[0];
   for (int i = 0; i < ni; i++) {
     const int q = bt->idx[i];
     const cil_way *wy = &bt->way[bt->cw[q]];
     const int j = bt->cj[q];
     const double len = wy->PX[j];
-    bt->wdx[i] = bt->tx[q];
-    bt->wdy[i] = bt->ty[q];
-    bt->wvx[i] = -len * c[j];
-    bt->wvy[i] = -len * sn[j];
-    bt->wlen[i] = len;
-    bt->ws[i] = 0;
-    bt->wk[i] = bt->kin[q];
-    bt->wyo[i] = bt->yo[q];
-    bt->wid[i] = i;
+    W->dx[i] = bt->tx[q];
+    W->dy[i] = bt->ty[q];
+    W->vx[i] = -len * c[j];
+    W->vy[i] = -len * sn[j];
+    W->len[i] = len;
+    W->s[i] = 0;
+    W->k[i] = bt->kin[q];
+    W->yo[i] = bt->yo[q];
+    W->q[i] = i;
   }
-  int n = ni, nf = 0;
+  int n = ni, nf = 0, nr = 0;
   for (int pass = 0; pass < CIL_WALK_PASSES && n > 0; pass++) {
+    cil_walks *S = &bt->walk[pass & 1];
+    W = &bt->walk[(pass + 1) & 1];
     for (int q = n; q < n + EPI_CIL_WALK_PAD; q++) { /* the last vector's padding */
-      bt->wdx[q] = bt->wdx[0];
-      bt->wdy[q] = bt->wdy[0];
-      bt->wvx[q] = bt->wvx[0];
-      bt->wvy[q] = bt->wvy[0];
-      bt->wlen[q] = bt->wlen[0];
-      bt->ws[q] = bt->ws[0];
-      bt->wk[q] = bt->wk[0];
-      bt->wyo[q] = bt->wyo[0];
+      S->dx[q] = S->dx[0];
+      S->dy[q] = S->dy[0];
+      S->vx[q] = S->vx[0];
+      S->vy[q] = S->vy[0];
+      S->len[q] = S->len[0];
+      S->s[q] = S->s[0];
+      S->k[q] = S->k[0];
+      S->yo[q] = S->yo[0];
+      S->q[q] = S->q[0];
     }
-    walk_pass_avx2(w, bt, n);
-    int nn = 0;
-    for (int q = 0; q < n; q++) {
-      const int id = bt->wid[q], st = bt->wst[q];
-      bt->res[id] = bt->wout[q];
-      bt->fb[nf] = id;
-      nf += st == 2;
-      bt->wdx[nn] = bt->wdx[q];
-      bt->wdy[nn] = bt->wdy[q];
-      bt->wvx[nn] = bt->wvx[q];
-      bt->wvy[nn] = bt->wvy[q];
-      bt->wlen[nn] = bt->wlen[q];
-      bt->ws[nn] = bt->ws[q];
-      bt->wk[nn] = bt->wk[q];
-      bt->wyo[nn] = bt->wyo[q];
-      bt->wid[nn] = id;
-      nn += st == 0;
-    }
-    n = nn;
+    n = walk_pass_avx2(w, bt, S, n, W, &nr, &nf);
   }
-  for (int q = 0; q < n; q++) bt->fb[nf++] = bt->wid[q];
+  for (int q = 0; q < n; q++) bt->fb[nf++] = W->q[q];
+  for (int i = 0; i < nr; i++) bt->res[bt->rq[i]] = bt->rv[i];
   *n_scalar += (size_t)nf;
   for (int f = 0; f < nf; f++) {
     const int i = bt->fb[f], q = bt->idx[i];
