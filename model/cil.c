@@ -40,7 +40,7 @@ typedef struct {
 /* The candidates of many ways (the pairs of several cells' turns, until CIL_FLUSH), so that
  * the sector tests and the retractions run as long loops instead of a few iterations per
  * pair (the branches that end short loops mispredict, and the vectorised guesses need many).
- * About 320 KB, once per workspace. */
+ * About 1 MB, once per workspace (a flush touches the first ~1100 entries of each array). */
 struct epi_cil_batch {
   int n, nways;
   cil_way way[EPI_CIL_BATCH];
@@ -58,6 +58,10 @@ struct epi_cil_batch {
   int32_t rq[CIL_N], fb[EPI_CIL_BATCH], idx[EPI_CIL_BATCH];
   double rv[CIL_N];
   double res[EPI_CIL_BATCH];
+  /* Which lanes of 4 to keep, by the mask of the lanes kept: the lanes' indices in order, as
+   * pairs of 32-bit halves (doubles) and as 32-bit lanes (the AVX2 code's permutations; set
+   * by epi_cil_alloc) */
+  int32_t perm_pd[16][8], perm_epi32[16][8];
   /* epi_cil_apply's pairs of the current cell A (cell_pairs) and their cones */
   int32_t pt[CIL_PAIRS];
   double pdx[CIL_PAIRS], pdy[CIL_PAIRS], pd2[CIL_PAIRS];
@@ -92,6 +96,22 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
       !w->cone_half || !w->copied || !w->batch) {
     epi_cil_free(w);
     return NULL;
+  }
+  for (int bits = 0; bits < 16; bits++) {
+    int t = 0;
+    for (int i = 0; i < 4; i++)
+      if (bits >> i & 1) {
+        w->batch->perm_epi32[bits][t] = i;
+        w->batch->perm_pd[bits][2 * t] = 2 * i;
+        w->batch->perm_pd[bits][2 * t + 1] = 2 * i + 1;
+        t++;
+      }
+    for (; t < 4; t++) { /* the lanes past the kept ones: any (lane 0) */
+      w->batch->perm_epi32[bits][t] = 0;
+      w->batch->perm_pd[bits][2 * t] = 0;
+      w->batch->perm_pd[bits][2 * t + 1] = 1;
+    }
+    for (t = 4; t < 8; t++) w->batch->perm_epi32[bits][t] = 0;
   }
   for (int j = 0; j < m; j++) {
     w->cosj[j] = cos(j * w->dphi);
@@ -418,27 +438,10 @@ static void way_candidates(const epi_cil *w, epi_cil_batch *bt, const double *PX
 }
 
 #if EPI_CIL_HAVE_AVX2
-/* Which lanes of 4 to keep, by the mask of the lanes kept: the lanes' indices in order, as
- * pairs of 32-bit halves (doubles) and as 32-bit lanes. */
-static const int32_t cil_keep_pd[16][8] = {
-  {0, 1, 0, 1, 0, 1, 0, 1}, {0, 1, 0, 1, 0, 1, 0, 1}, {2, 3, 0, 1, 0, 1, 0, 1},
-  {0, 1, 2, 3, 0, 1, 0, 1}, {4, 5, 0, 1, 0, 1, 0, 1}, {0, 1, 4, 5, 0, 1, 0, 1},
-  {2, 3, 4, 5, 0, 1, 0, 1}, {0, 1, 2, 3, 4, 5, 0, 1}, {6, 7, 0, 1, 0, 1, 0, 1},
-  {0, 1, 6, 7, 0, 1, 0, 1}, {2, 3, 6, 7, 0, 1, 0, 1}, {0, 1, 2, 3, 6, 7, 0, 1},
-  {4, 5, 6, 7, 0, 1, 0, 1}, {0, 1, 4, 5, 6, 7, 0, 1}, {2, 3, 4, 5, 6, 7, 0, 1},
-  {0, 1, 2, 3, 4, 5, 6, 7}};
-static const int32_t cil_keep_epi32[16][8] = {
-  {0, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0, 0, 0},
-  {0, 1, 0, 0, 0, 0, 0, 0}, {2, 0, 0, 0, 0, 0, 0, 0}, {0, 2, 0, 0, 0, 0, 0, 0},
-  {1, 2, 0, 0, 0, 0, 0, 0}, {0, 1, 2, 0, 0, 0, 0, 0}, {3, 0, 0, 0, 0, 0, 0, 0},
-  {0, 3, 0, 0, 0, 0, 0, 0}, {1, 3, 0, 0, 0, 0, 0, 0}, {0, 1, 3, 0, 0, 0, 0, 0},
-  {2, 3, 0, 0, 0, 0, 0, 0}, {0, 2, 3, 0, 0, 0, 0, 0}, {1, 2, 3, 0, 0, 0, 0, 0},
-  {0, 1, 2, 3, 0, 0, 0, 0}};
-
-/* way_candidates with AVX2, the cone (j0, nj) given: 4 rays of it at a time (each run up to the
- * wrap at ray m read with masked loads), the kept lanes packed by a permutation from the
- * tables above; the same IEEE operations as way_candidates, so the same candidates with the
- * same tips.  Stores whole vectors (the batch's padding). */
+/* way_candidates with AVX2, the cone (j0, nj) given: 4 rays of it at a time (each run up to
+ * the wrap at ray m read with masked loads), the kept lanes packed by a permutation from the
+ * batch's perm_* tables; the same IEEE operations as way_candidates, so the same candidates
+ * with the same tips.  Stores whole vectors (the batch's padding). */
 __attribute__((target("avx2"))) static void way_candidates_avx2(
     const epi_cil *w, epi_cil_batch *bt, const double *PX, const double *PY, double py,
     double Dx, double Dy, int j0, int nj, double *out)
@@ -468,8 +471,8 @@ __attribute__((target("avx2"))) static void way_candidates_avx2(
       const __m256d keep = _mm256_and_pd(_mm256_cmp_pd(r2, vpy2, _CMP_LT_OQ),
                                          _mm256_cmp_pd(L, zero, _CMP_GT_OQ));
       const int bits = _mm256_movemask_pd(keep);
-      const __m256i pd = _mm256_loadu_si256((const __m256i *)cil_keep_pd[bits]);
-      const __m256i p32 = _mm256_loadu_si256((const __m256i *)cil_keep_epi32[bits]);
+      const __m256i pd = _mm256_loadu_si256((const __m256i *)bt->perm_pd[bits]);
+      const __m256i p32 = _mm256_loadu_si256((const __m256i *)bt->perm_epi32[bits]);
       _mm256_storeu_pd(bt->tx + n, _mm256_castps_pd(_mm256_permutevar8x32_ps(
                                        _mm256_castpd_ps(dx), pd)));
       _mm256_storeu_pd(bt->ty + n, _mm256_castps_pd(_mm256_permutevar8x32_ps(
@@ -539,7 +542,7 @@ __attribute__((target("avx2"))) static void batch_sectors_avx2(const epi_cil *w,
 
 #if EPI_CIL_HAVE_AVX2
 #define CIL_AVX2_INLINE static inline __attribute__((target("avx2"), always_inline))
-/* v's lanes kept by perm (a row of cil_keep_*) stored from dst on, a whole vector */
+/* v's lanes kept by perm (a row of epi_cil_batch.perm_*) stored from dst on, a whole vector */
 CIL_AVX2_INLINE void keep_pd(double *dst, __m256d v, __m256i perm)
 {
   _mm256_storeu_pd(dst, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), perm)));
@@ -630,15 +633,15 @@ __attribute__((target("avx2"))) static int walk_pass_avx2(const epi_cil *w, epi_
     const __m128i qv = _mm_loadu_si128((const __m128i *)(S->q + q));
     /* the walks finished */
     keep_pd(bt->rv + r, _mm256_blendv_pd(zero, L, edge),
-            _mm256_loadu_si256((const __m256i *)cil_keep_pd[doneb]));
-    keep_epi32(bt->rq + r, qv, _mm256_loadu_si256((const __m256i *)cil_keep_epi32[doneb]));
+            _mm256_loadu_si256((const __m256i *)bt->perm_pd[doneb]));
+    keep_epi32(bt->rq + r, qv, _mm256_loadu_si256((const __m256i *)bt->perm_epi32[doneb]));
     r += __builtin_popcount((unsigned)doneb);
     /* the walks going on, into the next sector */
     const __m128i lo32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
         _mm256_castpd_si256(lo_first), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
     const __m128i kdown = _mm_blendv_epi8(_mm_sub_epi32(k, vone), vm1, _mm_cmpeq_epi32(k, vzero));
-    const __m256i gp = _mm256_loadu_si256((const __m256i *)cil_keep_pd[goon]);
-    const __m256i gp32 = _mm256_loadu_si256((const __m256i *)cil_keep_epi32[goon]);
+    const __m256i gp = _mm256_loadu_si256((const __m256i *)bt->perm_pd[goon]);
+    const __m256i gp32 = _mm256_loadu_si256((const __m256i *)bt->perm_epi32[goon]);
     keep_pd(D->dx + nn, dx, gp);
     keep_pd(D->dy + nn, dy, gp);
     keep_pd(D->vx + nn, vx, gp);

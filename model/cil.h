@@ -46,8 +46,9 @@ typedef struct {
   double *sx, *sy, *sp; /* [nc_cap]: centres and pmax in the grid's bin order */
   uint8_t *copied;   /* [nc_cap]: P_out's row already copied from P_in (epi_cil_apply) */
   epi_cil_batch *batch; /* epi_cil_apply's candidates (cil.c) */
-  int simd;          /* 1: epi_cil_apply's sector tests in AVX2 (set by epi_cil_alloc when the
-                      * processor has it; 0 forces the baseline code, same results) */
+  int simd;          /* 1: epi_cil_apply's cone loop, sector tests and retraction walks in
+                      * AVX2 (set by epi_cil_alloc when the processor has it; 0 forces the
+                      * baseline code, same results) */
   float *cone_half;  /* [EPI_CIL_CONE_BINS + 1]: acos(-1 + 2 i / BINS) m / (2 pi), rounded up */
   size_t nc_cap;
   /* statistics of the last epi_cil_apply */

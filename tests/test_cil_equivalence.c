@@ -8,7 +8,9 @@
  * - the two routines on the same input each cycle also give the same output, so a
  *   difference is reported at the first cycle where it happens; on a processor with AVX2
  *   the new routine runs there with its vectorised sector tests (epi_cil.simd) on even
- *   cycles and with the baseline code on odd ones, so both builds of it are compared.
+ *   cycles and with the baseline code on odd ones, so both builds of it are compared (the
+ *   AVX2 build: cone loop, sector tests and retraction walks; tests/test_cil_walks.c has the
+ *   cases these scenes rarely make).
  */
 #include <gsl/gsl_rng.h>
 #include <math.h>
