@@ -16,7 +16,8 @@
 #endif
 /* Pairs of a cell listed before their ways are processed (epi_cil_apply) */
 #define CIL_PAIRS 256
-/* lanes of walk_pass_avx2 */
+/* A vector's lanes: the arrays that the AVX2 code stores or reads whole vectors of have this
+ * many entries more */
 #define EPI_CIL_WALK_PAD 4
 
 /* One way of a pair of cells: cell X's rays PX against cell Y's contour PY, with X's centre
