@@ -63,6 +63,9 @@ struct epi_cil_batch {
    * pairs of 32-bit halves (doubles) and as 32-bit lanes (the AVX2 code's permutations; set
    * by epi_cil_alloc) */
   int32_t perm_pd[16][8], perm_epi32[16][8];
+  /* sector k's directions cos phi_k, sin phi_k, cos phi_k+1, sin phi_k+1 in one row (the
+   * AVX2 walks read a row a lane instead of gathering; set by epi_cil_alloc) */
+  double trig4[EPI_CIL_MAX_M][4];
   /* epi_cil_apply's pairs of the current cell A (cell_pairs) and their cones */
   int32_t pt[CIL_PAIRS];
   double pdx[CIL_PAIRS], pdy[CIL_PAIRS], pd2[CIL_PAIRS];
@@ -120,6 +123,12 @@ epi_cil *epi_cil_alloc(size_t nc, int m)
   }
   w->cosj[m] = w->cosj[0];
   w->sinj[m] = w->sinj[0];
+  for (int j = 0; j < m; j++) {
+    w->batch->trig4[j][0] = w->cosj[j];
+    w->batch->trig4[j][1] = w->sinj[j];
+    w->batch->trig4[j][2] = w->cosj[j + 1];
+    w->batch->trig4[j][3] = w->sinj[j + 1];
+  }
   /* cone_half[i] >= acos(g) m / (2 pi) for every g >= -1 + 2 i / BINS (acos decreases), with a
    * margin far above the float rounding of the index and of the value */
   for (int i = 0; i <= EPI_CIL_CONE_BINS; i++) {
@@ -569,7 +578,7 @@ __attribute__((target("avx2"))) static int walk_pass_avx2(const epi_cil *w, epi_
                                                           cil_walks *D, int *nr, int *nf)
 {
   const int m = w->m;
-  const double *P = bt->P, *c = w->cosj, *sn = w->sinj;
+  const double *P = bt->P;
   const __m256d sdp = _mm256_set1_pd(w->sin_dphi), zero = _mm256_setzero_pd();
   const __m256d one = _mm256_set1_pd(1.0), inf = _mm256_set1_pd(INFINITY);
   const __m256d tiny = _mm256_set1_pd(1e-24), sign = _mm256_set1_pd(-0.0);
@@ -581,11 +590,27 @@ __attribute__((target("avx2"))) static int walk_pass_avx2(const epi_cil *w, epi_
     const __m128i kp1 = _mm_add_epi32(k, vone);
     const __m128i k1 = _mm_andnot_si128(_mm_cmpeq_epi32(kp1, vm), kp1);
     const __m256i yo = _mm256_loadu_si256((const __m256i *)(S->yo + q));
-    const __m256d pk = _mm256_i64gather_pd(P, _mm256_add_epi64(yo, _mm256_cvtepi32_epi64(k)), 8);
-    const __m256d pk1 =
-        _mm256_i64gather_pd(P, _mm256_add_epi64(yo, _mm256_cvtepi32_epi64(k1)), 8);
-    const __m256d ck = _mm256_i32gather_pd(c, k, 8), sk = _mm256_i32gather_pd(sn, k, 8);
-    const __m256d ck1 = _mm256_i32gather_pd(c, kp1, 8), sk1 = _mm256_i32gather_pd(sn, kp1, 8);
+    /* Y's rays k and k + 1 (mod m) and the sectors' directions (trig4), lane by lane:
+     * plain loads, cheaper than gathers here */
+    const int k_0 = _mm_extract_epi32(k, 0), k_1 = _mm_extract_epi32(k, 1);
+    const int k_2 = _mm_extract_epi32(k, 2), k_3 = _mm_extract_epi32(k, 3);
+    const double *y0 = P + S->yo[q], *y1 = P + S->yo[q + 1], *y2 = P + S->yo[q + 2],
+                 *y3 = P + S->yo[q + 3];
+    const __m256d a02 = _mm256_set_m128d(_mm_set_pd(y2[k_2 + 1 == m ? 0 : k_2 + 1], y2[k_2]),
+                                         _mm_set_pd(y0[k_0 + 1 == m ? 0 : k_0 + 1], y0[k_0]));
+    const __m256d a13 = _mm256_set_m128d(_mm_set_pd(y3[k_3 + 1 == m ? 0 : k_3 + 1], y3[k_3]),
+                                         _mm_set_pd(y1[k_1 + 1 == m ? 0 : k_1 + 1], y1[k_1]));
+    const __m256d pk = _mm256_unpacklo_pd(a02, a13), pk1 = _mm256_unpackhi_pd(a02, a13);
+    const __m256d r0 = _mm256_loadu_pd(bt->trig4[k_0]);
+    const __m256d r1 = _mm256_loadu_pd(bt->trig4[k_1]);
+    const __m256d r2_ = _mm256_loadu_pd(bt->trig4[k_2]);
+    const __m256d r3 = _mm256_loadu_pd(bt->trig4[k_3]);
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+    const __m256d t2 = _mm256_unpacklo_pd(r2_, r3), t3 = _mm256_unpackhi_pd(r2_, r3);
+    const __m256d ck = _mm256_permute2f128_pd(t0, t2, 0x20);
+    const __m256d ck1 = _mm256_permute2f128_pd(t0, t2, 0x31);
+    const __m256d sk = _mm256_permute2f128_pd(t1, t3, 0x20);
+    const __m256d sk1 = _mm256_permute2f128_pd(t1, t3, 0x31);
     const __m256d dx = _mm256_loadu_pd(S->dx + q), dy = _mm256_loadu_pd(S->dy + q);
     const __m256d vx = _mm256_loadu_pd(S->vx + q), vy = _mm256_loadu_pd(S->vy + q);
     const __m256d len = _mm256_loadu_pd(S->len + q), s = _mm256_loadu_pd(S->s + q);
