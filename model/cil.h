@@ -46,14 +46,17 @@ typedef struct {
   double *sx, *sy, *sp; /* [nc_cap]: centres and pmax in the grid's bin order */
   uint8_t *copied;   /* [nc_cap]: P_out's row already copied from P_in (epi_cil_apply) */
   epi_cil_batch *batch; /* epi_cil_apply's candidates (cil.c) */
-  int simd;          /* 1: epi_cil_apply's sector tests in AVX2 (set by epi_cil_alloc when the
-                      * processor has it; 0 forces the baseline code, same results) */
+  int simd;          /* 1: epi_cil_apply's cone loop, sector tests and retraction walks in
+                      * AVX2 (set by epi_cil_alloc when the processor has it; 0 forces the
+                      * baseline code, same results) */
   float *cone_half;  /* [EPI_CIL_CONE_BINS + 1]: acos(-1 + 2 i / BINS) m / (2 pi), rounded up */
   size_t nc_cap;
   /* statistics of the last epi_cil_apply */
   size_t n_pairs;     /* pairs of cells close enough for their contours to overlap */
   size_t n_inside;    /* ray tips found inside another cell's contour */
   size_t n_retracted; /* rays shortened */
+  size_t n_walks_scalar; /* retractions the AVX2 walks left to the scalar walk (a path
+                          * through the other cell's centre, or longer than a few sectors) */
 } epi_cil;
 
 /* Workspace for up to nc cells (grows on demand) with 3 <= m <= EPI_CIL_MAX_M rays per
