@@ -279,6 +279,15 @@ static void goal_line(const char *what, double wall, double cpu, double goal)
 }
 
 #ifdef EPI_MCLIMIT
+/* goal_line with the ratio of the blocks' minima too (goals_floor): met when both the
+ * median ratio (CPU) and the minima's meet the goal. */
+static void goal_line_minima(const char *what, double wall, double cpu, double minima,
+                             double goal)
+{
+  printf("  goal: %-44s wall %5.2f  cpu %5.2f  minima %5.2f  (goal <= %.2f): %s\n", what, wall,
+         cpu, minima, goal, cpu <= goal && minima <= goal ? "met" : "not met");
+}
+
 /* One block of the floor kernel, ../shared/anchors/mclimit.c built by CMake with -DUSE_GSL
  * (not copied into the tree): a run of it at n cells (three repetitions of ~2 x 10^6
  * attempts); its median wall and CPU ns per attempt.  Returns 0, or -1 if it did not run. */
@@ -301,7 +310,11 @@ static int floor_block(long n, double *wall, double *cpu)
 }
 
 /* At 10^4 cells: displacements alone and the move mix against the floor, in NALT alternating
- * blocks (floor, displacement, mix); the medians of the blocks' ratios. */
+ * blocks (floor, displacement, mix); the medians of the blocks' ratios, and the ratio of the
+ * blocks' minima (CPU).  The minima guard against a host whose speed alternates with a period
+ * near a block's length: the slow phases may fall on the floor's blocks more often than on
+ * the engine's (a run at 18:15 UTC on 2026-12-15 had the floor at 80.6-116.3 ns and the
+ * median ratio at 1.54, the minima's at 2.15).  "met" needs both. */
 #define NALT 5
 static void goals_floor(const epi_mesh *base)
 {
@@ -315,6 +328,7 @@ static void goals_floor(const epi_mesh *base)
   od.weight[EPI_MOVE_SPLIT] = od.weight[EPI_MOVE_COLLAPSE] = 0.0;
   epi_mesh *m = tiled_tissue(base, 3, &p); /* 9216 cells */
   double rd[NALT], rdc[NALT], rm[NALT], rmc[NALT], fw[NALT], fc[NALT];
+  double min_f = INFINITY, min_d = INFINITY, min_m = INFINITY; /* CPU ns per attempt */
   for (int i = 0; i < NALT; i++) {
     if (floor_block(10000, &fw[i], &fc[i])) {
       printf("bench_mc: the floor kernel %s did not run: no floor goals\n", EPI_MCLIMIT);
@@ -326,6 +340,9 @@ static void goals_floor(const epi_mesh *base)
     const double d = time_mix_cpu(m, &p, &od, rng, 3000000, &dc);
     const double x = time_mix_cpu(m, &p, &o, rng, 3000000, &mc);
     rd[i] = d / fw[i], rdc[i] = dc / fc[i], rm[i] = x / fw[i], rmc[i] = mc / fc[i];
+    min_f = fc[i] < min_f ? fc[i] : min_f;
+    min_d = dc < min_d ? dc : min_d;
+    min_m = mc < min_m ? mc : min_m;
     printf("  block %d: floor %6.1f ns (cpu %6.1f)  displacement %6.1f (cpu %6.1f)  mix %6.1f "
            "(cpu %6.1f)\n", i + 1, fw[i], fc[i], d, dc, x, mc);
     fflush(stdout);
@@ -334,8 +351,10 @@ static void goals_floor(const epi_mesh *base)
   qsort(rdc, NALT, sizeof rdc[0], cmp_double);
   qsort(rm, NALT, sizeof rm[0], cmp_double);
   qsort(rmc, NALT, sizeof rmc[0], cmp_double);
-  goal_line("10^4 cells: displacement / floor", rd[NALT / 2], rdc[NALT / 2], 1.5);
-  goal_line("10^4 cells: move mix / floor", rm[NALT / 2], rmc[NALT / 2], 2.0);
+  goal_line_minima("10^4 cells: displacement / floor", rd[NALT / 2], rdc[NALT / 2],
+                   min_d / min_f, 1.5);
+  goal_line_minima("10^4 cells: move mix / floor", rm[NALT / 2], rmc[NALT / 2], min_m / min_f,
+                   2.0);
   epi_mesh_free(m);
   gsl_rng_free(rng);
 }
