@@ -51,8 +51,7 @@ static int ring_neighbours(const epi_mesh *m, int32_t w, int32_t *nb)
     const int32_t c = vc->cell[q];
     const int n = m->cell[c].n;
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    const int s = epi_ring_find(r, n, w);
-    if (s < 0) continue; /* not in a valid mesh */
+    const int s = epi_vertex_slot(vc, q);
     nb[d++] = r[epi_ring_next(s, n)].v;
     nb[d++] = r[epi_ring_prev(s, n)].v;
   }

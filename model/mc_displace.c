@@ -229,7 +229,7 @@ displace_local(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int
  * cells).  Near the ends (or with a non-finite perimeter) the minimum image is taken. */
 static inline __attribute__((always_inline)) int
 displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v, double nx,
-              double ny, epi_proposal *prop, epi_box_kind kind)
+              double ny, epi_proposal *prop, epi_box_kind kind, int always_minimg)
 {
   if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
   displace_init(m, v, nx, ny, prop);
@@ -244,6 +244,7 @@ displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int3
     most = cell->perim > most ? cell->perim : most;
     sum += cell->perim;
   }
+  if (always_minimg) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot);
   if (kind == EPI_BOX_OPEN) return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
   const double reach = NEAR_REACH * most;
   int inside = (ox >= reach) & (ox + reach < m->box.lx) & (sum < INFINITY);
@@ -252,32 +253,30 @@ displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int3
   return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
 }
 
+/* epi_displace_eval in each kind of box (a constant in each inlined copy). */
+static int displace_eval_box(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                             int32_t v, double nx, double ny, epi_proposal *prop,
+                             int always_minimg)
+{
+  switch (m->box.kind) {
+  case EPI_BOX_PERIODIC:
+    return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC, always_minimg);
+  case EPI_BOX_STRIPE:
+    return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE, always_minimg);
+  default: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN, always_minimg);
+  }
+}
+
 int epi_displace_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                              int32_t v, double nx, double ny, epi_proposal *prop)
 {
-  if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
-  displace_init(m, v, nx, ny, prop);
-  int slot[EPI_MAX_VCELLS];
-  for (int q = 0; q < prop->ncell; q++) {
-    if (m->cell[prop->cell[q]].n < 3) return EPI_EMESH;
-    slot[q] = epi_vertex_slot(&m->vcells[v], q);
-  }
-  switch (m->box.kind) {
-  case EPI_BOX_PERIODIC:
-    return displace_local(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC, 1, slot);
-  case EPI_BOX_STRIPE: return displace_local(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE, 1, slot);
-  default: return displace_local(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN, 1, slot);
-  }
+  return displace_eval_box(m, p, o, v, nx, ny, prop, 1);
 }
 
 int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
                       double nx, double ny, epi_proposal *prop)
 {
-  switch (m->box.kind) {
-  case EPI_BOX_PERIODIC: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC);
-  case EPI_BOX_STRIPE: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE);
-  default: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN);
-  }
+  return displace_eval_box(m, p, o, v, nx, ny, prop, 0);
 }
 
 int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
