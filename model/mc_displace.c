@@ -111,22 +111,25 @@ static int displace_outline_ok(const epi_mesh *m, const epi_pos_override *ov, ep
   return epi_prop_outline_ok(m, ov, prop->cell, prop->ncell, prop->n, prop->ring, ox, oy);
 }
 
-static void displace_init(const epi_mesh *m, int32_t v, double nx, double ny, epi_proposal *prop)
+/* ncell: v's cell count where the caller knows it as a constant (0: read it). */
+static inline __attribute__((always_inline)) void
+displace_init(const epi_mesh *m, int32_t v, double nx, double ny, epi_proposal *prop, int ncell)
 {
   prop->type = &epi_move_displace;
   prop->v = v;
   prop->w = -1;
   prop->pv[0] = nx;
   prop->pv[1] = ny;
-  prop->ncell = m->vcells[v].n;
-  for (int q = 0; q < prop->ncell; q++) prop->cell[q] = m->vcells[v].cell[q];
+  const int nc = ncell ? ncell : m->vcells[v].n;
+  prop->ncell = nc;
+  for (int q = 0; q < nc; q++) prop->cell[q] = m->vcells[v].cell[q];
 }
 
 int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double nx, double ny, epi_proposal *prop)
 {
   if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
-  displace_init(m, v, nx, ny, prop);
+  displace_init(m, v, nx, ny, prop, 0);
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
   const epi_pos_override ov = {{v, -1}, {nx, 0.0}, {ny, 0.0}};
   const int nc = prop->ncell;
@@ -154,13 +157,13 @@ int epi_displace_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_
 static inline __attribute__((always_inline)) int
 displace_local(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
                double nx, double ny, epi_proposal *prop, epi_box_kind kind, int wrap,
-               const int *slot)
+               const int *slot, int ncell)
 {
   const epi_box_kind mkind = wrap ? kind : EPI_BOX_OPEN; /* the minimum image's */
   disp_box b;
   disp_box_init(&m->box, &b);
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
-  const int nc = prop->ncell;
+  const int nc = ncell ? ncell : prop->ncell;
   const double wx = nx - ox, wy = ny - oy; /* v's new position in the frame of its old one */
   double ang[EPI_MAX_VCELLS][4], dE = 0.0;
   int free_at_v = 0;
@@ -229,41 +232,49 @@ displace_local(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int
  * cells).  Near the ends (or with a non-finite perimeter) the minimum image is taken. */
 static inline __attribute__((always_inline)) int
 displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v, double nx,
-              double ny, epi_proposal *prop, epi_box_kind kind, int always_minimg)
+              double ny, epi_proposal *prop, epi_box_kind kind, int always_minimg, int ncell)
 {
   if (!epi_confined_ok(o, nx, ny)) return EPI_EMESH;
-  displace_init(m, v, nx, ny, prop);
+  displace_init(m, v, nx, ny, prop, ncell);
   const epi_vertex_cells *vc = &m->vcells[v];
   const double ox = m->vxy[2 * v], oy = m->vxy[2 * v + 1];
+  const int nc = ncell ? ncell : prop->ncell;
   int slot[EPI_MAX_VCELLS];
   double most = 0.0, sum = 0.0; /* the largest perimeter; the sum, to catch a NaN */
-  for (int q = 0; q < prop->ncell; q++) {
+  for (int q = 0; q < nc; q++) {
     const epi_cell *cell = &m->cell[prop->cell[q]];
     if (cell->n < 3) return EPI_EMESH; /* not in a valid mesh */
     slot[q] = epi_vertex_slot(vc, q);
     most = cell->perim > most ? cell->perim : most;
     sum += cell->perim;
   }
-  if (always_minimg) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot);
-  if (kind == EPI_BOX_OPEN) return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
+  if (always_minimg) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot, ncell);
+  if (kind == EPI_BOX_OPEN) return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot, ncell);
   const double reach = NEAR_REACH * most;
   int inside = (ox >= reach) & (ox + reach < m->box.lx) & (sum < INFINITY);
   if (kind == EPI_BOX_PERIODIC) inside &= (oy >= reach) & (oy + reach < m->box.ly);
-  if (!inside) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot);
-  return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot);
+  if (!inside) return displace_local(m, p, o, v, nx, ny, prop, kind, 1, slot, ncell);
+  return displace_local(m, p, o, v, nx, ny, prop, kind, 0, slot, ncell);
 }
 
-/* epi_displace_eval in each kind of box (a constant in each inlined copy). */
+/* epi_displace_eval in each kind of box, and for a vertex of 3 cells (nearly all of them)
+ * with that count a constant: the loops over the cells are then unrolled (a constant in
+ * each inlined copy). */
 static int displace_eval_box(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                              int32_t v, double nx, double ny, epi_proposal *prop,
                              int always_minimg)
 {
+  const int three = m->vcells[v].n == 3;
   switch (m->box.kind) {
   case EPI_BOX_PERIODIC:
-    return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC, always_minimg);
+    if (three) return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC, always_minimg, 3);
+    return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_PERIODIC, always_minimg, 0);
   case EPI_BOX_STRIPE:
-    return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE, always_minimg);
-  default: return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN, always_minimg);
+    if (three) return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE, always_minimg, 3);
+    return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_STRIPE, always_minimg, 0);
+  default:
+    if (three) return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN, always_minimg, 3);
+    return displace_eval(m, p, o, v, nx, ny, prop, EPI_BOX_OPEN, always_minimg, 0);
   }
 }
 
