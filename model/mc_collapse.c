@@ -12,6 +12,8 @@
  * fallback where the local rule cannot decide (a cell that might span half a periodic box).
  * Metropolis rejects nearly every removal at the model's noise, so this evaluation is most
  * of what a removal costs (docs/performance.md, "Branch s7-collapse"). */
+#include <string.h>
+
 #include "ring_update.h"
 
 static int contains(const int32_t *a, int n, int32_t x)
@@ -84,13 +86,29 @@ static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, do
   for (int k = 0; k < dv; k++)
     if (nbv[k] != w && contains(nbw, dw, nbv[k])) return EPI_EMESH;
 
-  /* The cells around the merged vertex: the union of both sets. */
+  /* The cells around the merged vertex: the union of both sets, and the slots of v and of
+   * w in each (-1: not in that ring), as stored in their records (equal to a search of the
+   * rings in a mesh that passes epi_mesh_check; tests/test_mc_incremental.c). */
+  const epi_vertex_cells *vcv = &m->vcells[v], *vcw = &m->vcells[w];
   int32_t *cells = prop->cell;
+  int slot_v[EPI_PROP_MAXC], slot_w[EPI_PROP_MAXC];
   int ncell = 0;
-  for (int q = 0; q < m->vcells[v].n; q++) cells[ncell++] = m->vcells[v].cell[q];
-  for (int q = 0; q < m->vcells[w].n; q++) {
-    int32_t c = m->vcells[w].cell[q];
-    if (!contains(cells, ncell, c)) cells[ncell++] = c;
+  for (int q = 0; q < vcv->n; q++) {
+    cells[ncell] = vcv->cell[q];
+    slot_v[ncell] = epi_vertex_slot(vcv, q);
+    slot_w[ncell++] = -1;
+  }
+  const int nv_cells = ncell;
+  for (int q = 0; q < vcw->n; q++) {
+    const int32_t c = vcw->cell[q];
+    int j = -1;
+    for (int k = 0; k < nv_cells; k++) j = cells[k] == c ? k : j;
+    if (j < 0) {
+      j = ncell++;
+      cells[j] = c;
+      slot_v[j] = -1;
+    }
+    slot_w[j] = epi_vertex_slot(vcw, q);
   }
   if (ncell > EPI_MAX_VCELLS) return EPI_ECAP;
 
@@ -110,16 +128,16 @@ static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, do
     const int32_t c = cells[k];
     const int n = m->cell[c].n;
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    const int sv = epi_ring_find(r, n, v), sw = epi_ring_find(r, n, w);
+    const int sv = slot_v[k], sw = slot_w[k];
     epi_ring_slot *nr = prop->ring[k];
     int first = -1; /* the collapsing edge first -> first + 1 in this ring */
     topo->run[k] = sv >= 0 ? RUN_V : RUN_W;
     topo->free_vw[k] = 0;
     if (sv >= 0 && sw >= 0) {
-      if ((sv + 1) % n == sw) {
+      if (epi_ring_next(sv, n) == sw) {
         first = sv;
         topo->run[k] = RUN_VW;
-      } else if ((sw + 1) % n == sv) {
+      } else if (epi_ring_next(sw, n) == sv) {
         first = sw;
         topo->run[k] = RUN_WV;
       } else {
@@ -131,15 +149,18 @@ static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, do
       prop->pair[1] = r[first].nbr;
       if (n - 1 < 3) return EPI_EMESH;
     }
-    /* the ring without slot `first`, w renamed v; without branches on the slots (the
-     * position of `first` is as likely to be any) */
-    int len = 0, km = -1;
-    for (int t = 0; t < n; t++) {
-      const int merged = (r[t].v == w) | (r[t].v == v);
-      nr[len] = (epi_ring_slot){merged ? v : r[t].v, r[t].nbr};
-      km = merged && t != first ? len : km;
-      len += t != first; /* nr[len] is overwritten by the next slot */
+    /* the ring without slot `first`, w renamed v: a copy of the ring (its first line, for
+     * rings of up to 8 sides: a few moves instead of a select per slot), the slots after
+     * `first` moved down by one, and v's id in the merged slot (that of v or w that stays) */
+    if (n <= 8) memcpy(nr, r, 8 * sizeof *nr);
+    else memcpy(nr, r, (size_t)n * sizeof *nr);
+    int km = sv >= 0 ? sv : sw, len = n;
+    if (first >= 0) {
+      for (int t = first; t + 1 < n; t++) nr[t] = r[t + 1];
+      len = n - 1;
+      km = first + 1 == n ? 0 : first; /* the slot after `first`, moved down */
     }
+    nr[km].v = v;
     prop->n[k] = (uint8_t)len;
     topo->km[k] = km;
     /* m is on the outline when an edge at it is free (none is in a periodic box) */

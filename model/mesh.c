@@ -317,21 +317,54 @@ int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
   return 0;
 }
 
+/* The candidates are the next and the previous vertex in each of v's cells, in that order;
+ * a candidate is kept when it is its first occurrence among them (and the list is not full).
+ * That is the list of a search of the kept ones per candidate (until 2026-12-15): a repeat of
+ * a kept candidate is dropped both ways, and one of a dropped candidate was dropped because
+ * the list was full, as it stays.  The junction removal picks its edge in this order at
+ * every attempt (twice: the cycle's prefetch of the other end, then the proposal), so the
+ * first occurrences are found at once (SSE2: one compare of a candidate with all 16 slots)
+ * instead of by a loop per candidate over the kept ones (~350 instructions at a 3-fold
+ * vertex, docs/performance.md "Branch s8-mix"). */
 int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
 {
-  int d = 0;
+  _Static_assert(2 * EPI_MAX_VCELLS <= 16, "the candidates fit 16 slots");
   const epi_vertex_cells *vc = &m->vcells[v];
-  for (int q = 0; q < vc->n; q++) {
-    int32_t c = vc->cell[q];
-    int n = m->cell[c].n, s = epi_vertex_slot(vc, q);
+  const int nc = vc->n, ncand = 2 * nc;
+  _Alignas(16) int32_t cand[16];
+  for (int q = 0; q < nc; q++) {
+    const int32_t c = vc->cell[q];
+    const int n = m->cell[c].n, s = epi_vertex_slot(vc, q);
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    int32_t cand[2] = {r[epi_ring_next(s, n)].v, r[epi_ring_prev(s, n)].v};
-    for (int t = 0; t < 2; t++) {
-      int seen = 0;
-      for (int e = 0; e < d; e++) seen |= out[e] == cand[t]; /* no branch per entry */
-      if (!seen && d < EPI_MAX_VCELLS + 1) out[d++] = cand[t];
-    }
+    cand[2 * q] = r[epi_ring_next(s, n)].v;
+    cand[2 * q + 1] = r[epi_ring_prev(s, n)].v;
   }
+  int d = 0;
+  int32_t sink; /* where a candidate goes once the list is full (out has no room for it) */
+#ifdef __SSE2__
+  for (int i = ncand; i < 16; i++) cand[i] = 0; /* read, but only candidates before i count */
+  const __m128i *p = (const __m128i *)(const void *)cand;
+  const __m128i c0 = _mm_load_si128(p), c1 = _mm_load_si128(p + 1);
+  const __m128i c2 = _mm_load_si128(p + 2), c3 = _mm_load_si128(p + 3);
+  for (int i = 0; i < ncand; i++) {
+    const __m128i key = _mm_set1_epi32(cand[i]);
+    const __m128i lo = _mm_packs_epi32(_mm_cmpeq_epi32(c0, key), _mm_cmpeq_epi32(c1, key));
+    const __m128i hi = _mm_packs_epi32(_mm_cmpeq_epi32(c2, key), _mm_cmpeq_epi32(c3, key));
+    const unsigned eq = (unsigned)_mm_movemask_epi8(_mm_packs_epi16(lo, hi));
+    const int first = (eq & ((1u << i) - 1u)) == 0; /* no earlier candidate equals it */
+    const int room = d < EPI_MAX_VCELLS + 1;
+    *(room ? &out[d] : &sink) = cand[i];
+    d += first & room;
+  }
+#else
+  for (int i = 0; i < ncand; i++) {
+    int seen = 0;
+    for (int j = 0; j < i; j++) seen |= cand[j] == cand[i];
+    const int room = d < EPI_MAX_VCELLS + 1;
+    *(room ? &out[d] : &sink) = cand[i];
+    d += !seen & room;
+  }
+#endif
   return d;
 }
 

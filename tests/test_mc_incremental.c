@@ -18,6 +18,10 @@
  *  - every displacement is also evaluated with the minimum image taken at every position
  *    (epi_displace_eval_minimg): the same proposal bit for bit, where the O(1) evaluation
  *    skips it (a vertex far from the periodic box's ends) and where it does not;
+ *  - every junction removal's vertex has the neighbour list (which picks the edge) of the
+ *    search it replaced (neighbours_reference), and so has every vertex every 2000
+ *    proposals; every valid removal's new rings are those of the ring search it replaced
+ *    (removal_rings_same);
  *  - after every accepted move each vertex of the cells it touched (and a removal's renamed
  *    vertex) has its stored ring slots equal to a search of the rings, and every 2000
  *    proposals epi_mesh_check passes (it compares every vertex's slots).
@@ -95,6 +99,58 @@ static int slots_wrong(const epi_mesh *m, int32_t u)
   return wrong;
 }
 
+/* The distinct neighbours of v as epi_mesh_vertex_neighbours listed them until 2026-12-15
+ * (the oracle of its first-occurrence compare): the next and the previous vertex in each of
+ * v's cells (rings searched), each kept unless already kept, at most EPI_MAX_VCELLS + 1. */
+static int neighbours_reference(const epi_mesh *m, int32_t v, int32_t *out)
+{
+  int d = 0;
+  for (int q = 0; q < m->vcells[v].n; q++) {
+    const size_t c = (size_t)m->vcells[v].cell[q];
+    const int n = m->cell[c].n, s = epi_mesh_cell_slot(m, c, v);
+    const epi_ring_slot *r = epi_mesh_ring(m, c);
+    const int32_t cand[2] = {r[(s + 1) % n].v, r[(s + n - 1) % n].v};
+    for (int t = 0; t < 2; t++) {
+      int seen = 0;
+      for (int e = 0; e < d; e++) seen |= out[e] == cand[t];
+      if (!seen && d < EPI_MAX_VCELLS + 1) out[d++] = cand[t];
+    }
+  }
+  return d;
+}
+
+/* 1 when epi_mesh_vertex_neighbours(v) is neighbours_reference(v), entry for entry. */
+static int neighbours_same(const epi_mesh *m, int32_t v)
+{
+  int32_t a[EPI_MAX_VCELLS + 1], b[EPI_MAX_VCELLS + 1];
+  const int da = epi_mesh_vertex_neighbours(m, v, a), db = neighbours_reference(m, v, b);
+  return da == db && !memcmp(a, b, (size_t)da * sizeof a[0]);
+}
+
+/* 1 when a valid removal's new rings are those of the construction it had until
+ * 2026-12-15: in each cell of the proposal the ring searched for v and w, the slot where
+ * the edge v-w starts (if the ring has it) left out, w renamed v. */
+static int removal_rings_same(const epi_mesh *m, const epi_proposal *prop)
+{
+  for (int k = 0; k < prop->ncell; k++) {
+    const size_t c = (size_t)prop->cell[k];
+    const int n = m->cell[c].n;
+    const epi_ring_slot *r = epi_mesh_ring(m, c);
+    const int sv = epi_mesh_cell_slot(m, c, prop->v), sw = epi_mesh_cell_slot(m, c, prop->w);
+    const int first = sv >= 0 && sw >= 0 ? ((sv + 1) % n == sw ? sv : sw) : -1;
+    int len = 0;
+    for (int t = 0; t < n; t++) {
+      if (t == first) continue;
+      const int32_t id = r[t].v == prop->w ? prop->v : r[t].v;
+      if (len >= prop->n[k] || prop->ring[k][len].v != id || prop->ring[k][len].nbr != r[t].nbr)
+        return 0;
+      len++;
+    }
+    if (len != prop->n[k]) return 0;
+  }
+  return 1;
+}
+
 /* Whether two proposals are the same bits where the move reads them. */
 static int same_proposal(const epi_proposal *a, const epi_proposal *b)
 {
@@ -124,6 +180,7 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop, dou
   long tried[EPI_NMOVES] = {0}, accepted[EPI_NMOVES] = {0}, verdict_differs = 0;
   long disp_valid = 0, col_verdict_differs = 0, col_valid = 0, col_invalid = 0;
   long minimg_differs = 0, slots_differ = 0, checks_failed = 0;
+  long nbrs_differ = 0, rings_differ = 0;
   char why[256] = "";
   double worst_dE = 0.0, worst_touched = 0.0, worst_all = 0.0;
   double worst_col_dE = 0.0, worst_col_eval = 0.0;
@@ -159,6 +216,9 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop, dou
       epi_proposal full;
       rc = epi_propose_collapse_u(m, &p, &o, v, u, &prop);
       const int rc_full = epi_collapse_eval_full(m, &p, &o, v, u, &full);
+      nbrs_differ += !neighbours_same(m, v);
+      if (rc == EPI_OK && !removal_rings_same(m, &prop) && rings_differ++ < 5)
+        testlib_note("%s: removal %ld at vertex %d: new rings not the searched ones", name, t, v);
       if ((rc == EPI_OK) != (rc_full == EPI_OK)) {
         if (col_verdict_differs++ < 5)
           testlib_note("%s: removal %ld at vertex %d (u %.17g): O(1) says %d, full %d", name,
@@ -187,6 +247,7 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop, dou
     }
     if (t % 2000 == 1999) {
       for (size_t c = 0; c < m->nc; c++) worst_all = fmax(worst_all, cell_drift(m, &p, c));
+      for (size_t u = 0; u < m->nv; u++) nbrs_differ += !neighbours_same(m, (int32_t)u);
       if (epi_mesh_check(m, why, sizeof why) && checks_failed++ == 0)
         testlib_note("%s: proposal %ld: %s", name, t, why);
     }
@@ -211,6 +272,10 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop, dou
         name, worst_col_eval);
   CHECK(minimg_differs == 0, "%s: O(1) and with every minimum image: the same bits (%ld differ)",
         name, minimg_differs);
+  CHECK(nbrs_differ == 0, "%s: vertex neighbours as the search lists them (%ld differ)", name,
+        nbrs_differ);
+  CHECK(rings_differ == 0, "%s: removals' new rings as the search builds them (%ld differ)",
+        name, rings_differ);
   CHECK(slots_differ == 0, "%s: stored ring slots after the accepted moves (%ld wrong)", name,
         slots_differ);
   CHECK(checks_failed == 0, "%s: epi_mesh_check every 2000 proposals (%ld failed)", name,
