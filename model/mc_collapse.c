@@ -298,6 +298,45 @@ collapse_eval_local(const epi_mesh *m, const epi_params *p, epi_proposal *prop,
   return EPI_OK;
 }
 
+/* How far the positions the O(1) evaluation reads may lie from v: a ring vertex of a cell
+ * with v lies within half its perimeter P of v (along the shorter arc of the ring), one of
+ * a cell with w only within P / 2 of w and so within P / 2 + |w - v| of v; a convex cell's
+ * centroid lies within its farthest vertex.  The reach is therefore COLLAPSE_NEAR times the
+ * largest P plus |w - v| (bounded by |dx| + |dy|, twice the midpoint's offset): 0.6 rather
+ * than 0.5 leaves room for the rounding of the cached perimeters (and their drift between
+ * re-synchronisations, ~1e-12 relative) and of the offset, which is far smaller. */
+#define COLLAPSE_NEAR 0.6
+
+/* The O(1) evaluation in the box's kind.  As the displacement's (mc_displace.c,
+ * displace_eval): wrapped positions lie in [0, l] in a periodic direction, so when v lies
+ * farther than the reach R (above) from both ends of the box, every position read (within
+ * R of v) is its own minimum image about v, and epi_box_minimg_near would return each
+ * difference unchanged: the evaluation is then the open box's (the kind is read only by the
+ * minimum image; the box's periods still decide LOCAL_UNDECIDED), the same bits.
+ * always_minimg: take the minimum image everywhere (the oracle that the skip changes no bit,
+ * epi_collapse_eval_minimg). */
+static int collapse_eval_box(const epi_mesh *m, const epi_params *p, epi_proposal *prop,
+                             const collapse_topo *topo, int always_minimg)
+{
+  const epi_box_kind kind = m->box.kind;
+  double most = 0.0, sum = 0.0; /* the largest perimeter; the sum, to catch a NaN */
+  for (int k = 0; k < prop->ncell; k++) {
+    const double per = m->cell[prop->cell[k]].perim;
+    most = per > most ? per : most;
+    sum += per;
+  }
+  const double ox = m->vxy[2 * prop->v], oy = m->vxy[2 * prop->v + 1];
+  const double reach =
+      COLLAPSE_NEAR * most + 2.0 * (fabs(prop->pv[0] - ox) + fabs(prop->pv[1] - oy));
+  int inside = !always_minimg & (ox >= reach) & (ox + reach < m->box.lx) & (sum < INFINITY);
+  if (kind == EPI_BOX_PERIODIC) inside &= (oy >= reach) & (oy + reach < m->box.ly);
+  switch (inside ? EPI_BOX_OPEN : kind) {
+  case EPI_BOX_PERIODIC: return collapse_eval_local(m, p, prop, topo, EPI_BOX_PERIODIC);
+  case EPI_BOX_STRIPE: return collapse_eval_local(m, p, prop, topo, EPI_BOX_STRIPE);
+  default: return collapse_eval_local(m, p, prop, topo, EPI_BOX_OPEN);
+  }
+}
+
 int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double u, epi_proposal *prop)
 {
@@ -305,11 +344,17 @@ int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_
   const int rc = collapse_setup(m, o, v, u, prop, &topo);
   if (rc) return rc;
   prop->params = p;
-  switch (m->box.kind) {
-  case EPI_BOX_PERIODIC: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_PERIODIC);
-  case EPI_BOX_STRIPE: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_STRIPE);
-  default: return collapse_eval_local(m, p, prop, &topo, EPI_BOX_OPEN);
-  }
+  return collapse_eval_box(m, p, prop, &topo, 0);
+}
+
+int epi_collapse_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                             int32_t v, double u, epi_proposal *prop)
+{
+  collapse_topo topo;
+  const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  if (rc) return rc;
+  prop->params = p;
+  return collapse_eval_box(m, p, prop, &topo, 1);
 }
 
 int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,

@@ -17,7 +17,8 @@
  *    and P measured here, on a square and on each run's worst-conditioned cell.
  *  - every displacement is also evaluated with the minimum image taken at every position
  *    (epi_displace_eval_minimg): the same proposal bit for bit, where the O(1) evaluation
- *    skips it (a vertex far from the periodic box's ends) and where it does not;
+ *    skips it (a vertex far from the periodic box's ends) and where it does not; so is every
+ *    junction removal (epi_collapse_eval_minimg);
  *  - every junction removal's vertex has the neighbour list (which picks the edge) of the
  *    search it replaced (neighbours_reference), and so has every vertex every 2000
  *    proposals; every valid removal's new rings are those of the ring search it replaced
@@ -180,7 +181,7 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop, dou
   long tried[EPI_NMOVES] = {0}, accepted[EPI_NMOVES] = {0}, verdict_differs = 0;
   long disp_valid = 0, col_verdict_differs = 0, col_valid = 0, col_invalid = 0;
   long minimg_differs = 0, slots_differ = 0, checks_failed = 0;
-  long nbrs_differ = 0, rings_differ = 0;
+  long nbrs_differ = 0, rings_differ = 0, col_minimg_differs = 0;
   char why[256] = "";
   double worst_dE = 0.0, worst_touched = 0.0, worst_all = 0.0;
   double worst_col_dE = 0.0, worst_col_eval = 0.0;
@@ -216,6 +217,12 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop, dou
       epi_proposal full;
       rc = epi_propose_collapse_u(m, &p, &o, v, u, &prop);
       const int rc_full = epi_collapse_eval_full(m, &p, &o, v, u, &full);
+      epi_proposal wrapped;
+      const int rc_wrapped = epi_collapse_eval_minimg(m, &p, &o, v, u, &wrapped);
+      if ((rc_wrapped != rc || (rc == EPI_OK && !same_proposal(&prop, &wrapped))) &&
+          col_minimg_differs++ < 5)
+        testlib_note("%s: removal %ld at vertex %d: O(1) %d, with every minimum image %d "
+                     "(dE %.17g, %.17g)", name, t, v, rc, rc_wrapped, prop.dE, wrapped.dE);
       nbrs_differ += !neighbours_same(m, v);
       if (rc == EPI_OK && !removal_rings_same(m, &prop) && rings_differ++ < 5)
         testlib_note("%s: removal %ld at vertex %d: new rings not the searched ones", name, t, v);
@@ -272,6 +279,9 @@ static void run_case(const char *name, epi_scene *sc, int basal, long nprop, dou
         name, worst_col_eval);
   CHECK(minimg_differs == 0, "%s: O(1) and with every minimum image: the same bits (%ld differ)",
         name, minimg_differs);
+  CHECK(col_minimg_differs == 0,
+        "%s: removals: O(1) and with every minimum image: the same bits (%ld differ)", name,
+        col_minimg_differs);
   CHECK(nbrs_differ == 0, "%s: vertex neighbours as the search lists them (%ld differ)", name,
         nbrs_differ);
   CHECK(rings_differ == 0, "%s: removals' new rings as the search builds them (%ld differ)",
