@@ -331,7 +331,7 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
   _Static_assert(2 * EPI_MAX_VCELLS <= 16, "the candidates fit 16 slots");
   const epi_vertex_cells *vc = &m->vcells[v];
   const int nc = vc->n, ncand = 2 * nc;
-  _Alignas(16) int32_t cand[16];
+  _Alignas(16) int32_t cand[16] = {0}; /* all 16 are read; only those before i count */
   for (int q = 0; q < nc; q++) {
     const int32_t c = vc->cell[q];
     const int n = m->cell[c].n, s = epi_vertex_slot(vc, q);
@@ -342,7 +342,6 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
   int d = 0;
   int32_t sink; /* where a candidate goes once the list is full (out has no room for it) */
 #ifdef __SSE2__
-  for (int i = ncand; i < 16; i++) cand[i] = 0; /* read, but only candidates before i count */
   const __m128i *p = (const __m128i *)(const void *)cand;
   const __m128i c0 = _mm_load_si128(p), c1 = _mm_load_si128(p + 1);
   const __m128i c2 = _mm_load_si128(p + 2), c3 = _mm_load_si128(p + 3);
