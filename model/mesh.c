@@ -317,15 +317,32 @@ int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
   return 0;
 }
 
+/* The first occurrences among the ncand candidates (a constant where it is inlined: every
+ * compare of a candidate with the earlier ones then unrolled, without a branch). */
+static inline __attribute__((always_inline)) int first_occurrences(const int32_t *cand,
+                                                                   int ncand, int32_t *out)
+{
+  int d = 0;
+  int32_t sink; /* where a candidate goes once the list is full (out has no room for it) */
+  for (int i = 0; i < ncand; i++) {
+    int seen = 0;
+    for (int j = 0; j < i; j++) seen |= cand[j] == cand[i];
+    const int room = d < EPI_MAX_VCELLS + 1;
+    *(room ? &out[d] : &sink) = cand[i];
+    d += (!seen) & room;
+  }
+  return d;
+}
+
 /* The candidates are the next and the previous vertex in each of v's cells, in that order;
  * a candidate is kept when it is its first occurrence among them (and the list is not full).
  * That is the list of a search of the kept ones per candidate (until 2026-12-15): a repeat of
  * a kept candidate is dropped both ways, and one of a dropped candidate was dropped because
  * the list was full, as it stays.  The junction removal picks its edge in this order at
  * every attempt (twice: the cycle's prefetch of the other end, then the proposal), so the
- * first occurrences are found at once (SSE2: one compare of a candidate with all 16 slots)
- * instead of by a loop per candidate over the kept ones (~350 instructions at a 3-fold
- * vertex, docs/performance.md "Branch s8-mix"). */
+ * first occurrences are found without a loop per candidate over the kept ones (~350
+ * instructions at a 3-fold vertex, docs/performance.md "Branch s8-mix"): unrolled at a vertex
+ * of three cells, else one SSE2 compare of a candidate with all 16 slots. */
 int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
 {
   _Static_assert(2 * EPI_MAX_VCELLS <= 16, "the candidates fit 16 slots");
@@ -339,9 +356,11 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
     cand[2 * q] = r[epi_ring_next(s, n)].v;
     cand[2 * q + 1] = r[epi_ring_prev(s, n)].v;
   }
-  int d = 0;
-  int32_t sink; /* where a candidate goes once the list is full (out has no room for it) */
+  /* a vertex of three cells (nearly every one in a confluent tissue): 15 compares */
+  if (nc == 3) return first_occurrences(cand, 6, out);
 #ifdef __SSE2__
+  int d = 0;
+  int32_t sink;
   const __m128i *p = (const __m128i *)(const void *)cand;
   const __m128i c0 = _mm_load_si128(p), c1 = _mm_load_si128(p + 1);
   const __m128i c2 = _mm_load_si128(p + 2), c3 = _mm_load_si128(p + 3);
@@ -355,16 +374,10 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
     *(room ? &out[d] : &sink) = cand[i];
     d += first & room;
   }
-#else
-  for (int i = 0; i < ncand; i++) {
-    int seen = 0;
-    for (int j = 0; j < i; j++) seen |= cand[j] == cand[i];
-    const int room = d < EPI_MAX_VCELLS + 1;
-    *(room ? &out[d] : &sink) = cand[i];
-    d += !seen & room;
-  }
-#endif
   return d;
+#else
+  return first_occurrences(cand, ncand, out);
+#endif
 }
 
 int epi_mesh_vertex_fan(const epi_mesh *m, int32_t v, int32_t *faces, int32_t *nbrs)
