@@ -337,24 +337,28 @@ static int collapse_eval_box(const epi_mesh *m, const epi_params *p, epi_proposa
   }
 }
 
-int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
-                           int32_t v, double u, epi_proposal *prop)
+/* The proposal: its topology, then the O(1) evaluation (always_minimg: collapse_eval_box). */
+static inline __attribute__((always_inline)) int
+collapse_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
+                 double u, epi_proposal *prop, int always_minimg)
 {
   collapse_topo topo;
   const int rc = collapse_setup(m, o, v, u, prop, &topo);
   if (rc) return rc;
   prop->params = p;
-  return collapse_eval_box(m, p, prop, &topo, 0);
+  return collapse_eval_box(m, p, prop, &topo, always_minimg);
+}
+
+int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, double u, epi_proposal *prop)
+{
+  return collapse_propose(m, p, o, v, u, prop, 0);
 }
 
 int epi_collapse_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                              int32_t v, double u, epi_proposal *prop)
 {
-  collapse_topo topo;
-  const int rc = collapse_setup(m, o, v, u, prop, &topo);
-  if (rc) return rc;
-  prop->params = p;
-  return collapse_eval_box(m, p, prop, &topo, 1);
+  return collapse_propose(m, p, o, v, u, prop, 1);
 }
 
 int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
