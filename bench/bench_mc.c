@@ -20,8 +20,9 @@
  * drifts by tens of percent within minutes.
  *
  *   bench_mc [max_cells]     (default 1100000: all four sizes)
- *   bench_mc --profile displacement|mix CYCLES
- *       only CYCLES cycles of that move set on the 9216-cell tissue, inside profile_run, for
+ *   bench_mc --profile displacement|mix CYCLES [COPIES]
+ *       only CYCLES cycles of that move set on the 9216-cell tissue (COPIES x COPIES copies of
+ *       the base: 3; 1 is 10^3 cells, 10 is 10^5), inside profile_run, for
  *       `valgrind --tool=callgrind --toggle-collect=profile_run` (instruction, branch and cache
  *       counts per attempt, which do not depend on the host's load: docs/performance.md)
  */
@@ -456,10 +457,10 @@ __attribute__((noinline)) static void profile_run(epi_mesh *m, const epi_params 
 /* --profile on the relaxed base tissue (as main's); p: the defaults, o: the default table;
  * what: "displacement" or "mix". */
 static void profile(const epi_mesh *base, const epi_params *p, epi_mc_opts o, const char *what,
-                   int cycles)
+                   int cycles, int copies)
 {
   const int disp = !strcmp(what, "displacement");
-  epi_mesh *m = tiled_tissue(base, 3, p);
+  epi_mesh *m = tiled_tissue(base, copies, p);
   if (disp) o.weight[EPI_MOVE_SPLIT] = o.weight[EPI_MOVE_COLLAPSE] = 0.0;
   gsl_rng *rng = gsl_rng_alloc(epi_rng_kind_type(EPI_RNG_DEFAULT));
   gsl_rng_set(rng, 3);
@@ -477,10 +478,11 @@ static void profile(const epi_mesh *base, const epi_params *p, epi_mc_opts o, co
 int main(int argc, char **argv)
 {
   const int prof = argc > 1 && !strcmp(argv[1], "--profile");
-  if (prof && (argc != 4 || (strcmp(argv[2], "displacement") && strcmp(argv[2], "mix")) ||
-               atoi(argv[3]) < 1)) {
+  if (prof && (argc < 4 || argc > 5 ||
+               (strcmp(argv[2], "displacement") && strcmp(argv[2], "mix")) ||
+               atoi(argv[3]) < 1 || (argc == 5 && (atoi(argv[4]) < 1 || atoi(argv[4]) > 32)))) {
     fprintf(stderr, "bench_mc: usage: bench_mc [max_cells] | bench_mc --profile "
-                    "displacement|mix CYCLES (CYCLES >= 1)\n");
+                    "displacement|mix CYCLES [COPIES] (CYCLES >= 1, COPIES 1..32, default 3)\n");
     return 2;
   }
   long max_cells = argc > 1 && !prof ? atol(argv[1]) : 1100000;
@@ -493,7 +495,7 @@ int main(int argc, char **argv)
   gsl_rng_set(rng, 2);
   epi_mesh *base = relaxed_base(&p, &o, rng);
   if (prof) {
-    profile(base, &p, o, argv[2], atoi(argv[3]));
+    profile(base, &p, o, argv[2], atoi(argv[3]), argc == 5 ? atoi(argv[4]) : 3);
     epi_mesh_free(base);
     gsl_rng_free(rng);
     return 0;
