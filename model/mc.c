@@ -173,6 +173,15 @@ static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
   }
 }
 
+/* The second line of the cell records around v (shared_len, sum_l2: epi_cell), which a
+ * junction removal's evaluation reads in each of its cells and prefetch_cells leaves out
+ * (with the first line there it made displacements slower: mc_displace.c). */
+static inline void prefetch_cells_second_line(const epi_mesh *m, int32_t v)
+{
+  const epi_vertex_cells *vc = &m->vcells[v];
+  for (int q = 0; q < vc->n; q++) __builtin_prefetch((const char *)&m->cell[vc->cell[q]] + 64);
+}
+
 /* A drawn attempt on its way through the prefetch stages; w: a removal's other end as
  * seen when the vertex's rings arrived (only a prefetch hint: the attempt picks the edge
  * again from the mesh as it is then). */
@@ -298,13 +307,19 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
       else prefetch_ring_vertices(m, s->d.v);
       if (t->other_end) {
         s->w = t->other_end(m, s->d.v, s->d.u);
-        if (s->w >= 0) prefetch_vertex(m, s->w);
+        if (s->w >= 0) {
+          prefetch_vertex(m, s->w);
+          prefetch_cells_second_line(m, s->d.v);
+        }
       }
     }
     s = &ahead[i2];                                             /* k + 2 */
     if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_cells(m, s->w);
     s = &ahead[i1];                                             /* k + 1 */
-    if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_ring_vertices(m, s->w);
+    if (s->w >= 0 && (size_t)s->w < m->nv) {
+      prefetch_ring_vertices(m, s->w);
+      prefetch_cells_second_line(m, s->w);
+    }
     while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
     attempt(m, p, o, rng, st, &d);
     i0 = i1;
