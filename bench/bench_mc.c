@@ -311,8 +311,11 @@ static int floor_block(long n, double *wall, double *cpu)
 }
 
 /* At 10^4 cells: displacements alone and the move mix against the floor, in NALT alternating
- * blocks (floor, displacement, mix); the medians of the blocks' ratios, and the ratio of the
- * blocks' minima (CPU).  The minima guard against a host whose speed alternates with a period
+ * blocks, each the engine's half-block (displacement, mix), the floor, the other half-block:
+ * the engine's figure of a block is the mean of the halves before and after its floor run,
+ * so that a host speed drifting during the block (the floor's run takes ~4.5 s: mclimit
+ * cannot be run shorter) weighs on both sides alike; the medians of the blocks' ratios, and
+ * the ratio of the blocks' minima (CPU).  The minima guard against a host whose speed alternates with a period
  * near a block's length: the slow phases may fall on the floor's blocks more often than on
  * the engine's (a run at 18:15 UTC on 2026-12-15 had the floor at 80.6-116.3 ns and the
  * median ratio at 1.54, the minima's at 2.15).  "met" needs both. */
@@ -331,21 +334,27 @@ static void goals_floor(const epi_mesh *base)
   double rd[NALT], rdc[NALT], rm[NALT], rmc[NALT], fw[NALT], fc[NALT];
   double min_f = INFINITY, min_d = INFINITY, min_m = INFINITY; /* CPU ns per attempt */
   for (int i = 0; i < NALT; i++) {
+    double dc1, mc1, dc2, mc2;
+    const double d1 = time_mix_cpu(m, &p, &od, rng, 1500000, &dc1);
+    const double x1 = time_mix_cpu(m, &p, &o, rng, 1500000, &mc1);
     if (floor_block(10000, &fw[i], &fc[i])) {
       printf("bench_mc: the floor kernel %s did not run: no floor goals\n", EPI_MCLIMIT);
       epi_mesh_free(m);
       gsl_rng_free(rng);
       return;
     }
-    double dc, mc;
-    const double d = time_mix_cpu(m, &p, &od, rng, 3000000, &dc);
-    const double x = time_mix_cpu(m, &p, &o, rng, 3000000, &mc);
+    const double d2 = time_mix_cpu(m, &p, &od, rng, 1500000, &dc2);
+    const double x2 = time_mix_cpu(m, &p, &o, rng, 1500000, &mc2);
+    /* the halves have the same number of cycles: their mean is the block's figure */
+    const double d = 0.5 * (d1 + d2), dc = 0.5 * (dc1 + dc2);
+    const double x = 0.5 * (x1 + x2), mc = 0.5 * (mc1 + mc2);
     rd[i] = d / fw[i], rdc[i] = dc / fc[i], rm[i] = x / fw[i], rmc[i] = mc / fc[i];
     min_f = fc[i] < min_f ? fc[i] : min_f;
     min_d = dc < min_d ? dc : min_d;
     min_m = mc < min_m ? mc : min_m;
-    printf("  block %d: floor %6.1f ns (cpu %6.1f)  displacement %6.1f (cpu %6.1f)  mix %6.1f "
-           "(cpu %6.1f)\n", i + 1, fw[i], fc[i], d, dc, x, mc);
+    printf("  block %d: floor %6.1f ns (cpu %6.1f)  displacement %6.1f (cpu %6.1f: %6.1f before, "
+           "%6.1f after)  mix %6.1f (cpu %6.1f: %6.1f, %6.1f)\n",
+           i + 1, fw[i], fc[i], d, dc, dc1, dc2, x, mc, mc1, mc2);
     fflush(stdout);
   }
   qsort(rd, NALT, sizeof rd[0], cmp_double);
