@@ -20,8 +20,9 @@
  * drifts by tens of percent within minutes.
  *
  *   bench_mc [max_cells]     (default 1100000: all four sizes)
- *   bench_mc --profile displacement|mix CYCLES
- *       only CYCLES cycles of that move set on the 9216-cell tissue, inside profile_run, for
+ *   bench_mc --profile displacement|mix CYCLES [COPIES]
+ *       only CYCLES cycles of that move set on the 9216-cell tissue (COPIES x COPIES copies of
+ *       the base: 3; 1 is 10^3 cells, 10 is 10^5), inside profile_run, for
  *       `valgrind --tool=callgrind --toggle-collect=profile_run` (instruction, branch and cache
  *       counts per attempt, which do not depend on the host's load: docs/performance.md)
  */
@@ -310,8 +311,11 @@ static int floor_block(long n, double *wall, double *cpu)
 }
 
 /* At 10^4 cells: displacements alone and the move mix against the floor, in NALT alternating
- * blocks (floor, displacement, mix); the medians of the blocks' ratios, and the ratio of the
- * blocks' minima (CPU).  The minima guard against a host whose speed alternates with a period
+ * blocks, each the engine's half-block (displacement, mix), the floor, the other half-block:
+ * the engine's figure of a block is the mean of the halves before and after its floor run,
+ * so that a host speed drifting during the block (the floor's run takes ~4.5 s: mclimit
+ * cannot be run shorter) weighs on both sides alike; the medians of the blocks' ratios, and
+ * the ratio of the blocks' minima (CPU).  The minima guard against a host whose speed alternates with a period
  * near a block's length: the slow phases may fall on the floor's blocks more often than on
  * the engine's (a run at 18:15 UTC on 2026-12-15 had the floor at 80.6-116.3 ns and the
  * median ratio at 1.54, the minima's at 2.15).  "met" needs both. */
@@ -330,21 +334,27 @@ static void goals_floor(const epi_mesh *base)
   double rd[NALT], rdc[NALT], rm[NALT], rmc[NALT], fw[NALT], fc[NALT];
   double min_f = INFINITY, min_d = INFINITY, min_m = INFINITY; /* CPU ns per attempt */
   for (int i = 0; i < NALT; i++) {
+    double dc1, mc1, dc2, mc2;
+    const double d1 = time_mix_cpu(m, &p, &od, rng, 1500000, &dc1);
+    const double x1 = time_mix_cpu(m, &p, &o, rng, 1500000, &mc1);
     if (floor_block(10000, &fw[i], &fc[i])) {
       printf("bench_mc: the floor kernel %s did not run: no floor goals\n", EPI_MCLIMIT);
       epi_mesh_free(m);
       gsl_rng_free(rng);
       return;
     }
-    double dc, mc;
-    const double d = time_mix_cpu(m, &p, &od, rng, 3000000, &dc);
-    const double x = time_mix_cpu(m, &p, &o, rng, 3000000, &mc);
+    const double d2 = time_mix_cpu(m, &p, &od, rng, 1500000, &dc2);
+    const double x2 = time_mix_cpu(m, &p, &o, rng, 1500000, &mc2);
+    /* the halves have the same number of cycles: their mean is the block's figure */
+    const double d = 0.5 * (d1 + d2), dc = 0.5 * (dc1 + dc2);
+    const double x = 0.5 * (x1 + x2), mc = 0.5 * (mc1 + mc2);
     rd[i] = d / fw[i], rdc[i] = dc / fc[i], rm[i] = x / fw[i], rmc[i] = mc / fc[i];
     min_f = fc[i] < min_f ? fc[i] : min_f;
     min_d = dc < min_d ? dc : min_d;
     min_m = mc < min_m ? mc : min_m;
-    printf("  block %d: floor %6.1f ns (cpu %6.1f)  displacement %6.1f (cpu %6.1f)  mix %6.1f "
-           "(cpu %6.1f)\n", i + 1, fw[i], fc[i], d, dc, x, mc);
+    printf("  block %d: floor %6.1f ns (cpu %6.1f)  displacement %6.1f (cpu %6.1f: %6.1f before, "
+           "%6.1f after)  mix %6.1f (cpu %6.1f: %6.1f, %6.1f)\n",
+           i + 1, fw[i], fc[i], d, dc, dc1, dc2, x, mc, mc1, mc2);
     fflush(stdout);
   }
   qsort(rd, NALT, sizeof rd[0], cmp_double);
@@ -456,10 +466,10 @@ __attribute__((noinline)) static void profile_run(epi_mesh *m, const epi_params 
 /* --profile on the relaxed base tissue (as main's); p: the defaults, o: the default table;
  * what: "displacement" or "mix". */
 static void profile(const epi_mesh *base, const epi_params *p, epi_mc_opts o, const char *what,
-                   int cycles)
+                   int cycles, int copies)
 {
   const int disp = !strcmp(what, "displacement");
-  epi_mesh *m = tiled_tissue(base, 3, p);
+  epi_mesh *m = tiled_tissue(base, copies, p);
   if (disp) o.weight[EPI_MOVE_SPLIT] = o.weight[EPI_MOVE_COLLAPSE] = 0.0;
   gsl_rng *rng = gsl_rng_alloc(epi_rng_kind_type(EPI_RNG_DEFAULT));
   gsl_rng_set(rng, 3);
@@ -477,10 +487,11 @@ static void profile(const epi_mesh *base, const epi_params *p, epi_mc_opts o, co
 int main(int argc, char **argv)
 {
   const int prof = argc > 1 && !strcmp(argv[1], "--profile");
-  if (prof && (argc != 4 || (strcmp(argv[2], "displacement") && strcmp(argv[2], "mix")) ||
-               atoi(argv[3]) < 1)) {
+  if (prof && (argc < 4 || argc > 5 ||
+               (strcmp(argv[2], "displacement") && strcmp(argv[2], "mix")) ||
+               atoi(argv[3]) < 1 || (argc == 5 && (atoi(argv[4]) < 1 || atoi(argv[4]) > 32)))) {
     fprintf(stderr, "bench_mc: usage: bench_mc [max_cells] | bench_mc --profile "
-                    "displacement|mix CYCLES (CYCLES >= 1)\n");
+                    "displacement|mix CYCLES [COPIES] (CYCLES >= 1, COPIES 1..32, default 3)\n");
     return 2;
   }
   long max_cells = argc > 1 && !prof ? atol(argv[1]) : 1100000;
@@ -493,7 +504,7 @@ int main(int argc, char **argv)
   gsl_rng_set(rng, 2);
   epi_mesh *base = relaxed_base(&p, &o, rng);
   if (prof) {
-    profile(base, &p, o, argv[2], atoi(argv[3]));
+    profile(base, &p, o, argv[2], atoi(argv[3]), argc == 5 ? atoi(argv[4]) : 3);
     epi_mesh_free(base);
     gsl_rng_free(rng);
     return 0;
