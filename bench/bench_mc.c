@@ -289,6 +289,18 @@ static void goal_line_minima(const char *what, double wall, double cpu, double m
          cpu, minima, goal, cpu <= goal && minima <= goal ? "met" : "not met");
 }
 
+/* The ratio of the fastest half-block to the fastest floor block (CPU), printed beside the
+ * goal and not deciding it: when the host's speed alternates within a block (the halves
+ * before and after the floor then differ by tens of percent), the block means mix fast and
+ * slow phases, and the fastest of each side is the steadiest reading of the two codes' cost
+ * at the host's usual speed (a run at 20:29 UTC on 2026-12-15: median 1.70, minima 2.36,
+ * fastest halves 2.05, while an even run gave 1.95 and 2.04). */
+static void fastest_line(const char *what, double fastest, double goal)
+{
+  printf("        %-44s fastest halves / fastest floor block %5.2f (goal <= %.2f, not deciding)\n",
+         what, fastest, goal);
+}
+
 /* One block of the floor kernel, ../shared/anchors/mclimit.c built by CMake with -DUSE_GSL
  * (not copied into the tree): a run of it at n cells (three repetitions of ~2 x 10^6
  * attempts); its median wall and CPU ns per attempt.  Returns 0, or -1 if it did not run. */
@@ -333,6 +345,7 @@ static void goals_floor(const epi_mesh *base)
   epi_mesh *m = tiled_tissue(base, 3, &p); /* 9216 cells */
   double rd[NALT], rdc[NALT], rm[NALT], rmc[NALT], fw[NALT], fc[NALT];
   double min_f = INFINITY, min_d = INFINITY, min_m = INFINITY; /* CPU ns per attempt */
+  double min_dh = INFINITY, min_mh = INFINITY; /* the fastest halves, CPU */
   for (int i = 0; i < NALT; i++) {
     double dc1, mc1, dc2, mc2;
     const double d1 = time_mix_cpu(m, &p, &od, rng, 1500000, &dc1);
@@ -352,6 +365,8 @@ static void goals_floor(const epi_mesh *base)
     min_f = fc[i] < min_f ? fc[i] : min_f;
     min_d = dc < min_d ? dc : min_d;
     min_m = mc < min_m ? mc : min_m;
+    min_dh = fmin(min_dh, fmin(dc1, dc2));
+    min_mh = fmin(min_mh, fmin(mc1, mc2));
     printf("  block %d: floor %6.1f ns (cpu %6.1f)  displacement %6.1f (cpu %6.1f: %6.1f before, "
            "%6.1f after)  mix %6.1f (cpu %6.1f: %6.1f, %6.1f)\n",
            i + 1, fw[i], fc[i], d, dc, dc1, dc2, x, mc, mc1, mc2);
@@ -365,6 +380,8 @@ static void goals_floor(const epi_mesh *base)
                    min_d / min_f, 1.5);
   goal_line_minima("10^4 cells: move mix / floor", rm[NALT / 2], rmc[NALT / 2], min_m / min_f,
                    2.0);
+  fastest_line("10^4 cells: displacement / floor", min_dh / min_f, 1.5);
+  fastest_line("10^4 cells: move mix / floor", min_mh / min_f, 2.0);
   epi_mesh_free(m);
   gsl_rng_free(rng);
 }
