@@ -317,8 +317,9 @@ int epi_mesh_vertex_on_outline(const epi_mesh *m, int32_t v)
   return 0;
 }
 
-/* The first occurrences among the ncand candidates (a constant where it is inlined: every
- * compare of a candidate with the earlier ones then unrolled, without a branch). */
+/* The first occurrences among the ncand candidates, at most EPI_MAX_VCELLS + 1 of them
+ * (ncand a constant where it is inlined: every compare of a candidate with the earlier ones
+ * is then unrolled, without a branch). */
 static inline __attribute__((always_inline)) int first_occurrences(const int32_t *cand,
                                                                    int ncand, int32_t *out)
 {
@@ -341,14 +342,13 @@ static inline __attribute__((always_inline)) int first_occurrences(const int32_t
  * the list was full, as it stays.  The junction removal picks its edge in this order at
  * every attempt (twice: the cycle's prefetch of the other end, then the proposal), so the
  * first occurrences are found without a loop per candidate over the kept ones (~350
- * instructions at a 3-fold vertex, docs/performance.md "Branch s8-mix"): unrolled at a vertex
- * of three cells, else one SSE2 compare of a candidate with all 16 slots. */
+ * instructions at a 3-fold vertex, docs/performance.md "Branch s8-mix"), with the 15
+ * compares of a vertex of three cells (nearly every one in a confluent tissue) unrolled. */
 int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
 {
-  _Static_assert(2 * EPI_MAX_VCELLS <= 16, "the candidates fit 16 slots");
   const epi_vertex_cells *vc = &m->vcells[v];
-  const int nc = vc->n, ncand = 2 * nc;
-  _Alignas(16) int32_t cand[16] = {0}; /* all 16 are read; only those before i count */
+  const int nc = vc->n;
+  int32_t cand[2 * EPI_MAX_VCELLS];
   for (int q = 0; q < nc; q++) {
     const int32_t c = vc->cell[q];
     const int n = m->cell[c].n, s = epi_vertex_slot(vc, q);
@@ -356,28 +356,8 @@ int epi_mesh_vertex_neighbours(const epi_mesh *m, int32_t v, int32_t *out)
     cand[2 * q] = r[epi_ring_next(s, n)].v;
     cand[2 * q + 1] = r[epi_ring_prev(s, n)].v;
   }
-  /* a vertex of three cells (nearly every one in a confluent tissue): 15 compares */
   if (nc == 3) return first_occurrences(cand, 6, out);
-#ifdef __SSE2__
-  int d = 0;
-  int32_t sink;
-  const __m128i *p = (const __m128i *)(const void *)cand;
-  const __m128i c0 = _mm_load_si128(p), c1 = _mm_load_si128(p + 1);
-  const __m128i c2 = _mm_load_si128(p + 2), c3 = _mm_load_si128(p + 3);
-  for (int i = 0; i < ncand; i++) {
-    const __m128i key = _mm_set1_epi32(cand[i]);
-    const __m128i lo = _mm_packs_epi32(_mm_cmpeq_epi32(c0, key), _mm_cmpeq_epi32(c1, key));
-    const __m128i hi = _mm_packs_epi32(_mm_cmpeq_epi32(c2, key), _mm_cmpeq_epi32(c3, key));
-    const unsigned eq = (unsigned)_mm_movemask_epi8(_mm_packs_epi16(lo, hi));
-    const int first = (eq & ((1u << i) - 1u)) == 0; /* no earlier candidate equals it */
-    const int room = d < EPI_MAX_VCELLS + 1;
-    *(room ? &out[d] : &sink) = cand[i];
-    d += first & room;
-  }
-  return d;
-#else
-  return first_occurrences(cand, ncand, out);
-#endif
+  return first_occurrences(cand, 2 * nc, out);
 }
 
 int epi_mesh_vertex_fan(const epi_mesh *m, int32_t v, int32_t *faces, int32_t *nbrs)
