@@ -26,6 +26,8 @@
  *       `valgrind --tool=callgrind --toggle-collect=profile_run` (instruction, branch and cache
  *       counts per attempt, which do not depend on the host's load: docs/performance.md)
  */
+#include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -501,17 +503,45 @@ static void profile(const epi_mesh *base, const epi_params *p, epi_mc_opts o, co
   gsl_rng_free(rng);
 }
 
+/* argv's integer `s` named `what`, within [lo, hi]; else a message naming it and -1. */
+static long arg_long(const char *s, const char *what, long lo, long hi)
+{
+  char *end;
+  errno = 0;
+  const long x = strtol(s, &end, 10);
+  if (errno || end == s || *end || x < lo || x > hi) {
+    fprintf(stderr, "bench_mc: %s '%s': an integer from %ld to %ld is allowed\n", what, s, lo,
+            hi);
+    return -1;
+  }
+  return x;
+}
+
 int main(int argc, char **argv)
 {
+  static const char usage[] = "bench_mc: usage: bench_mc [max_cells] | bench_mc --profile "
+                              "displacement|mix CYCLES [COPIES] (CYCLES >= 1, COPIES 1..32, "
+                              "default 3)\n";
   const int prof = argc > 1 && !strcmp(argv[1], "--profile");
-  if (prof && (argc < 4 || argc > 5 ||
-               (strcmp(argv[2], "displacement") && strcmp(argv[2], "mix")) ||
-               atoi(argv[3]) < 1 || (argc == 5 && (atoi(argv[4]) < 1 || atoi(argv[4]) > 32)))) {
-    fprintf(stderr, "bench_mc: usage: bench_mc [max_cells] | bench_mc --profile "
-                    "displacement|mix CYCLES [COPIES] (CYCLES >= 1, COPIES 1..32, default 3)\n");
+  long cycles = 0, ncopies = 3, max_cells = 1100000;
+  if (prof) {
+    if (argc < 4 || argc > 5) {
+      fputs(usage, stderr);
+      return 2;
+    }
+    if (strcmp(argv[2], "displacement") && strcmp(argv[2], "mix")) {
+      fprintf(stderr, "bench_mc: move set '%s': displacement or mix is allowed\n", argv[2]);
+      return 2;
+    }
+    cycles = arg_long(argv[3], "CYCLES", 1, INT_MAX);
+    if (argc == 5) ncopies = arg_long(argv[4], "COPIES", 1, 32);
+    if (cycles < 0 || ncopies < 0) return 2;
+  } else if (argc > 2) {
+    fputs(usage, stderr);
+    return 2;
+  } else if (argc == 2 && (max_cells = arg_long(argv[1], "max_cells", 1, LONG_MAX)) < 0) {
     return 2;
   }
-  long max_cells = argc > 1 && !prof ? atol(argv[1]) : 1100000;
   const int copies[] = {1, 3, 10, 32}; /* 1024, 9216, 102400, 1048576 cells */
   epi_params p;
   epi_params_set_defaults(&p);
@@ -521,7 +551,7 @@ int main(int argc, char **argv)
   gsl_rng_set(rng, 2);
   epi_mesh *base = relaxed_base(&p, &o, rng);
   if (prof) {
-    profile(base, &p, o, argv[2], atoi(argv[3]), argc == 5 ? atoi(argv[4]) : 3);
+    profile(base, &p, o, argv[2], (int)cycles, (int)ncopies);
     epi_mesh_free(base);
     gsl_rng_free(rng);
     return 0;
