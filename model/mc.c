@@ -7,6 +7,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "mc_displace.h"
 #include "mc_internal.h"
 
 /* The registered moves (EPI_MOVES, mc.h), in the order of their indices. */
@@ -113,13 +114,25 @@ static attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, double wsum, g
   return d;
 }
 
-/* One attempt: propose, accept by Metropolis, apply. */
-static int attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
-                   epi_mc_stats *st, const attempt_draw *d)
+/* One attempt: propose, accept by Metropolis, apply.  A displacement (the move of most
+ * attempts) is proposed and applied by its inline parts (model/mc_displace.h), the code its
+ * move type's hooks run, without the calls through them. */
+static inline __attribute__((always_inline)) int
+attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng, epi_mc_stats *st,
+        const attempt_draw *d)
 {
   st->attempted[d->kind]++;
+  const epi_move_type *t = o->move[d->kind];
+  const int displace = t == &epi_move_displace;
   epi_proposal prop;
-  const int rc = o->move[d->kind]->propose(m, p, o, d->v, d->u, rng, &prop);
+  int rc;
+  if (displace) {
+    double nx, ny;
+    epi_displace_draw(m, p, d->v, rng, &nx, &ny);
+    rc = epi_displace_eval(m, p, o, d->v, nx, ny, &prop);
+  } else {
+    rc = t->propose(m, p, o, d->v, d->u, rng, &prop);
+  }
   if (rc != EPI_OK) {
     st->invalid[d->kind]++;
     return 0;
@@ -127,7 +140,8 @@ static int attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
   if (prop.dE > 0.0) {
     if (!(p->chi > 0.0) || gsl_rng_uniform(rng) >= exp(-prop.dE / p->chi)) return 0;
   }
-  epi_mc_apply_counted(m, &prop, st);
+  if (displace) epi_displace_apply(m, &prop);
+  else epi_mc_apply_counted(m, &prop, st);
   st->accepted[d->kind]++;
   return 1;
 }
@@ -261,11 +275,67 @@ static int32_t vertex_source_next(vertex_source *s, const epi_mesh *m, gsl_rng *
   }
 }
 
+/* 1 when no move that the draw can pick (weight > 0) has a skip or an other_end hook: then
+ * the pipeline's stages k + 2 and k + 1 and its skip tests have nothing to do (cycle_plain). */
+static int table_is_plain(const epi_mc_opts *o)
+{
+  for (int k = 0; k < o->nmoves; k++)
+    if (o->weight[k] > 0.0 && (o->move[k]->skip || o->move[k]->other_end)) return 0;
+  return 1;
+}
+
+/* The positions the move of attempt d reads (stage k + 3 of the pipeline). */
+static inline void prefetch_positions(const epi_mesh *m, const epi_move_type *t, int32_t v)
+{
+  if (t == &epi_move_displace) epi_displace_prefetch(m, v);
+  else if (t->prefetch_positions) t->prefetch_positions(m, v);
+  else prefetch_ring_vertices(m, v);
+}
+
+/* epi_mc_cycle for a table_is_plain table (displacements only, or a caller's moves without
+ * those hooks): the same draws in the same order, the same attempts and the same prefetches
+ * as the general pipeline below, without its stages for a second vertex.  skip and
+ * other_end are prefetch hints only, so a move of weight 0 that the draw's rounding might
+ * still pick (the table's last) is made exactly as there, only not prefetched.
+ * test_mc_moves compares the two pipelines' trajectories. */
+static void cycle_plain(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
+                        epi_mc_stats *st)
+{
+  const size_t n = m->nv;
+  const double wsum = weight_sum(o);
+  vertex_source src;
+  vertex_source_init(&src, m, o, rng);
+  attempt_draw ahead[EPI_MC_AHEAD];
+  for (int t = 0; t < EPI_MC_AHEAD; t++) {
+    ahead[t] = draw_attempt(vertex_source_next(&src, m, rng), o, wsum, rng);
+    prefetch_vertex(m, ahead[t].v);
+  }
+  static const uint8_t mod5[2 * EPI_MC_AHEAD] = {0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
+  int i0 = 0; /* slot of attempt k */
+  for (size_t k = 0; k < n; k++) {
+    attempt_draw d = ahead[i0];
+    attempt_draw *s = &ahead[i0]; /* k + 5 */
+    *s = draw_attempt(vertex_source_next(&src, m, rng), o, wsum, rng);
+    prefetch_vertex(m, s->v);
+    s = &ahead[mod5[i0 + 4]]; /* k + 4 */
+    if ((size_t)s->v < m->nv) prefetch_cells(m, s->v);
+    s = &ahead[mod5[i0 + 3]]; /* k + 3 */
+    if ((size_t)s->v < m->nv) prefetch_positions(m, o->move[s->kind], s->v);
+    while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    attempt(m, p, o, rng, st, &d);
+    i0 = mod5[i0 + 1];
+  }
+}
+
 void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng,
                   epi_mc_stats *st)
 {
   const size_t n = m->nv;
   if (n == 0) return;
+  if (table_is_plain(o)) {
+    cycle_plain(m, p, o, rng, st);
+    return;
+  }
   /* Attempts are drawn EPI_MC_AHEAD attempts ahead, each vertex (uniform: among all the
    * vertices there are when it is drawn; blocked: among those of the current block) by
    * vertex_source_next; one whose id no longer exists (removed by a junction removal in
@@ -303,8 +373,7 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     s = &ahead[i3];                                             /* k + 3 */
     if ((size_t)s->d.v < m->nv && !s->skip) {
       const epi_move_type *t = o->move[s->d.kind];
-      if (t->prefetch_positions) t->prefetch_positions(m, s->d.v);
-      else prefetch_ring_vertices(m, s->d.v);
+      prefetch_positions(m, t, s->d.v);
       if (t->other_end) {
         s->w = t->other_end(m, s->d.v, s->d.u);
         if (s->w >= 0) {

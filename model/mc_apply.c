@@ -1,13 +1,9 @@
-/* mc_apply.c - the pieces the moves' apply functions share: writing a proposal's rings,
- * cell caches, vertex cell sets and positions into the mesh. */
+/* mc_apply.c - the pieces the topological moves' apply functions share: writing a
+ * proposal's rings and vertex cell sets into the mesh (the cache and position writers are
+ * inline in mc_internal.h). */
 #include <string.h>
 
 #include "mc_internal.h"
-
-void epi_prop_store_eval(epi_mesh *m, const epi_proposal *prop)
-{
-  for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &prop->eval[k]);
-}
 
 void epi_prop_store_rings(epi_mesh *m, const epi_proposal *prop)
 {
@@ -32,11 +28,4 @@ void epi_prop_rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const 
           vc->cell[vc->n++] = prop->cell[k];
         }
   for (int k = 0; k < prop->ncell; k++) epi_mesh_cell_slots_store(m, (size_t)prop->cell[k]);
-}
-
-void epi_mesh_set_position(epi_mesh *m, int32_t v, double x, double y)
-{
-  epi_box_wrap_cheap(&m->box, &x, &y);
-  m->vxy[2 * v] = x;
-  m->vxy[2 * v + 1] = y;
 }

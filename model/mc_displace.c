@@ -11,6 +11,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "mc_displace.h"
 #include "ring_update.h"
 
 /* The edge from v to the next vertex of its ring in one cell, in the frame of v's old
@@ -293,18 +294,8 @@ int epi_displace_eval(const epi_mesh *m, const epi_params *p, const epi_mc_opts 
 int epi_propose_displace(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                          int32_t v, gsl_rng *rng, epi_proposal *prop)
 {
-  /* the distance uniform in [0, dr], the direction uniform: that of a point drawn uniformly
-   * in the unit disc by rejection from the square (4/pi pairs of uniforms on average, no
-   * cos/sin; until 2026-12-15 the angle was drawn and its cos and sin taken, the same law) */
-  const double r = p->dr * gsl_rng_uniform(rng);
-  double ux, uy, q;
-  do {
-    ux = 2.0 * gsl_rng_uniform(rng) - 1.0;
-    uy = 2.0 * gsl_rng_uniform(rng) - 1.0;
-    q = ux * ux + uy * uy;
-  } while (q > 1.0 || q == 0.0);
-  const double f = r / sqrt(q);
-  const double nx = m->vxy[2 * v] + f * ux, ny = m->vxy[2 * v + 1] + f * uy;
+  double nx, ny;
+  epi_displace_draw(m, p, v, rng, &nx, &ny);
   return epi_displace_eval(m, p, o, v, nx, ny, prop);
 }
 
@@ -315,36 +306,9 @@ static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
   return epi_propose_displace(m, p, o, v, rng, prop);
 }
 
-static void apply(epi_mesh *m, const epi_proposal *prop)
-{
-  epi_mesh_set_position(m, prop->v, prop->pv[0], prop->pv[1]);
-  epi_prop_store_eval(m, prop);
-}
+static void apply(epi_mesh *m, const epi_proposal *prop) { epi_displace_apply(m, prop); }
 
-/* The positions displace_cell reads: in each cell around v, v's two ring neighbours and
- * theirs (the rest of the ring is not read); and the second line of each cell record
- * (shared_len, sum_l2), which the cycle's prefetch of the cells (three attempts earlier)
- * leaves out: prefetched there, with the first, it made displacements 30% slower at 10^4
- * cells; here 9% faster (docs/performance.md). */
-static void prefetch_positions(const epi_mesh *m, int32_t v)
-{
-  const epi_vertex_cells *vc = &m->vcells[v];
-  for (int q = 0; q < vc->n; q++) {
-    const int32_t c = vc->cell[q];
-    const int n = m->cell[c].n;
-    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    const int k = epi_vertex_slot(vc, q);
-    __builtin_prefetch((const char *)&m->cell[c] + 64);
-    if (n < 3) continue;
-    /* q (slot k + 1) is the previous ring vertex p of the cell across v-q, which prefetches
-     * it, unless v-q is a free edge (then it is left to arrive when read) */
-    const int km = epi_ring_prev(k, n), kmm = epi_ring_prev(km, n);
-    const int kpp = epi_ring_next(epi_ring_next(k, n), n);
-    __builtin_prefetch(&m->vxy[2 * r[kmm].v]);
-    __builtin_prefetch(&m->vxy[2 * r[km].v]);
-    __builtin_prefetch(&m->vxy[2 * r[kpp].v]);
-  }
-}
+static void prefetch_positions(const epi_mesh *m, int32_t v) { epi_displace_prefetch(m, v); }
 
 const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL,
                                          prefetch_positions};

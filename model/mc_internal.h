@@ -67,14 +67,23 @@ int epi_prop_outline_ok(const epi_mesh *m, const epi_pos_override *ov, const int
                         int ncell, const uint8_t *n, epi_ring_slot (*ring)[EPI_MAX_SIDES],
                         double rx, double ry);
 
-/* Writing an accepted proposal into the mesh (mc_apply.c): the new cell caches, the new
- * rings, the cell sets of the listed vertices (from the proposal's rings), a position
- * (wrapped into the box). */
-void epi_prop_store_eval(epi_mesh *m, const epi_proposal *prop);
+/* Writing an accepted proposal into the mesh: the new cell caches, the new rings, the cell
+ * sets of the listed vertices (from the proposal's rings), a position (wrapped into the
+ * box).  The cache and position writers are inline (every accepted displacement takes
+ * them: model/mc_displace.h); the ring writers are in mc_apply.c. */
+static inline void epi_prop_store_eval(epi_mesh *m, const epi_proposal *prop)
+{
+  for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &prop->eval[k]);
+}
 void epi_prop_store_rings(epi_mesh *m, const epi_proposal *prop);
 void epi_prop_rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const int32_t *verts,
                                    int nverts);
-void epi_mesh_set_position(epi_mesh *m, int32_t v, double x, double y);
+static inline void epi_mesh_set_position(epi_mesh *m, int32_t v, double x, double y)
+{
+  epi_box_wrap_cheap(&m->box, &x, &y);
+  m->vxy[2 * v] = x;
+  m->vxy[2 * v + 1] = y;
+}
 
 /* Confinement of the expanding island before release. */
 static inline int epi_confined_ok(const epi_mc_opts *o, double x, double y)

@@ -1,7 +1,9 @@
 /* test_mc_moves.c - moves as type objects (mc.h, epi_move_type): a fourth, trivial move
  * added to the table of a test's MC options is drawn at its weight, through the pipelined
  * cycle (epi_mc_cycle), and the registered moves at theirs; a move of weight 0 is never
- * drawn; the registered moves' names and the lookup by name.  CI runs it also on the model
+ * drawn; the registered moves' names and the lookup by name; the cycle of a table without
+ * skip and other_end hooks (model/mc.c, cycle_plain) makes the attempts of the general
+ * pipeline bit for bit.  CI runs it also on the model
  * with the example move of docs/contributing.md registered (test_mc_moves_rest: "rest" is
  * then a fourth registered move, and "stay" a fifth). */
 #include <math.h>
@@ -35,8 +37,54 @@ static double sds(uint64_t k, uint64_t n, double p)
   return fabs((double)k / (double)n - p) / sqrt(p * (1.0 - p) / (double)n);
 }
 
+/* A table that cycle_plain takes (displacements, and "stay" at 0.5) and the same table with
+ * a split at weight 1e-300, which sends epi_mc_cycle to the general pipeline: the sums of
+ * the weights are the same doubles (1 + 1e-300 == 1), so both draw the same moves from the
+ * same numbers, and the trajectories must be the same bits.  On a periodic tissue and on an
+ * island (outline vertices, an open box). */
+static void plain_same_as_general(epi_scene_kind kind, int size, const char *what)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
+  epi_mesh *a = test_tissue(kind, size, &p), *b = test_tissue(kind, size, &p);
+  gsl_rng *ra = test_rng(7), *rb = test_rng(7);
+  epi_mc_opts oa;
+  epi_mc_opts_set_defaults(&oa);
+  oa.weight[EPI_MOVE_SPLIT] = oa.weight[EPI_MOVE_COLLAPSE] = 0.0;
+  epi_mc_opts_add_move(&oa, &stay_move, 0.5);
+  epi_mc_opts ob = oa;
+  ob.weight[EPI_MOVE_SPLIT] = 1e-300;
+  epi_mc_stats sa, sb;
+  memset(&sa, 0, sizeof sa);
+  memset(&sb, 0, sizeof sb);
+  for (int c = 0; c < 40; c++) {
+    epi_mc_cycle(a, &p, &oa, ra, &sa);
+    epi_mc_cycle(b, &p, &ob, rb, &sb);
+  }
+  CHECK(a->nv == b->nv && !memcmp(a->vxy, b->vxy, 2 * a->nv * sizeof a->vxy[0]),
+        "%s: the plain cycle's positions are the general pipeline's, bit for bit", what);
+  int same_cells = a->nc == b->nc;
+  for (size_t c = 0; same_cells && c < a->nc; c++)
+    same_cells = !memcmp(&a->cell[c], &b->cell[c], sizeof a->cell[c]);
+  CHECK(same_cells, "%s: the cell caches are the same bits", what);
+  CHECK(!memcmp(&sa, &sb, sizeof sa), "%s: the same counts (displacements accepted %llu / %llu)",
+        what, (unsigned long long)sa.accepted[EPI_MOVE_DISPLACE],
+        (unsigned long long)sb.accepted[EPI_MOVE_DISPLACE]);
+  CHECK(sa.attempted[EPI_MOVE_SPLIT] == 0 && sa.attempted[EPI_MOVE_DISPLACE] > 0 &&
+            sa.attempted[EPI_NMOVES] > 0,
+        "%s: displacements and stays drawn, no split", what);
+  CHECK(gsl_rng_get(ra) == gsl_rng_get(rb), "%s: the generators are at the same place", what);
+  gsl_rng_free(ra);
+  gsl_rng_free(rb);
+  epi_mesh_free(a);
+  epi_mesh_free(b);
+}
+
 int main(void)
 {
+  plain_same_as_general(EPI_SCENE_CONFLUENT, 12, "confluent");
+  plain_same_as_general(EPI_SCENE_ISLAND, 5, "island");
+
   CHECK_STR(epi_move_name(EPI_MOVE_DISPLACE), "displace", "registered move 0");
   CHECK_STR(epi_move_name(EPI_MOVE_SPLIT), "split", "registered move 1");
   CHECK_STR(epi_move_name(EPI_MOVE_COLLAPSE), "collapse", "registered move 2");
