@@ -94,8 +94,9 @@ static double weight_sum(const epi_mc_opts *o)
   return wsum;
 }
 
-/* wsum: weight_sum(o). */
-static attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, double wsum, gsl_rng *rng)
+/* wsum: weight_sum(o).  Inline: the cycle draws once per attempt (the call and its
+ * returned struct were ~45 of ~1800 instructions of a displacement). */
+static inline __attribute__((always_inline)) attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, double wsum, gsl_rng *rng)
 {
   attempt_draw d;
   d.v = v;
@@ -167,14 +168,24 @@ static inline void prefetch_vertex(const epi_mesh *m, int32_t v)
   __builtin_prefetch(&m->vcells[v]);
 }
 
-static inline void prefetch_cells(const epi_mesh *m, int32_t v)
+/* ncell: v's cell count where the caller knows it as a constant (0: read it). */
+static inline __attribute__((always_inline)) void
+prefetch_cells_n(const epi_mesh *m, int32_t v, int ncell)
 {
   const epi_vertex_cells *vc = &m->vcells[v];
-  for (int q = 0; q < vc->n; q++) {
+  const int nc = ncell ? ncell : vc->n;
+  for (int q = 0; q < nc; q++) {
     const int32_t c = vc->cell[q];
     __builtin_prefetch(&m->cell[c]);
     __builtin_prefetch(epi_mesh_ring(m, (size_t)c)); /* slots 0..7: a ring of up to 8 sides */
   }
+}
+
+/* The loop unrolled at a vertex of 3 cells (nearly every one). */
+static inline void prefetch_cells(const epi_mesh *m, int32_t v)
+{
+  if (m->vcells[v].n == 3) prefetch_cells_n(m, v, 3);
+  else prefetch_cells_n(m, v, 0);
 }
 
 static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
@@ -256,7 +267,8 @@ static size_t block_end(const vertex_source *s, size_t b, size_t nv)
 /* The next attempt's vertex.  blocked: uniform among the ids of the current block that
  * exist now; as many attempts per block as it had vertices when it was entered; a block
  * that removals emptied is passed over (block 0 never is: ids are dense from 0). */
-static int32_t vertex_source_next(vertex_source *s, const epi_mesh *m, gsl_rng *rng)
+static inline __attribute__((always_inline)) int32_t
+vertex_source_next(vertex_source *s, const epi_mesh *m, gsl_rng *rng)
 {
   if (s->order != EPI_MC_ORDER_BLOCKED) return (int32_t)gsl_rng_uniform_int(rng, m->nv);
   for (;;) {

@@ -38,10 +38,12 @@ static inline void epi_displace_draw(const epi_mesh *m, const epi_params *p, int
  * attempts earlier) leaves out: prefetched there, with the first, it made displacements 30%
  * slower at 10^4 cells; here 9% faster (docs/performance.md).  Called once v's cell list,
  * cells and rings have arrived. */
-static inline void epi_displace_prefetch(const epi_mesh *m, int32_t v)
+static inline __attribute__((always_inline)) void
+epi_displace_prefetch_n(const epi_mesh *m, int32_t v, int ncell)
 {
   const epi_vertex_cells *vc = &m->vcells[v];
-  for (int q = 0; q < vc->n; q++) {
+  const int nc = ncell ? ncell : vc->n;
+  for (int q = 0; q < nc; q++) {
     const int32_t c = vc->cell[q];
     const int n = m->cell[c].n;
     const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
@@ -56,6 +58,13 @@ static inline void epi_displace_prefetch(const epi_mesh *m, int32_t v)
     __builtin_prefetch(&m->vxy[2 * r[km].v]);
     __builtin_prefetch(&m->vxy[2 * r[kpp].v]);
   }
+}
+
+/* ncell unrolled at a vertex of 3 cells (nearly every one). */
+static inline void epi_displace_prefetch(const epi_mesh *m, int32_t v)
+{
+  if (m->vcells[v].n == 3) epi_displace_prefetch_n(m, v, 3);
+  else epi_displace_prefetch_n(m, v, 0);
 }
 
 /* Apply an accepted displacement: v's new position (wrapped into the box) and its cells'
