@@ -156,13 +156,18 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
   return attempt(m, p, o, rng, st, &d);
 }
 
-/* Software prefetch.  In a tissue larger than the caches every attempt waits for a chain
+/* Software prefetch.  Every helper below is always_inline: GCC 12 counts __builtin_prefetch
+ * as no side effect when it classifies functions, so a prefetching function that is called
+ * and not inlined is taken to be `const` and its calls are deleted (a call of
+ * prefetch_cells, not inlined, went missing that way; docs/performance.md, "Branch
+ * s9-drv").  In a tissue larger than the caches every attempt waits for a chain
  * of dependent memory reads: the vertex's cell list -> its cells and rings -> the ring
  * vertices, and for a junction removal also the other end's cell list -> its cells ->
  * their ring vertices.  The cycle therefore draws each attempt (vertex, move kind, edge)
  * five attempts ahead and walks the chain one link per attempt (bench/bench_mc,
  * docs/performance.md). */
-static inline void prefetch_vertex(const epi_mesh *m, int32_t v)
+static inline __attribute__((always_inline)) void
+prefetch_vertex(const epi_mesh *m, int32_t v)
 {
   __builtin_prefetch(&m->vxy[2 * v]);
   __builtin_prefetch(&m->vcells[v]);
@@ -182,13 +187,15 @@ prefetch_cells_n(const epi_mesh *m, int32_t v, int ncell)
 }
 
 /* The loop unrolled at a vertex of 3 cells (nearly every one). */
-static inline void prefetch_cells(const epi_mesh *m, int32_t v)
+static inline __attribute__((always_inline)) void
+prefetch_cells(const epi_mesh *m, int32_t v)
 {
   if (m->vcells[v].n == 3) prefetch_cells_n(m, v, 3);
   else prefetch_cells_n(m, v, 0);
 }
 
-static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
+static inline __attribute__((always_inline)) void
+prefetch_ring_vertices(const epi_mesh *m, int32_t v)
 {
   const epi_vertex_cells *vc = &m->vcells[v];
   for (int q = 0; q < vc->n; q++) {
@@ -201,7 +208,8 @@ static inline void prefetch_ring_vertices(const epi_mesh *m, int32_t v)
 /* The second line of the cell records around v (shared_len, sum_l2: epi_cell), which a
  * junction removal's evaluation reads in each of its cells and prefetch_cells leaves out
  * (with the first line there it made displacements slower: mc_displace.c). */
-static inline void prefetch_cells_second_line(const epi_mesh *m, int32_t v)
+static inline __attribute__((always_inline)) void
+prefetch_cells_second_line(const epi_mesh *m, int32_t v)
 {
   const epi_vertex_cells *vc = &m->vcells[v];
   for (int q = 0; q < vc->n; q++) __builtin_prefetch((const char *)&m->cell[vc->cell[q]] + 64);
@@ -297,7 +305,7 @@ static int table_is_plain(const epi_mc_opts *o)
 }
 
 /* The positions the move of attempt d reads (stage k + 3 of the pipeline). */
-static inline void prefetch_positions(const epi_mesh *m, const epi_move_type *t, int32_t v)
+static inline __attribute__((always_inline)) void prefetch_positions(const epi_mesh *m, const epi_move_type *t, int32_t v)
 {
   if (t == &epi_move_displace) epi_displace_prefetch(m, v);
   else if (t->prefetch_positions) t->prefetch_positions(m, v);
