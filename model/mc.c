@@ -138,8 +138,10 @@ attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rng *rng, ep
     st->invalid[d->kind]++;
     return 0;
   }
+  /* -(dE / chi) is -dE / chi: the argument exp has always had */
   if (prop.dE > 0.0) {
-    if (!(p->chi > 0.0) || gsl_rng_uniform(rng) >= exp(-prop.dE / p->chi)) return 0;
+    if (!(p->chi > 0.0) || epi_metropolis_rejects(gsl_rng_uniform(rng), prop.dE / p->chi))
+      return 0;
   }
   if (displace) epi_displace_apply(m, &prop);
   else epi_mc_apply_counted(m, &prop, st);

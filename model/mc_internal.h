@@ -2,6 +2,8 @@
 #ifndef EPI_MC_INTERNAL_H
 #define EPI_MC_INTERNAL_H
 
+#include <math.h>
+
 #include "mc.h"
 
 /* Position of vertex id, with up to two overridden vertices (moved or new). */
@@ -83,6 +85,24 @@ static inline void epi_mesh_set_position(epi_mesh *m, int32_t v, double x, doubl
   epi_box_wrap_cheap(&m->box, &x, &y);
   m->vxy[2 * v] = x;
   m->vxy[2 * v + 1] = y;
+}
+
+/* The Metropolis verdict on a proposal of x = dE / chi > 0 with the uniform u: 1 (rejected)
+ * when u >= exp(-x), bit for bit the test the MC has always made, but exp is called only
+ * where two cheap bounds leave the verdict open: for x >= 0 (Taylor's remainders)
+ *   1 - x + x^2/2 - x^3/6  <=  exp(-x)  <=  1 / (1 + x + x^2/2 + x^3/6),
+ * and the margins of 1e-9 cover the rounding of the bounds and of exp (a few ulps), so a
+ * verdict from a bound is the verdict of u >= exp(-x) as computed.  The window left to exp
+ * is ~x^4/24 wide: in a relaxed tissue nearly every verdict comes from a bound
+ * (docs/performance.md, "Branch s9-drv").  Non-finite x (and u = 0 with x = inf) reach
+ * exp, as before.  tests/test_mc_metropolis.c compares it with u >= exp(-x). */
+static inline int epi_metropolis_rejects(double u, double x)
+{
+  const double s = 1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0)));
+  if (u * s >= 1.0 + 1e-9) return 1;
+  const double l = 1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
+  if (u < l - 1e-9) return 0;
+  return u >= exp(-x);
 }
 
 /* Confinement of the expanding island before release. */
