@@ -158,12 +158,14 @@ int epi_mc_attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
   return attempt(m, p, o, rng, st, &d);
 }
 
-/* Software prefetch.  Every helper below is always_inline: GCC 12 counts __builtin_prefetch
- * as no side effect when it classifies functions, so a prefetching function that is called
- * and not inlined is taken to be `const` and its calls are deleted (a call of
- * prefetch_cells, not inlined, went missing that way; docs/performance.md, "Branch
- * s9-drv").  In a tissue larger than the caches every attempt waits for a chain
- * of dependent memory reads: the vertex's cell list -> its cells and rings -> the ring
+/* Software prefetch.  Every helper below is always_inline: GCC 12 (-O3) deletes
+ * __builtin_prefetch where it sees no other effect: the calls of a prefetching helper that
+ * it does not inline (at 3a3de8c those of prefetch_cells and of the displacement's prefetch
+ * went, and the displacement's hook compiled to a bare `ret`), and a loop of prefetches
+ * only (below).  Check the count of prefetcht0 in `objdump -d` after changing these
+ * (docs/performance.md, "Branch s9-drv").
+ * In a tissue larger than the caches every attempt waits for a chain of dependent memory
+ * reads: the vertex's cell list -> its cells and rings -> the ring
  * vertices, and for a junction removal also the other end's cell list -> its cells ->
  * their ring vertices.  The cycle therefore draws each attempt (vertex, move kind, edge)
  * five attempts ahead and walks the chain one link per attempt (bench/bench_mc,
@@ -196,16 +198,13 @@ prefetch_cells(const epi_mesh *m, int32_t v)
   else prefetch_cells_n(m, v, 0);
 }
 
-static inline __attribute__((always_inline)) void
-prefetch_ring_vertices(const epi_mesh *m, int32_t v)
-{
-  const epi_vertex_cells *vc = &m->vcells[v];
-  for (int q = 0; q < vc->n; q++) {
-    const int32_t c = vc->cell[q];
-    const epi_ring_slot *r = epi_mesh_ring(m, (size_t)c);
-    for (int k = 0; k < m->cell[c].n; k++) __builtin_prefetch(&m->vxy[2 * r[k].v]);
-  }
-}
+/* No stage prefetches the ring vertices of a move without a prefetch_positions hook (the
+ * split, the removal: v's, and the removal's other end w's).  The loop that did so
+ * (prefetch_ring_vertices: every ring vertex of every cell around the vertex) was never
+ * executed: GCC 12 deleted it from the pipeline (a loop of prefetches only), so every
+ * figure of the move mix before 2026-12-15 22:30 UTC is without it; made to run again, it
+ * cost ~107 instructions per mix attempt and 7.8% of the mix's CPU time at 9216 cells
+ * (docs/performance.md, "Branch s9-drv").  Whether it pays at 10^5 cells is not measured. */
 
 /* The second line of the cell records around v (shared_len, sum_l2: epi_cell), which a
  * junction removal's evaluation reads in each of its cells and prefetch_cells leaves out
@@ -311,7 +310,6 @@ static inline __attribute__((always_inline)) void prefetch_positions(const epi_m
 {
   if (t == &epi_move_displace) epi_displace_prefetch(m, v);
   else if (t->prefetch_positions) t->prefetch_positions(m, v);
-  else prefetch_ring_vertices(m, v);
 }
 
 /* epi_mc_cycle for a table_is_plain table (displacements only, or a caller's moves without
@@ -407,10 +405,7 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     s = &ahead[i2];                                             /* k + 2 */
     if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_cells(m, s->w);
     s = &ahead[i1];                                             /* k + 1 */
-    if (s->w >= 0 && (size_t)s->w < m->nv) {
-      prefetch_ring_vertices(m, s->w);
-      prefetch_cells_second_line(m, s->w);
-    }
+    if (s->w >= 0 && (size_t)s->w < m->nv) prefetch_cells_second_line(m, s->w);
     while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
     attempt(m, p, o, rng, st, &d);
     i0 = i1;

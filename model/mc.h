@@ -97,7 +97,7 @@ typedef struct epi_move_type {
   /* A second vertex whose cells the proposal will read, or -1. */
   int32_t (*other_end)(const epi_mesh *m, int32_t v, const double *u_ahead);
   /* Prefetch the vertex positions the proposal at v reads, once v's cell list, cells and
-   * rings have arrived (NULL: every ring vertex of v's cells). */
+   * rings have arrived (NULL: none; model/mc.c says why). */
   void (*prefetch_positions)(const epi_mesh *m, int32_t v);
 } epi_move_type;
 
