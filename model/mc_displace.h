@@ -37,8 +37,8 @@ static inline void epi_displace_draw(const epi_mesh *m, const epi_params *p, int
  * of each cell record (shared_len, sum_l2), which the cycle's prefetch of the cells (three
  * attempts earlier) leaves out: prefetched there, with the first, it made displacements 30%
  * slower at 10^4 cells; here 9% faster (docs/performance.md).  Called once v's cell list,
- * cells and rings have arrived.  always_inline: a call of it that is not inlined is deleted
- * by GCC 12, which takes a function of prefetches only for `const` (model/mc.c). */
+ * cells and rings have arrived.  always_inline: GCC 12 deleted the calls of it that it did
+ * not inline (model/mc.c, "Software prefetch"). */
 static inline __attribute__((always_inline)) void
 epi_displace_prefetch_n(const epi_mesh *m, int32_t v, int ncell)
 {

@@ -55,12 +55,7 @@ static void plain_same_as_general(epi_scene_kind kind, int size, const char *wha
   epi_mc_opts ob = oa;
   ob.weight[EPI_MOVE_SPLIT] = 1e-300;
   epi_mc_stats sa, sb;
-  memset(&sa, 0, sizeof sa);
-  memset(&sb, 0, sizeof sb);
-  for (int c = 0; c < 40; c++) {
-    epi_mc_cycle(a, &p, &oa, ra, &sa);
-    epi_mc_cycle(b, &p, &ob, rb, &sb);
-  }
+  test_mc_lockstep(a, b, &p, &oa, &ob, ra, rb, 40, &sa, &sb);
   CHECK(a->nv == b->nv && !memcmp(a->vxy, b->vxy, 2 * a->nv * sizeof a->vxy[0]),
         "%s: the plain cycle's positions are the general pipeline's, bit for bit", what);
   int same_cells = a->nc == b->nc;

@@ -87,12 +87,7 @@ static void one_block_is_uniform(void)
   ob.order = EPI_MC_ORDER_BLOCKED;
   ob.block_size = 4096;
   epi_mc_stats su, sb;
-  memset(&su, 0, sizeof su);
-  memset(&sb, 0, sizeof sb);
-  for (int k = 0; k < 300; k++) {
-    epi_mc_cycle(a, &p, &ou, ra, &su);
-    epi_mc_cycle(b, &p, &ob, rb, &sb);
-  }
+  test_mc_lockstep(a, b, &p, &ou, &ob, ra, rb, 300, &su, &sb);
   CHECK(a->nv == b->nv && !memcmp(a->vxy, b->vxy, 2 * a->nv * sizeof *a->vxy) &&
             !memcmp(&su, &sb, sizeof su),
         "one block: the same trajectory as the uniform order (%zu vertices, %llu splits)", a->nv,

@@ -47,6 +47,18 @@ void test_mc_run(epi_mesh *m, const epi_params *p, gsl_rng *rng, long cycles, ep
   for (long k = 0; k < cycles; k++) epi_mc_cycle(m, p, &o, rng, st ? st : &local);
 }
 
+void test_mc_lockstep(epi_mesh *a, epi_mesh *b, const epi_params *p, const epi_mc_opts *oa,
+                      const epi_mc_opts *ob, gsl_rng *ra, gsl_rng *rb, long cycles,
+                      epi_mc_stats *sa, epi_mc_stats *sb)
+{
+  memset(sa, 0, sizeof *sa);
+  memset(sb, 0, sizeof *sb);
+  for (long k = 0; k < cycles; k++) {
+    epi_mc_cycle(a, p, oa, ra, sa);
+    epi_mc_cycle(b, p, ob, rb, sb);
+  }
+}
+
 void test_basal_offset(epi_mesh *m, const epi_params *p, gsl_rng *rng, double sd)
 {
   if (!m->bx && epi_mesh_basal_alloc(m)) {

@@ -24,6 +24,12 @@ void test_basal_offset(epi_mesh *m, const epi_params *p, gsl_rng *rng, double sd
 /* `cycles` MC cycles with the model's moves (stats may be NULL). */
 void test_mc_run(epi_mesh *m, const epi_params *p, gsl_rng *rng, long cycles, epi_mc_stats *st);
 
+/* `cycles` MC cycles of a (options oa, generator ra, counters sa) and of b (ob, rb, sb) in
+ * turns, the counters zeroed first: two runs that must give the same trajectory. */
+void test_mc_lockstep(epi_mesh *a, epi_mesh *b, const epi_params *p, const epi_mc_opts *oa,
+                      const epi_mc_opts *ob, gsl_rng *ra, gsl_rng *rb, long cycles,
+                      epi_mc_stats *sa, epi_mc_stats *sb);
+
 /* Fraction of cells with n sides, for n = 0..EPI_MAX_SIDES. */
 void test_polygon_histogram(const epi_mesh *m, double *frac);
 
