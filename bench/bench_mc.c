@@ -303,13 +303,14 @@ static void fastest_line(const char *what, double fastest, double goal)
          what, fastest, goal);
 }
 
-/* One block of the floor kernel, ../shared/anchors/mclimit.c built by CMake with -DUSE_GSL
- * (not copied into the tree): a run of it at n cells (three repetitions of ~2 x 10^6
- * attempts); its median wall and CPU ns per attempt.  Returns 0, or -1 if it did not run. */
-static int floor_block(long n, double *wall, double *cpu)
+/* One block of the floor kernel prog, ../shared/anchors/mclimit.c built by CMake with
+ * -DUSE_GSL (and -DPREFETCH for EPI_MCLIMIT_PREFETCH; not copied into the tree): a run of it
+ * at n cells (three repetitions of ~2 x 10^6 attempts); its median wall and CPU ns per
+ * attempt.  Returns 0, or -1 if it did not run. */
+static int floor_block(const char *prog, long n, double *wall, double *cpu)
 {
   char cmd[1200], line[1024];
-  snprintf(cmd, sizeof cmd, "'%s' %ld", EPI_MCLIMIT, n);
+  snprintf(cmd, sizeof cmd, "'%s' %ld", prog, n);
   FILE *f = popen(cmd, "r");
   if (!f) return -1;
   int got = 0;
@@ -352,7 +353,7 @@ static void goals_floor(const epi_mesh *base)
     double dc1, mc1, dc2, mc2;
     const double d1 = time_mix_cpu(m, &p, &od, rng, 1500000, &dc1);
     const double x1 = time_mix_cpu(m, &p, &o, rng, 1500000, &mc1);
-    if (floor_block(10000, &fw[i], &fc[i])) {
+    if (floor_block(EPI_MCLIMIT, 10000, &fw[i], &fc[i])) {
       printf("bench_mc: the floor kernel %s did not run: no floor goals\n", EPI_MCLIMIT);
       epi_mesh_free(m);
       gsl_rng_free(rng);
@@ -387,6 +388,29 @@ static void goals_floor(const epi_mesh *base)
   epi_mesh_free(m);
   gsl_rng_free(rng);
 }
+
+#ifdef EPI_MCLIMIT_PREFETCH
+/* The host's own flatness in these minutes: the floor kernel with its software prefetch (8
+ * moves ahead) at 10^3 cells, at n, and at 10^3 again, CPU time, n against the mean of the
+ * two 10^3 runs; and the engine's flatness (measured just before) against it.  Information
+ * beside the goal, not deciding it: on 2026-12-15 the same engine binary read 1.17-1.56 at
+ * 10^5 and 1.69-2.55 at 10^6 within 45 minutes, and the prefetching floor's 10^6 / 10^3
+ * read 1.45-2.25 (docs/performance.md, branch s9-flat). */
+static void floor_flatness_line(const char *what, long n, double flat_cpu)
+{
+  double w, c0, c1, c2;
+  if (floor_block(EPI_MCLIMIT_PREFETCH, 1000, &w, &c0) ||
+      floor_block(EPI_MCLIMIT_PREFETCH, n, &w, &c1) ||
+      floor_block(EPI_MCLIMIT_PREFETCH, 1000, &w, &c2)) {
+    printf("bench_mc: the floor kernel %s did not run: no floor flatness\n", EPI_MCLIMIT_PREFETCH);
+    return;
+  }
+  const double ff = c1 / (0.5 * (c0 + c2));
+  printf("        %-44s floor (prefetching) at %ld / at 1000 cells: cpu %5.2f (%.1f / %.1f, %.1f "
+         "ns); mix's ratio / floor's %5.2f (not deciding)\n",
+         what, n, ff, c1, c0, c2, flat_cpu / ff);
+}
+#endif
 #endif
 
 static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh *small)
@@ -466,6 +490,9 @@ static void bench_size(const epi_mesh *base, int copies, int with_ref, epi_mesh 
     char what[64];
     snprintf(what, sizeof what, "%zu cells: mix / mix at 10^3 (uniform)", m->nc);
     goal_line(what, flat, flat_cpu, goal);
+#ifdef EPI_MCLIMIT_PREFETCH
+    floor_flatness_line(what, m->nc > 500000 ? 1000000 : 100000, flat_cpu);
+#endif
   }
   printf("  goal: %-44s %5.0f B/cell (goal <= 400): %s\n", "mesh memory", (double)mesh_bytes(m) / m->nc,
          mesh_bytes(m) <= 400 * m->nc ? "met" : "not met");
