@@ -83,6 +83,7 @@ typedef struct {
   int32_t v;
   int kind;
   double u[EPI_MOVE_MAX_AHEAD];
+  const epi_move_hint *hint; /* what the move's other_end kept of v, valid, or NULL (mc.c) */
 } attempt_draw;
 
 /* The sum of the table's weights, in the order draw_attempt has always summed them. */
@@ -98,6 +99,7 @@ static attempt_draw draw_attempt(int32_t v, const epi_mc_opts *o, double wsum, g
 {
   attempt_draw d;
   d.v = v;
+  d.hint = NULL;
   const double u = gsl_rng_uniform(rng) * wsum;
   /* the first move whose cumulative weight exceeds u (the last if rounding leaves none) */
   double acc = 0.0;
@@ -119,7 +121,10 @@ static int attempt(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_r
 {
   st->attempted[d->kind]++;
   epi_proposal prop;
-  const int rc = o->move[d->kind]->propose(m, p, o, d->v, d->u, rng, &prop);
+  const epi_move_type *t = o->move[d->kind];
+  const int rc = d->hint && t->propose_hinted
+                     ? t->propose_hinted(m, p, o, d->v, d->u, d->hint, rng, &prop)
+                     : t->propose(m, p, o, d->v, d->u, rng, &prop);
   if (rc != EPI_OK) {
     st->invalid[d->kind]++;
     return 0;
@@ -182,16 +187,23 @@ static inline void prefetch_cells_second_line(const epi_mesh *m, int32_t v)
   for (int q = 0; q < vc->n; q++) __builtin_prefetch((const char *)&m->cell[vc->cell[q]] + 64);
 }
 
+#define EPI_MC_AHEAD 5
+
 /* A drawn attempt on its way through the prefetch stages; w: a removal's other end as
- * seen when the vertex's rings arrived (only a prefetch hint: the attempt picks the edge
- * again from the mesh as it is then). */
+ * seen when the vertex's rings arrived (the attempt picks the edge again, from what
+ * other_end kept then if the topology has not changed since: move_hints). */
 typedef struct {
   attempt_draw d;
   int32_t w;
   int skip; /* nothing beyond the vertex record is needed (a split refused by its count) */
 } pipeline_slot;
 
-#define EPI_MC_AHEAD 5
+/* What other_end kept of each slot's attempt, and the mesh's topo_version then (beside the
+ * slots, which stay 32 bytes) */
+typedef struct {
+  epi_move_hint hint[EPI_MC_AHEAD];
+  uint64_t topo[EPI_MC_AHEAD];
+} move_hints;
 
 /* Where the vertices of a cycle's attempts come from (epi_mc_order).  blocked: the j-th
  * block visited is (a j + c) mod nblocks, with c and a (coprime to nblocks) drawn once per
@@ -276,6 +288,7 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
   vertex_source src;
   vertex_source_init(&src, m, o, rng);
   pipeline_slot ahead[EPI_MC_AHEAD];
+  move_hints kept;
   for (int t = 0; t < EPI_MC_AHEAD; t++) {
     ahead[t].d = draw_attempt(vertex_source_next(&src, m, rng), o, wsum, rng);
     ahead[t].w = -1;
@@ -288,6 +301,10 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
   for (size_t k = 0; k < n; k++) {
     const int i1 = mod5[i0 + 1], i2 = mod5[i0 + 2], i3 = mod5[i0 + 3], i4 = mod5[i0 + 4];
     attempt_draw d = ahead[i0].d;
+    /* the hint is of the mesh before attempts k - 3 .. k - 1: still this mesh's if none of
+     * them changed its topology (epi_mesh.topo_version); kept[i0] stays until stage k + 3
+     * takes the slot again */
+    if (ahead[i0].w >= 0 && kept.topo[i0] == m->topo_version) d.hint = &kept.hint[i0];
     pipeline_slot *s = &ahead[i0];                              /* k + 5 */
     s->d = draw_attempt(vertex_source_next(&src, m, rng), o, wsum, rng);
     s->w = -1;
@@ -306,7 +323,8 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
       if (t->prefetch_positions) t->prefetch_positions(m, s->d.v);
       else prefetch_ring_vertices(m, s->d.v);
       if (t->other_end) {
-        s->w = t->other_end(m, s->d.v, s->d.u);
+        s->w = t->other_end(m, s->d.v, s->d.u, &kept.hint[i3]);
+        kept.topo[i3] = m->topo_version;
         if (s->w >= 0) {
           prefetch_vertex(m, s->w);
           prefetch_cells_second_line(m, s->d.v);
@@ -320,7 +338,10 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
       prefetch_ring_vertices(m, s->w);
       prefetch_cells_second_line(m, s->w);
     }
-    while ((size_t)d.v >= m->nv) d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+    while ((size_t)d.v >= m->nv) {
+      d.v = (int32_t)gsl_rng_uniform_int(rng, m->nv);
+      d.hint = NULL;
+    }
     attempt(m, p, o, rng, st, &d);
     i0 = i1;
   }

@@ -77,6 +77,15 @@ uint64_t epi_mc_stats_counter(const epi_mc_stats *st, int i);
 struct epi_mc_opts;
 struct epi_proposal;
 
+/* What a move's prefetch hook (other_end) learned of an attempt that its proposal may reuse:
+ * a junction removal's neighbour list of v (epi_mesh_vertex_neighbours, which picks the
+ * edge).  Valid while no move has changed the mesh's topology (rings, vertex cell lists):
+ * positions alone do not change it.  n = 0: nothing kept. */
+typedef struct {
+  int n;
+  int32_t nb[EPI_MAX_VCELLS + 1];
+} epi_move_hint;
+
 /* A move type (GSL style: a name and function pointers; each model/mc_X.c exports one).
  * The MC draws an attempt's vertex, its move (by the table's weights) and n_ahead uniforms
  * some attempts before making it (mc.c prefetches its data meanwhile), then calls propose
@@ -94,11 +103,19 @@ typedef struct epi_move_type {
   void (*apply)(epi_mesh *m, const struct epi_proposal *prop);
   /* 1 when the proposal at v is refused from v's own record (its cells need no prefetch). */
   int (*skip)(const epi_mesh *m, int32_t v);
-  /* A second vertex whose cells the proposal will read, or -1. */
-  int32_t (*other_end)(const epi_mesh *m, int32_t v, const double *u_ahead);
+  /* A second vertex whose cells the proposal will read, or -1; into keep (not NULL) what
+   * propose_hinted may reuse of the mesh as it is now (keep->n = 0: nothing). */
+  int32_t (*other_end)(const epi_mesh *m, int32_t v, const double *u_ahead,
+                       epi_move_hint *keep);
   /* Prefetch the vertex positions the proposal at v reads, once v's cell list, cells and
    * rings have arrived (NULL: every ring vertex of v's cells). */
   void (*prefetch_positions)(const epi_mesh *m, int32_t v);
+  /* propose, reusing what other_end kept (h), called by the MC cycle only when no move has
+   * changed the mesh's topology since other_end ran on v: the same proposal bit for bit
+   * (NULL: propose is called). */
+  int (*propose_hinted)(const epi_mesh *m, const epi_params *p, const struct epi_mc_opts *o,
+                        int32_t v, const double *u_ahead, const epi_move_hint *h, gsl_rng *rng,
+                        struct epi_proposal *prop);
 } epi_move_type;
 
 #define EPI_MOVE_MAX_AHEAD 2

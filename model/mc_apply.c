@@ -11,6 +11,7 @@ void epi_prop_store_eval(epi_mesh *m, const epi_proposal *prop)
 
 void epi_prop_store_rings(epi_mesh *m, const epi_proposal *prop)
 {
+  m->topo_version++;
   for (int k = 0; k < prop->ncell; k++) {
     const int32_t c = prop->cell[k];
     m->cell[c].n = prop->n[k];
@@ -23,6 +24,7 @@ void epi_prop_store_rings(epi_mesh *m, const epi_proposal *prop)
  * slots of the vertices after it; the rings must be stored first). */
 void epi_prop_rebuild_vertex_cells(epi_mesh *m, const epi_proposal *prop, const int32_t *verts, int nverts)
 {
+  m->topo_version++;
   for (int t = 0; t < nverts; t++) m->vcells[verts[t]].n = 0;
   for (int k = 0; k < prop->ncell; k++)
     for (int s = 0; s < prop->n[k]; s++)

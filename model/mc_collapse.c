@@ -29,13 +29,6 @@ static int32_t pick(const int32_t *nb, int d, double u)
   return nb[k < d ? k : d - 1];
 }
 
-int32_t epi_collapse_other_end(const epi_mesh *m, int32_t v, double u)
-{
-  int32_t nbv[EPI_MAX_VCELLS + 1];
-  const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
-  return dv < 1 ? -1 : pick(nbv, dv, u);
-}
-
 int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                          int32_t v, gsl_rng *rng, epi_proposal *prop)
 {
@@ -76,10 +69,13 @@ typedef struct {
 /* The edge, the cells and their new rings, the midpoint: everything but the geometry of the
  * new rings.  Returns 0, or the refusal. */
 static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, double u,
-                          epi_proposal *prop, collapse_topo *topo)
+                          const epi_move_hint *h, epi_proposal *prop, collapse_topo *topo)
 {
-  int32_t nbv[EPI_MAX_VCELLS + 1], nbw[2 * EPI_MAX_VCELLS];
-  const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
+  /* v's neighbour list: the one the cycle's prefetch stage found (h: the mesh's topology
+   * unchanged since, so the same list) or a fresh one */
+  int32_t own[EPI_MAX_VCELLS + 1], nbw[2 * EPI_MAX_VCELLS];
+  const int32_t *nbv = h ? h->nb : own;
+  const int dv = h ? h->n : epi_mesh_vertex_neighbours(m, v, own);
   if (dv < 1) return EPI_EINVAL;
   const int32_t w = pick(nbv, dv, u);
   const int dw = ring_neighbours(m, w, nbw);
@@ -337,13 +333,14 @@ static int collapse_eval_box(const epi_mesh *m, const epi_params *p, epi_proposa
   }
 }
 
-/* The proposal: its topology, then the O(1) evaluation (always_minimg: collapse_eval_box). */
+/* The proposal: its topology, then the O(1) evaluation (always_minimg: collapse_eval_box;
+ * h: v's neighbour list, or NULL). */
 static inline __attribute__((always_inline)) int
 collapse_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
-                 double u, epi_proposal *prop, int always_minimg)
+                 double u, const epi_move_hint *h, epi_proposal *prop, int always_minimg)
 {
   collapse_topo topo;
-  const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  const int rc = collapse_setup(m, o, v, u, h, prop, &topo);
   if (rc) return rc;
   prop->params = p;
   return collapse_eval_box(m, p, prop, &topo, always_minimg);
@@ -352,20 +349,20 @@ collapse_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, i
 int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double u, epi_proposal *prop)
 {
-  return collapse_propose(m, p, o, v, u, prop, 0);
+  return collapse_propose(m, p, o, v, u, NULL, prop, 0);
 }
 
 int epi_collapse_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                              int32_t v, double u, epi_proposal *prop)
 {
-  return collapse_propose(m, p, o, v, u, prop, 1);
+  return collapse_propose(m, p, o, v, u, NULL, prop, 1);
 }
 
 int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double u, epi_proposal *prop)
 {
   collapse_topo topo;
-  const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  const int rc = collapse_setup(m, o, v, u, NULL, prop, &topo);
   prop->params = p;
   return rc ? rc : collapse_eval_full(m, p, prop, &topo);
 }
@@ -375,6 +372,16 @@ static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
 {
   (void)rng;
   return epi_propose_collapse_u(m, p, o, v, u_ahead[0], prop);
+}
+
+/* With the neighbour list other_end kept (the mesh's topology unchanged since: the cycle,
+ * mc.c): ~150 instructions fewer per removal (docs/performance.md, "Branch s9-rm"). */
+static int propose_hinted(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                          int32_t v, const double *u_ahead, const epi_move_hint *h, gsl_rng *rng,
+                          epi_proposal *prop)
+{
+  (void)rng;
+  return collapse_propose(m, p, o, v, u_ahead[0], h, prop, 0);
 }
 
 /* An accepted removal stores the caches of the full evaluation of its new rings, not the
@@ -400,11 +407,14 @@ static void apply(epi_mesh *m, const epi_proposal *prop)
   for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &ev[k]);
 }
 
-static int32_t other_end(const epi_mesh *m, int32_t v, const double *u_ahead)
+/* The edge's other end, and v's neighbour list (which picked it) kept for propose_hinted. */
+static int32_t other_end(const epi_mesh *m, int32_t v, const double *u_ahead,
+                         epi_move_hint *keep)
 {
-  return epi_collapse_other_end(m, v, u_ahead[0]);
+  keep->n = epi_mesh_vertex_neighbours(m, v, keep->nb);
+  return keep->n < 1 ? -1 : pick(keep->nb, keep->n, u_ahead[0]);
 }
 
 /* one uniform ahead: the one that picks the edge (the cycle prefetches its other end) */
-const epi_move_type epi_move_collapse = {"collapse", 1, propose, apply, NULL, other_end,
-                                         NULL};
+const epi_move_type epi_move_collapse = {"collapse", 1,    propose,       apply, NULL, other_end,
+                                         NULL,       propose_hinted};

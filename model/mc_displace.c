@@ -347,4 +347,4 @@ static void prefetch_positions(const epi_mesh *m, int32_t v)
 }
 
 const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL,
-                                         prefetch_positions};
+                                         prefetch_positions, NULL};

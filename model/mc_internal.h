@@ -121,7 +121,5 @@ int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_
  * skips): the oracle that the skip changes no bit (tests/test_mc_incremental.c). */
 int epi_collapse_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                              int32_t v, double u, epi_proposal *prop);
-/* The other end of the edge epi_propose_collapse_u(.., v, u, ..) collapses, or -1. */
-int32_t epi_collapse_other_end(const epi_mesh *m, int32_t v, double u);
 
 #endif

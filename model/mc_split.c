@@ -132,4 +132,4 @@ static void apply(epi_mesh *m, const epi_proposal *prop)
 }
 
 const epi_move_type epi_move_split = {"split", 0, propose, apply, epi_split_impossible, NULL,
-                                     NULL};
+                                     NULL, NULL};

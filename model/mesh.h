@@ -99,6 +99,11 @@ typedef struct {
    * formation that restores the removed junction (mc_t1.c).  It measures, it never
    * changes a move. */
   int32_t *lost_with;
+
+  /* Bumped by every move's apply that rewrites rings or vertex cell lists (mc_apply.c): the
+   * MC cycle reuses a neighbour list found three attempts earlier while it is unchanged
+   * (mc.c; within a cycle only the applies change the mesh).  Positions do not count. */
+  uint64_t topo_version;
 } epi_mesh;
 
 /* The ring of cell c: slots 0 .. m->cell[c].n - 1. */

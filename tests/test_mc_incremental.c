@@ -25,7 +25,11 @@
  *    (removal_rings_same);
  *  - after every accepted move each vertex of the cells it touched (and a removal's renamed
  *    vertex) has its stored ring slots equal to a search of the rings, and every 2000
- *    proposals epi_mesh_check passes (it compares every vertex's slots).
+ *    proposals epi_mesh_check passes (it compares every vertex's slots);
+ *  - in the MC cycle, every junction removal that reuses the neighbour list its prefetch
+ *    stage found three attempts earlier (propose_hinted: no move changed the topology in
+ *    between, mc.c) gets the list a fresh epi_mesh_vertex_neighbours gives, and the
+ *    proposal epi_propose_collapse_u makes without it, bit for bit (hint_case).
  * CI runs it also on the model with the example term of docs/contributing.md registered
  * (test_mc_incremental_example, sigma_free 0.1: outline cells then shrink to slivers).
  */
@@ -159,6 +163,77 @@ static int same_proposal(const epi_proposal *a, const epi_proposal *b)
   for (int q = 0; q < a->ncell; q++)
     if (a->cell[q] != b->cell[q] || memcmp(&a->eval[q], &b->eval[q], sizeof a->eval[q])) return 0;
   return 1;
+}
+
+/* What the removal's propose_hinted got in the cycle (hint_case), counted by the wrapper
+ * below: the cycle calls a move's hooks without user data, so the counts are the file's. */
+static struct {
+  long hinted, fresh;  /* proposals with the prefetch stage's list, and without */
+  long list_wrong;     /* ... whose list is not epi_mesh_vertex_neighbours' now */
+  long prop_differs;   /* ... whose proposal is not epi_propose_collapse_u's */
+} hints;
+
+static int checked_propose_hinted(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                                  int32_t v, const double *u_ahead, const epi_move_hint *h,
+                                  gsl_rng *rng, epi_proposal *prop)
+{
+  hints.hinted++;
+  int32_t nb[EPI_MAX_VCELLS + 1];
+  const int n = epi_mesh_vertex_neighbours(m, v, nb);
+  hints.list_wrong += n != h->n || memcmp(nb, h->nb, (size_t)n * sizeof nb[0]);
+  const int rc = epi_move_collapse.propose_hinted(m, p, o, v, u_ahead, h, rng, prop);
+  epi_proposal fresh;
+  const int rc_fresh = epi_propose_collapse_u(m, p, o, v, u_ahead[0], &fresh);
+  hints.prop_differs += rc != rc_fresh || (rc == EPI_OK && !same_proposal(prop, &fresh));
+  return rc;
+}
+
+static int counted_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                           int32_t v, const double *u_ahead, gsl_rng *rng, epi_proposal *prop)
+{
+  hints.fresh++;
+  return epi_move_collapse.propose(m, p, o, v, u_ahead, rng, prop);
+}
+
+/* The cycle (epi_mc_cycle) with the removal's hooks wrapped to check the reused lists, at a
+ * noise where removals and formations are accepted: the topology changes while lists are
+ * on their way through the pipeline. */
+static void hint_case(const char *name, epi_scene *sc, int cycles)
+{
+  epi_params p;
+  epi_params_set_defaults(&p);
+  p.chi = 0.1;
+  char err[256];
+  epi_mesh *m = epi_scene_build(sc, &p, err, sizeof err);
+  if (!CHECK(m != NULL, "%s: scene builds: %s", name, err)) return;
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 77);
+  epi_mc_opts o;
+  epi_mc_opts_set_defaults(&o);
+  epi_move_type checked = epi_move_collapse;
+  checked.propose = counted_propose;
+  checked.propose_hinted = checked_propose_hinted;
+  o.move[EPI_MOVE_COLLAPSE] = &checked;
+  epi_mc_stats st;
+  memset(&st, 0, sizeof st);
+  memset(&hints, 0, sizeof hints);
+  for (int k = 0; k < cycles; k++) epi_mc_cycle(m, &p, &o, rng, &st);
+  const uint64_t topo = st.accepted[EPI_MOVE_SPLIT] + st.accepted[EPI_MOVE_COLLAPSE];
+  testlib_note("%s: %d cycles, %llu topology changes; removals: %ld with the kept list "
+               "(%ld wrong lists, %ld other proposals), %ld without", name, cycles,
+               (unsigned long long)topo, hints.hinted, hints.list_wrong, hints.prop_differs,
+               hints.fresh);
+  CHECK(topo > 100 && hints.fresh > 0 && hints.hinted > 2 * hints.fresh,
+        "%s: accepted topology changes (%llu), removals with (%ld) and without (%ld) the list",
+        name, (unsigned long long)topo, hints.hinted, hints.fresh);
+  CHECK(hints.list_wrong == 0, "%s: every kept list is the fresh one (%ld differ)", name,
+        hints.list_wrong);
+  CHECK(hints.prop_differs == 0, "%s: every removal with the kept list is the one without "
+        "(%ld differ)", name, hints.prop_differs);
+  char msg[256];
+  CHECK(epi_mesh_check(m, msg, sizeof msg) == 0, "%s: mesh valid at the end: %s", name, msg);
+  gsl_rng_free(rng);
+  epi_mesh_free(m);
 }
 
 static void run_case(const char *name, epi_scene *sc, int basal, long nprop, double K)
@@ -330,6 +405,7 @@ int main(void)
   sc.kind = EPI_SCENE_CONFLUENT;
   sc.nx = sc.ny = 8;
   run_case("periodic", &sc, 0, 500000, 0.0);
+  hint_case("periodic cycle", &sc, 2000);
   /* soft (K below K0 = 0.302): cells of 9-10 sides and perimeters near 7 in the 8 x 8 box,
    * where the full evaluation's unwrapping about the moved vertex may refuse a cell that
    * does not contain it (a removal's cells at w only) */
@@ -338,6 +414,7 @@ int main(void)
   sc.kind = EPI_SCENE_ISLAND;
   sc.radius = 4;
   run_case("island", &sc, 1, 500000, 0.0);
+  hint_case("island cycle", &sc, 2000);
   /* periodic in x only: the minimum-image shortcut looks at x alone there */
   epi_scene_set_defaults(&sc);
   sc.kind = EPI_SCENE_STRIPE;

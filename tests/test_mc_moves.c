@@ -27,7 +27,8 @@ static int stay_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opt
 
 static void stay_apply(epi_mesh *m, const epi_proposal *prop) { (void)m, (void)prop; }
 
-static const epi_move_type stay_move = {"stay", 1, stay_propose, stay_apply, NULL, NULL, NULL};
+static const epi_move_type stay_move = {"stay", 1, stay_propose, stay_apply, NULL, NULL, NULL,
+                                        NULL};
 
 /* |observed fraction - expected| in binomial standard deviations. */
 static double sds(uint64_t k, uint64_t n, double p)

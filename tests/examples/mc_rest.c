@@ -31,4 +31,5 @@ static void apply(epi_mesh *m, const epi_proposal *prop) { (void)m, (void)prop; 
 /* It reads no vertex position: nothing to prefetch beyond v's record. */
 static void prefetch_positions(const epi_mesh *m, int32_t v) { (void)m, (void)v; }
 
-const epi_move_type epi_move_rest = {"rest", 0, propose, apply, NULL, NULL, prefetch_positions};
+const epi_move_type epi_move_rest = {"rest", 0, propose, apply, NULL, NULL, prefetch_positions,
+                                     NULL};
