@@ -111,6 +111,22 @@ ring_replace_convex(double aax, double aay, double ax, double ay, double wx, dou
          turn_ok(bx - wx, by - wy, bbx - bx, bby - by);
 }
 
+/* ring_replace_convex with each turn decided on its own, by turn_clear where it can (which
+ * implies turn_ok: the same verdict): where one turn is not clear only its own tolerance is
+ * computed.  The junction removal's: in each cell with v or w alone the merged vertex lies
+ * half an edge outside the old corner, a right angle or sharper (in a regular hexagonal
+ * tissue 82 degrees), so turn_clear fails there at nearly every removal. */
+static inline __attribute__((always_inline)) int
+ring_replace_convex_each(double aax, double aay, double ax, double ay, double wx, double wy,
+                         double bx, double by, double bbx, double bby)
+{
+  const double p0x = ax - aax, p0y = ay - aay, p1x = wx - ax, p1y = wy - ay;
+  const double p2x = bx - wx, p2y = by - wy, p3x = bbx - bx, p3y = bby - by;
+  return (turn_clear(p0x, p0y, p1x, p1y) || turn_ok(p0x, p0y, p1x, p1y)) &
+         (turn_clear(p1x, p1y, p2x, p2y) || turn_ok(p1x, p1y, p2x, p2y)) &
+         (turn_clear(p2x, p2y, p3x, p3y) || turn_ok(p2x, p2y, p3x, p3y));
+}
+
 /* The new ring's count of upward turns at a, w and b (as ring_run_turns_up). */
 static inline int ring_replace_turns_up(double aay, double ay, double wy, double by, double bby)
 {
@@ -118,14 +134,14 @@ static inline int ring_replace_turns_up(double aay, double ay, double wy, double
 }
 
 /* The run between a and b replaced by the point w: convex at a, w and b
- * (ring_replace_convex), and the ring must still go from downwards to upwards once: up_old,
+ * (ring_replace_convex_each: the junction removal's), and the ring must still go from downwards to upwards once: up_old,
  * the old ring's count at a, the run and b, must be the new one's at a, w and b (the turns
  * elsewhere are unchanged).  1 when the new ring is valid. */
 static inline __attribute__((always_inline)) int
 ring_replace_ok(double aax, double aay, double ax, double ay, double wx, double wy, double bx,
                 double by, double bbx, double bby, int up_old)
 {
-  return ring_replace_convex(aax, aay, ax, ay, wx, wy, bx, by, bbx, bby) &&
+  return ring_replace_convex_each(aax, aay, ax, ay, wx, wy, bx, by, bbx, bby) &&
          ring_replace_turns_up(aay, ay, wy, by, bby) == up_old;
 }
 
