@@ -133,10 +133,10 @@ static inline int ring_replace_turns_up(double aay, double ay, double wy, double
   return turns_up(ay - aay, wy - ay) + turns_up(wy - ay, by - wy) + turns_up(by - wy, bby - by);
 }
 
-/* The run between a and b replaced by the point w: convex at a, w and b
- * (ring_replace_convex_each: the junction removal's), and the ring must still go from downwards to upwards once: up_old,
- * the old ring's count at a, the run and b, must be the new one's at a, w and b (the turns
- * elsewhere are unchanged).  1 when the new ring is valid. */
+/* The run between a and b replaced by the point w (the junction removal's): convex at a, w
+ * and b (ring_replace_convex_each), and the ring must still go from downwards to upwards
+ * once: up_old, the old ring's count at a, the run and b, must be the new one's at a, w and b
+ * (the turns elsewhere are unchanged).  1 when the new ring is valid. */
 static inline __attribute__((always_inline)) int
 ring_replace_ok(double aax, double aay, double ax, double ay, double wx, double wy, double bx,
                 double by, double bbx, double bby, int up_old)
