@@ -16,13 +16,6 @@
 
 #include "ring_update.h"
 
-static int contains(const int32_t *a, int n, int32_t x)
-{
-  for (int k = 0; k < n; k++)
-    if (a[k] == x) return 1;
-  return 0;
-}
-
 static int32_t pick(const int32_t *nb, int d, double u)
 {
   int k = (int)(u * d);
@@ -53,6 +46,28 @@ static int ring_neighbours(const epi_mesh *m, int32_t w, int32_t *nb)
   return d;
 }
 
+/* 1 when one of v's dv neighbours nbv other than w is among w's dw ring neighbours nbw: every
+ * pair compared, without a branch (dv, dw constants where it is inlined). */
+static inline __attribute__((always_inline)) int
+shares_neighbour_n(const int32_t *nbv, int dv, const int32_t *nbw, int dw, int32_t w)
+{
+  int hit = 0;
+  for (int k = 0; k < dv; k++) {
+    int in = 0;
+    for (int j = 0; j < dw; j++) in |= nbw[j] == nbv[k];
+    hit |= in & (nbv[k] != w);
+  }
+  return hit;
+}
+
+/* shares_neighbour_n, unrolled where v and w have three cells each (nearly every removal in
+ * a tissue; the search per neighbour it replaced mispredicted its exits). */
+static int shares_neighbour(const int32_t *nbv, int dv, const int32_t *nbw, int dw, int32_t w)
+{
+  if (dv == 3 && dw == 6) return shares_neighbour_n(nbv, 3, nbw, 6, w);
+  return shares_neighbour_n(nbv, dv, nbw, dw, w);
+}
+
 /* What the proposal replaces in each cell's ring (collapse_topo.run) */
 enum { RUN_V = 0, RUN_W = 1, RUN_VW = 2, RUN_WV = 3 };
 
@@ -79,8 +94,7 @@ static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, do
   if (dv < 1) return EPI_EINVAL;
   const int32_t w = pick(nbv, dv, u);
   const int dw = ring_neighbours(m, w, nbw);
-  for (int k = 0; k < dv; k++)
-    if (nbv[k] != w && contains(nbw, dw, nbv[k])) return EPI_EMESH;
+  if (shares_neighbour(nbv, dv, nbw, dw, w)) return EPI_EMESH;
 
   /* The cells around the merged vertex: the union of both sets, and the slots of v and of
    * w in each (-1: not in that ring), as stored in their records (equal to a search of the
