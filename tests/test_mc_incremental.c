@@ -165,6 +165,22 @@ static int same_proposal(const epi_proposal *a, const epi_proposal *b)
   return 1;
 }
 
+/* The scene at a noise hot enough that junctions form and are removed (chi 0.1; K if > 0),
+ * and a generator seeded with seed; NULL (a failed check) if the scene does not build. */
+static epi_mesh *hot_scene(const char *name, epi_scene *sc, double K, unsigned long seed,
+                           epi_params *p, gsl_rng **rng)
+{
+  epi_params_set_defaults(p);
+  p->chi = 0.1;
+  if (K > 0.0) p->K = K;
+  char err[256];
+  epi_mesh *m = epi_scene_build(sc, p, err, sizeof err);
+  if (!CHECK(m != NULL, "%s: scene builds: %s", name, err)) return NULL;
+  *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(*rng, seed);
+  return m;
+}
+
 /* What the removal's propose_hinted got in the cycle (hint_case), counted by the wrapper
  * below: the cycle calls a move's hooks without user data, so the counts are the file's. */
 static struct {
@@ -201,13 +217,9 @@ static int counted_propose(const epi_mesh *m, const epi_params *p, const epi_mc_
 static void hint_case(const char *name, epi_scene *sc, int cycles)
 {
   epi_params p;
-  epi_params_set_defaults(&p);
-  p.chi = 0.1;
-  char err[256];
-  epi_mesh *m = epi_scene_build(sc, &p, err, sizeof err);
-  if (!CHECK(m != NULL, "%s: scene builds: %s", name, err)) return;
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, 77);
+  gsl_rng *rng;
+  epi_mesh *m = hot_scene(name, sc, 0.0, 77, &p, &rng);
+  if (!m) return;
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
   epi_move_type checked = epi_move_collapse;
@@ -239,14 +251,9 @@ static void hint_case(const char *name, epi_scene *sc, int cycles)
 static void run_case(const char *name, epi_scene *sc, int basal, long nprop, double K)
 {
   epi_params p;
-  epi_params_set_defaults(&p);
-  p.chi = 0.1; /* hot enough that junctions form and are removed */
-  if (K > 0.0) p.K = K;
-  char err[256];
-  epi_mesh *m = epi_scene_build(sc, &p, err, sizeof err);
-  if (!CHECK(m != NULL, "%s: scene builds: %s", name, err)) return;
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, 4242);
+  gsl_rng *rng;
+  epi_mesh *m = hot_scene(name, sc, K, 4242, &p, &rng);
+  if (!m) return;
   epi_mc_opts o;
   epi_mc_opts_set_defaults(&o);
   epi_mc_stats st;
