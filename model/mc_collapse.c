@@ -16,24 +16,10 @@
 
 #include "ring_update.h"
 
-static int contains(const int32_t *a, int n, int32_t x)
-{
-  for (int k = 0; k < n; k++)
-    if (a[k] == x) return 1;
-  return 0;
-}
-
 static int32_t pick(const int32_t *nb, int d, double u)
 {
   int k = (int)(u * d);
   return nb[k < d ? k : d - 1];
-}
-
-int32_t epi_collapse_other_end(const epi_mesh *m, int32_t v, double u)
-{
-  int32_t nbv[EPI_MAX_VCELLS + 1];
-  const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
-  return dv < 1 ? -1 : pick(nbv, dv, u);
 }
 
 int epi_propose_collapse(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
@@ -60,6 +46,28 @@ static int ring_neighbours(const epi_mesh *m, int32_t w, int32_t *nb)
   return d;
 }
 
+/* 1 when one of v's dv neighbours nbv other than w is among w's dw ring neighbours nbw: every
+ * pair compared, without a branch (dv, dw constants where it is inlined). */
+static inline __attribute__((always_inline)) int
+shares_neighbour_n(const int32_t *nbv, int dv, const int32_t *nbw, int dw, int32_t w)
+{
+  int hit = 0;
+  for (int k = 0; k < dv; k++) {
+    int in = 0;
+    for (int j = 0; j < dw; j++) in |= nbw[j] == nbv[k];
+    hit |= in & (nbv[k] != w);
+  }
+  return hit;
+}
+
+/* shares_neighbour_n, unrolled where v and w have three cells each (nearly every removal in
+ * a tissue; the search per neighbour it replaced mispredicted its exits). */
+static int shares_neighbour(const int32_t *nbv, int dv, const int32_t *nbw, int dw, int32_t w)
+{
+  if (dv == 3 && dw == 6) return shares_neighbour_n(nbv, 3, nbw, 6, w);
+  return shares_neighbour_n(nbv, dv, nbw, dw, w);
+}
+
 /* What the proposal replaces in each cell's ring (collapse_topo.run) */
 enum { RUN_V = 0, RUN_W = 1, RUN_VW = 2, RUN_WV = 3 };
 
@@ -76,15 +84,17 @@ typedef struct {
 /* The edge, the cells and their new rings, the midpoint: everything but the geometry of the
  * new rings.  Returns 0, or the refusal. */
 static int collapse_setup(const epi_mesh *m, const epi_mc_opts *o, int32_t v, double u,
-                          epi_proposal *prop, collapse_topo *topo)
+                          const epi_move_hint *h, epi_proposal *prop, collapse_topo *topo)
 {
-  int32_t nbv[EPI_MAX_VCELLS + 1], nbw[2 * EPI_MAX_VCELLS];
-  const int dv = epi_mesh_vertex_neighbours(m, v, nbv);
+  /* v's neighbour list: the one the cycle's prefetch stage found (h: the mesh's topology
+   * unchanged since, so the same list) or a fresh one */
+  int32_t own[EPI_MAX_VCELLS + 1], nbw[2 * EPI_MAX_VCELLS];
+  const int32_t *nbv = h ? h->nb : own;
+  const int dv = h ? h->n : epi_mesh_vertex_neighbours(m, v, own);
   if (dv < 1) return EPI_EINVAL;
   const int32_t w = pick(nbv, dv, u);
   const int dw = ring_neighbours(m, w, nbw);
-  for (int k = 0; k < dv; k++)
-    if (nbv[k] != w && contains(nbw, dw, nbv[k])) return EPI_EMESH;
+  if (shares_neighbour(nbv, dv, nbw, dw, w)) return EPI_EMESH;
 
   /* The cells around the merged vertex: the union of both sets, and the slots of v and of
    * w in each (-1: not in that ring), as stored in their records (equal to a search of the
@@ -337,13 +347,14 @@ static int collapse_eval_box(const epi_mesh *m, const epi_params *p, epi_proposa
   }
 }
 
-/* The proposal: its topology, then the O(1) evaluation (always_minimg: collapse_eval_box). */
+/* The proposal: its topology, then the O(1) evaluation (always_minimg: collapse_eval_box;
+ * h: v's neighbour list, or NULL). */
 static inline __attribute__((always_inline)) int
 collapse_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, int32_t v,
-                 double u, epi_proposal *prop, int always_minimg)
+                 double u, const epi_move_hint *h, epi_proposal *prop, int always_minimg)
 {
   collapse_topo topo;
-  const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  const int rc = collapse_setup(m, o, v, u, h, prop, &topo);
   if (rc) return rc;
   prop->params = p;
   return collapse_eval_box(m, p, prop, &topo, always_minimg);
@@ -352,20 +363,20 @@ collapse_propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o, i
 int epi_propose_collapse_u(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double u, epi_proposal *prop)
 {
-  return collapse_propose(m, p, o, v, u, prop, 0);
+  return collapse_propose(m, p, o, v, u, NULL, prop, 0);
 }
 
 int epi_collapse_eval_minimg(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                              int32_t v, double u, epi_proposal *prop)
 {
-  return collapse_propose(m, p, o, v, u, prop, 1);
+  return collapse_propose(m, p, o, v, u, NULL, prop, 1);
 }
 
 int epi_collapse_eval_full(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
                            int32_t v, double u, epi_proposal *prop)
 {
   collapse_topo topo;
-  const int rc = collapse_setup(m, o, v, u, prop, &topo);
+  const int rc = collapse_setup(m, o, v, u, NULL, prop, &topo);
   prop->params = p;
   return rc ? rc : collapse_eval_full(m, p, prop, &topo);
 }
@@ -375,6 +386,16 @@ static int propose(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
 {
   (void)rng;
   return epi_propose_collapse_u(m, p, o, v, u_ahead[0], prop);
+}
+
+/* With the neighbour list other_end kept (the mesh's topology unchanged since: the cycle,
+ * mc.c): ~150 instructions fewer per removal (docs/performance.md, "Branch s9-rm"). */
+static int propose_hinted(const epi_mesh *m, const epi_params *p, const epi_mc_opts *o,
+                          int32_t v, const double *u_ahead, const epi_move_hint *h, gsl_rng *rng,
+                          epi_proposal *prop)
+{
+  (void)rng;
+  return collapse_propose(m, p, o, v, u_ahead[0], h, prop, 0);
 }
 
 /* An accepted removal stores the caches of the full evaluation of its new rings, not the
@@ -400,11 +421,14 @@ static void apply(epi_mesh *m, const epi_proposal *prop)
   for (int k = 0; k < prop->ncell; k++) epi_cell_store_eval(&m->cell[prop->cell[k]], &ev[k]);
 }
 
-static int32_t other_end(const epi_mesh *m, int32_t v, const double *u_ahead)
+/* The edge's other end, and v's neighbour list (which picked it) kept for propose_hinted. */
+static int32_t other_end(const epi_mesh *m, int32_t v, const double *u_ahead,
+                         epi_move_hint *keep)
 {
-  return epi_collapse_other_end(m, v, u_ahead[0]);
+  keep->n = epi_mesh_vertex_neighbours(m, v, keep->nb);
+  return keep->n < 1 ? -1 : pick(keep->nb, keep->n, u_ahead[0]);
 }
 
 /* one uniform ahead: the one that picks the edge (the cycle prefetches its other end) */
-const epi_move_type epi_move_collapse = {"collapse", 1, propose, apply, NULL, other_end,
-                                         NULL};
+const epi_move_type epi_move_collapse = {"collapse", 1,    propose,       apply, NULL, other_end,
+                                         NULL,       propose_hinted};

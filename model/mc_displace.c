@@ -311,4 +311,4 @@ static void apply(epi_mesh *m, const epi_proposal *prop) { epi_displace_apply(m,
 static void prefetch_positions(const epi_mesh *m, int32_t v) { epi_displace_prefetch(m, v); }
 
 const epi_move_type epi_move_displace = {"displace", 0, propose, apply, NULL, NULL,
-                                         prefetch_positions};
+                                         prefetch_positions, NULL};
