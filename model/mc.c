@@ -222,6 +222,12 @@ prefetch_cells_second_line(const epi_mesh *m, int32_t v)
 
 #define EPI_MC_AHEAD 5
 
+/* The pipeline's slots form a ring: attempt k + q is in slot (k + q) mod EPI_MC_AHEAD, read
+ * from this table (i0 + q for q < EPI_MC_AHEAD) instead of a division.  Both cycles below
+ * write their stages as k + 1 .. k + 5. */
+_Static_assert(EPI_MC_AHEAD == 5, "the pipelines' stages are k + 1 .. k + 5");
+static const uint8_t mod5[2 * EPI_MC_AHEAD] = {0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
+
 /* A drawn attempt on its way through the prefetch stages; w: a removal's other end as
  * seen when the vertex's rings arrived (the attempt picks the edge again, from what
  * other_end kept then if the topology has not changed since: move_hints). */
@@ -341,7 +347,6 @@ static void cycle_plain(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, 
     ahead[t] = draw_attempt(vertex_source_next(&src, m, rng), o, wsum, rng);
     prefetch_vertex(m, ahead[t].v);
   }
-  static const uint8_t mod5[2 * EPI_MC_AHEAD] = {0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
   int i0 = 0; /* slot of attempt k */
   for (size_t k = 0; k < n; k++) {
     attempt_draw d = ahead[i0];
@@ -384,8 +389,6 @@ void epi_mc_cycle(epi_mesh *m, const epi_params *p, const epi_mc_opts *o, gsl_rn
     ahead[t].skip = 0;
     prefetch_vertex(m, ahead[t].d.v);
   }
-  _Static_assert(EPI_MC_AHEAD == 5, "the stages below are k + 1 .. k + 5");
-  static const uint8_t mod5[2 * EPI_MC_AHEAD] = {0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
   int i0 = 0; /* slot of attempt k */
   for (size_t k = 0; k < n; k++) {
     const int i1 = mod5[i0 + 1], i2 = mod5[i0 + 2], i3 = mod5[i0 + 3], i4 = mod5[i0 + 4];
